@@ -1,0 +1,94 @@
+use thiserror::Error;
+
+/// Everything that can go wrong while building end conditions or solving the
+/// auxiliary eigenproblem. Messages name the offending field and its valid
+/// range.
+#[derive(Clone, Debug, Error, PartialEq)]
+pub enum EigenError {
+    /// A numeric input is NaN, infinite or outside its valid range.
+    #[error("{field} = {value} is out of range: must be {expected}")]
+    OutOfRange {
+        /// Case-file key or parameter name, e.g. `r` or `boundary.top.r`.
+        field: String,
+        /// The rejected value.
+        value: f64,
+        /// Human-readable valid range.
+        expected: &'static str,
+    },
+    /// No boundary model is registered under this name.
+    #[error("unknown boundary model `{name}`; known models: {}", known.join(", "))]
+    UnknownModel {
+        /// The name asked for.
+        name: String,
+        /// Registered names, sorted.
+        known: Vec<String>,
+    },
+    /// A model's parameter table did not parse (unknown key, wrong type, …).
+    #[error("invalid parameters for boundary model `{model}`: {message}")]
+    InvalidParameters {
+        /// Registered model name.
+        model: String,
+        /// What was wrong, naming the key.
+        message: String,
+    },
+    /// A boundary model returned relations that cannot describe an end.
+    #[error("boundary model `{model}` returned degenerate relations at mu = {mu}")]
+    DegenerateRelations {
+        /// Registered model name.
+        model: String,
+        /// Wavenumber at which it happened.
+        mu: f64,
+    },
+    /// The root scan did not find the requested number of eigenvalues.
+    #[error("found only {found} of {requested} eigenvalues below mu = {mu_max}")]
+    RootsNotFound {
+        /// Requested number of modes.
+        requested: usize,
+        /// Roots found.
+        found: usize,
+        /// Upper end of the scan.
+        mu_max: f64,
+    },
+}
+
+impl EigenError {
+    /// Prefixes the field name of an [`EigenError::OutOfRange`] error, so a
+    /// caller can report `boundary.top.r` instead of `r`.
+    pub fn with_prefix(self, prefix: &str) -> Self {
+        match self {
+            EigenError::OutOfRange {
+                field,
+                value,
+                expected,
+            } => EigenError::OutOfRange {
+                field: format!("{prefix}.{field}"),
+                value,
+                expected,
+            },
+            EigenError::InvalidParameters { model, message } => EigenError::InvalidParameters {
+                model,
+                message: format!("{prefix}: {message}"),
+            },
+            other => other,
+        }
+    }
+}
+
+/// Rejects NaN and infinities and values outside `[lo, hi]`.
+pub(crate) fn check_range(
+    field: &str,
+    value: f64,
+    lo: f64,
+    hi: f64,
+    expected: &'static str,
+) -> Result<f64, EigenError> {
+    if value.is_finite() && value >= lo && value <= hi {
+        Ok(value)
+    } else {
+        Err(EigenError::OutOfRange {
+            field: field.to_string(),
+            value,
+            expected,
+        })
+    }
+}
