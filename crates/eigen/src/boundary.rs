@@ -178,8 +178,12 @@ pub struct BoundaryModelEntry {
     /// Builds the model from its parameter table (the case file's
     /// `[boundary.top]` table without the `model` key). Unknown keys must be
     /// rejected.
-    pub build: fn(&toml::Table, &BuildContext) -> Result<Box<dyn BoundaryCondition>, EigenError>,
+    pub build: BuildFn,
 }
+
+/// Signature of a boundary model's builder.
+pub type BuildFn =
+    fn(&toml::Table, &BuildContext) -> Result<Box<dyn BoundaryCondition>, EigenError>;
 
 inventory::collect!(BoundaryModelEntry);
 

@@ -54,7 +54,7 @@ mod modes;
 pub mod numeric;
 
 pub use boundary::{
-    BoundaryCondition, BoundaryModelEntry, BuildContext, Clamped, RotationalSpring,
+    BoundaryCondition, BoundaryModelEntry, BuildContext, BuildFn, Clamped, RotationalSpring,
     SimplySupported, boundary_model, boundary_models, parse_params,
 };
 pub use error::EigenError;
