@@ -1,0 +1,552 @@
+//! The validated two-phase flow state and its dimensionless groups.
+
+use std::f64::consts::TAU;
+
+use crate::error::{finite, non_negative, positive};
+use crate::{FlowError, Fluid, Pipe};
+
+/// Checks a dimensionless liquid velocity Γ_l: finite and >= 0 (field `gamma_l`).
+///
+/// [`TwoPhaseState::loading`] is a pure formula and does not call this; callers
+/// that take Γ_l from users should.
+pub fn validate_gamma_l(gamma_l: f64) -> Result<f64, FlowError> {
+    non_negative("gamma_l", gamma_l)
+}
+
+/// The flow coefficients of the dimensionless equation of motion at one Γ_l
+/// (model.md §2 and §6):
+///
+/// ```text
+/// w'''' + velocity_sq_sum w'' + 2 coriolis_sum ∂²w/∂x∂τ + ∂²w/∂τ² + gravity [(x − 1) w'' + w'] = 0
+/// ```
+///
+/// so that after the integral transform C = 2 `coriolis_sum` G and
+/// K = diag(μ⁴) + `velocity_sq_sum` A + `gravity` (B + G).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FlowLoading {
+    /// Σ_k Γ_k² = Γ_l² + Γ_g², the centrifugal coefficient of w''.
+    pub velocity_sq_sum: f64,
+    /// Σ_k Γ_k sqrt(β_k) = Γ_l sqrt(β_l) + Γ_g sqrt(β_g) (note the square root);
+    /// the damping matrix is 2 × this × G.
+    pub coriolis_sum: f64,
+    /// The gravity parameter γ.
+    pub gravity: f64,
+}
+
+/// The parts of a state that only exist when it was built from a pipe and a fluid.
+#[derive(Clone, Debug)]
+struct Dimensional {
+    pipe: Pipe,
+    fluid: Fluid,
+    /// M_l, kg/m.
+    liquid_mass: f64,
+    /// M_g, kg/m.
+    gas_mass: f64,
+    /// Γ_l / U_l = L sqrt(M_l / EI), s/m.
+    gamma_l_per_u_l: f64,
+    /// t / τ = L² sqrt((M_l + M_g + m) / EI), s.
+    time_scale: f64,
+}
+
+/// A validated gas–liquid flow state: the dimensionless groups of the
+/// equation of motion (model.md §2, §4), all computed once by the constructor.
+///
+/// Two constructors:
+///
+/// - [`TwoPhaseState::new`] from a [`Pipe`] and a [`Fluid`] in SI units. All
+///   derived quantities are finite, and the dimensional conversions
+///   ([`gamma_l_from_velocity`](Self::gamma_l_from_velocity),
+///   [`omega_to_hz`](Self::omega_to_hz), ...) are available.
+/// - [`TwoPhaseState::dimensionless`] from β_l, β_g, γ and Γ_g/Γ_l directly,
+///   for classical limits (single-phase, no gravity) and tests. Such a state has
+///   no pipe: [`pipe`](Self::pipe), [`eps_g`](Self::eps_g) and the masses are
+///   `None`, and the conversions return [`FlowError::NoPipe`].
+///
+/// Γ_l, the dimensionless liquid velocity, is the independent variable of every
+/// result and is not part of the state; pass it to [`loading`](Self::loading).
+#[derive(Clone, Debug)]
+pub struct TwoPhaseState {
+    dimensional: Option<Dimensional>,
+    slip_ratio: f64,
+    void_fraction: f64,
+    beta_l: f64,
+    beta_g: f64,
+    gamma: f64,
+    gas_velocity_ratio: f64,
+}
+
+/// `Ok(value)` if `ok(value)`, else an out-of-range error for a derived quantity.
+fn derived(
+    field: &str,
+    value: f64,
+    ok: impl Fn(f64) -> bool,
+    expected: &'static str,
+) -> Result<f64, FlowError> {
+    if ok(value) {
+        Ok(value)
+    } else {
+        Err(FlowError::out_of_range(field, value, expected))
+    }
+}
+
+fn is_positive(value: f64) -> bool {
+    value.is_finite() && value > 0.0
+}
+
+fn is_non_negative(value: f64) -> bool {
+    value.is_finite() && value >= 0.0
+}
+
+/// `Ok(result)` if the converted value is finite, else an error naming the input.
+fn converted(field: &str, input: f64, result: f64) -> Result<f64, FlowError> {
+    if result.is_finite() {
+        Ok(result)
+    } else {
+        Err(FlowError::out_of_range(
+            field,
+            input,
+            "must be small enough that the converted value is finite",
+        ))
+    }
+}
+
+impl TwoPhaseState {
+    /// Validates `pipe` and `fluid` and computes the flow state (model.md §4):
+    ///
+    /// - slip ratio K from the fluid's slip model (K = 1 for ε_g = 0 without
+    ///   asking the model);
+    /// - void fraction α = ε_g / (ε_g + K (1 − ε_g));
+    /// - M_l = ρ_l A (1 − α), M_g = ρ_g A α with A = π D² / 4;
+    /// - β_k = M_k / (M_l + M_g + m), γ = g L³ (M_l + M_g + m) / EI;
+    /// - Γ_g / Γ_l = K sqrt(M_g / M_l).
+    ///
+    /// # Errors
+    ///
+    /// [`FlowError::OutOfRange`] naming the first invalid input by its
+    /// case-file key (see [`Pipe::validate`], [`Fluid::validate`]), `slip ratio`
+    /// if the model's K is not finite and > 0 (or so small that no liquid is
+    /// left), or a derived quantity that overflows or underflows for extreme
+    /// inputs (its message names the inputs it comes from). Errors of the slip
+    /// model itself are passed through.
+    pub fn new(pipe: Pipe, fluid: Fluid) -> Result<Self, FlowError> {
+        pipe.validate()?;
+        fluid.validate()?;
+
+        let area = derived(
+            "flow area A",
+            pipe.flow_area(),
+            is_positive,
+            "must be finite and > 0; A = pi D^2 / 4 from pipe.inner_diameter",
+        )?;
+
+        let eps_g = fluid.eps_g;
+        let slip_ratio = if eps_g == 0.0 {
+            1.0
+        } else {
+            fluid
+                .slip
+                .slip_ratio(eps_g, fluid.rho_gas, fluid.rho_liquid)?
+        };
+        positive("slip ratio", slip_ratio)?;
+
+        let void_fraction = eps_g / (eps_g + slip_ratio * (1.0 - eps_g));
+        if !(0.0..1.0).contains(&void_fraction) {
+            return Err(FlowError::out_of_range(
+                "slip ratio",
+                slip_ratio,
+                "must not be so small that the void fraction rounds to 1 (no liquid left)",
+            ));
+        }
+
+        let liquid_mass = derived(
+            "liquid mass per length M_l",
+            fluid.rho_liquid * area * (1.0 - void_fraction),
+            is_positive,
+            "must be finite and > 0; M_l = rho_l A (1 - alpha) from fluid.rho_liquid, \
+             pipe.inner_diameter and the void fraction",
+        )?;
+        let gas_mass = derived(
+            "gas mass per length M_g",
+            fluid.rho_gas * area * void_fraction,
+            is_non_negative,
+            "must be finite; M_g = rho_g A alpha from fluid.rho_gas, pipe.inner_diameter \
+             and the void fraction",
+        )?;
+        let total_mass = derived(
+            "total mass per length M_l + M_g + m",
+            liquid_mass + gas_mass + pipe.mass_per_length,
+            is_positive,
+            "must be finite; check pipe.mass_per_length, fluid.rho_liquid, fluid.rho_gas \
+             and pipe.inner_diameter",
+        )?;
+
+        let gamma = derived(
+            "gravity parameter gamma",
+            pipe.gravity * pipe.length.powi(3) * total_mass / pipe.ei,
+            is_non_negative,
+            "must be finite; gamma = g L^3 (M_l + M_g + m) / EI from pipe.gravity, \
+             pipe.length, pipe.ei and the masses",
+        )?;
+        let time_scale = derived(
+            "time scale t/tau",
+            pipe.length * pipe.length * (total_mass / pipe.ei).sqrt(),
+            is_positive,
+            "must be finite and > 0; t/tau = L^2 sqrt((M_l + M_g + m) / EI) from \
+             pipe.length, pipe.ei and the masses",
+        )?;
+        let gamma_l_per_u_l = derived(
+            "velocity scale Gamma_l/U_l",
+            pipe.length * (liquid_mass / pipe.ei).sqrt(),
+            is_positive,
+            "must be finite and > 0; Gamma_l/U_l = L sqrt(M_l / EI) from pipe.length, \
+             pipe.ei and the liquid mass",
+        )?;
+        let gas_velocity_ratio = derived(
+            "gas velocity ratio Gamma_g/Gamma_l",
+            slip_ratio * (gas_mass / liquid_mass).sqrt(),
+            is_non_negative,
+            "must be finite; Gamma_g/Gamma_l = K sqrt(M_g / M_l) from the slip ratio, \
+             fluid.rho_gas and fluid.rho_liquid",
+        )?;
+
+        Ok(Self {
+            slip_ratio,
+            void_fraction,
+            beta_l: liquid_mass / total_mass,
+            beta_g: gas_mass / total_mass,
+            gamma,
+            gas_velocity_ratio,
+            dimensional: Some(Dimensional {
+                pipe,
+                fluid,
+                liquid_mass,
+                gas_mass,
+                gamma_l_per_u_l,
+                time_scale,
+            }),
+        })
+    }
+
+    /// A state given by its dimensionless groups directly, without a pipe:
+    /// for the classical limits (single-phase: `beta_g = 0`,
+    /// `gas_velocity_ratio = 0`; no gravity: `gamma = 0`) and tests.
+    ///
+    /// `gas_velocity_ratio` is Γ_g / Γ_l, so that Γ_g = `gas_velocity_ratio` × Γ_l.
+    ///
+    /// Valid inputs: `beta_l` and `beta_g` in [0, 1] with `beta_l + beta_g <= 1`
+    /// (= 1 is a massless pipe), `gamma` and `gas_velocity_ratio` finite and >= 0.
+    /// Two consistency rules of the physical model also apply: a gas phase needs
+    /// liquid (`beta_g > 0` requires `beta_l > 0`), and a phase without mass has
+    /// Γ_g = 0 (`beta_g = 0` requires `gas_velocity_ratio = 0`).
+    ///
+    /// The slip ratio is the one the groups imply,
+    /// K = (Γ_g/Γ_l) sqrt(β_l / β_g), or 1 without gas. The void fraction needs
+    /// the density ratio, which the groups do not carry: it is 0 without gas and
+    /// NaN otherwise.
+    ///
+    /// # Errors
+    ///
+    /// [`FlowError::OutOfRange`] naming the argument (`beta_l`, `beta_g`,
+    /// `beta_l + beta_g`, `gamma`, `gas_velocity_ratio`).
+    pub fn dimensionless(
+        beta_l: f64,
+        beta_g: f64,
+        gamma: f64,
+        gas_velocity_ratio: f64,
+    ) -> Result<Self, FlowError> {
+        const FRACTION: &str = "must be a finite number in [0, 1]";
+        let in_unit = |value: f64| (0.0..=1.0).contains(&value);
+        derived("beta_l", beta_l, in_unit, FRACTION)?;
+        derived("beta_g", beta_g, in_unit, FRACTION)?;
+        derived(
+            "beta_l + beta_g",
+            beta_l + beta_g,
+            |sum| sum <= 1.0,
+            "must be <= 1 (the pipe's share m / (M_l + M_g + m) cannot be negative)",
+        )?;
+        non_negative("gamma", gamma)?;
+        non_negative("gas_velocity_ratio", gas_velocity_ratio)?;
+
+        let (slip_ratio, void_fraction) = if beta_g == 0.0 {
+            derived(
+                "gas_velocity_ratio",
+                gas_velocity_ratio,
+                |ratio| ratio == 0.0,
+                "must be 0 when beta_g = 0 (a phase without mass has Gamma_g = 0)",
+            )?;
+            (1.0, 0.0)
+        } else {
+            derived(
+                "beta_l",
+                beta_l,
+                |beta| beta > 0.0,
+                "must be > 0 when beta_g > 0 (the two-phase model always has liquid)",
+            )?;
+            let slip = derived(
+                "gas_velocity_ratio",
+                gas_velocity_ratio,
+                |ratio| (ratio * (beta_l / beta_g).sqrt()).is_finite(),
+                "must be small enough that the implied slip ratio \
+                 (Gamma_g/Gamma_l) sqrt(beta_l / beta_g) is finite",
+            )? * (beta_l / beta_g).sqrt();
+            (slip, f64::NAN)
+        };
+
+        Ok(Self {
+            dimensional: None,
+            slip_ratio,
+            void_fraction,
+            beta_l,
+            beta_g,
+            gamma,
+            gas_velocity_ratio,
+        })
+    }
+
+    /// The pipe, or `None` for a [`dimensionless`](Self::dimensionless) state.
+    pub fn pipe(&self) -> Option<&Pipe> {
+        self.dimensional.as_ref().map(|d| &d.pipe)
+    }
+
+    /// The fluid, or `None` for a [`dimensionless`](Self::dimensionless) state.
+    pub fn fluid(&self) -> Option<&Fluid> {
+        self.dimensional.as_ref().map(|d| &d.fluid)
+    }
+
+    /// Gas volume fraction ε_g, or `None` for a [`dimensionless`](Self::dimensionless) state.
+    pub fn eps_g(&self) -> Option<f64> {
+        self.fluid().map(|fluid| fluid.eps_g)
+    }
+
+    /// Slip ratio K = U_g / U_l (1 for ε_g = 0 by convention: single-phase
+    /// liquid). See [`dimensionless`](Self::dimensionless) for states without a pipe.
+    pub fn slip_ratio(&self) -> f64 {
+        self.slip_ratio
+    }
+
+    /// Void fraction α = ε_g / (ε_g + K (1 − ε_g)), in [0, 1); 0 for ε_g = 0.
+    ///
+    /// NaN for a [`dimensionless`](Self::dimensionless) state with gas, whose
+    /// groups do not determine α.
+    pub fn void_fraction(&self) -> f64 {
+        self.void_fraction
+    }
+
+    /// Liquid mass per length M_l = ρ_l A (1 − α), kg/m; `None` for a
+    /// [`dimensionless`](Self::dimensionless) state.
+    pub fn liquid_mass_per_length(&self) -> Option<f64> {
+        self.dimensional.as_ref().map(|d| d.liquid_mass)
+    }
+
+    /// Gas mass per length M_g = ρ_g A α, kg/m; `None` for a
+    /// [`dimensionless`](Self::dimensionless) state.
+    pub fn gas_mass_per_length(&self) -> Option<f64> {
+        self.dimensional.as_ref().map(|d| d.gas_mass)
+    }
+
+    /// Liquid mass ratio β_l = M_l / (M_l + M_g + m).
+    pub fn beta_l(&self) -> f64 {
+        self.beta_l
+    }
+
+    /// Gas mass ratio β_g = M_g / (M_l + M_g + m).
+    pub fn beta_g(&self) -> f64 {
+        self.beta_g
+    }
+
+    /// Gravity parameter γ = g L³ (M_l + M_g + m) / EI.
+    pub fn gamma(&self) -> f64 {
+        self.gamma
+    }
+
+    /// Γ_g / Γ_l = K sqrt(M_g / M_l) = K sqrt(ρ_g α / (ρ_l (1 − α))).
+    pub fn gas_velocity_ratio(&self) -> f64 {
+        self.gas_velocity_ratio
+    }
+
+    /// Dimensionless gas velocity Γ_g = K Γ_l sqrt(M_g / M_l) at the
+    /// dimensionless liquid velocity `gamma_l`. A pure formula, like
+    /// [`loading`](Self::loading).
+    pub fn gamma_g(&self, gamma_l: f64) -> f64 {
+        self.gas_velocity_ratio * gamma_l
+    }
+
+    /// The coefficients of the dimensionless equation at Γ_l = `gamma_l`
+    /// (model.md §2, §6).
+    ///
+    /// A pure formula: `gamma_l` is not checked (NaN in gives NaN out, no
+    /// panic). Validate user input with [`validate_gamma_l`].
+    pub fn loading(&self, gamma_l: f64) -> FlowLoading {
+        let gamma_g = self.gamma_g(gamma_l);
+        FlowLoading {
+            velocity_sq_sum: gamma_l * gamma_l + gamma_g * gamma_g,
+            coriolis_sum: gamma_l * self.beta_l.sqrt() + gamma_g * self.beta_g.sqrt(),
+            gravity: self.gamma,
+        }
+    }
+
+    fn dims(&self) -> Result<&Dimensional, FlowError> {
+        self.dimensional.as_ref().ok_or(FlowError::NoPipe)
+    }
+
+    /// Γ_l = U_l L sqrt(M_l / EI) from the liquid velocity `u_l` in m/s
+    /// (finite, >= 0).
+    ///
+    /// # Errors
+    ///
+    /// [`FlowError::NoPipe`] for a dimensionless state; `OutOfRange` for `u_l`.
+    pub fn gamma_l_from_velocity(&self, u_l: f64) -> Result<f64, FlowError> {
+        let dims = self.dims()?;
+        non_negative("u_l", u_l)?;
+        converted("u_l", u_l, u_l * dims.gamma_l_per_u_l)
+    }
+
+    /// Liquid velocity U_l in m/s at Γ_l = `gamma_l` (finite, >= 0).
+    ///
+    /// # Errors
+    ///
+    /// [`FlowError::NoPipe`] for a dimensionless state; `OutOfRange` for `gamma_l`.
+    pub fn liquid_velocity(&self, gamma_l: f64) -> Result<f64, FlowError> {
+        let dims = self.dims()?;
+        validate_gamma_l(gamma_l)?;
+        converted("gamma_l", gamma_l, gamma_l / dims.gamma_l_per_u_l)
+    }
+
+    /// Gas velocity U_g = K U_l in m/s at Γ_l = `gamma_l` (finite, >= 0).
+    ///
+    /// # Errors
+    ///
+    /// [`FlowError::NoPipe`] for a dimensionless state; `OutOfRange` for `gamma_l`.
+    pub fn gas_velocity(&self, gamma_l: f64) -> Result<f64, FlowError> {
+        let u_l = self.liquid_velocity(gamma_l)?;
+        converted("gamma_l", gamma_l, self.slip_ratio * u_l)
+    }
+
+    /// The time scale t / τ = L² sqrt((M_l + M_g + m) / EI) in seconds: a
+    /// dimensionless time τ lasts `time_scale()` seconds.
+    ///
+    /// # Errors
+    ///
+    /// [`FlowError::NoPipe`] for a dimensionless state.
+    pub fn time_scale(&self) -> Result<f64, FlowError> {
+        Ok(self.dims()?.time_scale)
+    }
+
+    /// A dimensionless frequency ω (finite, any sign) in rad/s: ω / time scale.
+    ///
+    /// # Errors
+    ///
+    /// [`FlowError::NoPipe`] for a dimensionless state; `OutOfRange` for `omega`.
+    pub fn omega_to_rad_per_s(&self, omega: f64) -> Result<f64, FlowError> {
+        let dims = self.dims()?;
+        finite("omega", omega)?;
+        converted("omega", omega, omega / dims.time_scale)
+    }
+
+    /// A dimensionless frequency ω (finite, any sign) in Hz: ω / (2π time scale).
+    ///
+    /// # Errors
+    ///
+    /// [`FlowError::NoPipe`] for a dimensionless state; `OutOfRange` for `omega`.
+    pub fn omega_to_hz(&self, omega: f64) -> Result<f64, FlowError> {
+        Ok(self.omega_to_rad_per_s(omega)? / TAU)
+    }
+
+    /// The dimensionless frequency of an angular frequency `w` in rad/s
+    /// (finite, any sign): w × time scale.
+    ///
+    /// # Errors
+    ///
+    /// [`FlowError::NoPipe`] for a dimensionless state; `OutOfRange` for `w`.
+    pub fn rad_per_s_to_omega(&self, w: f64) -> Result<f64, FlowError> {
+        let dims = self.dims()?;
+        finite("w", w)?;
+        converted("w", w, w * dims.time_scale)
+    }
+
+    /// The dimensionless frequency of a frequency `hz` in Hz (finite, any
+    /// sign): 2π hz × time scale.
+    ///
+    /// # Errors
+    ///
+    /// [`FlowError::NoPipe`] for a dimensionless state; `OutOfRange` for `hz`.
+    pub fn hz_to_omega(&self, hz: f64) -> Result<f64, FlowError> {
+        let dims = self.dims()?;
+        finite("hz", hz)?;
+        converted("hz", hz, TAU * hz * dims.time_scale)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn single_phase_dimensionless_state() {
+        let state = TwoPhaseState::dimensionless(0.3, 0.0, 0.0, 0.0).unwrap();
+        assert!(state.pipe().is_none());
+        assert!(state.eps_g().is_none());
+        assert!(state.liquid_mass_per_length().is_none());
+        assert_eq!(state.slip_ratio(), 1.0);
+        assert_eq!(state.void_fraction(), 0.0);
+        let loading = state.loading(2.0);
+        assert_eq!(loading.velocity_sq_sum, 4.0);
+        assert!((loading.coriolis_sum - 2.0 * 0.3_f64.sqrt()).abs() < 1e-15);
+        assert_eq!(loading.gravity, 0.0);
+        assert_eq!(state.time_scale(), Err(FlowError::NoPipe));
+        assert_eq!(state.gamma_l_from_velocity(1.0), Err(FlowError::NoPipe));
+        assert_eq!(state.omega_to_hz(1.0), Err(FlowError::NoPipe));
+    }
+
+    #[test]
+    fn two_phase_dimensionless_loading() {
+        let state = TwoPhaseState::dimensionless(0.4, 0.01, 10.0, 0.5).unwrap();
+        let loading = state.loading(3.0);
+        assert_eq!(state.gamma_g(3.0), 1.5);
+        assert!((loading.velocity_sq_sum - (9.0 + 2.25)).abs() < 1e-14);
+        let coriolis = 3.0 * 0.4_f64.sqrt() + 1.5 * 0.01_f64.sqrt();
+        assert!((loading.coriolis_sum - coriolis).abs() < 1e-14);
+        assert_eq!(loading.gravity, 10.0);
+        assert!((state.slip_ratio() - 0.5 * 40.0_f64.sqrt()).abs() < 1e-14);
+        assert!(state.void_fraction().is_nan());
+    }
+
+    #[test]
+    fn dimensionless_rejects_bad_groups() {
+        let cases = [
+            ((-0.1, 0.0, 0.0, 0.0), "beta_l = "),
+            ((1.1, 0.0, 0.0, 0.0), "beta_l = "),
+            ((f64::NAN, 0.0, 0.0, 0.0), "beta_l = "),
+            ((0.5, f64::INFINITY, 0.0, 0.0), "beta_g = "),
+            ((0.6, 0.5, 0.0, 0.0), "beta_l + beta_g = "),
+            ((0.5, 0.0, -1.0, 0.0), "gamma = "),
+            ((0.5, 0.1, 1.0, f64::NAN), "gas_velocity_ratio = "),
+            ((0.5, 0.0, 1.0, 1.0), "gas_velocity_ratio = "),
+            ((0.0, 0.1, 1.0, 1.0), "beta_l = "),
+            ((0.5, 5e-324, 1.0, 1e300), "gas_velocity_ratio = "),
+        ];
+        for ((beta_l, beta_g, gamma, ratio), prefix) in cases {
+            let err = TwoPhaseState::dimensionless(beta_l, beta_g, gamma, ratio).unwrap_err();
+            assert!(err.to_string().starts_with(prefix), "{err}");
+        }
+        // The limits themselves are valid: pure beam, massless pipe.
+        assert!(TwoPhaseState::dimensionless(0.0, 0.0, 0.0, 0.0).is_ok());
+        assert!(TwoPhaseState::dimensionless(0.9, 0.1, 0.0, 1.0).is_ok());
+    }
+
+    #[test]
+    fn loading_does_not_panic_on_nan() {
+        let state = TwoPhaseState::dimensionless(0.3, 0.0, 1.0, 0.0).unwrap();
+        assert!(state.loading(f64::NAN).velocity_sq_sum.is_nan());
+    }
+
+    #[test]
+    fn validate_gamma_l_range() {
+        assert_eq!(validate_gamma_l(0.0), Ok(0.0));
+        assert_eq!(validate_gamma_l(4.0), Ok(4.0));
+        for bad in [-1.0, f64::NAN, f64::INFINITY] {
+            let err = validate_gamma_l(bad).unwrap_err();
+            assert!(err.to_string().starts_with("gamma_l = "), "{err}");
+        }
+    }
+}
