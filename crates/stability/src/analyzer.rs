@@ -1,0 +1,178 @@
+//! Frequencies, slot patterns and pattern-change events along Γ_l.
+
+use crate::error::StabilityError;
+use crate::pattern::{OrderFrequency, SlotPattern, orders, pattern};
+use crate::qep::{ComplexFrequency, QepSolver};
+use pipedyn_transform::{TruncatedModel, TruncatedSystem};
+use serde::Serialize;
+
+/// Evaluates one [`TruncatedModel`] at many Γ_l, reusing its workspaces.
+#[derive(Debug)]
+pub struct StabilityAnalyzer<'a> {
+    model: &'a TruncatedModel,
+    solver: QepSolver,
+    system: TruncatedSystem,
+    freqs: Vec<ComplexFrequency>,
+}
+
+/// Settings of [`StabilityAnalyzer::events`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct EventOptions {
+    /// Number of lowest orders whose pattern is tracked (the paper: 4).
+    pub orders: usize,
+    /// Coarse step in Γ_l between pattern samples before refinement.
+    pub coarse_step: f64,
+    /// Width to which each change is bracketed; the reported Γ_l is the
+    /// bracket's midpoint, within `resolution / 2` of the change.
+    pub resolution: f64,
+}
+
+impl Default for EventOptions {
+    fn default() -> Self {
+        Self {
+            orders: 4,
+            coarse_step: 0.05,
+            resolution: 2e-5,
+        }
+    }
+}
+
+/// A Γ_l at which the slot pattern of the lowest orders changes.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct PatternChange {
+    /// Where it changes (dimensionless liquid velocity).
+    pub gamma_l: f64,
+    /// Pattern just below.
+    pub from: SlotPattern,
+    /// Pattern just above.
+    pub to: SlotPattern,
+}
+
+impl<'a> StabilityAnalyzer<'a> {
+    /// An analyzer for `model`.
+    pub fn new(model: &'a TruncatedModel) -> Self {
+        let n = model.order();
+        Self {
+            model,
+            solver: QepSolver::new(n),
+            system: TruncatedSystem::zeros(n),
+            freqs: Vec::with_capacity(2 * n),
+        }
+    }
+
+    /// The model analysed.
+    pub fn model(&self) -> &TruncatedModel {
+        self.model
+    }
+
+    /// All 2N complex frequencies at Γ_l, sorted ascending in Re ω, ties by
+    /// Im ω.
+    pub fn frequencies(&mut self, gamma_l: f64) -> Result<&[ComplexFrequency], StabilityError> {
+        check_gamma("gamma_l", gamma_l)?;
+        self.model.system_into(gamma_l, &mut self.system);
+        self.solver
+            .frequencies_into(&self.system, &mut self.freqs)
+            .map(|_| self.freqs.as_slice())
+    }
+
+    /// The mode orders at Γ_l, lowest first (model.md §8).
+    pub fn orders(&mut self, gamma_l: f64) -> Result<Vec<OrderFrequency>, StabilityError> {
+        self.frequencies(gamma_l).map(orders)
+    }
+
+    /// The slot pattern of the lowest `k` orders at Γ_l.
+    pub fn pattern(&mut self, gamma_l: f64, k: usize) -> Result<SlotPattern, StabilityError> {
+        self.frequencies(gamma_l).map(|f| pattern(f, k))
+    }
+
+    /// Every change of the slot pattern on [0, `gamma_max`], ascending.
+    ///
+    /// Patterns are sampled every `coarse_step`; each interval whose ends
+    /// differ is bisected, both halves recursively, until narrower than
+    /// `resolution`, so several changes inside one coarse step (D → S → F,
+    /// say) are each found.
+    pub fn events(
+        &mut self,
+        gamma_max: f64,
+        options: &EventOptions,
+    ) -> Result<Vec<PatternChange>, StabilityError> {
+        check_gamma("gamma_max", gamma_max)?;
+        for (field, v) in [
+            ("coarse_step", options.coarse_step),
+            ("resolution", options.resolution),
+        ] {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(StabilityError::OutOfRange {
+                    field: field.into(),
+                    value: v,
+                    expected: "a finite number > 0",
+                });
+            }
+        }
+        let k = options.orders;
+        let steps = (gamma_max / options.coarse_step).ceil().max(1.0) as usize;
+        let mut changes = Vec::new();
+        let mut a = 0.0;
+        let mut pa = self.pattern(a, k)?;
+        for s in 1..=steps {
+            let b = (gamma_max * s as f64 / steps as f64).min(gamma_max);
+            let pb = self.pattern(b, k)?;
+            if pb != pa {
+                self.refine(
+                    a,
+                    pa.clone(),
+                    b,
+                    pb.clone(),
+                    k,
+                    options.resolution,
+                    &mut changes,
+                )?;
+            }
+            a = b;
+            pa = pb;
+        }
+        Ok(changes)
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn refine(
+        &mut self,
+        a: f64,
+        pa: SlotPattern,
+        b: f64,
+        pb: SlotPattern,
+        k: usize,
+        resolution: f64,
+        out: &mut Vec<PatternChange>,
+    ) -> Result<(), StabilityError> {
+        if b - a <= resolution {
+            out.push(PatternChange {
+                gamma_l: 0.5 * (a + b),
+                from: pa,
+                to: pb,
+            });
+            return Ok(());
+        }
+        let m = 0.5 * (a + b);
+        let pm = self.pattern(m, k)?;
+        if pm != pa {
+            self.refine(a, pa, m, pm.clone(), k, resolution, out)?;
+        }
+        if pm != pb {
+            self.refine(m, pm, b, pb, k, resolution, out)?;
+        }
+        Ok(())
+    }
+}
+
+fn check_gamma(field: &str, g: f64) -> Result<(), StabilityError> {
+    if g.is_finite() && g >= 0.0 {
+        Ok(())
+    } else {
+        Err(StabilityError::OutOfRange {
+            field: field.into(),
+            value: g,
+            expected: "a finite number >= 0",
+        })
+    }
+}

@@ -1,0 +1,83 @@
+//! The first divergence velocity Γ_l,cr: where K stops being positive definite.
+
+use crate::error::StabilityError;
+use faer::{Mat, Side};
+use pipedyn_eigen::numeric::brent;
+use pipedyn_transform::TruncatedModel;
+
+/// Smallest eigenvalue of the symmetric part of K(Γ_l).
+pub fn min_stiffness_eigenvalue(
+    model: &TruncatedModel,
+    gamma_l: f64,
+    work: &mut Mat<f64>,
+) -> Result<f64, StabilityError> {
+    model.stiffness_into(gamma_l, work);
+    let n = work.nrows();
+    let sym = Mat::from_fn(n, n, |i, j| 0.5 * (work[(i, j)] + work[(j, i)]));
+    if !sym.is_all_finite() {
+        return Err(StabilityError::NotFinite);
+    }
+    let eig = sym
+        .self_adjoint_eigenvalues(Side::Lower)
+        .map_err(|_| StabilityError::NoConvergence)?;
+    Ok(eig[0])
+}
+
+/// Number of coarse intervals used to bracket the first sign change.
+const BRACKETS: usize = 64;
+
+/// Γ_l,cr: the smallest Γ_l in [0, `gamma_max`] at which K(Γ_l) loses
+/// positive definiteness (model.md §8, Table 1), or `None` if it stays
+/// positive definite. Located to 1e-12 absolute by Brent's method.
+///
+/// The smallest eigenvalue of K = K₀ + (ΣΓ_k²)A is concave and, with A
+/// negative definite (pinned ends), decreasing in ΣΓ_k², so it has at most
+/// one root; the 64-interval bracket only guards plugin models without
+/// that property.
+pub fn critical_gamma(
+    model: &TruncatedModel,
+    gamma_max: f64,
+) -> Result<Option<f64>, StabilityError> {
+    if !(gamma_max.is_finite() && gamma_max > 0.0) {
+        return Err(StabilityError::OutOfRange {
+            field: "gamma_max".into(),
+            value: gamma_max,
+            expected: "a finite number > 0",
+        });
+    }
+    let mut work = Mat::zeros(model.order(), model.order());
+    let mut f = |g: f64| min_stiffness_eigenvalue(model, g, &mut work);
+    let mut a = 0.0;
+    let mut fa = f(a)?;
+    if fa <= 0.0 {
+        return Ok(Some(0.0));
+    }
+    for k in 1..=BRACKETS {
+        let b = gamma_max * k as f64 / BRACKETS as f64;
+        let fb = f(b)?;
+        if fb <= 0.0 {
+            let mut failure = None;
+            let root = brent(
+                |g| match f(g) {
+                    Ok(v) => v,
+                    Err(e) => {
+                        failure = Some(e);
+                        f64::NAN
+                    }
+                },
+                a,
+                b,
+                fa,
+                fb,
+                1e-12,
+            );
+            if let Some(e) = failure {
+                return Err(e);
+            }
+            return root.map(Some).map_err(|_| StabilityError::NoConvergence);
+        }
+        a = b;
+        fa = fb;
+    }
+    Ok(None)
+}

@@ -1,0 +1,145 @@
+//! The paper's names for pattern changes (model.md §8, Table 5).
+
+use crate::analyzer::PatternChange;
+use crate::pattern::Slot;
+use serde::Serialize;
+use std::fmt;
+
+/// A named stability event, as the paper's Table 5 labels them.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize)]
+pub enum EventLabel {
+    /// First divergence of order 1 (SSSS → DSSS). Equals Γ_l,cr.
+    #[serde(rename = "V_cr1")]
+    Vcr1,
+    /// That divergence ends: order 1 is no longer divergent.
+    #[serde(rename = "V_cr1s")]
+    Vcr1s,
+    /// Coupled flutter of orders 1–2 begins.
+    #[serde(rename = "V_12")]
+    V12,
+    /// That flutter ends.
+    #[serde(rename = "V_12d")]
+    V12d,
+    /// Coupled flutter of orders 2–3 begins (after V_12d).
+    #[serde(rename = "V_23")]
+    V23,
+    /// Flutter of orders 1–2 begins again (after V_12d).
+    #[serde(rename = "V_12a")]
+    V12a,
+    /// Coupled flutter of orders 3–4 begins.
+    #[serde(rename = "V_34")]
+    V34,
+}
+
+impl EventLabel {
+    /// All labels in Table 5's row order.
+    pub const ALL: [EventLabel; 7] = [
+        EventLabel::Vcr1,
+        EventLabel::Vcr1s,
+        EventLabel::V12,
+        EventLabel::V12d,
+        EventLabel::V23,
+        EventLabel::V12a,
+        EventLabel::V34,
+    ];
+
+    /// The paper's name, e.g. `V_cr1`.
+    pub fn name(self) -> &'static str {
+        match self {
+            EventLabel::Vcr1 => "V_cr1",
+            EventLabel::Vcr1s => "V_cr1s",
+            EventLabel::V12 => "V_12",
+            EventLabel::V12d => "V_12d",
+            EventLabel::V23 => "V_23",
+            EventLabel::V12a => "V_12a",
+            EventLabel::V34 => "V_34",
+        }
+    }
+
+    /// Parses `V_cr1`, `Vcr1`, `v_12d`, … (case-insensitive, underscore optional).
+    pub fn parse(s: &str) -> Option<Self> {
+        let key: String = s
+            .chars()
+            .filter(|c| *c != '_')
+            .flat_map(char::to_lowercase)
+            .collect();
+        Self::ALL
+            .into_iter()
+            .find(|l| l.name().replace('_', "").to_lowercase() == key)
+    }
+}
+
+impl fmt::Display for EventLabel {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// A pattern change with the paper's names for it (possibly several: the
+/// end of divergence and the onset of flutter can coincide).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct StabilityEvent {
+    /// Where and how the pattern changes.
+    #[serde(flatten)]
+    pub change: PatternChange,
+    /// Paper labels of this change; empty where the paper has no name.
+    pub labels: Vec<EventLabel>,
+}
+
+/// Names each change of an ascending list (model.md §8):
+///
+/// - V_cr1: the first change that makes order 1 divergent;
+/// - V_cr1s: after it, the first change that leaves order 1 non-divergent;
+/// - V_12: the first change that makes orders 1–2 a flutter pair;
+/// - V_12d: after it, the first change that ends that pair;
+/// - V_23 and V_12a: after V_12d, the first change that makes orders 2–3,
+///   respectively 1–2, a flutter pair;
+/// - V_34: the first change that makes orders 3–4 a flutter pair.
+///
+/// Each label is given at most once. Table 5's V_23 entries for r2 ≥ 0.3
+/// repeat V_34; that mapping belongs to the table's reproduction, not here.
+pub fn label_events(changes: &[PatternChange]) -> Vec<StabilityEvent> {
+    let mut seen: Vec<EventLabel> = Vec::new();
+    let mut out = Vec::with_capacity(changes.len());
+    for c in changes {
+        let (from, to) = (&c.from, &c.to);
+        let divergent = |p: &crate::SlotPattern| p.get(0) == Some(Slot::Divergent);
+        let starts = |k: usize| !from.flutter_at(k) && to.flutter_at(k);
+        let had = |l: EventLabel| seen.contains(&l);
+        let after_12d = had(EventLabel::V12d);
+        let candidates = [
+            (EventLabel::Vcr1, !divergent(from) && divergent(to)),
+            (
+                EventLabel::Vcr1s,
+                had(EventLabel::Vcr1) && divergent(from) && !divergent(to),
+            ),
+            (EventLabel::V12, starts(0)),
+            (
+                EventLabel::V12d,
+                had(EventLabel::V12) && from.flutter_at(0) && !to.flutter_at(0),
+            ),
+            (EventLabel::V23, after_12d && starts(1)),
+            (EventLabel::V12a, after_12d && starts(0)),
+            (EventLabel::V34, starts(2)),
+        ];
+        let labels: Vec<EventLabel> = candidates
+            .into_iter()
+            .filter(|&(l, cond)| cond && !had(l))
+            .map(|(l, _)| l)
+            .collect();
+        seen.extend(&labels);
+        out.push(StabilityEvent {
+            change: c.clone(),
+            labels,
+        });
+    }
+    out
+}
+
+/// The Γ_l of `label` in a labelled list, if it occurs.
+pub fn find_label(events: &[StabilityEvent], label: EventLabel) -> Option<f64> {
+    events
+        .iter()
+        .find(|e| e.labels.contains(&label))
+        .map(|e| e.change.gamma_l)
+}

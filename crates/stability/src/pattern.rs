@@ -1,0 +1,138 @@
+//! Slot patterns: which mode orders are stable, divergent or fluttering
+//! (model.md §8).
+
+use crate::qep::ComplexFrequency;
+use serde::Serialize;
+use std::fmt;
+
+/// The state of one mode order ("slot").
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize)]
+pub enum Slot {
+    /// A real pair ±ω: stable oscillation. Shown as `S`.
+    Stable,
+    /// A pair ±iσ on the imaginary axis: divergence (buckling). Shown as `D`.
+    Divergent,
+    /// First slot of a quadruple ±a ± ib: coupled-mode flutter. Shown as `F`.
+    Flutter,
+    /// Second slot of that quadruple. Shown as `f`.
+    FlutterPartner,
+}
+
+impl Slot {
+    /// The one-letter code.
+    pub fn code(self) -> char {
+        match self {
+            Slot::Stable => 'S',
+            Slot::Divergent => 'D',
+            Slot::Flutter => 'F',
+            Slot::FlutterPartner => 'f',
+        }
+    }
+}
+
+/// The slots of the lowest orders, e.g. `DSSS` or `FfSS`.
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+pub struct SlotPattern(pub Vec<Slot>);
+
+impl fmt::Display for SlotPattern {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        for s in &self.0 {
+            write!(f, "{}", s.code())?;
+        }
+        Ok(())
+    }
+}
+
+impl Serialize for SlotPattern {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.collect_str(self)
+    }
+}
+
+impl SlotPattern {
+    /// Slot `k` (0-based), if present.
+    pub fn get(&self, k: usize) -> Option<Slot> {
+        self.0.get(k).copied()
+    }
+
+    /// True if orders `k` and `k + 1` (0-based) are one flutter quadruple.
+    pub fn flutter_at(&self, k: usize) -> bool {
+        self.get(k) == Some(Slot::Flutter) && self.get(k + 1) == Some(Slot::FlutterPartner)
+    }
+
+    /// Number of slots.
+    pub fn len(&self) -> usize {
+        self.0.len()
+    }
+
+    /// True if there are no slots.
+    pub fn is_empty(&self) -> bool {
+        self.0.is_empty()
+    }
+
+    /// True if no slot is divergent or fluttering.
+    pub fn is_stable(&self) -> bool {
+        self.0.iter().all(|s| *s == Slot::Stable)
+    }
+}
+
+/// One mode order with its representative frequency.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct OrderFrequency {
+    /// The slot kind.
+    pub slot: Slot,
+    /// S: the root with Re ω > 0. D: −iσ (the growing root). F / f: a − ib
+    /// and a + ib.
+    pub omega: ComplexFrequency,
+}
+
+/// Relative tolerance of the classification, against the largest |ω|.
+///
+/// Eigenvalues of a gyroscopic system meet in pairs; at a double root the
+/// eigensolver splits them by ≈ √(ε‖A‖), about 1e-8 of the spectral scale
+/// at N_W = 10 and 1e-7 at N_W = 40. A part smaller than this tolerance is
+/// zero.
+pub const CLASSIFY_RTOL: f64 = 1e-6;
+
+/// Classifies sorted frequencies (all 2N of them, as returned by
+/// [`crate::QepSolver::frequencies`]) into mode orders, lowest first:
+/// divergent pairs first (they sit at Re ω = 0), then by ascending Re ω.
+pub fn orders(freqs: &[ComplexFrequency]) -> Vec<OrderFrequency> {
+    let scale = freqs.iter().fold(1.0_f64, |m, w| m.max(w.abs()));
+    let tol = CLASSIFY_RTOL * scale;
+    let mut out = Vec::with_capacity(freqs.len() / 2);
+    // Imaginary axis: pairs ±iσ, one order each; report the growing root.
+    let mut axis: Vec<f64> = freqs
+        .iter()
+        .filter(|w| w.re.abs() <= tol)
+        .map(|w| w.im)
+        .collect();
+    axis.sort_by(|a, b| a.total_cmp(b));
+    let pairs = axis.len().div_ceil(2);
+    for &im in axis.iter().take(pairs) {
+        out.push(OrderFrequency {
+            slot: Slot::Divergent,
+            omega: ComplexFrequency::new(0.0, im.min(0.0)),
+        });
+    }
+    let mut pending_flutter = false;
+    for w in freqs.iter().filter(|w| w.re > tol) {
+        let slot = if w.im.abs() <= tol {
+            pending_flutter = false;
+            Slot::Stable
+        } else if pending_flutter {
+            pending_flutter = false;
+            Slot::FlutterPartner
+        } else {
+            pending_flutter = true;
+            Slot::Flutter
+        };
+        out.push(OrderFrequency { slot, omega: *w });
+    }
+    out
+}
+
+/// The slot pattern of the lowest `k` orders.
+pub fn pattern(freqs: &[ComplexFrequency], k: usize) -> SlotPattern {
+    SlotPattern(orders(freqs).into_iter().take(k).map(|o| o.slot).collect())
+}

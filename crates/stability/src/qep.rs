@@ -1,0 +1,252 @@
+//! The quadratic eigenvalue problem (−ω²M + iωC + K) a = 0.
+
+use crate::error::StabilityError;
+use faer::diag::Diag;
+use faer::dyn_stack::{MemBuffer, MemStack};
+use faer::linalg::evd::{self, ComputeEigenvectors};
+use faer::linalg::solvers::Solve;
+use faer::{Mat, Par, c64};
+use pipedyn_transform::TruncatedSystem;
+use serde::Serialize;
+
+/// A complex frequency ω = re + i·im of w̄ = a e^(iωτ) (dimensionless).
+///
+/// `re` is the oscillation frequency; `im < 0` means growth (instability),
+/// `im > 0` decay.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
+pub struct ComplexFrequency {
+    /// Re ω.
+    pub re: f64,
+    /// Im ω (negative: growing).
+    pub im: f64,
+}
+
+impl ComplexFrequency {
+    /// ω = re + i·im.
+    pub const fn new(re: f64, im: f64) -> Self {
+        Self { re, im }
+    }
+
+    /// |ω|.
+    pub fn abs(&self) -> f64 {
+        self.re.hypot(self.im)
+    }
+
+    /// As a faer complex number.
+    pub fn to_c64(self) -> c64 {
+        c64::new(self.re, self.im)
+    }
+
+    /// From the state-space eigenvalue λ of e^(λτ): ω = −iλ.
+    fn from_lambda(re: f64, im: f64) -> Self {
+        Self { re: im, im: -re }
+    }
+}
+
+/// Sorts ω ascending in Re ω, ties (|ΔRe| ≤ 1e-9 of the largest |ω|) by Im ω.
+pub fn sort_frequencies(freqs: &mut [ComplexFrequency]) {
+    freqs.sort_by(|a, b| a.re.total_cmp(&b.re));
+    let scale = freqs.iter().fold(1.0_f64, |m, w| m.max(w.abs()));
+    let tie = 1e-9 * scale;
+    let mut start = 0;
+    while start < freqs.len() {
+        let mut end = start + 1;
+        while end < freqs.len() && freqs[end].re - freqs[end - 1].re <= tie {
+            end += 1;
+        }
+        freqs[start..end].sort_by(|a, b| a.im.total_cmp(&b.im));
+        start = end;
+    }
+}
+
+/// A reusable solver for the QEP of one truncation order: the companion
+/// matrix and eigenvalue workspace are allocated once, so repeated solves
+/// (sweeps, event location) do not allocate.
+pub struct QepSolver {
+    n: usize,
+    companion: Mat<f64>,
+    s_re: Diag<f64>,
+    s_im: Diag<f64>,
+    buffer: MemBuffer,
+}
+
+impl std::fmt::Debug for QepSolver {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("QepSolver").field("n", &self.n).finish()
+    }
+}
+
+impl QepSolver {
+    /// A solver for systems of order `n` (state dimension 2n).
+    pub fn new(n: usize) -> Self {
+        let m = 2 * n;
+        let req = evd::evd_scratch::<f64>(
+            m,
+            ComputeEigenvectors::No,
+            ComputeEigenvectors::No,
+            Par::Seq,
+            Default::default(),
+        );
+        Self {
+            n,
+            companion: Mat::zeros(m, m),
+            s_re: Diag::zeros(m),
+            s_im: Diag::zeros(m),
+            buffer: MemBuffer::new(req),
+        }
+    }
+
+    /// Order N of the systems this solver takes.
+    pub fn order(&self) -> usize {
+        self.n
+    }
+
+    /// Fills the companion matrix [[0, I], [−M⁻¹K/α², −M⁻¹C/α]] of the
+    /// scaled problem λ = αν, with α = √(‖M⁻¹K‖) (Fan–Lin–Van Dooren
+    /// scaling: balances the blocks so that the backward error of the
+    /// linearization is that of the QEP). Returns α.
+    fn linearize(&mut self, sys: &TruncatedSystem) -> Result<f64, StabilityError> {
+        let n = self.n;
+        if sys.order() != n {
+            return Err(StabilityError::OrderMismatch {
+                expected: n,
+                found: sys.order(),
+            });
+        }
+        let identity_mass =
+            (0..n).all(|j| (0..n).all(|i| sys.mass[(i, j)] == if i == j { 1.0 } else { 0.0 }));
+        let (k, c) = if identity_mass {
+            (None, None)
+        } else {
+            let lu = sys.mass.partial_piv_lu();
+            (Some(lu.solve(&sys.stiffness)), Some(lu.solve(&sys.damping)))
+        };
+        let k = k.as_ref().unwrap_or(&sys.stiffness);
+        let c = c.as_ref().unwrap_or(&sys.damping);
+        if !(k.is_all_finite() && c.is_all_finite()) {
+            return Err(StabilityError::NotFinite);
+        }
+        let k_norm = k.norm_max();
+        let alpha = if k_norm > 0.0 { k_norm.sqrt() } else { 1.0 };
+        let (sk, sc) = (1.0 / (alpha * alpha), 1.0 / alpha);
+        let a = &mut self.companion;
+        for j in 0..n {
+            for i in 0..n {
+                a[(i, j)] = 0.0;
+                a[(i, n + j)] = if i == j { 1.0 } else { 0.0 };
+                a[(n + i, j)] = -k[(i, j)] * sk;
+                a[(n + i, n + j)] = -c[(i, j)] * sc;
+            }
+        }
+        Ok(alpha)
+    }
+
+    /// All 2N complex frequencies, sorted by [`sort_frequencies`], written
+    /// into `out` (cleared first).
+    pub fn frequencies_into(
+        &mut self,
+        sys: &TruncatedSystem,
+        out: &mut Vec<ComplexFrequency>,
+    ) -> Result<(), StabilityError> {
+        let alpha = self.linearize(sys)?;
+        let stack = MemStack::new(&mut self.buffer);
+        evd::evd_real(
+            self.companion.as_ref(),
+            self.s_re.as_mut(),
+            self.s_im.as_mut(),
+            None,
+            None,
+            Par::Seq,
+            stack,
+            Default::default(),
+        )
+        .map_err(|_| StabilityError::NoConvergence)?;
+        out.clear();
+        let (re, im) = (self.s_re.column_vector(), self.s_im.column_vector());
+        out.extend(
+            (0..2 * self.n).map(|k| ComplexFrequency::from_lambda(alpha * re[k], alpha * im[k])),
+        );
+        sort_frequencies(out);
+        Ok(())
+    }
+
+    /// All 2N complex frequencies, sorted.
+    pub fn frequencies(
+        &mut self,
+        sys: &TruncatedSystem,
+    ) -> Result<Vec<ComplexFrequency>, StabilityError> {
+        let mut out = Vec::with_capacity(2 * self.n);
+        self.frequencies_into(sys, &mut out)?;
+        Ok(out)
+    }
+
+    /// Frequencies with their modal vectors a (length N, unit 2-norm), in
+    /// the same order as [`Self::frequencies`].
+    pub fn modes(&mut self, sys: &TruncatedSystem) -> Result<Vec<QepMode>, StabilityError> {
+        let alpha = self.linearize(sys)?;
+        let eig = self
+            .companion
+            .eigen()
+            .map_err(|_| StabilityError::NoConvergence)?;
+        let n = self.n;
+        let mut modes: Vec<QepMode> = (0..2 * n)
+            .map(|k| {
+                let l = eig.S()[k];
+                let col = eig.U().col(k);
+                let norm = (0..n).map(|i| col[i].norm().powi(2)).sum::<f64>().sqrt();
+                let scale = if norm > 0.0 { 1.0 / norm } else { 1.0 };
+                QepMode {
+                    omega: ComplexFrequency::from_lambda(alpha * l.re, alpha * l.im),
+                    vector: (0..n).map(|i| col[i] * scale).collect(),
+                    state_vector: (0..2 * n).map(|i| col[i]).collect(),
+                }
+            })
+            .collect();
+        let mut order: Vec<ComplexFrequency> = modes.iter().map(|m| m.omega).collect();
+        sort_frequencies(&mut order);
+        let mut sorted = Vec::with_capacity(modes.len());
+        for w in order {
+            let k = modes
+                .iter()
+                .position(|m| m.omega == w)
+                .expect("every sorted frequency comes from a mode");
+            sorted.push(modes.swap_remove(k));
+        }
+        Ok(sorted)
+    }
+}
+
+/// One eigenpair of the QEP.
+#[derive(Clone, Debug)]
+pub struct QepMode {
+    /// The complex frequency.
+    pub omega: ComplexFrequency,
+    /// Modal amplitudes a (generalized coordinates w̄), unit 2-norm.
+    pub vector: Vec<c64>,
+    /// The companion-form eigenvector z = (a, νa), ν = λ/α the scaled
+    /// eigenvalue, as returned by the eigensolver (arbitrary scale).
+    pub state_vector: Vec<c64>,
+}
+
+/// Scaled residual ‖(−ω²M + iωC + K)a‖ / ((|ω|²‖M‖ + |ω|‖C‖ + ‖K‖)‖a‖),
+/// max norms. Rounding level (≈ 1e-14) for a converged eigenpair.
+pub fn scaled_residual(sys: &TruncatedSystem, omega: ComplexFrequency, a: &[c64]) -> f64 {
+    let n = sys.order();
+    let w = omega.to_c64();
+    let i_w = c64::new(0.0, 1.0) * w;
+    let w2 = w * w;
+    let mut worst = 0.0_f64;
+    for i in 0..n {
+        let mut r = c64::new(0.0, 0.0);
+        for (j, &aj) in a.iter().enumerate().take(n) {
+            let m = -w2 * sys.mass[(i, j)] + i_w * sys.damping[(i, j)] + sys.stiffness[(i, j)];
+            r += m * aj;
+        }
+        worst = worst.max(r.norm());
+    }
+    let a_norm = a.iter().fold(0.0_f64, |m, x| m.max(x.norm()));
+    let scale = omega.abs().powi(2) * sys.mass.norm_max()
+        + omega.abs() * sys.damping.norm_max()
+        + sys.stiffness.norm_max();
+    worst / (scale * a_norm)
+}
