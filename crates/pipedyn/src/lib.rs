@@ -1,1 +1,62 @@
-//! placeholder
+//! # pipedyn: linear dynamics and stability of a vertical pipe conveying gas–liquid two-phase flow
+//!
+//! The facade of the workspace (after Fu et al., *J. Mar. Sci. Eng.* 2025,
+//! 13, 1524): it re-exports the component crates and adds the case-file
+//! layer that turns one TOML document into a validated problem.
+//!
+//! ## Principal types
+//!
+//! - [`Case`]: a parsed and validated case file (pipe, fluid, end
+//!   conditions, solver settings), with `--set KEY=VALUE` overrides
+//!   ([`Case::from_toml_str_with_overrides`], [`Case::with_override`]) and
+//!   the builders [`Case::mode_set`] and [`Case::model`].
+//! - [`CaseError`]: every failure as one line naming the dotted key
+//!   (`pipe.eii`, `boundary.top.r`, …) and, for ranges, the valid range.
+//! - [`FU2025_CASE`]: the default case, Table 3 of the paper
+//!   (`fixtures/fu2025.toml`); [`Case::default_case`] parses it.
+//! - The component crates: [`eigen`] (end conditions, eigenfunctions),
+//!   [`flow`] (two-phase flow state, slip models), [`transform`] (GITT
+//!   matrices), [`stability`] (quadratic eigenproblem, stability events).
+//!
+//! The case-file schema and the override rules are documented in [`case`].
+//!
+//! ## Example
+//!
+//! ```
+//! use pipedyn::Case;
+//!
+//! // Table 3 of the paper: ε_g = 0.5, r1 = r2 = 0.5, N_W = 10.
+//! let case = Case::default_case();
+//! assert_eq!(case.modes_count(), 10);
+//!
+//! // The truncated GITT model, and its matrices at Γ_l = 4.
+//! let model = case.model()?;
+//! let system = model.system(4.0);
+//! assert_eq!(system.order(), 10);
+//!
+//! // A variant, as `--set fluid.eps_g=0.9` would make it.
+//! let wetter = case.with_override("fluid.eps_g", "0.9")?;
+//! assert_eq!(wetter.state().eps_g(), Some(0.9));
+//!
+//! // Errors name the key.
+//! let err = case.with_override("boundary.top.r", "1.5").unwrap_err();
+//! assert!(err.to_string().starts_with("boundary.top.r = 1.5 is out of range"));
+//! # Ok::<(), pipedyn::CaseError>(())
+//! ```
+//!
+//! ## Plugins
+//!
+//! Boundary models and slip models are looked up by name in registries that
+//! other crates extend with `inventory::submit!` (see
+//! [`eigen::BoundaryModelEntry`] and [`flow::SlipModelEntry`]).
+//! inventory drops unreferenced crates at link time: a binary that uses a
+//! plugin crate must reference it, e.g. `use my_plugin as _;`.
+
+pub mod case;
+
+pub use case::{Case, CaseError, FU2025_CASE};
+
+pub use pipedyn_eigen as eigen;
+pub use pipedyn_flow as flow;
+pub use pipedyn_stability as stability;
+pub use pipedyn_transform as transform;

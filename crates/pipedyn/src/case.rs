@@ -1,0 +1,945 @@
+//! Case files: one TOML document describing a pipe, its fluid, its end
+//! conditions and the solver settings.
+//!
+//! # Schema
+//!
+//! | key | type | required | meaning |
+//! |---|---|---|---|
+//! | `pipe.ei` | number | yes | bending stiffness EI, N·m² (> 0) |
+//! | `pipe.length` | number | yes | length L, m (> 0) |
+//! | `pipe.mass_per_length` | number | yes | pipe mass per length m, kg/m (>= 0) |
+//! | `pipe.inner_diameter` | number | yes | inner diameter D, m (> 0) |
+//! | `pipe.gravity` | number | yes | g, m/s² (> 0) |
+//! | `fluid.rho_gas` | number | yes | ρ_g, kg/m³ (> 0) |
+//! | `fluid.rho_liquid` | number | yes | ρ_l, kg/m³ (> 0) |
+//! | `fluid.eps_g` | number | yes | gas volume fraction ε_g in [0, 1) |
+//! | `fluid.slip` | string | yes | slip model name ([`pipedyn_flow::slip_models`]) |
+//! | `fluid.slip_params` | table | no (empty) | passed to the slip model's builder |
+//! | `boundary.top` | table | yes | end at x = 0: `model = "…"` plus the model's parameters |
+//! | `boundary.bottom` | table | yes | end at x = L, same form |
+//! | `solver.modes` | integer | no (10) | truncation order N_W in [1, [`MAX_MODES`]] |
+//! | `solver.gamma_max` | number | no (30) | upper Γ_l bound of critical/event searches, finite, > 0 |
+//! | `solver.orders` | integer | no (min(4, modes)) | mode orders reported, in [1, modes] |
+//!
+//! "number" accepts TOML integers and floats; "integer" accepts integers
+//! only (`modes = 12.0` is rejected). NaN and infinities are rejected
+//! everywhere. The `[solver]` table itself is optional.
+//!
+//! A boundary table's keys other than `model` go to the model's builder
+//! ([`pipedyn_eigen::boundary_model`]), which rejects keys it does not know.
+//! For `rotational-spring` give exactly one of `r` (in [0, 1]), `lambda`
+//! (= kL/EI, >= 0) or `stiffness` (k in N·m/rad, >= 0).
+//!
+//! # Errors
+//!
+//! Every [`CaseError`] displays as one line naming the offending key by its
+//! full dotted path (`pipe.eii`, `boundary.top.r`, `fluid.slip_params.k`)
+//! and, for ranges, the valid range. Unknown keys of the fixed schema are
+//! reported before anything else. Errors of the boundary and slip builders
+//! keep their [`EigenError`] / [`FlowError`] type, with the dotted key put in
+//! front of their message; an unknown model name is a [`CaseError::Invalid`]
+//! for `boundary.top.model` / `fluid.slip` whose message lists the known
+//! models.
+//!
+//! # Overrides
+//!
+//! `--set KEY=VALUE` overrides ([`Case::parse_override`],
+//! [`Case::from_toml_str_with_overrides`], [`Case::with_override`]) edit the
+//! raw TOML table before validation:
+//!
+//! - KEY is a dotted path of bare segments (no quoting); missing tables on
+//!   the way are created (an unknown key then fails validation as usual).
+//! - VALUE is parsed as a TOML value (`0.3`, `12`, `"homogeneous"`, `true`,
+//!   `nan`); failing that, as a Rust `f64` (`1e400` is then `inf`, and is
+//!   rejected as out of range); failing that, it is taken as a string
+//!   (`homogeneous`). Surrounding whitespace is ignored.
+//! - Setting one of `r`, `lambda`, `stiffness` under `boundary.top` or
+//!   `boundary.bottom` removes the other two from that table (they are
+//!   alternatives).
+//! - Setting `boundary.top.model` (or `bottom`) to a *different* model
+//!   removes every other key of that table: parameters belong to a model.
+//!   Setting it to the model it already has changes nothing.
+//! - Overrides of `boundary`, `boundary.<end>` and `boundary.<end>.model`
+//!   are applied first, the others after them in the order given, so
+//!   `boundary.top.r=0.3` and `boundary.top.model=rotational-spring` work in
+//!   either order.
+
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+use pipedyn_eigen::{
+    BoundaryCondition, BuildContext, EigenError, MAX_MODES, ModeSet, boundary_model, solve,
+};
+use pipedyn_flow::{FlowError, Fluid, Pipe, TwoPhaseState, slip_model};
+use pipedyn_transform::{GittOperators, TruncatedModel};
+use toml::{Table, Value};
+
+/// The default case: the pipe of Fu et al. (2025), Table 3, with ε_g = 0.5,
+/// r1 = r2 = 0.5 and N_W = 10 (the text of `fixtures/fu2025.toml`).
+pub const FU2025_CASE: &str = include_str!("../../../fixtures/fu2025.toml");
+
+/// Default of `solver.modes` (N_W, the paper's value).
+pub const DEFAULT_MODES: usize = 10;
+/// Default of `solver.gamma_max`.
+pub const DEFAULT_GAMMA_MAX: f64 = 30.0;
+/// Default of `solver.orders` (capped at `solver.modes`).
+pub const DEFAULT_ORDERS: usize = 4;
+
+const ROOT_KEYS: &[&str] = &["pipe", "fluid", "boundary", "solver"];
+const PIPE_KEYS: &[&str] = &[
+    "ei",
+    "length",
+    "mass_per_length",
+    "inner_diameter",
+    "gravity",
+];
+const FLUID_KEYS: &[&str] = &["rho_gas", "rho_liquid", "eps_g", "slip", "slip_params"];
+const BOUNDARY_KEYS: &[&str] = &["top", "bottom"];
+const SOLVER_KEYS: &[&str] = &["modes", "gamma_max", "orders"];
+const SPRING_KEYS: &[&str] = &["r", "lambda", "stiffness"];
+
+/// Everything that can go wrong while reading, overriding or building a case.
+///
+/// Every message is one line and names the offending key by its full dotted
+/// path.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum CaseError {
+    /// The case file is missing or unreadable.
+    #[error("cannot read case file `{}`: {}", one_line(&path.display().to_string()), one_line(message))]
+    Io {
+        /// The path as given.
+        path: PathBuf,
+        /// The operating system's reason.
+        message: String,
+    },
+    /// TOML syntax error (`TOML parse error at line L, column C: …`), or a
+    /// malformed `KEY=VALUE` override.
+    #[error("{message}")]
+    Parse {
+        /// One line, with the position when known.
+        message: String,
+    },
+    /// A key the schema does not know, e.g. `pipe.eii`.
+    #[error("unknown key `{key}`")]
+    UnknownKey {
+        /// Full dotted key.
+        key: String,
+    },
+    /// A required key is absent.
+    #[error("missing key `{key}`")]
+    MissingKey {
+        /// Full dotted key.
+        key: String,
+    },
+    /// A value of the wrong type, an unknown model name, or an override path
+    /// through a value that is not a table.
+    #[error("{key}: {message}")]
+    Invalid {
+        /// Full dotted key.
+        key: String,
+        /// What is wrong with it.
+        message: String,
+    },
+    /// A value of the right type outside its range, e.g.
+    /// `solver.modes = 0 is out of range: must be an integer in [1, 200]`.
+    #[error("{key} = {value} is out of range: must be {expected}")]
+    OutOfRange {
+        /// Full dotted key.
+        key: String,
+        /// The rejected value, as written.
+        value: String,
+        /// The valid range.
+        expected: String,
+    },
+    /// Invalid flow inputs (keys like `pipe.ei`, `fluid.eps_g`,
+    /// `fluid.slip_params.…`).
+    #[error(transparent)]
+    Flow(#[from] FlowError),
+    /// Invalid boundary parameters (keys like `boundary.top.r`) or a failed
+    /// eigen solve.
+    #[error(transparent)]
+    Eigen(#[from] EigenError),
+}
+
+/// A parsed and validated case.
+///
+/// Cheap to clone: the boundary conditions are shared. Keeps the raw TOML
+/// table it was built from, so [`Case::with_override`] can derive variants.
+#[derive(Clone, Debug)]
+pub struct Case {
+    raw: Table,
+    pipe: Pipe,
+    state: TwoPhaseState,
+    top: Arc<dyn BoundaryCondition>,
+    bottom: Arc<dyn BoundaryCondition>,
+    modes: usize,
+    gamma_max: f64,
+    orders: usize,
+}
+
+impl Case {
+    /// Parses and validates a case file's text. Strict: unknown keys are
+    /// errors naming the full dotted key.
+    pub fn from_toml_str(src: &str) -> Result<Case, CaseError> {
+        Self::from_toml_str_with_overrides(src, &[])
+    }
+
+    /// Reads and parses a case file. A missing or unreadable file is
+    /// [`CaseError::Io`] naming the path; TOML syntax errors name it too.
+    pub fn from_file(path: &Path) -> Result<Case, CaseError> {
+        Self::from_file_with_overrides(path, &[])
+    }
+
+    /// [`Case::from_file`] with `--set` overrides (see
+    /// [`Case::from_toml_str_with_overrides`]).
+    pub fn from_file_with_overrides(
+        path: &Path,
+        overrides: &[(String, String)],
+    ) -> Result<Case, CaseError> {
+        let src = std::fs::read_to_string(path).map_err(|e| CaseError::Io {
+            path: path.to_path_buf(),
+            message: e.to_string(),
+        })?;
+        let mut raw = parse_document(&src).map_err(|e| match e {
+            CaseError::Parse { message } => CaseError::Parse {
+                message: format!("{}: {message}", one_line(&path.display().to_string())),
+            },
+            other => other,
+        })?;
+        apply_overrides(&mut raw, overrides)?;
+        Self::from_table(raw)
+    }
+
+    /// The default case, [`FU2025_CASE`].
+    pub fn default_case() -> Case {
+        Self::from_toml_str(FU2025_CASE).expect("fixtures/fu2025.toml is a valid case")
+    }
+
+    /// Parses `src`, applies `--set KEY=VALUE` overrides to the raw table
+    /// (see the [module docs](self) for the rules), then validates.
+    pub fn from_toml_str_with_overrides(
+        src: &str,
+        overrides: &[(String, String)],
+    ) -> Result<Case, CaseError> {
+        let mut raw = parse_document(src)?;
+        apply_overrides(&mut raw, overrides)?;
+        Self::from_table(raw)
+    }
+
+    /// Validates an already parsed TOML table.
+    pub fn from_table(raw: Table) -> Result<Case, CaseError> {
+        build(raw)
+    }
+
+    /// Splits a `KEY=VALUE` argument at the first `=`; both sides are
+    /// trimmed, and the key must be non-empty.
+    pub fn parse_override(arg: &str) -> Result<(String, String), CaseError> {
+        let Some((key, value)) = arg.split_once('=') else {
+            return Err(CaseError::Parse {
+                message: format!(
+                    "invalid override `{}`: expected KEY=VALUE, e.g. `fluid.eps_g=0.9`",
+                    one_line(arg)
+                ),
+            });
+        };
+        let key = key.trim();
+        split_key(key)?;
+        Ok((key.to_string(), value.trim().to_string()))
+    }
+
+    /// The same case with one more override (e.g. `fluid.eps_g`, `0.9`),
+    /// revalidated. Used by parameter maps.
+    pub fn with_override(&self, key: &str, value: &str) -> Result<Case, CaseError> {
+        self.with_overrides(&[(key.to_string(), value.to_string())])
+    }
+
+    /// The same case with several overrides, applied as by
+    /// [`Case::from_toml_str_with_overrides`].
+    pub fn with_overrides(&self, overrides: &[(String, String)]) -> Result<Case, CaseError> {
+        let mut raw = self.raw.clone();
+        apply_overrides(&mut raw, overrides)?;
+        Self::from_table(raw)
+    }
+
+    /// The pipe, in SI units.
+    pub fn pipe(&self) -> &Pipe {
+        &self.pipe
+    }
+
+    /// The validated flow state (its fluid is `state().fluid()`).
+    pub fn state(&self) -> &TwoPhaseState {
+        &self.state
+    }
+
+    /// Truncation order N_W (`solver.modes`).
+    pub fn modes_count(&self) -> usize {
+        self.modes
+    }
+
+    /// End condition at x = 0.
+    pub fn top(&self) -> &dyn BoundaryCondition {
+        self.top.as_ref()
+    }
+
+    /// End condition at x = L.
+    pub fn bottom(&self) -> &dyn BoundaryCondition {
+        self.bottom.as_ref()
+    }
+
+    /// Upper Γ_l bound of critical-velocity and event searches
+    /// (`solver.gamma_max`).
+    pub fn gamma_max(&self) -> f64 {
+        self.gamma_max
+    }
+
+    /// Number of mode orders reported (`solver.orders`).
+    pub fn orders(&self) -> usize {
+        self.orders
+    }
+
+    /// The raw TOML table after overrides, as given (defaults not filled in).
+    pub fn table(&self) -> &Table {
+        &self.raw
+    }
+
+    /// The effective case after overrides, with the `[solver]` defaults
+    /// filled in, as TOML (sections in the order pipe, fluid, boundary,
+    /// solver). Parses back to the same case.
+    pub fn to_toml_string(&self) -> String {
+        let mut out = String::new();
+        let empty = Table::new();
+        let section = |name: &str| match self.raw.get(name) {
+            Some(Value::Table(t)) => t,
+            _ => &empty,
+        };
+        write_table(&mut out, "pipe", section("pipe"), PIPE_KEYS, &[]);
+        let fluid = section("fluid");
+        write_table(&mut out, "fluid", fluid, FLUID_KEYS, &["slip_params"]);
+        if let Some(Value::Table(params)) = fluid.get("slip_params") {
+            write_table(&mut out, "fluid.slip_params", params, &[], &[]);
+        }
+        let boundary = section("boundary");
+        for end in BOUNDARY_KEYS {
+            if let Some(Value::Table(t)) = boundary.get(*end) {
+                write_table(&mut out, &format!("boundary.{end}"), t, &["model"], &[]);
+            }
+        }
+        let mut solver = section("solver").clone();
+        solver.insert("modes".into(), Value::Integer(self.modes as i64));
+        solver.insert("gamma_max".into(), Value::Float(self.gamma_max));
+        solver.insert("orders".into(), Value::Integer(self.orders as i64));
+        write_table(&mut out, "solver", &solver, SOLVER_KEYS, &[]);
+        out
+    }
+
+    /// The eigenfunctions of the end conditions: `solve(top, bottom, modes)`.
+    pub fn mode_set(&self) -> Result<ModeSet, CaseError> {
+        Ok(solve(self.top(), self.bottom(), self.modes)?)
+    }
+
+    /// The truncated GITT model: operators assembled on [`Case::mode_set`]
+    /// and bound to the flow state.
+    pub fn model(&self) -> Result<TruncatedModel, CaseError> {
+        let modes = self.mode_set()?;
+        Ok(GittOperators::assemble(&modes).bind(self.state.clone()))
+    }
+}
+
+// ---------------------------------------------------------------- building
+
+fn build(raw: Table) -> Result<Case, CaseError> {
+    check_unknown_keys(&raw)?;
+
+    let pipe_t = required_table(&raw, "", "pipe")?;
+    let pipe = Pipe {
+        ei: required_number(pipe_t, "pipe", "ei")?,
+        length: required_number(pipe_t, "pipe", "length")?,
+        mass_per_length: required_number(pipe_t, "pipe", "mass_per_length")?,
+        inner_diameter: required_number(pipe_t, "pipe", "inner_diameter")?,
+        gravity: required_number(pipe_t, "pipe", "gravity")?,
+    };
+    pipe.validate()?;
+
+    let fluid_t = required_table(&raw, "", "fluid")?;
+    let rho_gas = required_number(fluid_t, "fluid", "rho_gas")?;
+    let rho_liquid = required_number(fluid_t, "fluid", "rho_liquid")?;
+    let eps_g = required_number(fluid_t, "fluid", "eps_g")?;
+    let slip_name = required_string(fluid_t, "fluid", "slip")?;
+    let slip_params = optional_table(fluid_t, "fluid", "slip_params")?
+        .cloned()
+        .unwrap_or_default();
+    let slip = slip_model(slip_name, &slip_params).map_err(|e| slip_error(e, &slip_params))?;
+    let fluid = Fluid {
+        rho_gas,
+        rho_liquid,
+        eps_g,
+        slip: Arc::from(slip),
+    };
+    let state = TwoPhaseState::new(pipe.clone(), fluid).map_err(slip_field_error)?;
+
+    let boundary_t = required_table(&raw, "", "boundary")?;
+    let ctx = BuildContext {
+        ei: Some(pipe.ei),
+        length: Some(pipe.length),
+    };
+    let top = build_end(boundary_t, "top", &ctx)?;
+    let bottom = build_end(boundary_t, "bottom", &ctx)?;
+
+    let empty = Table::new();
+    let solver_t = optional_table(&raw, "", "solver")?.unwrap_or(&empty);
+    let modes = optional_integer(
+        solver_t,
+        "solver",
+        "modes",
+        1,
+        MAX_MODES as i64,
+        &format!("an integer in [1, {MAX_MODES}]"),
+    )?
+    .unwrap_or(DEFAULT_MODES);
+    let gamma_max = match optional_number(solver_t, "solver", "gamma_max")? {
+        None => DEFAULT_GAMMA_MAX,
+        Some(g) if g.is_finite() && g > 0.0 => g,
+        Some(g) => {
+            return Err(CaseError::OutOfRange {
+                key: "solver.gamma_max".into(),
+                value: format!("{g:?}"),
+                expected: "a finite number > 0".into(),
+            });
+        }
+    };
+    let orders = optional_integer(
+        solver_t,
+        "solver",
+        "orders",
+        1,
+        modes as i64,
+        &format!("an integer in [1, {modes}] (at most solver.modes)"),
+    )?
+    .unwrap_or(DEFAULT_ORDERS.min(modes));
+
+    Ok(Case {
+        raw,
+        pipe,
+        state,
+        top: Arc::from(top),
+        bottom: Arc::from(bottom),
+        modes,
+        gamma_max,
+        orders,
+    })
+}
+
+fn build_end(
+    boundary: &Table,
+    end: &str,
+    ctx: &BuildContext,
+) -> Result<Box<dyn BoundaryCondition>, CaseError> {
+    let prefix = format!("boundary.{end}");
+    let table = required_table(boundary, "boundary", end)?;
+    let model = required_string(table, &prefix, "model")?;
+    let mut params = table.clone();
+    params.remove("model");
+    boundary_model(model, &params, ctx).map_err(|e| boundary_error(e, &prefix, &params))
+}
+
+/// Puts the dotted case key in front of a boundary builder's error.
+fn boundary_error(err: EigenError, prefix: &str, params: &Table) -> CaseError {
+    match err {
+        EigenError::UnknownModel { .. } => CaseError::Invalid {
+            key: format!("{prefix}.model"),
+            message: one_line(&err.to_string()),
+        },
+        EigenError::InvalidParameters { model, message } => {
+            let key = match culprit(&message, params) {
+                Some(k) => dotted(prefix, &k),
+                None => prefix.to_string(),
+            };
+            CaseError::Eigen(
+                EigenError::InvalidParameters {
+                    model: one_line(&model),
+                    message: one_line(&message),
+                }
+                .with_prefix(&key),
+            )
+        }
+        other => CaseError::Eigen(other.with_prefix(prefix)),
+    }
+}
+
+/// Puts the dotted case key in front of a slip builder's error.
+fn slip_error(err: FlowError, params: &Table) -> CaseError {
+    const PREFIX: &str = "fluid.slip_params";
+    match err {
+        FlowError::UnknownModel { .. } => CaseError::Invalid {
+            key: "fluid.slip".into(),
+            message: one_line(&err.to_string()),
+        },
+        FlowError::InvalidParameters { model, message } => {
+            let key = match culprit(&message, params) {
+                Some(k) => dotted(PREFIX, &k),
+                None => PREFIX.to_string(),
+            };
+            CaseError::Flow(FlowError::InvalidParameters {
+                model: one_line(&model),
+                message: format!("{key}: {}", one_line(&message)),
+            })
+        }
+        other => slip_field_error(other),
+    }
+}
+
+/// Range errors of a slip model's own parameters name a bare field; make it
+/// a case key. Fields that already are case keys (`fluid.eps_g`) or derived
+/// quantities (`slip ratio`) pass through.
+fn slip_field_error(err: FlowError) -> CaseError {
+    match err {
+        FlowError::OutOfRange {
+            field,
+            value,
+            expected,
+        } if !field.contains('.') && !field.contains(' ') => {
+            CaseError::Flow(FlowError::OutOfRange {
+                field: format!("fluid.slip_params.{}", key_segment(&field)),
+                value,
+                expected,
+            })
+        }
+        FlowError::OutOfRange {
+            field,
+            value,
+            expected,
+        } if field == "slip ratio" => CaseError::Flow(FlowError::OutOfRange {
+            field: "fluid.slip: slip ratio".into(),
+            value,
+            expected,
+        }),
+        other => CaseError::Flow(other),
+    }
+}
+
+/// The parameter a serde error message is about, if it can be told:
+/// `unknown field `x``, `missing field `x``, or an `invalid type/value`
+/// whose unexpected value matches exactly one parameter.
+fn culprit(message: &str, params: &Table) -> Option<String> {
+    for lead in ["unknown field `", "missing field `", "duplicate field `"] {
+        if let Some(rest) = message.strip_prefix(lead) {
+            return rest.split_once('`').map(|(name, _)| name.to_string());
+        }
+    }
+    for lead in ["invalid type: ", "invalid value: "] {
+        if let Some(rest) = message.strip_prefix(lead) {
+            let mut hits = params.iter().filter(|(_, v)| {
+                unexpected(v).is_some_and(|u| {
+                    rest.strip_prefix(u.as_str())
+                        .is_some_and(|tail| tail.starts_with(','))
+                })
+            });
+            if let (Some((key, _)), None) = (hits.next(), hits.next()) {
+                return Some(key.clone());
+            }
+        }
+    }
+    None
+}
+
+/// How serde describes a value in `invalid type` errors.
+fn unexpected(value: &Value) -> Option<String> {
+    use serde::de::Unexpected;
+    let u = match value {
+        Value::String(s) => Unexpected::Str(s),
+        Value::Integer(i) => Unexpected::Signed(*i),
+        Value::Float(f) => Unexpected::Float(*f),
+        Value::Boolean(b) => Unexpected::Bool(*b),
+        Value::Array(_) => Unexpected::Seq,
+        Value::Table(_) => Unexpected::Map,
+        Value::Datetime(_) => return None,
+    };
+    Some(u.to_string())
+}
+
+// ------------------------------------------------------------ schema walk
+
+fn check_unknown_keys(raw: &Table) -> Result<(), CaseError> {
+    unknown_in(raw, "", ROOT_KEYS)?;
+    for (name, keys) in [
+        ("pipe", PIPE_KEYS),
+        ("fluid", FLUID_KEYS),
+        ("boundary", BOUNDARY_KEYS),
+        ("solver", SOLVER_KEYS),
+    ] {
+        if let Some(Value::Table(t)) = raw.get(name) {
+            unknown_in(t, name, keys)?;
+        }
+    }
+    Ok(())
+}
+
+fn unknown_in(table: &Table, prefix: &str, known: &[&str]) -> Result<(), CaseError> {
+    match table.keys().find(|k| !known.contains(&k.as_str())) {
+        Some(k) => Err(CaseError::UnknownKey {
+            key: dotted(prefix, k),
+        }),
+        None => Ok(()),
+    }
+}
+
+fn required<'a>(table: &'a Table, prefix: &str, key: &str) -> Result<&'a Value, CaseError> {
+    table.get(key).ok_or_else(|| CaseError::MissingKey {
+        key: dotted(prefix, key),
+    })
+}
+
+fn required_table<'a>(table: &'a Table, prefix: &str, key: &str) -> Result<&'a Table, CaseError> {
+    match required(table, prefix, key)? {
+        Value::Table(t) => Ok(t),
+        other => Err(type_error(prefix, key, "a table", other)),
+    }
+}
+
+fn optional_table<'a>(
+    table: &'a Table,
+    prefix: &str,
+    key: &str,
+) -> Result<Option<&'a Table>, CaseError> {
+    match table.get(key) {
+        None => Ok(None),
+        Some(Value::Table(t)) => Ok(Some(t)),
+        Some(other) => Err(type_error(prefix, key, "a table", other)),
+    }
+}
+
+fn required_string<'a>(table: &'a Table, prefix: &str, key: &str) -> Result<&'a str, CaseError> {
+    match required(table, prefix, key)? {
+        Value::String(s) => Ok(s),
+        other => Err(type_error(prefix, key, "a string", other)),
+    }
+}
+
+fn number(prefix: &str, key: &str, value: &Value) -> Result<f64, CaseError> {
+    match value {
+        Value::Float(f) => Ok(*f),
+        Value::Integer(i) => Ok(*i as f64),
+        other => Err(type_error(prefix, key, "a number", other)),
+    }
+}
+
+/// A number; range checks are the consumer's (flow validates pipe and fluid).
+fn required_number(table: &Table, prefix: &str, key: &str) -> Result<f64, CaseError> {
+    number(prefix, key, required(table, prefix, key)?)
+}
+
+fn optional_number(table: &Table, prefix: &str, key: &str) -> Result<Option<f64>, CaseError> {
+    table.get(key).map(|v| number(prefix, key, v)).transpose()
+}
+
+fn optional_integer(
+    table: &Table,
+    prefix: &str,
+    key: &str,
+    lo: i64,
+    hi: i64,
+    expected: &str,
+) -> Result<Option<usize>, CaseError> {
+    match table.get(key) {
+        None => Ok(None),
+        Some(Value::Integer(i)) if (lo..=hi).contains(i) => usize::try_from(*i)
+            .map(Some)
+            .map_err(|_| out_of_range(prefix, key, i.to_string(), expected)),
+        Some(Value::Integer(i)) => Err(out_of_range(prefix, key, i.to_string(), expected)),
+        Some(Value::Float(f)) => Err(CaseError::Invalid {
+            key: dotted(prefix, key),
+            message: format!(
+                "must be {expected}, found the float {f:?} (write integers without a decimal point)"
+            ),
+        }),
+        Some(other) => Err(type_error(prefix, key, "an integer", other)),
+    }
+}
+
+fn out_of_range(prefix: &str, key: &str, value: String, expected: &str) -> CaseError {
+    CaseError::OutOfRange {
+        key: dotted(prefix, key),
+        value,
+        expected: expected.to_string(),
+    }
+}
+
+fn type_error(prefix: &str, key: &str, expected: &str, found: &Value) -> CaseError {
+    let shown = match found {
+        Value::Table(_) => String::new(),
+        Value::Array(a) => format!(" of length {}", a.len()),
+        scalar => {
+            let text = one_line(&scalar.to_string());
+            if text.chars().count() > 40 {
+                let cut: String = text.chars().take(40).collect();
+                format!(" {cut}…")
+            } else {
+                format!(" {text}")
+            }
+        }
+    };
+    CaseError::Invalid {
+        key: dotted(prefix, key),
+        message: format!("must be {expected}, found {}{shown}", article(found)),
+    }
+}
+
+fn article(value: &Value) -> String {
+    let t = value.type_str();
+    if t.starts_with(['a', 'e', 'i', 'o', 'u']) {
+        format!("an {t}")
+    } else {
+        format!("a {t}")
+    }
+}
+
+// ---------------------------------------------------------------- overrides
+
+/// Overrides that choose a boundary model (or replace a boundary table) go
+/// first, so that parameter overrides survive a model change.
+fn is_model_override(key: &str) -> bool {
+    let segs: Vec<&str> = key.split('.').map(str::trim).collect();
+    match segs.as_slice() {
+        ["boundary"] | ["boundary", _] => true,
+        ["boundary", _, last] => *last == "model",
+        _ => false,
+    }
+}
+
+fn apply_overrides(raw: &mut Table, overrides: &[(String, String)]) -> Result<(), CaseError> {
+    let mut ordered: Vec<&(String, String)> = overrides.iter().collect();
+    ordered.sort_by_key(|(k, _)| !is_model_override(k));
+    for (key, value) in ordered {
+        set_key(raw, key, parse_value(value))?;
+    }
+    Ok(())
+}
+
+/// An override's VALUE: a TOML value, else a Rust `f64`, else a string.
+fn parse_value(text: &str) -> Value {
+    let text = text.trim();
+    if let Ok(v) = text.parse::<Value>() {
+        return v;
+    }
+    if let Ok(f) = text.parse::<f64>() {
+        return Value::Float(f);
+    }
+    Value::String(text.to_string())
+}
+
+fn split_key(key: &str) -> Result<Vec<&str>, CaseError> {
+    let segs: Vec<&str> = key.split('.').map(str::trim).collect();
+    if segs.iter().any(|s| s.is_empty()) {
+        return Err(CaseError::Parse {
+            message: format!(
+                "invalid override key `{}`: expected a dotted path of non-empty segments, e.g. `boundary.top.r`",
+                one_line(key)
+            ),
+        });
+    }
+    Ok(segs)
+}
+
+fn set_key(raw: &mut Table, key: &str, value: Value) -> Result<(), CaseError> {
+    let segs = split_key(key)?;
+    let Some((last, parents)) = segs.split_last() else {
+        return Err(CaseError::Parse {
+            message: format!("invalid override key `{}`", one_line(key)),
+        });
+    };
+    let mut table = raw;
+    for (i, seg) in parents.iter().enumerate() {
+        let entry = table
+            .entry(seg.to_string())
+            .or_insert_with(|| Value::Table(Table::new()));
+        match entry {
+            Value::Table(t) => table = t,
+            other => {
+                return Err(CaseError::Invalid {
+                    key: join(&segs[..=i]),
+                    message: format!(
+                        "is {}, not a table; cannot set `{}`",
+                        article(other),
+                        join(&segs)
+                    ),
+                });
+            }
+        }
+    }
+    if let ["boundary", "top" | "bottom"] = parents {
+        if SPRING_KEYS.contains(last) {
+            table.retain(|k, _| k == *last || !SPRING_KEYS.contains(&k));
+        } else if *last == "model" && table.get("model") != Some(&value) {
+            table.retain(|k, _| k == "model");
+        }
+    }
+    table.insert(last.to_string(), value);
+    Ok(())
+}
+
+// ------------------------------------------------------------ formatting
+
+/// Writes `[header]` and the table's values except `skip`: the keys of
+/// `first` in that order, then the others sorted. Nested values are written
+/// inline.
+fn write_table(out: &mut String, header: &str, table: &Table, first: &[&str], skip: &[&str]) {
+    if !out.is_empty() {
+        out.push('\n');
+    }
+    let _ = writeln!(out, "[{header}]");
+    let rest = table
+        .keys()
+        .filter(|k| !first.contains(&k.as_str()))
+        .map(String::as_str);
+    for key in first.iter().copied().chain(rest) {
+        if skip.contains(&key) {
+            continue;
+        }
+        if let Some(value) = table.get(key) {
+            let _ = writeln!(out, "{} = {value}", key_segment(key));
+        }
+    }
+}
+
+/// `prefix.key`, with a non-bare key quoted.
+fn dotted(prefix: &str, key: &str) -> String {
+    if prefix.is_empty() {
+        key_segment(key)
+    } else {
+        format!("{prefix}.{}", key_segment(key))
+    }
+}
+
+fn join(segs: &[&str]) -> String {
+    segs.iter()
+        .map(|s| key_segment(s))
+        .collect::<Vec<_>>()
+        .join(".")
+}
+
+/// A key segment as written in TOML: bare if possible, else quoted.
+fn key_segment(key: &str) -> String {
+    if !key.is_empty()
+        && key
+            .bytes()
+            .all(|b| b.is_ascii_alphanumeric() || b == b'_' || b == b'-')
+    {
+        key.to_string()
+    } else {
+        let mut quoted = String::with_capacity(key.len() + 2);
+        quoted.push('"');
+        for c in key.chars() {
+            match c {
+                '"' => quoted.push_str("\\\""),
+                '\\' => quoted.push_str("\\\\"),
+                c if c.is_control() => {
+                    let _ = write!(quoted, "\\u{:04X}", u32::from(c));
+                }
+                c => quoted.push(c),
+            }
+        }
+        quoted.push('"');
+        quoted
+    }
+}
+
+/// Escapes control characters so a message stays on one line.
+fn one_line(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    for c in text.chars() {
+        if c.is_control() {
+            out.extend(c.escape_default());
+        } else {
+            out.push(c);
+        }
+    }
+    out
+}
+
+fn parse_document(src: &str) -> Result<Table, CaseError> {
+    src.parse().map_err(|e| parse_error(src, &e))
+}
+
+fn parse_error(src: &str, err: &toml::de::Error) -> CaseError {
+    let message = one_line(err.message().trim());
+    let message = match err.span() {
+        Some(span) => {
+            let (line, column) = line_column(src, span.start);
+            format!("TOML parse error at line {line}, column {column}: {message}")
+        }
+        None => format!("TOML parse error: {message}"),
+    };
+    CaseError::Parse { message }
+}
+
+/// 1-based line and column (in characters) of a byte offset.
+fn line_column(src: &str, offset: usize) -> (usize, usize) {
+    let bytes = src.as_bytes();
+    let before = &bytes[..offset.min(bytes.len())];
+    let line = before.iter().filter(|&&b| b == b'\n').count() + 1;
+    let start = before
+        .iter()
+        .rposition(|&b| b == b'\n')
+        .map_or(0, |p| p + 1);
+    let column = before[start..]
+        .iter()
+        .filter(|&&b| (b & 0xC0) != 0x80)
+        .count()
+        + 1;
+    (line, column)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn line_column_counts_characters() {
+        assert_eq!(line_column("a\nbé=", 5), (2, 3));
+        assert_eq!(line_column("", 10), (1, 1));
+        assert_eq!(line_column("ab", 99), (1, 3));
+    }
+
+    #[test]
+    fn one_line_escapes_controls() {
+        assert_eq!(one_line("a\nb\tc"), "a\\nb\\tc");
+    }
+
+    #[test]
+    fn key_segments_are_quoted_when_not_bare() {
+        assert_eq!(dotted("pipe", "eii"), "pipe.eii");
+        assert_eq!(dotted("", "a b"), "\"a b\"");
+        assert_eq!(dotted("x", ""), "x.\"\"");
+    }
+
+    #[test]
+    fn values_fall_back_to_float_then_string() {
+        assert_eq!(parse_value("12"), Value::Integer(12));
+        assert_eq!(parse_value(" 0.3 "), Value::Float(0.3));
+        assert_eq!(
+            parse_value("homogeneous"),
+            Value::String("homogeneous".into())
+        );
+        assert_eq!(
+            parse_value("\"homogeneous\""),
+            Value::String("homogeneous".into())
+        );
+        assert_eq!(parse_value("1e400"), Value::Float(f64::INFINITY));
+        assert_eq!(parse_value(""), Value::String(String::new()));
+    }
+
+    #[test]
+    fn culprit_finds_the_parameter() {
+        let params: Table = "r = \"abc\"\nlambda = 2".parse().unwrap();
+        assert_eq!(
+            culprit("invalid type: string \"abc\", expected f64", &params).as_deref(),
+            Some("r")
+        );
+        assert_eq!(
+            culprit("unknown field `rr`, expected one of `r`", &params).as_deref(),
+            Some("rr")
+        );
+        assert_eq!(culprit("give exactly one of `r`", &params), None);
+    }
+}
