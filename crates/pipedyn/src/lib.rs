@@ -53,6 +53,7 @@
 //! plugin crate must reference it, e.g. `use my_plugin as _;`.
 
 pub mod case;
+pub mod paper;
 
 pub use case::{Case, CaseError, FU2025_CASE};
 

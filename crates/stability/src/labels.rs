@@ -106,7 +106,9 @@ pub fn label_events(changes: &[PatternChange]) -> Vec<StabilityEvent> {
         let divergent = |p: &crate::SlotPattern| p.get(0) == Some(Slot::Divergent);
         let starts = |k: usize| !from.flutter_at(k) && to.flutter_at(k);
         let had = |l: EventLabel| seen.contains(&l);
-        let after_12d = had(EventLabel::V12d);
+        let ends_12 = had(EventLabel::V12) && from.flutter_at(0) && !to.flutter_at(0);
+        // Orders 2–3 may start fluttering in the very change that ends 1–2.
+        let after_12d = had(EventLabel::V12d) || ends_12;
         let candidates = [
             (EventLabel::Vcr1, !divergent(from) && divergent(to)),
             (
@@ -114,12 +116,9 @@ pub fn label_events(changes: &[PatternChange]) -> Vec<StabilityEvent> {
                 had(EventLabel::Vcr1) && divergent(from) && !divergent(to),
             ),
             (EventLabel::V12, starts(0)),
-            (
-                EventLabel::V12d,
-                had(EventLabel::V12) && from.flutter_at(0) && !to.flutter_at(0),
-            ),
+            (EventLabel::V12d, ends_12),
             (EventLabel::V23, after_12d && starts(1)),
-            (EventLabel::V12a, after_12d && starts(0)),
+            (EventLabel::V12a, had(EventLabel::V12d) && starts(0)),
             (EventLabel::V34, starts(2)),
         ];
         let labels: Vec<EventLabel> = candidates
