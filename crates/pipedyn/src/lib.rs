@@ -53,7 +53,9 @@
 //! plugin crate must reference it, e.g. `use my_plugin as _;`.
 
 pub mod case;
+pub mod map;
 pub mod paper;
+pub mod response;
 
 pub use case::{Case, CaseError, FU2025_CASE};
 

@@ -1,0 +1,457 @@
+//! Parameter maps: the first divergence velocity Γ_l,cr over a grid of two
+//! case parameters (r1 × r2, ε_g × r2, …), computed in parallel.
+//!
+//! An axis is any case key ([`crate::case`]) with a list of values; each
+//! grid point is the base case with both overrides applied
+//! ([`Case::with_overrides`]), and its Γ_l,cr is
+//! [`critical_gamma`] on [0, `gamma_max`]. A point that fails (an override
+//! the case rejects only in combination, a solver error) carries its error
+//! and does not stop the others.
+//!
+//! Also here: [`parse_values`], the value-list syntax shared by the command
+//! line (`A:B:STEP`, `A`, or `a,b,c`).
+//!
+//! ```
+//! use pipedyn::Case;
+//! use pipedyn::map::{Axis, critical_map};
+//!
+//! let case = Case::default_case().with_override("solver.modes", "6")?;
+//! let x = Axis::parse("boundary.top.r=0.3,0.5").unwrap();
+//! let y = Axis::parse("boundary.bottom.r=0.5").unwrap();
+//! let map = critical_map(&case, &x, &y, 30.0).unwrap();
+//! assert_eq!(map.points.len(), 2);
+//! let at = map.get(1, 0).unwrap().gamma_l_cr.as_ref().unwrap().unwrap();
+//! assert!((at - 6.49).abs() < 0.02);
+//! # Ok::<(), pipedyn::CaseError>(())
+//! ```
+
+use std::fmt;
+
+use rayon::prelude::*;
+use serde::Serialize;
+
+use crate::case::{Case, CaseError};
+use crate::stability::{StabilityError, critical_gamma};
+
+/// Largest number of values one [`parse_values`] list may hold.
+pub const MAX_VALUES: usize = 100_000;
+
+/// Largest number of points of one [`critical_map`] grid.
+pub const MAX_MAP_POINTS: usize = 40_000;
+
+/// A malformed value list or axis.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum RangeError {
+    /// The text does not follow the syntax.
+    #[error("`{text}` is not a valid range: {reason}")]
+    Syntax {
+        /// The text as given.
+        text: String,
+        /// What is wrong.
+        reason: String,
+    },
+    /// Too many values.
+    #[error("`{text}` has {count} values; at most {max} are allowed")]
+    TooMany {
+        /// The text as given.
+        text: String,
+        /// How many it would have.
+        count: usize,
+        /// The limit.
+        max: usize,
+    },
+}
+
+/// Parses a value list: `A:B:STEP` (A, A + STEP, … up to B inclusive; B is
+/// included when it lies on the grid within 1e-9 of a step), a single
+/// number `A`, or a comma list `a,b,c`. Every number must be finite;
+/// STEP > 0 and B >= A. At most `max` values.
+///
+/// Grid values are rounded to the decimals written in A and STEP, so
+/// `0:1:0.1` gives exactly 0.3, not 0.30000000000000004.
+pub fn parse_values(text: &str, max: usize) -> Result<Vec<f64>, RangeError> {
+    let syntax = |reason: &str| RangeError::Syntax {
+        text: text.to_string(),
+        reason: reason.to_string(),
+    };
+    let trimmed = text.trim();
+    if trimmed.is_empty() {
+        return Err(syntax("it is empty"));
+    }
+    let number = |s: &str| -> Result<f64, RangeError> {
+        let s = s.trim();
+        let v: f64 = s.parse().map_err(|_| RangeError::Syntax {
+            text: text.to_string(),
+            reason: format!("`{s}` is not a number"),
+        })?;
+        if v.is_finite() {
+            Ok(v)
+        } else {
+            Err(RangeError::Syntax {
+                text: text.to_string(),
+                reason: format!("`{s}` is not a finite number"),
+            })
+        }
+    };
+    if trimmed.contains(':') {
+        let parts: Vec<&str> = trimmed.split(':').collect();
+        if parts.len() != 3 {
+            return Err(syntax("expected START:END:STEP, e.g. 0:15:0.05"));
+        }
+        let (a, b, step) = (number(parts[0])?, number(parts[1])?, number(parts[2])?);
+        if step <= 0.0 {
+            return Err(syntax("STEP must be > 0"));
+        }
+        if b < a {
+            return Err(syntax("END must be >= START"));
+        }
+        let intervals = (b - a) / step;
+        let whole = (intervals + 1e-9).floor();
+        let count = whole + 1.0;
+        if !(count <= max as f64) {
+            return Err(RangeError::TooMany {
+                text: text.to_string(),
+                count: if count.is_finite() && count < usize::MAX as f64 {
+                    count as usize
+                } else {
+                    usize::MAX
+                },
+                max,
+            });
+        }
+        let count = count as usize;
+        let decimals = match (decimals(parts[0]), decimals(parts[2])) {
+            (Some(d0), Some(d2)) => Some(d0.max(d2)),
+            _ => None,
+        };
+        Ok((0..count)
+            .map(|i| {
+                let v = (a + i as f64 * step).min(b);
+                match decimals {
+                    Some(d) if d <= 15 => round_to(v, d),
+                    _ => v,
+                }
+            })
+            .collect())
+    } else {
+        let values = trimmed
+            .split(',')
+            .map(number)
+            .collect::<Result<Vec<f64>, _>>()?;
+        if values.len() > max {
+            return Err(RangeError::TooMany {
+                text: text.to_string(),
+                count: values.len(),
+                max,
+            });
+        }
+        Ok(values)
+    }
+}
+
+/// Digits after the decimal point of a plain decimal number; `None` for
+/// exponent notation.
+fn decimals(s: &str) -> Option<usize> {
+    let s = s.trim();
+    if s.contains(['e', 'E']) {
+        return None;
+    }
+    Some(s.split_once('.').map_or(0, |(_, frac)| frac.len()))
+}
+
+fn round_to(v: f64, decimals: usize) -> f64 {
+    let text = format!("{v:.decimals$}");
+    text.parse().unwrap_or(v)
+}
+
+/// One axis of a map: a case key and its values.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Axis {
+    /// Dotted case key, e.g. `boundary.top.r` or `fluid.eps_g`.
+    pub key: String,
+    /// The values, in the order given.
+    pub values: Vec<f64>,
+}
+
+impl Axis {
+    /// An axis from a key and values.
+    pub fn new(key: impl Into<String>, values: Vec<f64>) -> Self {
+        Self {
+            key: key.into(),
+            values,
+        }
+    }
+
+    /// Parses `KEY=VALUES` with VALUES as in [`parse_values`], e.g.
+    /// `boundary.top.r=0:1:0.05` or `fluid.eps_g=0,0.5,0.9`.
+    pub fn parse(text: &str) -> Result<Self, RangeError> {
+        let Some((key, values)) = text.split_once('=') else {
+            return Err(RangeError::Syntax {
+                text: text.to_string(),
+                reason: "expected KEY=START:END:STEP, e.g. boundary.top.r=0:1:0.05".into(),
+            });
+        };
+        let key = key.trim();
+        if key.is_empty() {
+            return Err(RangeError::Syntax {
+                text: text.to_string(),
+                reason: "the KEY before `=` is empty".into(),
+            });
+        }
+        Ok(Self::new(key, parse_values(values, MAX_VALUES)?))
+    }
+
+    /// Number of values.
+    pub fn len(&self) -> usize {
+        self.values.len()
+    }
+
+    /// True if there are no values.
+    pub fn is_empty(&self) -> bool {
+        self.values.is_empty()
+    }
+}
+
+/// The text an axis value is passed to [`Case::with_override`] as: the
+/// shortest decimal that reads back to the same `f64` (integers without a
+/// decimal point, so integer keys like `solver.modes` work).
+pub fn override_text(v: f64) -> String {
+    format!("{v}")
+}
+
+/// Why one grid point has no Γ_l,cr.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum MapPointError {
+    /// The case rejected the combination of overrides, or its eigen solve
+    /// failed.
+    #[error(transparent)]
+    Case(#[from] CaseError),
+    /// The critical-velocity search failed.
+    #[error(transparent)]
+    Stability(#[from] StabilityError),
+}
+
+/// Failures that concern the whole map (bad input).
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum MapError {
+    /// An axis value is rejected by the case on its own (unknown key, value
+    /// out of range).
+    #[error("{0}")]
+    Case(#[from] CaseError),
+    /// An axis without values, or both axes on the same key.
+    #[error("{0}")]
+    Axis(String),
+    /// The grid is larger than [`MAX_MAP_POINTS`].
+    #[error("the grid has {count} points; at most {max} are allowed")]
+    TooLarge {
+        /// x values × y values.
+        count: usize,
+        /// [`MAX_MAP_POINTS`].
+        max: usize,
+    },
+    /// `gamma_max` is not a finite number > 0.
+    #[error("gamma_max = {0} is out of range: must be a finite number > 0")]
+    GammaMax(f64),
+}
+
+/// One grid point.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MapPoint {
+    /// Index into the x axis.
+    pub ix: usize,
+    /// Index into the y axis.
+    pub iy: usize,
+    /// The x value.
+    pub x: f64,
+    /// The y value.
+    pub y: f64,
+    /// Γ_l,cr (`None`: stable up to `gamma_max`), or why it failed.
+    pub gamma_l_cr: Result<Option<f64>, MapPointError>,
+}
+
+/// Γ_l,cr over a grid.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CriticalMap {
+    /// The x axis.
+    pub x: Axis,
+    /// The y axis.
+    pub y: Axis,
+    /// Upper bound of each search.
+    pub gamma_max: f64,
+    /// All points, y-major: index `iy * x.len() + ix`.
+    pub points: Vec<MapPoint>,
+}
+
+impl CriticalMap {
+    /// The point at (ix, iy).
+    pub fn get(&self, ix: usize, iy: usize) -> Option<&MapPoint> {
+        if ix < self.x.len() && iy < self.y.len() {
+            self.points.get(iy * self.x.len() + ix)
+        } else {
+            None
+        }
+    }
+
+    /// Number of failed points.
+    pub fn failures(&self) -> usize {
+        self.points.iter().filter(|p| p.gamma_l_cr.is_err()).count()
+    }
+}
+
+/// Γ_l,cr on every point of `x` × `y` (see [`critical_map_with`]).
+pub fn critical_map(
+    case: &Case,
+    x: &Axis,
+    y: &Axis,
+    gamma_max: f64,
+) -> Result<CriticalMap, MapError> {
+    critical_map_with(case, x, y, gamma_max, || {})
+}
+
+/// Γ_l,cr on every point of `x` × `y`, in parallel (rayon), calling
+/// `on_point` after each point (for progress reporting).
+///
+/// Before computing, every axis value is checked on its own against the
+/// base case, so an unknown key or a value out of range is a [`MapError`]
+/// (bad input), not a grid of failures.
+pub fn critical_map_with(
+    case: &Case,
+    x: &Axis,
+    y: &Axis,
+    gamma_max: f64,
+    on_point: impl Fn() + Sync,
+) -> Result<CriticalMap, MapError> {
+    if !(gamma_max.is_finite() && gamma_max > 0.0) {
+        return Err(MapError::GammaMax(gamma_max));
+    }
+    for axis in [x, y] {
+        if axis.is_empty() {
+            return Err(MapError::Axis(format!("axis `{}` has no values", axis.key)));
+        }
+    }
+    if x.key.trim() == y.key.trim() {
+        return Err(MapError::Axis(format!(
+            "both axes set `{}`; choose two different keys",
+            x.key
+        )));
+    }
+    let count = x.len().saturating_mul(y.len());
+    if count > MAX_MAP_POINTS {
+        return Err(MapError::TooLarge {
+            count,
+            max: MAX_MAP_POINTS,
+        });
+    }
+    for axis in [x, y] {
+        for &v in &axis.values {
+            case.with_override(&axis.key, &override_text(v))?;
+        }
+    }
+    let points = (0..count)
+        .into_par_iter()
+        .map(|k| {
+            let (ix, iy) = (k % x.len(), k / x.len());
+            let (xv, yv) = (x.values[ix], y.values[iy]);
+            let result = point(case, x, y, xv, yv, gamma_max);
+            on_point();
+            MapPoint {
+                ix,
+                iy,
+                x: xv,
+                y: yv,
+                gamma_l_cr: result,
+            }
+        })
+        .collect();
+    Ok(CriticalMap {
+        x: x.clone(),
+        y: y.clone(),
+        gamma_max,
+        points,
+    })
+}
+
+fn point(
+    case: &Case,
+    x: &Axis,
+    y: &Axis,
+    xv: f64,
+    yv: f64,
+    gamma_max: f64,
+) -> Result<Option<f64>, MapPointError> {
+    let variant = case.with_overrides(&[
+        (x.key.clone(), override_text(xv)),
+        (y.key.clone(), override_text(yv)),
+    ])?;
+    let model = variant.model()?;
+    Ok(critical_gamma(&model, gamma_max)?)
+}
+
+impl fmt::Display for Axis {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{} ({} values)", self.key, self.values.len())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ranges_include_the_end_and_round() {
+        let v = parse_values("0:1:0.1", 100).unwrap();
+        assert_eq!(v.len(), 11);
+        assert_eq!(v[3], 0.3);
+        assert_eq!(v[10], 1.0);
+        assert_eq!(parse_values("0:0.95:0.1", 100).unwrap().len(), 10);
+        assert_eq!(parse_values("2", 100).unwrap(), vec![2.0]);
+        assert_eq!(parse_values("2:2:1", 100).unwrap(), vec![2.0]);
+        assert_eq!(
+            parse_values("0, 0.5,0.9", 100).unwrap(),
+            vec![0.0, 0.5, 0.9]
+        );
+        assert_eq!(parse_values("0:1e-3:1e-4", 100).unwrap().len(), 11);
+    }
+
+    #[test]
+    fn malformed_ranges_are_rejected() {
+        for bad in [
+            "", "5:1:0.1", "0:1:0", "0:1:-1", "nan", "0:nan:1", "0:1", "a:b:c", "0:inf:1", "1,,2",
+        ] {
+            assert!(parse_values(bad, 100).is_err(), "{bad}");
+        }
+        assert!(matches!(
+            parse_values("0:100:1e-6", 1000),
+            Err(RangeError::TooMany { .. })
+        ));
+        assert!(matches!(
+            parse_values("0:1e300:1e-300", 1000),
+            Err(RangeError::TooMany { .. })
+        ));
+    }
+
+    #[test]
+    fn axes_parse() {
+        let a = Axis::parse("boundary.top.r=0:1:0.5").unwrap();
+        assert_eq!(a.key, "boundary.top.r");
+        assert_eq!(a.values, vec![0.0, 0.5, 1.0]);
+        assert!(Axis::parse("0:1:0.5").is_err());
+        assert!(Axis::parse("=0:1:0.5").is_err());
+    }
+
+    #[test]
+    fn bad_axis_values_are_input_errors() {
+        let case = Case::default_case();
+        let x = Axis::new("boundary.top.r", vec![0.5, 1.5]);
+        let y = Axis::new("boundary.bottom.r", vec![0.5]);
+        let err = critical_map(&case, &x, &y, 30.0).unwrap_err();
+        assert!(err.to_string().starts_with("boundary.top.r = 1.5"), "{err}");
+        let x = Axis::new("boundary.top.rr", vec![0.5]);
+        assert!(critical_map(&case, &x, &y, 30.0).is_err());
+        let x = Axis::new("boundary.bottom.r", vec![0.5]);
+        assert!(matches!(
+            critical_map(&case, &x, &y, 30.0),
+            Err(MapError::Axis(_))
+        ));
+    }
+}
