@@ -38,15 +38,19 @@
 mod analyzer;
 mod divergence;
 mod error;
+mod hamiltonian;
 mod labels;
 mod pattern;
 mod qep;
+mod small_eig;
 mod sweep;
 
 pub use analyzer::{EventOptions, PatternChange, StabilityAnalyzer};
 pub use divergence::{critical_gamma, min_stiffness_eigenvalue};
 pub use error::StabilityError;
+pub use hamiltonian::GyroscopicEigen;
 pub use labels::{EventLabel, StabilityEvent, find_label, label_events};
 pub use pattern::{CLASSIFY_RTOL, OrderFrequency, Slot, SlotPattern, orders, pattern};
 pub use qep::{ComplexFrequency, QepMode, QepSolver, scaled_residual, sort_frequencies};
+pub use small_eig::{SMALL_EIG_MAX, SmallEigen};
 pub use sweep::{SweepPoint, linspace, sweep, sweep_serial};

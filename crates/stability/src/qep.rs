@@ -1,6 +1,8 @@
 //! The quadratic eigenvalue problem (−ω²M + iωC + K) a = 0.
 
 use crate::error::StabilityError;
+use crate::hamiltonian::GyroscopicEigen;
+use crate::small_eig::{SMALL_EIG_MAX, SmallEigen};
 use faer::diag::Diag;
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::evd::{self, ComputeEigenvectors};
@@ -65,6 +67,14 @@ pub fn sort_frequencies(freqs: &mut [ComplexFrequency]) {
 pub struct QepSolver {
     n: usize,
     companion: Mat<f64>,
+    small: SmallEigen,
+    gyro: GyroscopicEigen,
+    k_scaled: Mat<f64>,
+    c_scaled: Mat<f64>,
+    gyroscopic: bool,
+    lambdas: Vec<(f64, f64)>,
+    wr: Vec<f64>,
+    wi: Vec<f64>,
     s_re: Diag<f64>,
     s_im: Diag<f64>,
     buffer: MemBuffer,
@@ -90,6 +100,14 @@ impl QepSolver {
         Self {
             n,
             companion: Mat::zeros(m, m),
+            small: SmallEigen::default(),
+            gyro: GyroscopicEigen::default(),
+            k_scaled: Mat::zeros(n, n),
+            c_scaled: Mat::zeros(n, n),
+            gyroscopic: false,
+            lambdas: Vec::with_capacity(m),
+            wr: vec![0.0; m],
+            wi: vec![0.0; m],
             s_re: Diag::zeros(m),
             s_im: Diag::zeros(m),
             buffer: MemBuffer::new(req),
@@ -129,6 +147,21 @@ impl QepSolver {
         let k_norm = k.norm_max();
         let alpha = if k_norm > 0.0 { k_norm.sqrt() } else { 1.0 };
         let (sk, sc) = (1.0 / (alpha * alpha), 1.0 / alpha);
+        // Gyroscopic structure (K = Kᵀ, C = −Cᵀ, M = I) to rounding level
+        // allows the N × N structured solver.
+        let c_norm = c.norm_max();
+        let mut gyroscopic = identity_mass;
+        for j in 0..n {
+            for i in 0..n {
+                let ks = 0.5 * (k[(i, j)] + k[(j, i)]);
+                let ca = 0.5 * (c[(i, j)] - c[(j, i)]);
+                gyroscopic &= (k[(i, j)] - ks).abs() <= 1e-12 * k_norm
+                    && (c[(i, j)] - ca).abs() <= 1e-12 * c_norm;
+                self.k_scaled[(i, j)] = ks * sk;
+                self.c_scaled[(i, j)] = ca * sc;
+            }
+        }
+        self.gyroscopic = gyroscopic;
         let a = &mut self.companion;
         for j in 0..n {
             for i in 0..n {
@@ -149,23 +182,45 @@ impl QepSolver {
         out: &mut Vec<ComplexFrequency>,
     ) -> Result<(), StabilityError> {
         let alpha = self.linearize(sys)?;
-        let stack = MemStack::new(&mut self.buffer);
-        evd::evd_real(
-            self.companion.as_ref(),
-            self.s_re.as_mut(),
-            self.s_im.as_mut(),
-            None,
-            None,
-            Par::Seq,
-            stack,
-            Default::default(),
-        )
-        .map_err(|_| StabilityError::NoConvergence)?;
+        let m = 2 * self.n;
         out.clear();
-        let (re, im) = (self.s_re.column_vector(), self.s_im.column_vector());
-        out.extend(
-            (0..2 * self.n).map(|k| ComplexFrequency::from_lambda(alpha * re[k], alpha * im[k])),
-        );
+        self.lambdas.clear();
+        let companion = &self.companion;
+        if self.gyroscopic
+            && self
+                .gyro
+                .eigenvalues(&self.k_scaled, &self.c_scaled, &mut self.lambdas)
+        {
+            out.extend(
+                self.lambdas
+                    .iter()
+                    .map(|&(re, im)| ComplexFrequency::from_lambda(alpha * re, alpha * im)),
+            );
+        } else if m <= SMALL_EIG_MAX
+            && self
+                .small
+                .eigenvalues(m, |i, j| companion[(i, j)], &mut self.wr, &mut self.wi)
+        {
+            out.extend(
+                (0..m)
+                    .map(|k| ComplexFrequency::from_lambda(alpha * self.wr[k], alpha * self.wi[k])),
+            );
+        } else {
+            let stack = MemStack::new(&mut self.buffer);
+            evd::evd_real(
+                self.companion.as_ref(),
+                self.s_re.as_mut(),
+                self.s_im.as_mut(),
+                None,
+                None,
+                Par::Seq,
+                stack,
+                Default::default(),
+            )
+            .map_err(|_| StabilityError::NoConvergence)?;
+            let (re, im) = (self.s_re.column_vector(), self.s_im.column_vector());
+            out.extend((0..m).map(|k| ComplexFrequency::from_lambda(alpha * re[k], alpha * im[k])));
+        }
         sort_frequencies(out);
         Ok(())
     }

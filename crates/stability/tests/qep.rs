@@ -146,3 +146,52 @@ fn bad_arguments_are_errors() {
     let mut solver = QepSolver::new(5);
     assert!(solver.frequencies(&m.system(1.0)).is_err());
 }
+
+/// The 2N eigenvalues of the unscaled companion [[0, I], [−K, −C]] by faer's
+/// general eigensolver, as ω = −iλ.
+fn companion_reference(sys: &pipedyn_transform::TruncatedSystem) -> Vec<ComplexFrequency> {
+    let n = sys.order();
+    let a = Mat::from_fn(2 * n, 2 * n, |i, j| match (i < n, j < n) {
+        (true, true) => 0.0,
+        (true, false) => f64::from(u8::from(j - n == i)),
+        (false, true) => -sys.stiffness[(i - n, j)],
+        (false, false) => -sys.damping[(i - n, j - n)],
+    });
+    let mut w: Vec<ComplexFrequency> = a
+        .eigenvalues()
+        .unwrap()
+        .into_iter()
+        .map(|l| ComplexFrequency::new(l.im, -l.re))
+        .collect();
+    pipedyn_stability::sort_frequencies(&mut w);
+    w
+}
+
+#[test]
+fn structured_solver_matches_the_general_companion_solver() {
+    // The N × N square-reduced (Hamiltonian) solver against faer's dense
+    // 2N × 2N eigensolver, away from eigenvalue collisions where both are
+    // accurate to ~1e-12 of the spectral scale.
+    for (r1, r2) in [(0.01, 0.01), (0.5, 0.5), (0.99, 0.3), (0.0, 1.0)] {
+        for n in [4, 10, 16, 30] {
+            let m = model(r1, r2, n, paper_like());
+            let mut solver = QepSolver::new(n);
+            for g in [0.0, 2.5, 4.0, 6.0, 7.7, 9.9, 12.5, 14.7] {
+                let sys = m.system(g);
+                let ours = solver.frequencies(&sys).unwrap();
+                let reference = companion_reference(&sys);
+                let scale = reference.iter().fold(1.0_f64, |s, w| s.max(w.abs()));
+                for w in &ours {
+                    let d = reference
+                        .iter()
+                        .map(|v| (v.re - w.re).hypot(v.im - w.im))
+                        .fold(f64::INFINITY, f64::min);
+                    assert!(
+                        d < 1e-9 * scale,
+                        "r=({r1},{r2}) N={n} Γ={g}: {w:?} is {d:e} from the reference"
+                    );
+                }
+            }
+        }
+    }
+}

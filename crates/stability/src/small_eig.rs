@@ -1,0 +1,338 @@
+//! Eigenvalues of small dense real matrices, without eigenvectors.
+//!
+//! Householder reduction to Hessenberg form (EISPACK `orthes`) followed by
+//! the Francis double-shift QR iteration restricted to the active block
+//! (EISPACK `hqr`; Wilkinson & Reinsch, *Handbook for Automatic
+//! Computation* II, 1971). For the 2N × 2N companion matrices of N_W ≤ 20
+//! this is several times faster than faer's general eigensolver, whose cost
+//! at that size is dominated by per-reflector overhead (see
+//! docs/benchmarks.md). Larger matrices, and any case where the iteration
+//! does not converge, go to faer.
+
+/// Largest order handled here; above it faer's blocked algorithms win.
+pub const SMALL_EIG_MAX: usize = 48;
+
+/// Reusable workspace for [`SmallEigen::eigenvalues`].
+#[derive(Clone, Debug, Default)]
+pub struct SmallEigen {
+    a: Vec<f64>,
+    ort: Vec<f64>,
+}
+
+impl SmallEigen {
+    /// Eigenvalues of the n × n matrix given column by column through
+    /// `entry(i, j)`, written to `wr`, `wi` (real and imaginary parts, in no
+    /// particular order). Returns `false` if the QR iteration did not
+    /// converge, leaving `wr`, `wi` unspecified.
+    pub fn eigenvalues(
+        &mut self,
+        n: usize,
+        entry: impl Fn(usize, usize) -> f64,
+        wr: &mut [f64],
+        wi: &mut [f64],
+    ) -> bool {
+        self.a.clear();
+        self.a.resize(n * n, 0.0);
+        self.ort.clear();
+        self.ort.resize(n, 0.0);
+        for i in 0..n {
+            for j in 0..n {
+                self.a[i * n + j] = entry(i, j);
+            }
+        }
+        orthes(n, &mut self.a, &mut self.ort);
+        hqr(n, &mut self.a, wr, wi)
+    }
+}
+
+/// Eigenvalues of an upper Hessenberg matrix (row-major, overwritten).
+/// Returns `false` on non-convergence.
+pub fn hessenberg_eigenvalues(n: usize, a: &mut [f64], wr: &mut [f64], wi: &mut [f64]) -> bool {
+    hqr(n, a, wr, wi)
+}
+
+/// Householder similarity reduction to upper Hessenberg form, in place
+/// (row-major `a`).
+fn orthes(n: usize, a: &mut [f64], ort: &mut [f64]) {
+    if n < 3 {
+        return;
+    }
+    for m in 1..n - 1 {
+        let mut scale = 0.0;
+        for i in m..n {
+            scale += a[i * n + m - 1].abs();
+        }
+        if scale == 0.0 {
+            continue;
+        }
+        let mut h = 0.0;
+        for i in (m..n).rev() {
+            ort[i] = a[i * n + m - 1] / scale;
+            h += ort[i] * ort[i];
+        }
+        let g = if ort[m] > 0.0 { -h.sqrt() } else { h.sqrt() };
+        h -= ort[m] * g;
+        ort[m] -= g;
+        // (I − u uᵀ/h) A on columns m.., then A (I − u uᵀ/h) on all rows.
+        for j in m..n {
+            let mut f = 0.0;
+            for i in m..n {
+                f += ort[i] * a[i * n + j];
+            }
+            f /= h;
+            for i in m..n {
+                a[i * n + j] -= f * ort[i];
+            }
+        }
+        for i in 0..n {
+            let row = &mut a[i * n..(i + 1) * n];
+            let mut f = 0.0;
+            for j in m..n {
+                f += ort[j] * row[j];
+            }
+            f /= h;
+            for j in m..n {
+                row[j] -= f * ort[j];
+            }
+        }
+        a[m * n + m - 1] = scale * g;
+        for i in m + 1..n {
+            a[i * n + m - 1] = 0.0;
+        }
+    }
+}
+
+/// Francis double-shift QR on an upper Hessenberg matrix (row-major),
+/// eigenvalues only. Returns `false` on non-convergence.
+fn hqr(n: usize, a: &mut [f64], wr: &mut [f64], wi: &mut [f64]) -> bool {
+    let at = |i: usize, j: usize| i * n + j;
+    let mut anorm = 0.0;
+    for i in 0..n {
+        for j in i.saturating_sub(1)..n {
+            anorm += a[at(i, j)].abs();
+        }
+    }
+    if n == 0 {
+        return true;
+    }
+    let mut nn = n as isize - 1;
+    let mut t = 0.0;
+    while nn >= 0 {
+        let mut its = 0;
+        loop {
+            let nu = nn as usize;
+            // Look for a single small subdiagonal element.
+            let mut l = nu;
+            while l >= 1 {
+                let mut s = a[at(l - 1, l - 1)].abs() + a[at(l, l)].abs();
+                if s == 0.0 {
+                    s = anorm;
+                }
+                if a[at(l, l - 1)].abs() + s == s {
+                    a[at(l, l - 1)] = 0.0;
+                    break;
+                }
+                l -= 1;
+            }
+            let mut x = a[at(nu, nu)];
+            if l == nu {
+                wr[nu] = x + t;
+                wi[nu] = 0.0;
+                nn -= 1;
+                break;
+            }
+            let mut y = a[at(nu - 1, nu - 1)];
+            let mut w = a[at(nu, nu - 1)] * a[at(nu - 1, nu)];
+            if l == nu - 1 {
+                let p = 0.5 * (y - x);
+                let q = p * p + w;
+                let mut z = q.abs().sqrt();
+                x += t;
+                if q >= 0.0 {
+                    z = p + z.copysign(p);
+                    wr[nu - 1] = x + z;
+                    wr[nu] = if z != 0.0 { x - w / z } else { x + z };
+                    wi[nu - 1] = 0.0;
+                    wi[nu] = 0.0;
+                } else {
+                    wr[nu - 1] = x + p;
+                    wr[nu] = x + p;
+                    wi[nu - 1] = -z;
+                    wi[nu] = z;
+                }
+                nn -= 2;
+                break;
+            }
+            if its == 60 {
+                return false;
+            }
+            if its == 10 || its == 20 || its == 40 {
+                // Exceptional shift.
+                t += x;
+                for i in 0..=nu {
+                    a[at(i, i)] -= x;
+                }
+                let s = a[at(nu, nu - 1)].abs() + a[at(nu - 1, nu - 2)].abs();
+                x = 0.75 * s;
+                y = x;
+                w = -0.4375 * s * s;
+            }
+            its += 1;
+            // Look for two consecutive small subdiagonal elements.
+            let mut m = nu - 2;
+            let (mut p, mut q, mut r);
+            loop {
+                let z = a[at(m, m)];
+                let rr = x - z;
+                let ss = y - z;
+                p = (rr * ss - w) / a[at(m + 1, m)] + a[at(m, m + 1)];
+                q = a[at(m + 1, m + 1)] - z - rr - ss;
+                r = a[at(m + 2, m + 1)];
+                let s = p.abs() + q.abs() + r.abs();
+                p /= s;
+                q /= s;
+                r /= s;
+                if m == l {
+                    break;
+                }
+                let u = a[at(m, m - 1)].abs() * (q.abs() + r.abs());
+                let v = p.abs() * (a[at(m - 1, m - 1)].abs() + z.abs() + a[at(m + 1, m + 1)].abs());
+                if u + v == v {
+                    break;
+                }
+                m -= 1;
+            }
+            for i in m + 2..=nu {
+                a[at(i, i - 2)] = 0.0;
+                if i != m + 2 {
+                    a[at(i, i - 3)] = 0.0;
+                }
+            }
+            // Double QR step on rows l..=nu and columns m..=nu.
+            let mut k = m;
+            while k < nu {
+                if k != m {
+                    p = a[at(k, k - 1)];
+                    q = a[at(k + 1, k - 1)];
+                    r = if k != nu - 1 {
+                        a[at(k + 2, k - 1)]
+                    } else {
+                        0.0
+                    };
+                    x = p.abs() + q.abs() + r.abs();
+                    if x != 0.0 {
+                        p /= x;
+                        q /= x;
+                        r /= x;
+                    }
+                }
+                let s = (p * p + q * q + r * r).sqrt().copysign(p);
+                if s != 0.0 {
+                    if k == m {
+                        if l != m {
+                            a[at(k, k - 1)] = -a[at(k, k - 1)];
+                        }
+                    } else {
+                        a[at(k, k - 1)] = -s * x;
+                    }
+                    p += s;
+                    x = p / s;
+                    y = q / s;
+                    let z = r / s;
+                    q /= p;
+                    r /= p;
+                    for j in k..=nu {
+                        let mut pp = a[at(k, j)] + q * a[at(k + 1, j)];
+                        if k != nu - 1 {
+                            pp += r * a[at(k + 2, j)];
+                            a[at(k + 2, j)] -= pp * z;
+                        }
+                        a[at(k + 1, j)] -= pp * y;
+                        a[at(k, j)] -= pp * x;
+                    }
+                    let mmin = if nu < k + 3 { nu } else { k + 3 };
+                    for i in l..=mmin {
+                        let mut pp = x * a[at(i, k)] + y * a[at(i, k + 1)];
+                        if k != nu - 1 {
+                            pp += z * a[at(i, k + 2)];
+                            a[at(i, k + 2)] -= pp * r;
+                        }
+                        a[at(i, k + 1)] -= pp * q;
+                        a[at(i, k)] -= pp;
+                    }
+                }
+                k += 1;
+            }
+            if l >= nu - 1 {
+                break;
+            }
+        }
+    }
+    true
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use faer::Mat;
+
+    fn lcg(state: &mut u64) -> f64 {
+        *state = state
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (*state >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+    }
+
+    fn sorted(mut v: Vec<(f64, f64)>) -> Vec<(f64, f64)> {
+        v.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
+        v
+    }
+
+    #[test]
+    fn matches_faer_on_random_matrices() {
+        let mut seed = 7;
+        let mut solver = SmallEigen::default();
+        for n in [1, 2, 3, 5, 8, 13, 20, 33, 48] {
+            for _ in 0..20 {
+                let m = Mat::from_fn(n, n, |_, _| lcg(&mut seed));
+                let (mut wr, mut wi) = (vec![0.0; n], vec![0.0; n]);
+                assert!(solver.eigenvalues(n, |i, j| m[(i, j)], &mut wr, &mut wi));
+                let ours = sorted(wr.into_iter().zip(wi).collect());
+                let theirs = sorted(
+                    m.eigenvalues()
+                        .unwrap()
+                        .into_iter()
+                        .map(|c| (c.re, c.im))
+                        .collect(),
+                );
+                // Pair each of ours with the nearest of faer's.
+                for (a, b) in &ours {
+                    let d = theirs
+                        .iter()
+                        .map(|(c, e)| (a - c).hypot(b - e))
+                        .fold(f64::INFINITY, f64::min);
+                    assert!(d < 1e-10 * (n as f64), "n={n}: {a}+{b}i off by {d:e}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn exact_spectra() {
+        let mut solver = SmallEigen::default();
+        // Rotation generator: ±i; diagonal: itself; Jordan-like companion of (x−1)²(x+2).
+        let (mut wr, mut wi) = (vec![0.0; 2], vec![0.0; 2]);
+        assert!(solver.eigenvalues(2, |i, j| [[0.0, -1.0], [1.0, 0.0]][i][j], &mut wr, &mut wi));
+        let mut got: Vec<_> = wi.iter().map(|v| v.abs()).collect();
+        got.sort_by(f64::total_cmp);
+        assert!(wr.iter().all(|v| v.abs() < 1e-15) && (got[0] - 1.0).abs() < 1e-15);
+        let (mut wr, mut wi) = (vec![0.0; 3], vec![0.0; 3]);
+        let c = [[0.0, 0.0, -2.0], [1.0, 0.0, 3.0], [0.0, 1.0, 0.0]];
+        assert!(solver.eigenvalues(3, |i, j| c[i][j], &mut wr, &mut wi));
+        let mut re = wr.clone();
+        re.sort_by(f64::total_cmp);
+        assert!(
+            (re[0] + 2.0).abs() < 1e-12 && (re[1] - 1.0).abs() < 1e-7 && (re[2] - 1.0).abs() < 1e-7
+        );
+    }
+}
