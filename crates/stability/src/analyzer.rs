@@ -90,7 +90,9 @@ impl<'a> StabilityAnalyzer<'a> {
     /// Patterns are sampled every `coarse_step`; each interval whose ends
     /// differ is bisected, both halves recursively, until narrower than
     /// `resolution`, so several changes inside one coarse step (D → S → F,
-    /// say) are each found.
+    /// say) are each found. A pattern that lasts less than `resolution` is
+    /// below what the search resolves: its two changes are reported as one
+    /// (A → B → C becomes A → C, and A → B → A disappears).
     pub fn events(
         &mut self,
         gamma_max: f64,
@@ -131,7 +133,7 @@ impl<'a> StabilityAnalyzer<'a> {
             a = b;
             pa = pb;
         }
-        Ok(changes)
+        Ok(merge_narrow(changes, options.resolution))
     }
 
     #[allow(clippy::too_many_arguments)]
@@ -163,6 +165,24 @@ impl<'a> StabilityAnalyzer<'a> {
         }
         Ok(())
     }
+}
+
+/// Collapses consecutive changes closer than `width`: A → B, B → C becomes
+/// A → C at the first location; A → B, B → A vanishes.
+fn merge_narrow(changes: Vec<PatternChange>, width: f64) -> Vec<PatternChange> {
+    let mut out: Vec<PatternChange> = Vec::with_capacity(changes.len());
+    for c in changes {
+        match out.last_mut() {
+            Some(prev) if c.gamma_l - prev.gamma_l < width => {
+                prev.to = c.to;
+                if prev.to == prev.from {
+                    out.pop();
+                }
+            }
+            _ => out.push(c),
+        }
+    }
+    out
 }
 
 fn check_gamma(field: &str, g: f64) -> Result<(), StabilityError> {

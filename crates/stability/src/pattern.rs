@@ -115,19 +115,51 @@ pub fn orders(freqs: &[ComplexFrequency]) -> Vec<OrderFrequency> {
             omega: ComplexFrequency::new(0.0, im.min(0.0)),
         });
     }
-    let mut pending_flutter = false;
+    // Off-axis roots: singles on the real axis (S) and conjugate pairs
+    // a ± ib (F f). Pair each flutter root with its nearest conjugate, so
+    // that a stable root whose Re ω happens to equal a (a crossing in Re,
+    // not a change of stability) cannot split the pair.
+    let mut units: Vec<(f64, Slot, ComplexFrequency, Option<ComplexFrequency>)> = Vec::new();
+    let mut flutter: Vec<ComplexFrequency> = Vec::new();
     for w in freqs.iter().filter(|w| w.re > tol) {
-        let slot = if w.im.abs() <= tol {
-            pending_flutter = false;
-            Slot::Stable
-        } else if pending_flutter {
-            pending_flutter = false;
-            Slot::FlutterPartner
+        if w.im.abs() <= tol {
+            units.push((w.re, Slot::Stable, *w, None));
         } else {
-            pending_flutter = true;
-            Slot::Flutter
-        };
-        out.push(OrderFrequency { slot, omega: *w });
+            flutter.push(*w);
+        }
+    }
+    // `freqs` is sorted, so `flutter` is too; `remove` keeps it sorted.
+    while !flutter.is_empty() {
+        let first = flutter.remove(0);
+        let partner = flutter
+            .iter()
+            .enumerate()
+            .map(|(k, v)| (k, (v.re - first.re).hypot(v.im + first.im)))
+            .min_by(|a, b| a.1.total_cmp(&b.1))
+            .map(|(k, _)| k);
+        match partner {
+            Some(k) => {
+                let p = flutter.remove(k);
+                let (lo, hi) = if first.im <= p.im {
+                    (first, p)
+                } else {
+                    (p, first)
+                };
+                units.push((0.5 * (lo.re + hi.re), Slot::Flutter, lo, Some(hi)));
+            }
+            // An unpaired complex root (not gyroscopic): one flutter slot.
+            None => units.push((first.re, Slot::Flutter, first, None)),
+        }
+    }
+    units.sort_by(|a, b| a.0.total_cmp(&b.0));
+    for (_, slot, w, partner) in units {
+        out.push(OrderFrequency { slot, omega: w });
+        if let Some(p) = partner {
+            out.push(OrderFrequency {
+                slot: Slot::FlutterPartner,
+                omega: p,
+            });
+        }
     }
     out
 }
