@@ -162,6 +162,18 @@ impl QepSolver {
             }
         }
         self.gyroscopic = gyroscopic;
+        if gyroscopic {
+            // The structured solver works on the scaled K and C alone; the
+            // companion is filled only if it fails (see `fill_companion`).
+            return Ok(alpha);
+        }
+        self.fill_companion(k, c, sk, sc);
+        Ok(alpha)
+    }
+
+    /// The companion matrix [[0, I], [−K·sk, −C·sc]].
+    fn fill_companion(&mut self, k: &Mat<f64>, c: &Mat<f64>, sk: f64, sc: f64) {
+        let n = self.n;
         let a = &mut self.companion;
         for j in 0..n {
             for i in 0..n {
@@ -171,7 +183,6 @@ impl QepSolver {
                 a[(n + i, n + j)] = -c[(i, j)] * sc;
             }
         }
-        Ok(alpha)
     }
 
     /// All 2N complex frequencies, sorted by [`sort_frequencies`], written
@@ -185,7 +196,6 @@ impl QepSolver {
         let m = 2 * self.n;
         out.clear();
         self.lambdas.clear();
-        let companion = &self.companion;
         if self.gyroscopic
             && self
                 .gyro
@@ -196,7 +206,16 @@ impl QepSolver {
                     .iter()
                     .map(|&(re, im)| ComplexFrequency::from_lambda(alpha * re, alpha * im)),
             );
-        } else if m <= SMALL_EIG_MAX
+            sort_frequencies(out);
+            return Ok(());
+        }
+        if self.gyroscopic {
+            // The structured QR did not converge: fall back to the companion.
+            let (k, c) = (self.k_scaled.clone(), self.c_scaled.clone());
+            self.fill_companion(&k, &c, 1.0, 1.0);
+        }
+        let companion = &self.companion;
+        if m <= SMALL_EIG_MAX
             && self
                 .small
                 .eigenvalues(m, |i, j| companion[(i, j)], &mut self.wr, &mut self.wi)
@@ -239,6 +258,10 @@ impl QepSolver {
     /// the same order as [`Self::frequencies`].
     pub fn modes(&mut self, sys: &TruncatedSystem) -> Result<Vec<QepMode>, StabilityError> {
         let alpha = self.linearize(sys)?;
+        if self.gyroscopic {
+            let (k, c) = (self.k_scaled.clone(), self.c_scaled.clone());
+            self.fill_companion(&k, &c, 1.0, 1.0);
+        }
         let eig = self
             .companion
             .eigen()

@@ -95,19 +95,28 @@ fn spectrum_is_hamiltonian_and_sorted() {
 
 #[test]
 fn non_identity_mass_is_honoured() {
-    // M = 4I halves every frequency.
-    let m = model(0.5, 0.5, 6, paper_like());
-    let mut sys = m.system(3.0);
-    let mut solver = QepSolver::new(6);
-    let base = solver.frequencies(&sys).unwrap();
-    sys.mass = Mat::from_fn(6, 6, |i, j| if i == j { 4.0 } else { 0.0 });
-    sys.damping = &sys.damping * faer::Scale(2.0);
-    let scaled = solver.frequencies(&sys).unwrap();
-    for (a, b) in base.iter().zip(&scaled) {
-        assert!(
-            (a.re - 2.0 * b.re).abs() < 1e-9 * a.abs().max(1.0),
-            "{a:?} {b:?}"
-        );
+    // M = 4I (and C doubled) halves every frequency. A non-identity mass
+    // takes the general companion path: the small dense QR for 2N ≤ 48,
+    // faer above.
+    for n in [6, 30] {
+        let m = model(0.5, 0.5, n, paper_like());
+        let mut sys = m.system(3.0);
+        let mut solver = QepSolver::new(n);
+        let base = solver.frequencies(&sys).unwrap();
+        sys.mass = Mat::from_fn(n, n, |i, j| if i == j { 4.0 } else { 0.0 });
+        sys.damping = &sys.damping * faer::Scale(2.0);
+        let scaled = solver.frequencies(&sys).unwrap();
+        let scale = base.iter().fold(1.0_f64, |s, w| s.max(w.abs()));
+        for (a, b) in base.iter().zip(&scaled) {
+            assert!(
+                (a.re - 2.0 * b.re).abs() < 1e-9 * scale,
+                "N={n}: {a:?} {b:?}"
+            );
+            assert!(
+                (a.im - 2.0 * b.im).abs() < 1e-9 * scale,
+                "N={n}: {a:?} {b:?}"
+            );
+        }
     }
 }
 
