@@ -389,11 +389,7 @@ impl Table1 {
 
     /// Entries outside tolerance.
     pub fn failures(&self) -> usize {
-        self.rows
-            .iter()
-            .flat_map(|r| &r.cells)
-            .filter(|c| !c.within)
-            .count()
+        failures(self.rows.iter().flat_map(|r| &r.cells))
     }
 
     /// Largest |deviation|.
@@ -403,15 +399,13 @@ impl Table1 {
 
     /// Markdown, one column group (computed, paper, Δ) per ε_g.
     pub fn to_markdown(&self) -> String {
-        let mut s = String::from(
-            "### Table 1: first-order critical velocity Γ_l,cr (N_W = 10), tolerance ±0.005\n\n| BC | λ1 | λ2 |",
+        let groups: Vec<String> = self.eps_g.iter().map(|e| format!("ε_g={e}")).collect();
+        let mut s = table_header(
+            "Table 1: first-order critical velocity Γ_l,cr (N_W = 10), tolerance ±0.005",
+            &["BC", "λ1", "λ2"],
+            &groups,
+            "Δ",
         );
-        for e in &self.eps_g {
-            let _ = write!(s, " ε_g={e} | paper | Δ |");
-        }
-        s.push_str("\n|---|---|---|");
-        s.push_str(&"---:|---:|---:|".repeat(self.eps_g.len()));
-        s.push('\n');
         for r in &self.rows {
             let _ = write!(
                 s,
@@ -424,7 +418,7 @@ impl Table1 {
                     " {} | {} | {}{} |",
                     fmt_opt(c.computed, 3),
                     fmt_opt(c.paper, 3),
-                    fmt_dev(c.deviation, 3),
+                    fmt_dev(c.deviation, 4),
                     if c.within { "" } else { " ✗" }
                 );
             }
@@ -520,6 +514,27 @@ pub fn align_markdown(md: &str) -> String {
 
 fn csv_opt(v: Option<f64>) -> String {
     v.map_or_else(String::new, |v| format!("{v}"))
+}
+
+fn failures<'a>(cells: impl Iterator<Item = &'a Cell>) -> usize {
+    cells.filter(|c| !c.within).count()
+}
+
+/// The title and header rows of a comparison table: the key columns, then
+/// (value, paper, Δ) per column group.
+fn table_header(title: &str, keys: &[&str], groups: &[String], delta: &str) -> String {
+    let mut s = format!("### {title}\n\n|");
+    for k in keys {
+        let _ = write!(s, " {k} |");
+    }
+    for g in groups {
+        let _ = write!(s, " {g} | paper | {delta} |");
+    }
+    s.push_str("\n|");
+    s.push_str(&"---|".repeat(keys.len()));
+    s.push_str(&"---:|---:|---:|".repeat(groups.len()));
+    s.push('\n');
+    s
 }
 
 fn worst<'a>(cells: impl Iterator<Item = &'a Cell>, f: impl Fn(&Cell) -> Option<f64>) -> f64 {
@@ -628,11 +643,7 @@ impl Table2 {
 
     /// Entries outside tolerance.
     pub fn failures(&self) -> usize {
-        self.rows
-            .iter()
-            .flat_map(|r| &r.cells)
-            .filter(|c| !c.within)
-            .count()
+        failures(self.rows.iter().flat_map(|r| &r.cells))
     }
 
     /// Largest |relative deviation|.
@@ -645,15 +656,13 @@ impl Table2 {
 
     /// Markdown, one column group (computed, paper, Δ%) per N_W.
     pub fn to_markdown(&self) -> String {
-        let mut s = String::from(
-            "### Table 2: Re ω of the first four orders at Γ_l = 4, tolerance 0.05 %\n\n| order | BC | ε_g |",
+        let groups: Vec<String> = self.modes.iter().map(|n| format!("N_W={n}")).collect();
+        let mut s = table_header(
+            "Table 2: Re ω of the first four orders at Γ_l = 4, tolerance 0.05 %",
+            &["order", "BC", "ε_g"],
+            &groups,
+            "Δ%",
         );
-        for n in &self.modes {
-            let _ = write!(s, " N_W={n} | paper | Δ% |");
-        }
-        s.push_str("\n|---:|---|---:|");
-        s.push_str(&"---:|---:|---:|".repeat(self.modes.len()));
-        s.push('\n');
         for r in &self.rows {
             let _ = write!(s, "| {} | {} | {} |", r.order, r.bc, r.eps_g);
             for c in &r.cells {
@@ -805,11 +814,7 @@ impl Table5 {
     /// Entries outside tolerance (including an event where the paper has
     /// "-", or none where it has a value).
     pub fn failures(&self) -> usize {
-        self.rows
-            .iter()
-            .flat_map(|r| &r.cells)
-            .filter(|c| !c.within)
-            .count()
+        failures(self.rows.iter().flat_map(|r| &r.cells))
     }
 
     /// Largest |deviation|.
@@ -819,15 +824,13 @@ impl Table5 {
 
     /// Markdown, one column group (computed, paper, Δ) per r1.
     pub fn to_markdown(&self) -> String {
-        let mut s = String::from(
-            "### Table 5: Γ_l at stability events (ε_g = 0.5, N_W = 10, Γ_l ≤ 15), tolerance ±0.015\n\n| r2 | event |",
+        let groups: Vec<String> = self.r1.iter().map(|a| format!("r1={a}")).collect();
+        let mut s = table_header(
+            "Table 5: Γ_l at stability events (ε_g = 0.5, N_W = 10, Γ_l ≤ 15), tolerance ±0.015",
+            &["r2", "event"],
+            &groups,
+            "Δ",
         );
-        for a in &self.r1 {
-            let _ = write!(s, " r1={a} | paper | Δ |");
-        }
-        s.push_str("\n|---:|---|");
-        s.push_str(&"---:|---:|---:|".repeat(self.r1.len()));
-        s.push('\n');
         for r in &self.rows {
             let mark = if r.compared_with != r.event {
                 "†"
@@ -844,7 +847,7 @@ impl Table5 {
                     s,
                     " {} | {paper} | {}{} |",
                     fmt_opt(c.computed, 2),
-                    fmt_dev(c.deviation, 3),
+                    fmt_dev(c.deviation, 4),
                     if c.within { "" } else { " ✗" }
                 );
             }

@@ -25,18 +25,7 @@ pub fn sweep(
     k: usize,
 ) -> Vec<Result<SweepPoint, StabilityError>> {
     grid.par_iter()
-        .map_init(
-            || StabilityAnalyzer::new(model),
-            |an, &g| {
-                an.orders(g).map(|mut o| {
-                    o.truncate(k);
-                    SweepPoint {
-                        gamma_l: g,
-                        orders: o,
-                    }
-                })
-            },
-        )
+        .map_init(|| StabilityAnalyzer::new(model), |an, &g| point(an, g, k))
         .collect()
 }
 
@@ -47,17 +36,18 @@ pub fn sweep_serial(
     k: usize,
 ) -> Vec<Result<SweepPoint, StabilityError>> {
     let mut an = StabilityAnalyzer::new(model);
-    grid.iter()
-        .map(|&g| {
-            an.orders(g).map(|mut o| {
-                o.truncate(k);
-                SweepPoint {
-                    gamma_l: g,
-                    orders: o,
-                }
-            })
-        })
-        .collect()
+    grid.iter().map(|&g| point(&mut an, g, k)).collect()
+}
+
+fn point(
+    an: &mut StabilityAnalyzer<'_>,
+    gamma_l: f64,
+    k: usize,
+) -> Result<SweepPoint, StabilityError> {
+    an.orders(gamma_l).map(|mut orders| {
+        orders.truncate(k);
+        SweepPoint { gamma_l, orders }
+    })
 }
 
 /// `count` evenly spaced points from `start` to `end` inclusive.
