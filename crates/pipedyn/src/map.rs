@@ -108,7 +108,7 @@ pub fn parse_values(text: &str, max: usize) -> Result<Vec<f64>, RangeError> {
         let intervals = (b - a) / step;
         let whole = (intervals + 1e-9).floor();
         let count = whole + 1.0;
-        if !(count <= max as f64) {
+        if count.is_nan() || count > max as f64 {
             return Err(RangeError::TooMany {
                 text: text.to_string(),
                 count: if count.is_finite() && count < usize::MAX as f64 {

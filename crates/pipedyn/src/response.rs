@@ -308,23 +308,26 @@ fn solve(a: &[Vec<Cx>], b: &[Cx]) -> Option<Vec<Cx>> {
     let mut b = b.to_vec();
     for col in 0..m {
         let piv = (col..m).max_by(|&i, &j| a[i][col].abs().total_cmp(&a[j][col].abs()))?;
-        if !(a[piv][col].abs() > 0.0) {
+        let pivot = a[piv][col].abs();
+        if pivot == 0.0 || pivot.is_nan() {
             return None;
         }
         a.swap(col, piv);
         b.swap(col, piv);
-        let p = a[col][col];
-        for row in col + 1..m {
-            let f = a[row][col].div(p);
+        let (upper, lower) = a.split_at_mut(col + 1);
+        let prow = &upper[col];
+        let p = prow[col];
+        for (offset, row) in lower.iter_mut().enumerate() {
+            let f = row[col].div(p);
             if f == Cx::ZERO {
                 continue;
             }
-            for k in col..m {
-                let t = a[col][k];
-                a[row][k] = a[row][k] - f * t;
+            for (r, &t) in row[col..].iter_mut().zip(&prow[col..]) {
+                *r = *r - f * t;
             }
             let t = b[col];
-            b[row] = b[row] - f * t;
+            let target = col + 1 + offset;
+            b[target] = b[target] - f * t;
         }
     }
     let mut x = vec![Cx::ZERO; m];

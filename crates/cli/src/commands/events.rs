@@ -1,0 +1,125 @@
+//! `pipedyn events`: every change of the slot pattern up to Γ_max.
+
+use clap::Args;
+use pipedyn::stability::{EventOptions, StabilityAnalyzer, StabilityEvent, label_events};
+use pipedyn::transform::TruncatedModel;
+use serde_json::{Value, json};
+
+use crate::common::{
+    CaseArgs, CliError, EXIT_OK, Table, Units, case_header, case_json, fmt, fmt_opt, order_count,
+    positive, print_json,
+};
+
+/// Every slot-pattern change of the lowest orders on [0, Γ_max].
+#[derive(Args, Debug)]
+#[command(
+    allow_negative_numbers = true,
+    long_about = "Every change of the slot pattern of the lowest orders on [0, --gamma-max] \
+(model.md §8: S stable, D divergence, F f coupled-mode flutter), e.g. SSSS → DSSS, located to \
+--resolution, with the paper's labels (Table 5: V_cr1, V_cr1s, V_12, V_12d, V_23, V_12a, V_34; \
+none where the paper has no name) and U_l in m/s. A change and its reversal inside one \
+--step are not seen."
+)]
+pub struct EventsArgs {
+    /// Upper end of the search in Γ_l (–), finite, > 0 [default: solver.gamma_max of the case,
+    /// 30; the paper's Table 5 uses 15]
+    #[arg(long = "gamma-max", value_name = "G", value_parser = positive)]
+    gamma_max: Option<f64>,
+
+    /// Number of lowest orders whose pattern is tracked [default: solver.orders, 4]
+    #[arg(long, value_name = "K", value_parser = order_count)]
+    orders: Option<usize>,
+
+    /// Coarse sampling step in Γ_l (–) before bisection
+    #[arg(long, value_name = "S", default_value = "0.05", value_parser = positive)]
+    step: f64,
+
+    /// Width in Γ_l (–) to which each change is bracketed
+    #[arg(long, value_name = "R", default_value = "2e-5", value_parser = positive)]
+    resolution: f64,
+
+    #[command(flatten)]
+    case: CaseArgs,
+}
+
+/// Finds and labels the events of `model` on [0, gamma_max].
+pub fn find_events(
+    model: &TruncatedModel,
+    gamma_max: f64,
+    orders: usize,
+    step: f64,
+    resolution: f64,
+) -> Result<Vec<StabilityEvent>, CliError> {
+    let options = EventOptions {
+        orders,
+        coarse_step: step,
+        resolution,
+    };
+    let changes = StabilityAnalyzer::new(model).events(gamma_max, &options)?;
+    Ok(label_events(&changes))
+}
+
+/// An event as JSON: `label` is the first label (or null), `labels` all.
+pub fn event_json(e: &StabilityEvent, units: &Units) -> Value {
+    let labels: Vec<&str> = e.labels.iter().map(|l| l.name()).collect();
+    json!({
+        "gamma_l": e.change.gamma_l,
+        "u_l_m_per_s": units.u_l(e.change.gamma_l),
+        "from": e.change.from.to_string(),
+        "to": e.change.to.to_string(),
+        "label": labels.first(),
+        "labels": labels,
+    })
+}
+
+/// Runs the subcommand.
+pub fn run(args: &EventsArgs) -> Result<u8, CliError> {
+    let loaded = args.case.load()?;
+    let gamma_max = args.gamma_max.unwrap_or(loaded.case.gamma_max());
+    let orders = args.orders.unwrap_or(loaded.case.orders());
+    if orders > loaded.case.modes_count() {
+        return Err(CliError::Input(format!(
+            "--orders = {orders} is out of range: must be an integer in [1, {}] (solver.modes)",
+            loaded.case.modes_count()
+        )));
+    }
+    let model = loaded.case.model()?;
+    let units = Units::of(&loaded.case);
+    let events = find_events(&model, gamma_max, orders, args.step, args.resolution)?;
+    if args.case.json {
+        print_json(&json!({
+            "command": "events",
+            "case": case_json(&loaded),
+            "gamma_max": gamma_max,
+            "orders": orders,
+            "events": events.iter().map(|e| event_json(e, &units)).collect::<Vec<_>>(),
+        }));
+        return Ok(EXIT_OK);
+    }
+    print!("{}", case_header(&loaded));
+    println!(
+        "\nSlot-pattern changes of the lowest {orders} orders on Γ_l ∈ [0, {gamma_max}] \
+(S stable, D divergence, F f flutter pair):"
+    );
+    let mut t = Table::new(&["Γ_l (–)", "U_l (m/s)", "from", "to", "label"]).left(4);
+    for e in &events {
+        let labels: Vec<&str> = e.labels.iter().map(|l| l.name()).collect();
+        t.row(vec![
+            fmt(e.change.gamma_l, 4),
+            fmt_opt(units.u_l(e.change.gamma_l), 4),
+            e.change.from.to_string(),
+            e.change.to.to_string(),
+            if labels.is_empty() {
+                "–".into()
+            } else {
+                labels.join(", ")
+            },
+        ]);
+    }
+    if t.is_empty() {
+        println!("  none: the pattern does not change.");
+    } else {
+        print!("{}", t.render());
+    }
+    Ok(EXIT_OK)
+}

@@ -1,0 +1,170 @@
+//! `pipedyn frequencies`: the complex frequencies at one Γ_l.
+
+use clap::Args;
+use pipedyn::stability::{
+    CLASSIFY_RTOL, ComplexFrequency, OrderFrequency, Slot, StabilityAnalyzer, orders,
+    sort_frequencies,
+};
+use serde_json::{Value, json};
+
+use crate::common::{
+    CaseArgs, CliError, EXIT_OK, Table, Units, case_header, case_json, fmt, fmt_opt, non_negative,
+    print_json,
+};
+
+/// Complex frequencies ω at one Γ_l.
+#[derive(Args, Debug)]
+#[command(
+    allow_negative_numbers = true,
+    long_about = "Complex frequencies ω (–) of w̄ ∝ e^(iωτ) at one dimensionless liquid velocity \
+Γ_l: the eigenvalues with Re ω >= 0, ascending in Re ω, ties by Im ω (Im ω < 0 means growth). \
+Parts below the classification tolerance (1e-6 of the largest |ω|) are shown as 0. Also the \
+mode orders (slots S = stable, D = divergence, F f = coupled-mode flutter) of model.md §8, with \
+Re ω in Hz and Im ω in 1/s."
+)]
+pub struct FrequenciesArgs {
+    /// Dimensionless liquid velocity Γ_l (–), finite, >= 0 [default: 4, the paper's working
+    /// velocity]
+    #[arg(long = "gamma-l", value_name = "G", default_value = "4", value_parser = non_negative)]
+    gamma_l: f64,
+
+    #[command(flatten)]
+    case: CaseArgs,
+}
+
+/// Rounding noise of a spectrum: parts below this are zero.
+pub fn noise_level(freqs: &[ComplexFrequency]) -> f64 {
+    CLASSIFY_RTOL * freqs.iter().fold(1.0_f64, |m, w| m.max(w.abs()))
+}
+
+/// The eigenvalues with Re ω >= 0, noise snapped to 0, in the ordering
+/// rule (ascending Re, ties by Im).
+pub fn non_negative_half(freqs: &[ComplexFrequency]) -> Vec<ComplexFrequency> {
+    let tol = noise_level(freqs);
+    let snap = |v: f64| if v.abs() <= tol { 0.0 } else { v };
+    let mut out: Vec<ComplexFrequency> = freqs
+        .iter()
+        .map(|w| ComplexFrequency::new(snap(w.re), snap(w.im)))
+        .filter(|w| w.re >= 0.0)
+        .collect();
+    sort_frequencies(&mut out);
+    out
+}
+
+/// ω as JSON with its dimensional counterparts.
+pub fn omega_json(w: &ComplexFrequency, units: &Units) -> Value {
+    json!({
+        "re": w.re,
+        "im": w.im,
+        "re_hz": units.hz(w.re),
+        "im_per_s": units.per_s(w.im),
+    })
+}
+
+/// The representative ω of an order with the classification's zeros made
+/// exact: Im ω = 0 for a stable order, Re ω = 0 for a divergent one.
+pub fn clean(o: &OrderFrequency) -> ComplexFrequency {
+    match o.slot {
+        Slot::Stable => ComplexFrequency::new(o.omega.re, 0.0),
+        Slot::Divergent => ComplexFrequency::new(0.0, o.omega.im),
+        _ => o.omega,
+    }
+}
+
+/// One order as JSON.
+pub fn order_json(k: usize, o: &OrderFrequency, units: &Units) -> Value {
+    let w = clean(o);
+    json!({
+        "order": k + 1,
+        "slot": o.slot.code().to_string(),
+        "re": w.re,
+        "im": w.im,
+        "re_hz": units.hz(w.re),
+        "im_per_s": units.per_s(w.im),
+    })
+}
+
+/// Runs the subcommand.
+pub fn run(args: &FrequenciesArgs) -> Result<u8, CliError> {
+    let loaded = args.case.load()?;
+    let model = loaded.case.model()?;
+    let units = Units::of(&loaded.case);
+    let mut analyzer = StabilityAnalyzer::new(&model);
+    let all = analyzer.frequencies(args.gamma_l)?.to_vec();
+    let half = non_negative_half(&all);
+    let ords = orders(&all);
+    let k = loaded.case.orders().min(ords.len());
+    let pattern: String = ords.iter().take(k).map(|o| o.slot.code()).collect();
+    if args.case.json {
+        print_json(&json!({
+            "command": "frequencies",
+            "case": case_json(&loaded),
+            "gamma_l": args.gamma_l,
+            "u_l_m_per_s": units.u_l(args.gamma_l),
+            "omega": half.iter().map(|w| omega_json(w, &units)).collect::<Vec<_>>(),
+            "orders": ords.iter().enumerate().map(|(i, o)| order_json(i, o, &units)).collect::<Vec<_>>(),
+            "pattern": pattern,
+        }));
+        return Ok(EXIT_OK);
+    }
+    print!("{}", case_header(&loaded));
+    println!(
+        "\nΓ_l = {} (U_l = {} m/s); pattern of the lowest {k} orders: {pattern}\n",
+        args.gamma_l,
+        fmt_opt(units.u_l(args.gamma_l), 4)
+    );
+    println!("Mode orders (S stable, D divergence, F f flutter pair):");
+    let mut t = Table::new(&[
+        "order",
+        "slot",
+        "Re ω (–)",
+        "Im ω (–)",
+        "Re ω (Hz)",
+        "Im ω (1/s)",
+    ]);
+    for (i, o) in ords.iter().enumerate() {
+        let w = clean(o);
+        t.row(vec![
+            (i + 1).to_string(),
+            o.slot.code().to_string(),
+            fmt(w.re, 6),
+            fmt(w.im, 6),
+            fmt_opt(units.hz(w.re), 4),
+            fmt_opt(units.per_s(w.im), 4),
+        ]);
+    }
+    print!("{}", t.render());
+    println!("\nEigenvalues with Re ω >= 0 (ascending Re ω, ties by Im ω):");
+    let mut t = Table::new(&["#", "Re ω (–)", "Im ω (–)", "Re ω (Hz)", "Im ω (1/s)"]);
+    for (i, w) in half.iter().enumerate() {
+        t.row(vec![
+            (i + 1).to_string(),
+            fmt(w.re, 6),
+            fmt(w.im, 6),
+            fmt_opt(units.hz(w.re), 4),
+            fmt_opt(units.per_s(w.im), 4),
+        ]);
+    }
+    print!("{}", t.render());
+    Ok(EXIT_OK)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn half_spectrum_keeps_the_axis_and_sorts() {
+        let f = vec![
+            ComplexFrequency::new(-2.0, 0.0),
+            ComplexFrequency::new(-1e-15, 3.0),
+            ComplexFrequency::new(1e-15, -3.0),
+            ComplexFrequency::new(2.0, 1e-14),
+        ];
+        let h = non_negative_half(&f);
+        assert_eq!(h.len(), 3);
+        assert_eq!(h[0], ComplexFrequency::new(0.0, -3.0));
+        assert_eq!(h[1], ComplexFrequency::new(0.0, 3.0));
+        assert_eq!(h[2], ComplexFrequency::new(2.0, 0.0));
+    }
+}

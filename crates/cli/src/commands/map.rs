@@ -1,0 +1,301 @@
+//! `pipedyn map`: Γ_l,cr over a grid of two case parameters.
+
+use std::fmt::Write as _;
+use std::path::PathBuf;
+
+use clap::Args;
+use pipedyn::Case;
+use pipedyn::map::{Axis, CriticalMap, MAX_MAP_POINTS, critical_map_with, override_text};
+use serde_json::json;
+
+use crate::common::{
+    CaseArgs, CliError, EXIT_OK, Table, Units, case_header, case_json, check_out_file, csv_field,
+    csv_num, positive, print_json, progress, warn, write_atomic,
+};
+use crate::plot::{Cell, HeatMap, heat_map};
+
+/// Γ_l,cr over a two-parameter grid.
+#[derive(Args, Debug)]
+#[command(
+    allow_negative_numbers = true,
+    long_about = "The first divergence velocity Γ_l,cr (–) over a grid of two case parameters, \
+in parallel: each point is the case with --x and --y applied as --set overrides (any two case \
+keys, e.g. boundary.top.r × boundary.bottom.r, or fluid.eps_g × boundary.bottom.r). Axis \
+values: START:END:STEP (END included when on the grid), a single value, or a comma list; at \
+most 40000 grid points. Every axis value is checked against the case before the run (an \
+unknown key or a value out of range is bad input); a point that fails later is reported and \
+does not stop the others. \"none\": no divergence up to --gamma-max. The heat map is SVG."
+)]
+pub struct MapArgs {
+    /// x axis: KEY=VALUES, e.g. boundary.top.r=0:1:0.05
+    #[arg(long, value_name = "KEY=A:B:STEP", default_value = "boundary.top.r=0:1:0.1",
+          value_parser = axis)]
+    x: Axis,
+
+    /// y axis: KEY=VALUES, e.g. boundary.bottom.r=0:1:0.05 or fluid.eps_g=0,0.1,0.5,0.9
+    #[arg(long, value_name = "KEY=A:B:STEP", default_value = "boundary.bottom.r=0:1:0.1",
+          value_parser = axis)]
+    y: Axis,
+
+    /// Upper end of each search in Γ_l (–), finite, > 0 [default: solver.gamma_max of the case,
+    /// 30]
+    #[arg(long = "gamma-max", value_name = "G", value_parser = positive)]
+    gamma_max: Option<f64>,
+
+    /// Write the grid as CSV (one row per point) to FILE (atomically)
+    #[arg(long, value_name = "FILE")]
+    out: Option<PathBuf>,
+
+    /// Write the heat map to FILE.svg
+    #[arg(long, value_name = "FILE.svg")]
+    plot: Option<PathBuf>,
+
+    #[command(flatten)]
+    case: CaseArgs,
+}
+
+fn axis(s: &str) -> Result<Axis, String> {
+    Axis::parse(s).map_err(|e| e.to_string())
+}
+
+/// An axis title with unit for a case key.
+pub fn key_label(key: &str) -> String {
+    let known = match key {
+        "boundary.top.r" => "r1, rotational stiffness factor at the top (–)",
+        "boundary.bottom.r" => "r2, rotational stiffness factor at the bottom (–)",
+        "boundary.top.lambda" => "λ1 = k1 L/EI (–)",
+        "boundary.bottom.lambda" => "λ2 = k2 L/EI (–)",
+        "boundary.top.stiffness" => "k1, top spring (N·m/rad)",
+        "boundary.bottom.stiffness" => "k2, bottom spring (N·m/rad)",
+        "fluid.eps_g" => "ε_g, gas volume fraction (–)",
+        "fluid.rho_gas" => "ρ_g (kg/m³)",
+        "fluid.rho_liquid" => "ρ_l (kg/m³)",
+        "pipe.ei" => "EI (N·m²)",
+        "pipe.length" => "L (m)",
+        "pipe.mass_per_length" => "m, pipe mass per length (kg/m)",
+        "pipe.inner_diameter" => "D, inner diameter (m)",
+        "pipe.gravity" => "g (m/s²)",
+        "solver.modes" => "N_W, truncation order (–)",
+        _ => "",
+    };
+    if known.is_empty() {
+        key.to_string()
+    } else {
+        known.to_string()
+    }
+}
+
+/// The heat-map cells of a map.
+pub fn cells(map: &CriticalMap) -> Vec<Cell> {
+    map.points
+        .iter()
+        .map(|p| match &p.gamma_l_cr {
+            Ok(Some(g)) => Cell::Value(*g),
+            Ok(None) => Cell::Empty,
+            Err(_) => Cell::Failed,
+        })
+        .collect()
+}
+
+/// The short symbol of a case key (`r1`, `ε_g`, …), or the key.
+pub fn key_symbol(key: &str) -> String {
+    let label = key_label(key);
+    if label == key {
+        return label;
+    }
+    label.split([',', ' ']).next().unwrap_or(key).to_string()
+}
+
+/// `First divergence velocity Γ_l,cr over r1 × r2 (N_W = 10, Γ_l ≤ 30)`.
+pub fn map_title(map: &CriticalMap, case: &Case) -> String {
+    let mut context = Vec::new();
+    if let Some(e) = case.state().eps_g()
+        && map.x.key != "fluid.eps_g"
+        && map.y.key != "fluid.eps_g"
+    {
+        context.push(format!("ε_g = {e}"));
+    }
+    if map.x.key != "solver.modes" && map.y.key != "solver.modes" {
+        context.push(format!("N_W = {}", case.modes_count()));
+    }
+    context.push(format!("Γ_l ≤ {}", map.gamma_max));
+    format!(
+        "First divergence velocity Γ_l,cr over {} × {} ({})",
+        key_symbol(&map.x.key),
+        key_symbol(&map.y.key),
+        context.join(", ")
+    )
+}
+
+/// The heat map of a map.
+pub fn map_figure(map: &CriticalMap, title: &str) -> Result<String, CliError> {
+    let xl = key_label(&map.x.key);
+    let yl = key_label(&map.y.key);
+    let cells = cells(map);
+    let note = format!("no divergence up to Γ_l = {}", map.gamma_max);
+    heat_map(&HeatMap {
+        title,
+        x_label: &xl,
+        y_label: &yl,
+        value_label: "Γ_l,cr, first divergence velocity (–)",
+        empty_note: &note,
+        xs: &map.x.values,
+        ys: &map.y.values,
+        cells: &cells,
+    })
+    .map_err(CliError::Compute)
+}
+
+/// Computes a map with a progress bar; bad axes are input errors.
+pub fn compute(
+    case: &Case,
+    x: &Axis,
+    y: &Axis,
+    gamma_max: f64,
+    json: bool,
+) -> Result<CriticalMap, CliError> {
+    let count = x.len().saturating_mul(y.len());
+    let bar = progress(count.min(MAX_MAP_POINTS), json, "map");
+    let map = critical_map_with(case, x, y, gamma_max, || bar.inc(1))
+        .map_err(|e| CliError::Input(format!("--x/--y: {e}")));
+    bar.finish_and_clear();
+    map
+}
+
+fn u_cr(case: &Case, map: &CriticalMap, xv: f64, yv: f64, g: Option<f64>) -> Option<f64> {
+    let g = g?;
+    let variant = case
+        .with_overrides(&[
+            (map.x.key.clone(), override_text(xv)),
+            (map.y.key.clone(), override_text(yv)),
+        ])
+        .ok()?;
+    Units::of(&variant).u_l(g)
+}
+
+/// The map as CSV, one row per point.
+pub fn to_csv(case: &Case, map: &CriticalMap) -> String {
+    let mut s = format!(
+        "{},{},gamma_l_cr,u_l_cr_m_per_s,error\n",
+        csv_field(&map.x.key),
+        csv_field(&map.y.key)
+    );
+    for p in &map.points {
+        match &p.gamma_l_cr {
+            Ok(g) => {
+                let _ = writeln!(
+                    s,
+                    "{},{},{},{},",
+                    p.x,
+                    p.y,
+                    csv_num(*g),
+                    csv_num(u_cr(case, map, p.x, p.y, *g))
+                );
+            }
+            Err(e) => {
+                let _ = writeln!(s, "{},{},,,{}", p.x, p.y, csv_field(&e.to_string()));
+            }
+        }
+    }
+    s
+}
+
+/// Runs the subcommand.
+pub fn run(args: &MapArgs) -> Result<u8, CliError> {
+    let loaded = args.case.load()?;
+    let out = check_out_file("--out", &args.out, None)?;
+    let plot = check_out_file("--plot", &args.plot, Some("svg"))?;
+    let case = &loaded.case;
+    let gamma_max = args.gamma_max.unwrap_or(case.gamma_max());
+    let map = compute(case, &args.x, &args.y, gamma_max, args.case.json)?;
+    if map.failures() > 0 {
+        warn(&format!(
+            "{} of {} grid points failed (marked in the output)",
+            map.failures(),
+            map.points.len()
+        ));
+    }
+    let title = map_title(&map, case);
+    let svg = plot
+        .as_ref()
+        .map(|_| map_figure(&map, &title))
+        .transpose()?;
+    if let Some(f) = &out {
+        write_atomic(&f.0, to_csv(case, &map).as_bytes())?;
+    }
+    if let (Some(f), Some(svg)) = (&plot, &svg) {
+        write_atomic(&f.0, svg.as_bytes())?;
+    }
+    if args.case.json {
+        let grid: Vec<Vec<Option<f64>>> = (0..map.y.len())
+            .map(|iy| {
+                (0..map.x.len())
+                    .map(|ix| {
+                        map.get(ix, iy)
+                            .and_then(|p| p.gamma_l_cr.as_ref().ok().copied().flatten())
+                    })
+                    .collect()
+            })
+            .collect();
+        let points: Vec<_> = map
+            .points
+            .iter()
+            .map(|p| {
+                let g = p.gamma_l_cr.as_ref().ok().copied().flatten();
+                json!({
+                    "x": p.x,
+                    "y": p.y,
+                    "gamma_l_cr": g,
+                    "u_l_cr_m_per_s": u_cr(case, &map, p.x, p.y, g),
+                    "error": p.gamma_l_cr.as_ref().err().map(|e| e.to_string()),
+                })
+            })
+            .collect();
+        print_json(&json!({
+            "command": "map",
+            "case": case_json(&loaded),
+            "gamma_max": gamma_max,
+            "x": { "key": map.x.key, "values": map.x.values },
+            "y": { "key": map.y.key, "values": map.y.values },
+            "gamma_l_cr": grid,
+            "points": points,
+            "failed": map.failures(),
+            "files": {
+                "csv": out.as_ref().map(|f| f.0.display().to_string()),
+                "plot": plot.as_ref().map(|f| f.0.display().to_string()),
+            },
+        }));
+        return Ok(EXIT_OK);
+    }
+    print!("{}", case_header(&loaded));
+    println!(
+        "\nΓ_l,cr (–) on [0, {gamma_max}]; rows: {} (y), columns: {} (x); \"none\": no divergence; \"failed\": see below",
+        map.y.key, map.x.key
+    );
+    let mut headers = vec!["y \\ x".to_string()];
+    headers.extend(map.x.values.iter().map(|v| format!("{v}")));
+    let mut t = Table::new(&headers);
+    for (iy, yv) in map.y.values.iter().enumerate() {
+        let mut row = vec![format!("{yv}")];
+        for ix in 0..map.x.len() {
+            row.push(match map.get(ix, iy).map(|p| &p.gamma_l_cr) {
+                Some(Ok(Some(g))) => format!("{g:.4}"),
+                Some(Ok(None)) => "none".into(),
+                _ => "failed".into(),
+            });
+        }
+        t.row(row);
+    }
+    print!("{}", t.render());
+    for p in map.points.iter().filter(|p| p.gamma_l_cr.is_err()) {
+        if let Err(e) = &p.gamma_l_cr {
+            println!("  failed at x = {}, y = {}: {e}", p.x, p.y);
+        }
+    }
+    for (what, f) in [("CSV", &out), ("heat map", &plot)] {
+        if let Some(f) = f {
+            println!("wrote {what}: {}", f.0.display());
+        }
+    }
+    Ok(EXIT_OK)
+}

@@ -1,0 +1,11 @@
+//! One module per subcommand; each exposes its clap `Args` and `run`.
+
+pub mod convergence;
+pub mod critical;
+pub mod events;
+pub mod frequencies;
+pub mod map;
+pub mod modes;
+pub mod reproduce;
+pub mod response;
+pub mod sweep;

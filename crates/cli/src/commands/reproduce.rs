@@ -1,0 +1,409 @@
+//! `pipedyn reproduce`: the paper's Tables 1, 2 and 5 against the paper, and
+//! its Figures 3 and 5–14.
+
+use std::path::{Path, PathBuf};
+
+use clap::Args;
+use indicatif::ProgressBar;
+use pipedyn::Case;
+use pipedyn::map::Axis;
+use pipedyn::paper::{FIGURES, FigureSpec, Reproduction, TableId, reproduce};
+use pipedyn::stability::{StabilityAnalyzer, linspace};
+use rayon::prelude::*;
+use serde_json::json;
+
+use super::events::find_events;
+use super::{map, response, sweep};
+use crate::common::{
+    CliError, EXIT_OK, EXIT_TOLERANCE, Units, one_line, prepare_out_dir, print_json, progress,
+    to_json, write_atomic,
+};
+use crate::plot::{Panel, Series, Style, figure, order_color};
+
+/// Tables 1, 2 and 5 against the paper, plus the figures.
+#[derive(Args, Debug)]
+#[command(
+    long_about = "Reproduces the paper's Tables 1, 2 and 5 from the library (the paper's values \
+are built into the binary and used only for comparison) and prints, for every entry, the \
+computed value, the paper's value and the deviation. Tolerances: Table 1 ±0.005, Table 2 \
+0.05 % relative, Table 5 ±0.015 (a \"-\" must have no such event). Always uses the paper's \
+pipe (Table 3) with the settings of each table; it takes no case file.
+
+With --out DIR it writes to DIR (created if missing; files are written atomically):
+  tableN.md / tableN.csv / tableN.json  each table; reproduction.md, reproduction.json: all
+  fig03.svg         Figure 3: w(1/2, τ), τ ∈ [290, 300], Γ_l = 4, ε_g = 0.5 (SS, CC, λ = 100)
+  figNN.svg, .csv   Figures 5–9 and 11–14: Re ω, Im ω of the first four orders against Γ_l
+  fig07-argand.svg  Argand diagram of Figure 7's sweep
+  fig10.svg         Figure 10: Re ω against ε_g at Γ_l = 4, r1 = r2 = 0.3 and 0.5
+  map-r1-r2.svg, .csv  Γ_l,cr over r1 × r2 (ε_g = 0.5)
+Figures are SVG (this build has no bitmap backend, so no PNG).
+
+Exit code: 0 if every entry is within tolerance, 1 if any entry is outside it, 2 on bad input, \
+3 if a computation or a write fails."
+)]
+pub struct ReproduceArgs {
+    /// Which tables: 1, 2, 5 or all (comma list allowed, e.g. 1,5)
+    #[arg(long, value_name = "1|2|5|all", default_value = "all", value_delimiter = ',',
+          value_parser = table_id)]
+    table: Vec<Tables>,
+
+    /// Write the tables (Markdown, CSV, JSON) and the figures to DIR
+    #[arg(long, value_name = "DIR")]
+    out: Option<PathBuf>,
+
+    /// With --out: write the tables only, no figures
+    #[arg(long)]
+    no_figures: bool,
+
+    /// Print exactly one JSON object on stdout (nothing else) instead of the tables
+    #[arg(long)]
+    json: bool,
+}
+
+/// Parsed `--table` value.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Tables(Vec<TableId>);
+
+fn table_id(s: &str) -> Result<Tables, String> {
+    match s.trim() {
+        "all" => Ok(Tables(TableId::ALL.to_vec())),
+        t => TableId::parse(t)
+            .map(|id| Tables(vec![id]))
+            .ok_or_else(|| "must be 1, 2, 5 or all".to_string()),
+    }
+}
+
+fn table_name(id: TableId) -> &'static str {
+    match id {
+        TableId::One => "table1",
+        TableId::Two => "table2",
+        TableId::Five => "table5",
+    }
+}
+
+/// Γ_l grid of Figures 5–14.
+const FIGURE_GAMMA: (f64, f64, usize) = (0.0, 15.0, 1501);
+
+fn paper_error(e: impl std::fmt::Display) -> CliError {
+    CliError::Compute(one_line(&e.to_string()))
+}
+
+/// Writes one Figure 5–14 (and its CSV); returns the files written.
+fn frequency_figure(
+    spec: &FigureSpec,
+    dir: &Path,
+    bar: &ProgressBar,
+) -> Result<Vec<PathBuf>, CliError> {
+    let case = spec.case()?;
+    let model = case.model()?;
+    let units = Units::of(&case);
+    let (a, b, n) = FIGURE_GAMMA;
+    let grid = linspace(a, b, n);
+    let data = sweep::compute(&model, &grid, 4, &ProgressBar::hidden());
+    let events = find_events(&model, b, 4, 0.05, 2e-5)?;
+    let svg = sweep::frequency_figure(spec.title, &data, &events, &units)?;
+    let mut files = Vec::new();
+    let p = dir.join(format!("{}.svg", spec.id));
+    write_atomic(&p, svg.as_bytes())?;
+    files.push(p);
+    let p = dir.join(format!("{}.csv", spec.id));
+    write_atomic(&p, sweep::to_csv(&data, &units).as_bytes())?;
+    files.push(p);
+    if spec.id == "fig07" {
+        let svg = sweep::argand_figure(
+            "Argand diagram of Figure 7 (ε_g = 0.5, r1 = r2 = 0.5, Γ_l ∈ [0, 15])",
+            &data,
+            &units,
+        )?;
+        let p = dir.join("fig07-argand.svg");
+        write_atomic(&p, svg.as_bytes())?;
+        files.push(p);
+    }
+    bar.inc(1);
+    Ok(files)
+}
+
+fn paper_case(eps_g: f64, r1: f64, r2: f64) -> Result<Case, CliError> {
+    Ok(FigureSpec {
+        id: "",
+        title: "",
+        eps_g,
+        r1,
+        r2,
+    }
+    .case()?)
+}
+
+/// Figure 10: Re ω of the first four orders against ε_g at Γ_l = 4.
+fn figure10(dir: &Path, bar: &ProgressBar) -> Result<Vec<PathBuf>, CliError> {
+    let eps: Vec<f64> = (0..=99).map(|i| i as f64 / 100.0).collect();
+    let mut panels = Vec::new();
+    for (tag, r) in [("(a)", 0.3), ("(b)", 0.5)] {
+        let rows: Vec<Result<Vec<f64>, CliError>> = eps
+            .par_iter()
+            .map(|&e| {
+                let case = paper_case(e, r, r)?;
+                let model = case.model()?;
+                let o = StabilityAnalyzer::new(&model).orders(4.0)?;
+                Ok(o.iter().take(4).map(|x| x.omega.re).collect())
+            })
+            .collect();
+        let rows = rows.into_iter().collect::<Result<Vec<_>, _>>()?;
+        let series = (0..4)
+            .map(|k| Series {
+                name: match k {
+                    0 => "1st order".into(),
+                    1 => "2nd order".into(),
+                    2 => "3rd order".into(),
+                    _ => "4th order".into(),
+                },
+                color: order_color(k),
+                style: Style::Line,
+                points: eps
+                    .iter()
+                    .zip(&rows)
+                    .map(|(e, row)| (*e, row.get(k).copied().unwrap_or(f64::NAN)))
+                    .collect(),
+            })
+            .collect();
+        panels.push(Panel {
+            caption: format!("{tag} r1 = r2 = {r}"),
+            x_label: "ε_g, gas volume fraction (–)".into(),
+            y_label: "Re ω (–)".into(),
+            series,
+            x_range: Some((0.0, 1.0)),
+            ..Default::default()
+        });
+    }
+    let svg = figure(
+        "Figure 10: Re ω of the first four orders against ε_g (Γ_l = 4, N_W = 10)",
+        &panels,
+        1000,
+        440,
+    )
+    .map_err(CliError::Compute)?;
+    let p = dir.join("fig10.svg");
+    write_atomic(&p, svg.as_bytes())?;
+    bar.inc(1);
+    Ok(vec![p])
+}
+
+/// Figure 3: w(1/2, τ) on [290, 300] at Γ_l = 4, ε_g = 0.5.
+fn figure3(dir: &Path, bar: &ProgressBar) -> Result<Vec<PathBuf>, CliError> {
+    let taus = linspace(290.0, 300.0, 1001);
+    let lambda100 = 100.0 / 103.0;
+    let mut panels = Vec::new();
+    for (caption, r) in [
+        ("(a) SS: r1 = r2 = 0".to_string(), 0.0),
+        ("(b) CC: r1 = r2 = 1".to_string(), 1.0),
+        (
+            format!("(c) r1 = r2 = {lambda100:.4} (λ1 = λ2 = 100)"),
+            lambda100,
+        ),
+    ] {
+        let case = paper_case(0.5, r, r)?;
+        let units = Units::of(&case);
+        let w = response::trace(&case, 4.0, 1.0, 0.5, &taus)?;
+        let series = vec![Series {
+            name: String::new(),
+            color: order_color(0),
+            style: Style::Line,
+            points: taus.iter().copied().zip(w).collect(),
+        }];
+        panels.push(response::trace_panel(
+            caption,
+            series,
+            &units,
+            Some(case.pipe().length),
+            0.5,
+        ));
+    }
+    let svg = figure(
+        "Figure 3: midpoint deflection w(1/2, τ), Γ_l = 4, ε_g = 0.5, v0 = 1 (N_W = 10)",
+        &panels,
+        1000,
+        330,
+    )
+    .map_err(CliError::Compute)?;
+    let p = dir.join("fig03.svg");
+    write_atomic(&p, svg.as_bytes())?;
+    bar.inc(1);
+    Ok(vec![p])
+}
+
+/// Γ_l,cr over r1 × r2 at ε_g = 0.5.
+fn critical_map(dir: &Path, bar: &ProgressBar) -> Result<Vec<PathBuf>, CliError> {
+    let case = paper_case(0.5, 0.5, 0.5)?;
+    let axis = |key: &str| Axis::new(key, linspace(0.0, 1.0, 21));
+    let m = map::compute(
+        &case,
+        &axis("boundary.top.r"),
+        &axis("boundary.bottom.r"),
+        30.0,
+        true,
+    )?;
+    let svg = map::map_figure(&m, &map::map_title(&m, &case))?;
+    let p = dir.join("map-r1-r2.svg");
+    write_atomic(&p, svg.as_bytes())?;
+    let c = dir.join("map-r1-r2.csv");
+    write_atomic(&c, map::to_csv(&case, &m).as_bytes())?;
+    bar.inc(1);
+    Ok(vec![p, c])
+}
+
+fn write_tables(
+    repro: &Reproduction,
+    ids: &[TableId],
+    dir: &Path,
+) -> Result<Vec<PathBuf>, CliError> {
+    let mut files = Vec::new();
+    let mut put = |name: String, text: String| -> Result<(), CliError> {
+        let p = dir.join(name);
+        write_atomic(&p, text.as_bytes())?;
+        files.push(p);
+        Ok(())
+    };
+    for id in ids {
+        let name = table_name(*id);
+        let (md, csv, js) = match id {
+            TableId::One => match &repro.table1 {
+                Some(t) => (t.to_markdown(), t.to_csv(), to_json(t)),
+                None => continue,
+            },
+            TableId::Two => match &repro.table2 {
+                Some(t) => (t.to_markdown(), t.to_csv(), to_json(t)),
+                None => continue,
+            },
+            TableId::Five => match &repro.table5 {
+                Some(t) => (t.to_markdown(), t.to_csv(), to_json(t)),
+                None => continue,
+            },
+        };
+        put(format!("{name}.md"), md)?;
+        put(format!("{name}.csv"), csv)?;
+        put(
+            format!("{name}.json"),
+            serde_json::to_string_pretty(&js).unwrap_or_default() + "\n",
+        )?;
+    }
+    put("reproduction.md".into(), repro.to_markdown())?;
+    put(
+        "reproduction.json".into(),
+        serde_json::to_string_pretty(&summary_json(repro, &[])).unwrap_or_default() + "\n",
+    )?;
+    Ok(files)
+}
+
+fn summary_json(repro: &Reproduction, files: &[PathBuf]) -> serde_json::Value {
+    let mut v = to_json(repro);
+    if let Some(obj) = v.as_object_mut() {
+        obj.insert("failures".into(), json!(repro.failures()));
+        obj.insert("within_tolerance".into(), json!(repro.failures() == 0));
+        obj.insert(
+            "tolerance".into(),
+            json!({
+                "table1_abs": pipedyn::paper::tolerance::TABLE1,
+                "table2_rel": pipedyn::paper::tolerance::TABLE2,
+                "table5_abs": pipedyn::paper::tolerance::TABLE5,
+            }),
+        );
+        if !files.is_empty() {
+            obj.insert(
+                "files".into(),
+                json!(
+                    files
+                        .iter()
+                        .map(|f| f.display().to_string())
+                        .collect::<Vec<_>>()
+                ),
+            );
+        }
+    }
+    v
+}
+
+/// Runs the subcommand.
+pub fn run(args: &ReproduceArgs) -> Result<u8, CliError> {
+    let mut ids: Vec<TableId> = Vec::new();
+    for t in &args.table {
+        for id in &t.0 {
+            if !ids.contains(id) {
+                ids.push(*id);
+            }
+        }
+    }
+    ids.sort_by_key(|id| table_name(*id));
+    if let Some(dir) = &args.out {
+        // Checked before any work; created only when there is something to write.
+        if dir.exists() && !dir.is_dir() {
+            return Err(CliError::Input(format!(
+                "--out `{}` exists and is not a directory",
+                dir.display()
+            )));
+        }
+        let parent = dir
+            .parent()
+            .filter(|p| !p.as_os_str().is_empty())
+            .unwrap_or(Path::new("."));
+        if !dir.exists() && !parent.is_dir() {
+            return Err(CliError::Input(format!(
+                "--out `{}`: parent directory `{}` does not exist",
+                dir.display(),
+                parent.display()
+            )));
+        }
+    }
+    let bar = progress(ids.len(), args.json, "tables");
+    let repro = reproduce(&ids).map_err(paper_error)?;
+    bar.finish_and_clear();
+    let mut files = Vec::new();
+    if let Some(dir) = &args.out {
+        prepare_out_dir("--out", dir)?;
+        files.extend(write_tables(&repro, &ids, dir)?);
+        if !args.no_figures {
+            let bar = progress(FIGURES.len() + 3, args.json, "figures");
+            for spec in &FIGURES {
+                files.extend(frequency_figure(spec, dir, &bar)?);
+            }
+            files.extend(figure10(dir, &bar)?);
+            files.extend(figure3(dir, &bar)?);
+            files.extend(critical_map(dir, &bar)?);
+            bar.finish_and_clear();
+        }
+    }
+    let code = if repro.failures() == 0 {
+        EXIT_OK
+    } else {
+        EXIT_TOLERANCE
+    };
+    if args.json {
+        print_json(&summary_json(&repro, &files));
+        return Ok(code);
+    }
+    print!("{}", repro.to_markdown());
+    if repro.failures() == 0 {
+        println!("All entries within tolerance.");
+    } else {
+        println!(
+            "{} entries outside tolerance (exit code 1).",
+            repro.failures()
+        );
+    }
+    if !files.is_empty() {
+        println!(
+            "\nWrote {} files to {}:",
+            files.len(),
+            args.out
+                .as_ref()
+                .map_or(String::new(), |d| d.display().to_string())
+        );
+        for f in &files {
+            println!(
+                "  {}",
+                f.file_name()
+                    .map_or(String::new(), |n| n.to_string_lossy().into_owned())
+            );
+        }
+    }
+    Ok(code)
+}

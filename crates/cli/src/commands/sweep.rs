@@ -1,0 +1,472 @@
+//! `pipedyn sweep`: the lowest orders along a range of Γ_l, as a table, CSV
+//! and figures (the paper's Figures 5–14, and an Argand diagram).
+
+use std::fmt::Write as _;
+use std::path::PathBuf;
+
+use clap::Args;
+use indicatif::ProgressBar;
+use pipedyn::Case;
+use pipedyn::stability::{OrderFrequency, StabilityAnalyzer, StabilityEvent};
+use pipedyn::transform::TruncatedModel;
+use rayon::prelude::*;
+use serde_json::json;
+
+use super::events::{event_json, find_events};
+use super::frequencies::{clean, order_json};
+use crate::common::{
+    CaseArgs, CliError, EXIT_OK, Table, Units, Values, case_header, case_json, check_out_file,
+    csv_field, csv_num, fmt, fmt_opt, non_negative_values, order_count, print_json, progress, warn,
+    write_atomic,
+};
+use crate::plot::{Panel, Secondary, Series, Style, VLine, figure, order_color};
+
+/// Re ω and Im ω of the lowest orders along Γ_l.
+#[derive(Args, Debug)]
+#[command(
+    allow_negative_numbers = true,
+    long_about = "Re ω and Im ω (–) of the lowest orders (model.md §8) at each Γ_l of a range, \
+computed in parallel; Re ω also in Hz, Im ω in 1/s, Γ_l also as U_l in m/s. A point whose solve \
+fails is reported (error column / field) and does not stop the others. The stability events in \
+the range are listed and drawn as dashed lines. Figures are SVG (no bitmap backend in this build)."
+)]
+pub struct SweepArgs {
+    /// Range of Γ_l (–): START:END:STEP (END included when on the grid), a single value, or a
+    /// comma list; values >= 0, at most 100000 points
+    #[arg(long = "gamma-l", value_name = "A:B:STEP", default_value = "0:15:0.05",
+          value_parser = non_negative_values)]
+    gamma_l: Values,
+
+    /// Number of lowest orders reported [default: solver.orders, 4]
+    #[arg(long, value_name = "K", value_parser = order_count)]
+    orders: Option<usize>,
+
+    /// Write the sweep as CSV to FILE (atomically)
+    #[arg(long, value_name = "FILE")]
+    out: Option<PathBuf>,
+
+    /// Write the figure (a) Re ω, (b) Im ω against Γ_l, with event markers, to FILE.svg
+    #[arg(long, value_name = "FILE.svg")]
+    plot: Option<PathBuf>,
+
+    /// Write the Argand diagram (Im ω against Re ω along the sweep) to FILE.svg
+    #[arg(long, value_name = "FILE.svg")]
+    argand: Option<PathBuf>,
+
+    /// Do not search for stability events (no markers, no "events" list)
+    #[arg(long)]
+    no_events: bool,
+
+    #[command(flatten)]
+    case: CaseArgs,
+}
+
+/// The lowest orders at each Γ_l of a grid (per-point errors kept).
+pub struct SweepData {
+    /// Γ_l of each point.
+    pub gamma: Vec<f64>,
+    /// Orders 1..=k at each point, or the error message.
+    pub points: Vec<Result<Vec<OrderFrequency>, String>>,
+    /// Number of orders.
+    pub k: usize,
+}
+
+impl SweepData {
+    /// Number of failed points.
+    pub fn failures(&self) -> usize {
+        self.points.iter().filter(|p| p.is_err()).count()
+    }
+}
+
+/// Evaluates the lowest `k` orders on `grid` in parallel (one analyzer per
+/// worker), ticking `bar` per point.
+pub fn compute(model: &TruncatedModel, grid: &[f64], k: usize, bar: &ProgressBar) -> SweepData {
+    let points = grid
+        .par_iter()
+        .map_init(
+            || StabilityAnalyzer::new(model),
+            |an, &g| {
+                let r = an
+                    .orders(g)
+                    .map(|mut o| {
+                        o.truncate(k);
+                        o
+                    })
+                    .map_err(|e| e.to_string());
+                bar.inc(1);
+                r
+            },
+        )
+        .collect();
+    SweepData {
+        gamma: grid.to_vec(),
+        points,
+        k,
+    }
+}
+
+/// `r1 = 0.5, r2 = 0.5`-style description of the end conditions.
+pub fn ends_label(case: &Case) -> String {
+    let short = |d: String, which: &str| -> String {
+        match d.split_once("(r = ") {
+            Some((_, rest)) => {
+                let r = rest.split([',', ')']).next().unwrap_or(rest).trim();
+                format!("{which} = {r}")
+            }
+            None => format!("{which}: {d}"),
+        }
+    };
+    format!(
+        "{}, {}",
+        short(case.top().describe(), "r1"),
+        short(case.bottom().describe(), "r2")
+    )
+}
+
+/// `ε_g = 0.5, r1 = 0.5, r2 = 0.5, N_W = 10`.
+pub fn case_label(case: &Case) -> String {
+    let eps = case
+        .state()
+        .eps_g()
+        .map_or(String::new(), |e| format!("ε_g = {e}, "));
+    format!("{eps}{}, N_W = {}", ends_label(case), case.modes_count())
+}
+
+fn order_name(k: usize) -> String {
+    match k {
+        0 => "1st order".into(),
+        1 => "2nd order".into(),
+        2 => "3rd order".into(),
+        n => format!("{}th order", n + 1),
+    }
+}
+
+/// The two panels of a Figure 5–14-like plot.
+pub fn frequency_panels(data: &SweepData, events: &[StabilityEvent], units: &Units) -> [Panel; 2] {
+    let mut re = Vec::new();
+    let mut im = Vec::new();
+    for k in 0..data.k {
+        let pick = |f: fn(&OrderFrequency) -> f64| -> Vec<(f64, f64)> {
+            data.gamma
+                .iter()
+                .zip(&data.points)
+                .map(|(&g, p)| match p {
+                    Ok(o) => (g, o.get(k).map_or(f64::NAN, f)),
+                    Err(_) => (g, f64::NAN),
+                })
+                .collect()
+        };
+        re.push(Series {
+            name: order_name(k),
+            color: order_color(k),
+            style: Style::Line,
+            points: pick(|o| clean(o).re),
+        });
+        im.push(Series {
+            name: order_name(k),
+            color: order_color(k),
+            style: Style::Line,
+            points: pick(|o| clean(o).im),
+        });
+    }
+    let (lo, hi) = (
+        data.gamma.first().copied().unwrap_or(0.0),
+        data.gamma.last().copied().unwrap_or(1.0),
+    );
+    let vlines: Vec<VLine> = events
+        .iter()
+        .map(|e| VLine {
+            x: e.change.gamma_l,
+            label: e
+                .labels
+                .iter()
+                .map(|l| l.name())
+                .collect::<Vec<_>>()
+                .join(", "),
+        })
+        .collect();
+    let top = units.u_per_gamma.map(|f| Secondary {
+        label: "U_l (m/s)".into(),
+        factor: f,
+    });
+    let x_label = "Γ_l, dimensionless liquid velocity (–)".to_string();
+    let x_range = (hi > lo).then_some((lo, hi));
+    [
+        Panel {
+            caption: "(a) real part".into(),
+            x_label: x_label.clone(),
+            y_label: "Re ω (–)".into(),
+            series: re,
+            vlines: vlines.clone(),
+            label_vlines: true,
+            top: top.clone(),
+            right: units.hz(1.0).map(|f| Secondary {
+                label: "Re ω (Hz)".into(),
+                factor: f,
+            }),
+            x_range,
+            y_range: None,
+        },
+        Panel {
+            caption: "(b) imaginary part (Im ω < 0: growth)".into(),
+            x_label,
+            y_label: "Im ω (–)".into(),
+            series: im,
+            vlines,
+            label_vlines: false,
+            top,
+            right: units.per_s(1.0).map(|f| Secondary {
+                label: "Im ω (1/s)".into(),
+                factor: f,
+            }),
+            x_range,
+            y_range: None,
+        },
+    ]
+}
+
+/// A Figure 5–14-like SVG.
+pub fn frequency_figure(
+    title: &str,
+    data: &SweepData,
+    events: &[StabilityEvent],
+    units: &Units,
+) -> Result<String, CliError> {
+    figure(title, &frequency_panels(data, events, units), 1000, 470).map_err(CliError::Compute)
+}
+
+/// An Argand diagram (Im ω against Re ω along the sweep).
+pub fn argand_figure(title: &str, data: &SweepData, units: &Units) -> Result<String, CliError> {
+    let series = (0..data.k)
+        .map(|k| Series {
+            name: order_name(k),
+            color: order_color(k),
+            style: Style::Points,
+            points: data
+                .points
+                .iter()
+                .filter_map(|p| p.as_ref().ok().and_then(|o| o.get(k)))
+                .map(|o| {
+                    let w = clean(o);
+                    (w.re, w.im)
+                })
+                .collect(),
+        })
+        .collect();
+    let panel = Panel {
+        caption: format!(
+            "Γ_l from {} to {} (each point one Γ_l)",
+            data.gamma.first().copied().unwrap_or(0.0),
+            data.gamma.last().copied().unwrap_or(0.0)
+        ),
+        x_label: "Re ω (–)".into(),
+        y_label: "Im ω (–)  (< 0: growth)".into(),
+        series,
+        top: units.hz(1.0).map(|f| Secondary {
+            label: "Re ω (Hz)".into(),
+            factor: f,
+        }),
+        right: units.per_s(1.0).map(|f| Secondary {
+            label: "Im ω (1/s)".into(),
+            factor: f,
+        }),
+        ..Default::default()
+    };
+    figure(title, &[panel], 1000, 720).map_err(CliError::Compute)
+}
+
+/// The sweep as CSV.
+pub fn to_csv(data: &SweepData, units: &Units) -> String {
+    let mut s = String::from("gamma_l,u_l_m_per_s,pattern");
+    for k in 1..=data.k {
+        let _ = write!(s, ",slot_{k},re_{k},im_{k},re_hz_{k},im_per_s_{k}");
+    }
+    s.push_str(",error\n");
+    for (g, p) in data.gamma.iter().zip(&data.points) {
+        let _ = write!(s, "{g},{}", csv_num(units.u_l(*g)));
+        match p {
+            Ok(o) => {
+                let pattern: String = o.iter().map(|x| x.slot.code()).collect();
+                let _ = write!(s, ",{pattern}");
+                for k in 0..data.k {
+                    match o.get(k) {
+                        Some(x) => {
+                            let w = clean(x);
+                            let _ = write!(
+                                s,
+                                ",{},{},{},{},{}",
+                                x.slot.code(),
+                                w.re,
+                                w.im,
+                                csv_num(units.hz(w.re)),
+                                csv_num(units.per_s(w.im))
+                            );
+                        }
+                        None => s.push_str(",,,,,"),
+                    }
+                }
+                s.push_str(",\n");
+            }
+            Err(e) => {
+                s.push(',');
+                s.push_str(&",,,,,".repeat(data.k));
+                let _ = writeln!(s, ",{}", csv_field(e));
+            }
+        }
+    }
+    s
+}
+
+/// Runs the subcommand.
+pub fn run(args: &SweepArgs) -> Result<u8, CliError> {
+    let loaded = args.case.load()?;
+    let out = check_out_file("--out", &args.out, None)?;
+    let plot = check_out_file("--plot", &args.plot, Some("svg"))?;
+    let argand = check_out_file("--argand", &args.argand, Some("svg"))?;
+    let case = &loaded.case;
+    let k = args.orders.unwrap_or(case.orders());
+    if k > case.modes_count() {
+        return Err(CliError::Input(format!(
+            "--orders = {k} is out of range: must be an integer in [1, {}] (solver.modes)",
+            case.modes_count()
+        )));
+    }
+    let model = case.model()?;
+    let units = Units::of(case);
+    let grid = &args.gamma_l.0;
+    let bar = progress(grid.len(), args.case.json, "sweep");
+    let data = compute(&model, grid, k, &bar);
+    bar.finish_and_clear();
+    let hi = grid.iter().copied().fold(0.0_f64, f64::max);
+    let lo = grid.iter().copied().fold(f64::INFINITY, f64::min);
+    let events = if args.no_events {
+        Vec::new()
+    } else {
+        find_events(&model, hi, k, 0.05, 2e-5)?
+            .into_iter()
+            .filter(|e| e.change.gamma_l >= lo)
+            .collect()
+    };
+    if data.failures() > 0 {
+        warn(&format!(
+            "{} of {} points failed (marked in the output)",
+            data.failures(),
+            grid.len()
+        ));
+    }
+    let title = format!(
+        "First {k} complex frequencies against Γ_l ({})",
+        case_label(case)
+    );
+    let figure_svg = plot
+        .as_ref()
+        .map(|_| frequency_figure(&title, &data, &events, &units))
+        .transpose()?;
+    let argand_svg = argand
+        .as_ref()
+        .map(|_| {
+            argand_figure(
+                &format!("Argand diagram ({})", case_label(case)),
+                &data,
+                &units,
+            )
+        })
+        .transpose()?;
+    if let Some(f) = &out {
+        write_atomic(&f.0, to_csv(&data, &units).as_bytes())?;
+    }
+    if let (Some(f), Some(svg)) = (&plot, &figure_svg) {
+        write_atomic(&f.0, svg.as_bytes())?;
+    }
+    if let (Some(f), Some(svg)) = (&argand, &argand_svg) {
+        write_atomic(&f.0, svg.as_bytes())?;
+    }
+    if args.case.json {
+        let points: Vec<_> = data
+            .gamma
+            .iter()
+            .zip(&data.points)
+            .map(|(g, p)| match p {
+                Ok(o) => json!({
+                    "gamma_l": g,
+                    "u_l_m_per_s": units.u_l(*g),
+                    "pattern": o.iter().map(|x| x.slot.code()).collect::<String>(),
+                    "orders": o.iter().enumerate().map(|(i, x)| order_json(i, x, &units)).collect::<Vec<_>>(),
+                    "error": null,
+                }),
+                Err(e) => json!({
+                    "gamma_l": g,
+                    "u_l_m_per_s": units.u_l(*g),
+                    "pattern": null,
+                    "orders": [],
+                    "error": e,
+                }),
+            })
+            .collect();
+        print_json(&json!({
+            "command": "sweep",
+            "case": case_json(&loaded),
+            "orders": k,
+            "gamma_l": data.gamma,
+            "points": points,
+            "failed": data.failures(),
+            "events": events.iter().map(|e| event_json(e, &units)).collect::<Vec<_>>(),
+            "files": {
+                "csv": out.as_ref().map(|f| f.0.display().to_string()),
+                "plot": plot.as_ref().map(|f| f.0.display().to_string()),
+                "argand": argand.as_ref().map(|f| f.0.display().to_string()),
+            },
+        }));
+        return Ok(EXIT_OK);
+    }
+    print!("{}", case_header(&loaded));
+    println!();
+    let mut headers = vec!["Γ_l (–)".to_string(), "U_l (m/s)".into(), "pattern".into()];
+    for i in 1..=k {
+        headers.push(format!("Re ω{i} (–)"));
+        headers.push(format!("Im ω{i} (–)"));
+    }
+    let mut t = Table::new(&headers).left(2);
+    for (g, p) in data.gamma.iter().zip(&data.points) {
+        let mut row = vec![fmt(*g, 4), fmt_opt(units.u_l(*g), 4)];
+        match p {
+            Ok(o) => {
+                row.push(o.iter().map(|x| x.slot.code()).collect());
+                for x in o {
+                    let w = clean(x);
+                    row.push(fmt(w.re, 4));
+                    row.push(fmt(w.im, 4));
+                }
+            }
+            Err(e) => row.push(format!("failed: {e}")),
+        }
+        t.row(row);
+    }
+    print!("{}", t.render());
+    if !args.no_events {
+        println!("\nEvents in the range:");
+        if events.is_empty() {
+            println!("  none");
+        }
+        for e in &events {
+            let labels: Vec<&str> = e.labels.iter().map(|l| l.name()).collect();
+            println!(
+                "  Γ_l = {:.4}  {} → {}  {}",
+                e.change.gamma_l,
+                e.change.from,
+                e.change.to,
+                labels.join(", ")
+            );
+        }
+    }
+    for (flag, f) in [
+        ("CSV", &out),
+        ("figure", &plot),
+        ("Argand diagram", &argand),
+    ] {
+        if let Some(f) = f {
+            println!("wrote {flag}: {}", f.0.display());
+        }
+    }
+    Ok(EXIT_OK)
+}

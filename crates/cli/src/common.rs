@@ -1,0 +1,577 @@
+//! Shared pieces of the subcommands: case loading, errors and exit codes,
+//! argument parsers, aligned tables, atomic output files, progress bars and
+//! unit conversions.
+
+use std::fmt::Write as _;
+use std::fs;
+use std::io::{IsTerminal, Write as _};
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicU64, Ordering};
+
+use clap::Args;
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use pipedyn::map::{MAX_VALUES, parse_values};
+use pipedyn::{Case, CaseError, FU2025_CASE};
+use serde_json::{Value, json};
+
+/// Exit code: success.
+pub const EXIT_OK: u8 = 0;
+/// Exit code: `reproduce` found entries outside tolerance.
+pub const EXIT_TOLERANCE: u8 = 1;
+/// Exit code: bad input (file, key, value, range, output path).
+pub const EXIT_INPUT: u8 = 2;
+/// Exit code: a computation failed (solver did not converge, ill-conditioned
+/// modal basis), or writing an output file failed.
+pub const EXIT_COMPUTE: u8 = 3;
+
+/// A failure that ends the command, with its exit code.
+#[derive(Debug)]
+pub enum CliError {
+    /// Bad input: exit code 2.
+    Input(String),
+    /// A computation or an output write failed: exit code 3.
+    Compute(String),
+}
+
+impl CliError {
+    /// The process exit code.
+    pub fn code(&self) -> u8 {
+        match self {
+            CliError::Input(_) => EXIT_INPUT,
+            CliError::Compute(_) => EXIT_COMPUTE,
+        }
+    }
+
+    /// The one-line message (without the `error: ` prefix).
+    pub fn message(&self) -> &str {
+        match self {
+            CliError::Input(m) | CliError::Compute(m) => m,
+        }
+    }
+}
+
+impl From<CaseError> for CliError {
+    fn from(e: CaseError) -> Self {
+        CliError::Input(e.to_string())
+    }
+}
+
+impl From<pipedyn::stability::StabilityError> for CliError {
+    fn from(e: pipedyn::stability::StabilityError) -> Self {
+        CliError::Compute(e.to_string())
+    }
+}
+
+/// Replaces line breaks so a message stays on one line.
+pub fn one_line(s: &str) -> String {
+    s.split(['\n', '\r'])
+        .map(str::trim)
+        .filter(|p| !p.is_empty())
+        .collect::<Vec<_>>()
+        .join("; ")
+}
+
+// ------------------------------------------------------------------ case
+
+/// The options every subcommand takes.
+#[derive(Args, Debug, Clone)]
+pub struct CaseArgs {
+    /// Case file (TOML, SI units). Default: the paper's pipe, Table 3
+    /// (fixtures/fu2025.toml, built into the binary: ε_g = 0.5,
+    /// r1 = r2 = 0.5, N_W = 10).
+    #[arg(long, value_name = "FILE")]
+    pub case: Option<PathBuf>,
+
+    /// Override one case key, e.g. `--set fluid.eps_g=0.9`,
+    /// `--set boundary.top.r=0.3`, `--set solver.modes=12`,
+    /// `--set fluid.slip=homogeneous`. VALUE is a TOML value; a bare word
+    /// that is not a number or boolean is a string. Repeatable. Unknown
+    /// keys are errors.
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    pub set: Vec<String>,
+
+    /// Print exactly one JSON object on stdout (nothing else) instead of
+    /// the table.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// A validated case and where it came from.
+pub struct Loaded {
+    /// The case.
+    pub case: Case,
+    /// `built-in paper case` or the file name.
+    pub source: String,
+}
+
+impl CaseArgs {
+    /// Reads the case file (or the built-in one) and applies `--set`.
+    pub fn load(&self) -> Result<Loaded, CliError> {
+        let overrides = self
+            .set
+            .iter()
+            .map(|s| Case::parse_override(s))
+            .collect::<Result<Vec<_>, _>>()?;
+        let (case, source) = match &self.case {
+            Some(path) => (
+                Case::from_file_with_overrides(path, &overrides)?,
+                path.display().to_string(),
+            ),
+            None => (
+                Case::from_toml_str_with_overrides(FU2025_CASE, &overrides)?,
+                "built-in paper case (fixtures/fu2025.toml)".to_string(),
+            ),
+        };
+        Ok(Loaded { case, source })
+    }
+}
+
+/// The case's main parameters, as JSON.
+pub fn case_json(loaded: &Loaded) -> Value {
+    let c = &loaded.case;
+    let s = c.state();
+    json!({
+        "source": loaded.source,
+        "eps_g": s.eps_g(),
+        "slip_ratio": s.slip_ratio(),
+        "void_fraction": s.void_fraction(),
+        "beta_l": s.beta_l(),
+        "beta_g": s.beta_g(),
+        "gamma": s.gamma(),
+        "time_scale_s": s.time_scale().ok(),
+        "top": c.top().describe(),
+        "bottom": c.bottom().describe(),
+        "modes": c.modes_count(),
+        "orders": c.orders(),
+        "gamma_max": c.gamma_max(),
+    })
+}
+
+/// The case's main parameters, as lines for the human-readable output.
+pub fn case_header(loaded: &Loaded) -> String {
+    let c = &loaded.case;
+    let s = c.state();
+    let mut out = String::new();
+    let _ = writeln!(out, "case: {}", loaded.source);
+    let eps = s.eps_g().map_or("–".to_string(), |e| format!("{e}"));
+    let _ = writeln!(
+        out,
+        "  ε_g = {eps} (slip ratio K = {:.4}, void fraction α = {:.4}), β_l = {:.4}, β_g = {:.3e}, γ = {:.4}",
+        s.slip_ratio(),
+        s.void_fraction(),
+        s.beta_l(),
+        s.beta_g(),
+        s.gamma()
+    );
+    let _ = writeln!(
+        out,
+        "  top (x = 0): {}; bottom (x = L): {}; N_W = {}",
+        c.top().describe(),
+        c.bottom().describe(),
+        c.modes_count()
+    );
+    if let Ok(ts) = s.time_scale() {
+        let per = s.liquid_velocity(1.0).ok();
+        let _ = writeln!(
+            out,
+            "  units: τ = t / {ts:.5} s; Γ_l = 1 ↔ U_l = {} m/s",
+            per.map_or("–".into(), |u| format!("{u:.5}"))
+        );
+    }
+    out
+}
+
+/// Unit conversions of a case (all `None` for a dimensionless state).
+#[derive(Clone, Copy, Debug)]
+pub struct Units {
+    /// U_l (m/s) per unit Γ_l.
+    pub u_per_gamma: Option<f64>,
+    /// Seconds per unit τ.
+    pub time_scale: Option<f64>,
+}
+
+impl Units {
+    /// The conversions of `case`.
+    pub fn of(case: &Case) -> Self {
+        let s = case.state();
+        Self {
+            u_per_gamma: s.liquid_velocity(1.0).ok(),
+            time_scale: s.time_scale().ok(),
+        }
+    }
+
+    /// U_l in m/s at Γ_l.
+    pub fn u_l(&self, gamma_l: f64) -> Option<f64> {
+        self.u_per_gamma.map(|k| k * gamma_l)
+    }
+
+    /// ω in Hz.
+    pub fn hz(&self, omega: f64) -> Option<f64> {
+        self.time_scale
+            .map(|t| omega / (2.0 * std::f64::consts::PI * t))
+    }
+
+    /// A rate (Im ω) in 1/s.
+    pub fn per_s(&self, rate: f64) -> Option<f64> {
+        self.time_scale.map(|t| rate / t)
+    }
+
+    /// τ in seconds.
+    pub fn seconds(&self, tau: f64) -> Option<f64> {
+        self.time_scale.map(|t| tau * t)
+    }
+}
+
+// --------------------------------------------------------------- parsers
+
+/// A finite number ≥ 0 (Γ_l, Γ_max, …).
+pub fn non_negative(s: &str) -> Result<f64, String> {
+    match s.trim().parse::<f64>() {
+        Ok(v) if v.is_finite() && v >= 0.0 => Ok(v),
+        Ok(_) => Err("must be a finite number >= 0".into()),
+        Err(_) => Err("not a number; must be a finite number >= 0".into()),
+    }
+}
+
+/// A finite number > 0.
+pub fn positive(s: &str) -> Result<f64, String> {
+    match s.trim().parse::<f64>() {
+        Ok(v) if v.is_finite() && v > 0.0 => Ok(v),
+        Ok(_) => Err("must be a finite number > 0".into()),
+        Err(_) => Err("not a number; must be a finite number > 0".into()),
+    }
+}
+
+/// Any finite number.
+pub fn finite(s: &str) -> Result<f64, String> {
+    match s.trim().parse::<f64>() {
+        Ok(v) if v.is_finite() => Ok(v),
+        Ok(_) => Err("must be a finite number".into()),
+        Err(_) => Err("not a number; must be a finite number".into()),
+    }
+}
+
+/// A position x/L in [0, 1].
+pub fn unit_interval(s: &str) -> Result<f64, String> {
+    match s.trim().parse::<f64>() {
+        Ok(v) if v.is_finite() && (0.0..=1.0).contains(&v) => Ok(v),
+        Ok(_) => Err("must be a finite number in [0, 1] (x/L)".into()),
+        Err(_) => Err("not a number; must be a finite number in [0, 1] (x/L)".into()),
+    }
+}
+
+/// A parsed value list.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Values(pub Vec<f64>);
+
+/// A value list `START:END:STEP`, `A` or `a,b,c` of numbers ≥ 0, at most
+/// [`MAX_VALUES`] values.
+pub fn non_negative_values(s: &str) -> Result<Values, String> {
+    let values = parse_values(s, MAX_VALUES).map_err(|e| e.to_string())?;
+    if values.iter().any(|v| *v < 0.0) {
+        return Err(format!("`{s}`: values must be >= 0"));
+    }
+    Ok(Values(values))
+}
+
+/// A parsed list of truncation orders.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ModeList(pub Vec<usize>);
+
+/// A list of truncation orders, e.g. `6,8,10,12` or `4:20:2`.
+pub fn mode_list(s: &str) -> Result<ModeList, String> {
+    let values = parse_values(s, 200).map_err(|e| e.to_string())?;
+    values
+        .iter()
+        .map(|&v| {
+            if v.fract() == 0.0 && (1.0..=200.0).contains(&v) {
+                Ok(v as usize)
+            } else {
+                Err(format!("{v} is not an integer in [1, 200]"))
+            }
+        })
+        .collect::<Result<Vec<_>, _>>()
+        .map(ModeList)
+}
+
+/// A count of mode orders in [1, 200].
+pub fn order_count(s: &str) -> Result<usize, String> {
+    match s.trim().parse::<usize>() {
+        Ok(v) if (1..=200).contains(&v) => Ok(v),
+        _ => Err("must be an integer in [1, 200]".into()),
+    }
+}
+
+// ---------------------------------------------------------------- output
+
+/// A validated output file path.
+#[derive(Clone, Debug)]
+pub struct OutFile(pub PathBuf);
+
+/// Checks an output path before any work: its directory must exist and it
+/// must not be a directory. `ext` requires an extension (e.g. `svg`).
+pub fn check_out_file(
+    flag: &str,
+    path: &Option<PathBuf>,
+    ext: Option<&str>,
+) -> Result<Option<OutFile>, CliError> {
+    let Some(path) = path else {
+        return Ok(None);
+    };
+    let shown = path.display();
+    if path.as_os_str().is_empty() || path.file_name().is_none() {
+        return Err(CliError::Input(format!(
+            "{flag} `{shown}` is not a file path"
+        )));
+    }
+    if path.is_dir() {
+        return Err(CliError::Input(format!(
+            "{flag} `{shown}` is a directory; give a file path"
+        )));
+    }
+    let dir = parent_dir(path);
+    if !dir.is_dir() {
+        return Err(CliError::Input(format!(
+            "{flag} `{shown}`: directory `{}` does not exist",
+            dir.display()
+        )));
+    }
+    if let Some(ext) = ext {
+        let ok = path
+            .extension()
+            .and_then(|e| e.to_str())
+            .is_some_and(|e| e.eq_ignore_ascii_case(ext));
+        if !ok {
+            return Err(CliError::Input(format!(
+                "{flag} `{shown}` must end in .{ext} (figures are SVG; this build has no bitmap backend)"
+            )));
+        }
+    }
+    Ok(Some(OutFile(path.clone())))
+}
+
+/// Checks (and creates, if missing) an output directory.
+pub fn prepare_out_dir(flag: &str, dir: &Path) -> Result<(), CliError> {
+    if dir.exists() && !dir.is_dir() {
+        return Err(CliError::Input(format!(
+            "{flag} `{}` exists and is not a directory",
+            dir.display()
+        )));
+    }
+    let parent = parent_dir(dir);
+    if !dir.exists() && !parent.is_dir() {
+        return Err(CliError::Input(format!(
+            "{flag} `{}`: parent directory `{}` does not exist",
+            dir.display(),
+            parent.display()
+        )));
+    }
+    fs::create_dir_all(dir).map_err(|e| {
+        CliError::Input(format!(
+            "{flag} `{}`: cannot create the directory: {}",
+            dir.display(),
+            one_line(&e.to_string())
+        ))
+    })
+}
+
+fn parent_dir(path: &Path) -> PathBuf {
+    match path.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
+        _ => PathBuf::from("."),
+    }
+}
+
+static TMP_COUNTER: AtomicU64 = AtomicU64::new(0);
+
+/// Writes `bytes` to `path` atomically: a temporary file in the same
+/// directory, flushed, then renamed over `path`. On failure nothing is left.
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), CliError> {
+    let dir = parent_dir(path);
+    let name = path
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "out".into());
+    let tmp = dir.join(format!(
+        ".{name}.tmp-{}-{}",
+        std::process::id(),
+        TMP_COUNTER.fetch_add(1, Ordering::Relaxed)
+    ));
+    let fail = |e: std::io::Error| {
+        CliError::Compute(format!(
+            "cannot write `{}`: {}",
+            path.display(),
+            one_line(&e.to_string())
+        ))
+    };
+    let result = (|| {
+        let mut f = fs::OpenOptions::new()
+            .write(true)
+            .create_new(true)
+            .open(&tmp)?;
+        f.write_all(bytes)?;
+        f.sync_all()?;
+        drop(f);
+        fs::rename(&tmp, path)
+    })();
+    if let Err(e) = result {
+        let _ = fs::remove_file(&tmp);
+        return Err(fail(e));
+    }
+    Ok(())
+}
+
+/// Prints one JSON object on stdout.
+pub fn print_json(value: &Value) {
+    let text = serde_json::to_string_pretty(value).unwrap_or_else(|_| "{}".into());
+    println!("{text}");
+}
+
+/// Serializes to JSON (infallible for our types).
+pub fn to_json<T: serde::Serialize>(v: &T) -> Value {
+    serde_json::to_value(v).unwrap_or(Value::Null)
+}
+
+// ---------------------------------------------------------------- tables
+
+/// Column alignment.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Align {
+    /// Left.
+    Left,
+    /// Right (numbers).
+    Right,
+}
+
+/// A plain-text table with aligned columns.
+#[derive(Clone, Debug, Default)]
+pub struct Table {
+    headers: Vec<String>,
+    align: Vec<Align>,
+    rows: Vec<Vec<String>>,
+}
+
+impl Table {
+    /// A table with these column headers; columns are right-aligned unless
+    /// the header is listed in [`Table::left`].
+    pub fn new<S: AsRef<str>>(headers: &[S]) -> Self {
+        Self {
+            headers: headers.iter().map(|h| h.as_ref().to_string()).collect(),
+            align: vec![Align::Right; headers.len()],
+            rows: Vec::new(),
+        }
+    }
+
+    /// Left-aligns column `i`.
+    pub fn left(mut self, i: usize) -> Self {
+        if let Some(a) = self.align.get_mut(i) {
+            *a = Align::Left;
+        }
+        self
+    }
+
+    /// Appends a row.
+    pub fn row(&mut self, cells: Vec<String>) {
+        self.rows.push(cells);
+    }
+
+    /// True without rows.
+    pub fn is_empty(&self) -> bool {
+        self.rows.is_empty()
+    }
+
+    /// The table as text.
+    pub fn render(&self) -> String {
+        let ncol = self.headers.len();
+        let width = |s: &str| s.chars().count();
+        let mut widths: Vec<usize> = self.headers.iter().map(|h| width(h)).collect();
+        for r in &self.rows {
+            for (i, c) in r.iter().enumerate().take(ncol) {
+                widths[i] = widths[i].max(width(c));
+            }
+        }
+        let mut out = String::new();
+        let line = |cells: &[String], out: &mut String| {
+            let mut s = String::new();
+            for (i, w) in widths.iter().enumerate() {
+                let c = cells.get(i).map_or("", String::as_str);
+                let pad = w.saturating_sub(width(c));
+                if i > 0 {
+                    s.push_str("  ");
+                }
+                match self.align[i] {
+                    Align::Left => {
+                        s.push_str(c);
+                        s.push_str(&" ".repeat(pad));
+                    }
+                    Align::Right => {
+                        s.push_str(&" ".repeat(pad));
+                        s.push_str(c);
+                    }
+                }
+            }
+            out.push_str(s.trim_end());
+            out.push('\n');
+        };
+        line(&self.headers, &mut out);
+        let rule: Vec<String> = widths.iter().map(|w| "─".repeat(*w)).collect();
+        line(&rule, &mut out);
+        for r in &self.rows {
+            line(r, &mut out);
+        }
+        out
+    }
+}
+
+/// `v` with `d` decimals, or `–`.
+pub fn fmt_opt(v: Option<f64>, d: usize) -> String {
+    match v {
+        Some(x) if x.is_finite() => format!("{x:.d$}"),
+        Some(_) => "nan".into(),
+        None => "–".into(),
+    }
+}
+
+/// `v` with `d` decimals.
+pub fn fmt(v: f64, d: usize) -> String {
+    fmt_opt(Some(v), d)
+}
+
+/// A CSV field: quoted if it contains a comma, quote or line break.
+pub fn csv_field(s: &str) -> String {
+    if s.contains([',', '"', '\n', '\r']) {
+        format!("\"{}\"", s.replace('"', "\"\""))
+    } else {
+        s.to_string()
+    }
+}
+
+/// A CSV number (empty for `None`).
+pub fn csv_num(v: Option<f64>) -> String {
+    match v {
+        Some(x) if x.is_finite() => format!("{x}"),
+        _ => String::new(),
+    }
+}
+
+// -------------------------------------------------------------- progress
+
+/// A progress bar on stderr, shown only when both stdout and stderr are
+/// terminals and `--json` is off; otherwise hidden (and free).
+pub fn progress(len: usize, json: bool, what: &str) -> ProgressBar {
+    let visible = !json && std::io::stdout().is_terminal() && std::io::stderr().is_terminal();
+    if !visible {
+        return ProgressBar::hidden();
+    }
+    let bar = ProgressBar::with_draw_target(Some(len as u64), ProgressDrawTarget::stderr());
+    if let Ok(style) = ProgressStyle::with_template("{msg} [{bar:40}] {pos}/{len} ({eta} left)") {
+        bar.set_style(style.progress_chars("=> "));
+    }
+    bar.set_message(what.to_string());
+    bar
+}
+
+/// Prints a warning line on stderr.
+pub fn warn(msg: &str) {
+    eprintln!("warning: {}", one_line(msg));
+}

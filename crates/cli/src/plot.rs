@@ -1,0 +1,679 @@
+//! SVG figures (plotters' SVG backend; this build has no bitmap backend, so
+//! there is no PNG output). Every function returns the SVG text; callers
+//! write it atomically.
+//!
+//! Conventions follow the paper: orders 1–4 in black, red, green and blue;
+//! dimensionless axes say "(–)"; dimensional counterparts (U_l in m/s, Hz,
+//! 1/s, seconds) are secondary axes on top and on the right.
+
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
+
+/// Colours of orders 1, 2, 3, 4, … (the paper's black, red, green, blue).
+pub const ORDER_COLORS: [RGBColor; 8] = [
+    RGBColor(0, 0, 0),
+    RGBColor(214, 39, 40),
+    RGBColor(44, 160, 44),
+    RGBColor(31, 119, 180),
+    RGBColor(148, 103, 189),
+    RGBColor(140, 86, 75),
+    RGBColor(227, 119, 194),
+    RGBColor(127, 127, 127),
+];
+
+/// The colour of order `k` (0-based).
+pub fn order_color(k: usize) -> RGBColor {
+    ORDER_COLORS[k % ORDER_COLORS.len()]
+}
+
+const FONT: &str = "sans-serif";
+
+/// Internal resolution: plotters' SVG backend rounds coordinates to whole
+/// pixels, which shows as steps on slowly varying curves. Figures are drawn
+/// at this multiple and the SVG's width and height are scaled back (the
+/// viewBox keeps the fine coordinates).
+const S: i32 = 2;
+
+/// A size in output pixels, at the internal resolution.
+const fn px(v: i32) -> i32 {
+    v * S
+}
+
+/// A font size in output pixels, at the internal resolution.
+fn pt(v: i32) -> f64 {
+    (v * S) as f64
+}
+
+/// Sets the SVG's displayed size back to the output pixels.
+fn finish(svg: String, width: u32, height: u32) -> String {
+    let full = format!(
+        "<svg width=\"{}\" height=\"{}\"",
+        width * S as u32,
+        height * S as u32
+    );
+    let shown = format!("<svg width=\"{width}\" height=\"{height}\"");
+    svg.replacen(&full, &shown, 1)
+}
+
+/// How a series is drawn.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Style {
+    /// Connected line; a non-finite y breaks it.
+    Line,
+    /// Small filled circles.
+    Points,
+}
+
+/// One curve.
+#[derive(Clone, Debug)]
+pub struct Series {
+    /// Legend text.
+    pub name: String,
+    /// Colour.
+    pub color: RGBColor,
+    /// Drawing style.
+    pub style: Style,
+    /// Data (x, y).
+    pub points: Vec<(f64, f64)>,
+}
+
+/// A vertical marker (stability event).
+#[derive(Clone, Debug)]
+pub struct VLine {
+    /// Where.
+    pub x: f64,
+    /// Its label ("" for an unnamed change).
+    pub label: String,
+}
+
+/// A secondary axis: its label and the factor secondary = factor × primary.
+#[derive(Clone, Debug)]
+pub struct Secondary {
+    /// Axis title with unit.
+    pub label: String,
+    /// secondary value per primary unit.
+    pub factor: f64,
+}
+
+/// One panel of a figure.
+#[derive(Clone, Debug, Default)]
+pub struct Panel {
+    /// "(a) real part" etc.
+    pub caption: String,
+    /// x-axis title with unit.
+    pub x_label: String,
+    /// y-axis title with unit.
+    pub y_label: String,
+    /// Curves.
+    pub series: Vec<Series>,
+    /// Vertical markers.
+    pub vlines: Vec<VLine>,
+    /// Whether marker labels are written (in a band reserved at the top).
+    pub label_vlines: bool,
+    /// Top axis (dimensional x).
+    pub top: Option<Secondary>,
+    /// Right axis (dimensional y).
+    pub right: Option<Secondary>,
+    /// Fixed x range (default: the data's).
+    pub x_range: Option<(f64, f64)>,
+    /// Fixed y range (default: the data's, padded).
+    pub y_range: Option<(f64, f64)>,
+}
+
+fn err<E: std::fmt::Debug>(e: E) -> String {
+    format!("plotting failed: {e:?}")
+}
+
+fn data_range(panel: &Panel, pick: impl Fn(&(f64, f64)) -> f64) -> Option<(f64, f64)> {
+    let mut lo = f64::INFINITY;
+    let mut hi = f64::NEG_INFINITY;
+    for s in &panel.series {
+        for p in &s.points {
+            let v = pick(p);
+            if v.is_finite() && p.0.is_finite() && p.1.is_finite() {
+                lo = lo.min(v);
+                hi = hi.max(v);
+            }
+        }
+    }
+    (lo <= hi).then_some((lo, hi))
+}
+
+fn padded(r: Option<(f64, f64)>, frac: f64) -> (f64, f64) {
+    match r {
+        Some((lo, hi)) if hi > lo => {
+            let pad = (hi - lo) * frac;
+            (lo - pad, hi + pad)
+        }
+        Some((v, _)) => {
+            let pad = if v == 0.0 { 1.0 } else { 0.1 * v.abs() };
+            (v - pad, v + pad)
+        }
+        None => (0.0, 1.0),
+    }
+}
+
+/// A figure: a title, a legend strip of every series name, and panels
+/// stacked vertically.
+pub fn figure(
+    title: &str,
+    panels: &[Panel],
+    width: u32,
+    panel_height: u32,
+) -> Result<String, String> {
+    let mut legend: Vec<(String, RGBColor, Style)> = Vec::new();
+    for p in panels {
+        for s in &p.series {
+            if !s.name.is_empty() && !legend.iter().any(|(n, _, _)| *n == s.name) {
+                legend.push((s.name.clone(), s.color, s.style));
+            }
+        }
+    }
+    let title_h = 44;
+    let legend_h = if legend.is_empty() { 0 } else { 30 };
+    let height = title_h + legend_h + panel_height * panels.len() as u32;
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (width * S as u32, height * S as u32))
+            .into_drawing_area();
+        root.fill(&WHITE).map_err(err)?;
+        let (head, body) = root.split_vertically(px((title_h + legend_h) as i32));
+        head.draw(&Text::new(
+            title.to_string(),
+            (px(width as i32 / 2), px(14)),
+            (FONT, pt(20))
+                .into_font()
+                .color(&BLACK)
+                .pos(Pos::new(HPos::Center, VPos::Top)),
+        ))
+        .map_err(err)?;
+        if !legend.is_empty() {
+            draw_legend(&head, &legend, width, title_h as i32 + 12)?;
+        }
+        let areas = body.split_evenly((panels.len().max(1), 1));
+        for (area, panel) in areas.iter().zip(panels) {
+            draw_panel(area, panel)?;
+        }
+        root.present().map_err(err)?;
+    }
+    Ok(finish(svg, width, height))
+}
+
+fn draw_legend(
+    area: &DrawingArea<SVGBackend<'_>, Shift>,
+    items: &[(String, RGBColor, Style)],
+    width: u32,
+    y: i32,
+) -> Result<(), String> {
+    // Each entry: 28 px sample + text (≈ 7.5 px per character at 14 px).
+    let widths: Vec<i32> = items
+        .iter()
+        .map(|(n, _, _)| 40 + (n.chars().count() as f64 * 7.6) as i32)
+        .collect();
+    let total: i32 = widths.iter().sum();
+    let mut x = ((width as i32 - total) / 2).max(8);
+    for ((name, color, style), w) in items.iter().zip(widths) {
+        match style {
+            Style::Line => area
+                .draw(&PathElement::new(
+                    vec![(px(x), px(y)), (px(x + 26), px(y))],
+                    color.stroke_width(px(3) as u32),
+                ))
+                .map_err(err)?,
+            Style::Points => area
+                .draw(&Circle::new((px(x + 13), px(y)), px(4), color.filled()))
+                .map_err(err)?,
+        }
+        area.draw(&Text::new(
+            name.clone(),
+            (px(x + 32), px(y)),
+            (FONT, pt(14))
+                .into_font()
+                .color(&BLACK)
+                .pos(Pos::new(HPos::Left, VPos::Center)),
+        ))
+        .map_err(err)?;
+        x += w;
+    }
+    Ok(())
+}
+
+fn draw_panel(area: &DrawingArea<SVGBackend<'_>, Shift>, panel: &Panel) -> Result<(), String> {
+    let (x0, x1) = panel
+        .x_range
+        .unwrap_or_else(|| padded(data_range(panel, |p| p.0), 0.0));
+    let (x0, x1) = if x1 > x0 {
+        (x0, x1)
+    } else {
+        (x0 - 0.5, x0 + 0.5)
+    };
+    let (mut y0, mut y1) = panel
+        .y_range
+        .unwrap_or_else(|| padded(data_range(panel, |p| p.1), 0.05));
+    let labelled = panel.label_vlines && panel.vlines.iter().any(|v| !v.label.is_empty());
+    if labelled {
+        // A band at the top for the event labels, above every curve.
+        y1 += 0.32 * (y1 - y0);
+    }
+    if y1 <= y0 {
+        y0 -= 0.5;
+        y1 += 0.5;
+    }
+    let fx = panel.top.as_ref().map_or(1.0, |s| s.factor);
+    let fy = panel.right.as_ref().map_or(1.0, |s| s.factor);
+    // The caption gets its own strip, clear of the top axis title.
+    let (cap, area) = area.split_vertically(px(if panel.caption.is_empty() { 4 } else { 34 }));
+    if !panel.caption.is_empty() {
+        let w = cap.dim_in_pixel().0 as i32;
+        cap.draw(&Text::new(
+            panel.caption.clone(),
+            (w / 2, px(8)),
+            (FONT, pt(16))
+                .into_font()
+                .color(&BLACK)
+                .pos(Pos::new(HPos::Center, VPos::Top)),
+        ))
+        .map_err(err)?;
+    }
+    let mut chart = ChartBuilder::on(&area)
+        .margin_left(px(12))
+        .margin_right(px(if panel.right.is_some() { 12 } else { 30 }))
+        .margin_top(px(6))
+        .margin_bottom(px(8))
+        .x_label_area_size(px(48))
+        .y_label_area_size(px(78))
+        .top_x_label_area_size(px(if panel.top.is_some() { 48 } else { 0 }))
+        .right_y_label_area_size(px(if panel.right.is_some() { 78 } else { 0 }))
+        .build_cartesian_2d(x0..x1, y0..y1)
+        .map_err(err)?
+        .set_secondary_coord(x0 * fx..x1 * fx, y0 * fy..y1 * fy);
+    chart
+        .configure_mesh()
+        .x_desc(panel.x_label.clone())
+        .y_desc(panel.y_label.clone())
+        .label_style((FONT, pt(13)))
+        .axis_desc_style((FONT, pt(15)))
+        .light_line_style(RGBColor(235, 235, 235))
+        .bold_line_style(RGBColor(215, 215, 215))
+        .x_labels(10)
+        .y_labels(8)
+        .draw()
+        .map_err(err)?;
+    if panel.top.is_some() || panel.right.is_some() {
+        let mut sec = chart.configure_secondary_axes();
+        if let Some(t) = &panel.top {
+            sec.x_desc(t.label.clone());
+        }
+        if let Some(r) = &panel.right {
+            sec.y_desc(r.label.clone());
+        }
+        sec.label_style((FONT, pt(13)))
+            .axis_desc_style((FONT, pt(15)))
+            .x_labels(10)
+            .y_labels(8)
+            .draw()
+            .map_err(err)?;
+    }
+    // Event markers under the curves.
+    let grey = RGBColor(120, 120, 120);
+    for v in &panel.vlines {
+        if v.x < x0 || v.x > x1 {
+            continue;
+        }
+        let style = if v.label.is_empty() {
+            RGBColor(190, 190, 190).stroke_width(px(1) as u32)
+        } else {
+            grey.stroke_width(px(1) as u32)
+        };
+        chart
+            .draw_series(DashedLineSeries::new(
+                vec![(v.x, y0), (v.x, y1)],
+                px(5) as u32,
+                px(4) as u32,
+                style,
+            ))
+            .map_err(err)?;
+    }
+    for s in &panel.series {
+        match s.style {
+            Style::Line => {
+                for seg in segments(&s.points) {
+                    chart
+                        .draw_series(LineSeries::new(seg, s.color.stroke_width(px(2) as u32)))
+                        .map_err(err)?;
+                }
+            }
+            Style::Points => {
+                let pts: Vec<(f64, f64)> = s
+                    .points
+                    .iter()
+                    .copied()
+                    .filter(|p| p.0.is_finite() && p.1.is_finite())
+                    .collect();
+                chart
+                    .draw_series(
+                        pts.into_iter()
+                            .map(|p| Circle::new(p, px(2), s.color.filled())),
+                    )
+                    .map_err(err)?;
+            }
+        }
+    }
+    if labelled {
+        // Group markers closer than ~16 px so labels never overlap.
+        let plot_w = chart.plotting_area().dim_in_pixel().0.max(1) as f64;
+        let min_dx = f64::from(px(16)) * (x1 - x0) / plot_w;
+        let mut groups: Vec<(f64, Vec<String>)> = Vec::new();
+        for v in panel.vlines.iter().filter(|v| !v.label.is_empty()) {
+            if v.x < x0 || v.x > x1 {
+                continue;
+            }
+            match groups.last_mut() {
+                Some((gx, labels)) if v.x - *gx < min_dx => labels.push(v.label.clone()),
+                _ => groups.push((v.x, vec![v.label.clone()])),
+            }
+        }
+        let y_text = y1 - 0.02 * (y1 - y0);
+        for (gx, labels) in groups {
+            let text = labels.join(", ");
+            let label = EmptyElement::at((gx, y_text))
+                + Text::new(
+                    text,
+                    (px(4), 0),
+                    (FONT, pt(13))
+                        .into_font()
+                        .transform(FontTransform::Rotate90)
+                        .color(&RGBColor(60, 60, 60))
+                        .pos(Pos::new(HPos::Left, VPos::Bottom)),
+                );
+            chart.draw_series(std::iter::once(label)).map_err(err)?;
+        }
+    }
+    Ok(())
+}
+
+/// Splits at non-finite points into drawable runs.
+fn segments(points: &[(f64, f64)]) -> Vec<Vec<(f64, f64)>> {
+    let mut out = Vec::new();
+    let mut cur = Vec::new();
+    for &p in points {
+        if p.0.is_finite() && p.1.is_finite() {
+            cur.push(p);
+        } else if !cur.is_empty() {
+            out.push(std::mem::take(&mut cur));
+        }
+    }
+    if !cur.is_empty() {
+        out.push(cur);
+    }
+    out
+}
+
+/// One cell of a heat map.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Cell {
+    /// A value.
+    Value(f64),
+    /// No value (e.g. no divergence up to Γ_max).
+    Empty,
+    /// The computation failed.
+    Failed,
+}
+
+/// A heat map of `cells` (y-major: `cells[iy * xs.len() + ix]`) with a
+/// colour bar.
+pub struct HeatMap<'a> {
+    /// Title.
+    pub title: &'a str,
+    /// x-axis title with unit.
+    pub x_label: &'a str,
+    /// y-axis title with unit.
+    pub y_label: &'a str,
+    /// Colour-bar title with unit.
+    pub value_label: &'a str,
+    /// Meaning of an empty cell (for the note).
+    pub empty_note: &'a str,
+    /// x values.
+    pub xs: &'a [f64],
+    /// y values.
+    pub ys: &'a [f64],
+    /// Cells.
+    pub cells: &'a [Cell],
+}
+
+/// The viridis colour map at t ∈ [0, 1] (piecewise linear through nine
+/// samples of the original).
+pub fn viridis(t: f64) -> RGBColor {
+    const STOPS: [(u8, u8, u8); 9] = [
+        (68, 1, 84),
+        (71, 44, 122),
+        (59, 81, 139),
+        (44, 113, 142),
+        (33, 144, 141),
+        (39, 173, 129),
+        (92, 200, 99),
+        (170, 220, 50),
+        (253, 231, 37),
+    ];
+    let t = if t.is_finite() {
+        t.clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    let s = t * (STOPS.len() - 1) as f64;
+    let i = (s.floor() as usize).min(STOPS.len() - 2);
+    let f = s - i as f64;
+    let lerp = |a: u8, b: u8| (a as f64 + f * (b as f64 - a as f64)).round() as u8;
+    let (a, b) = (STOPS[i], STOPS[i + 1]);
+    RGBColor(lerp(a.0, b.0), lerp(a.1, b.1), lerp(a.2, b.2))
+}
+
+/// Cell edges: midpoints between neighbours, extended at the ends.
+fn edges(v: &[f64]) -> Vec<f64> {
+    match v.len() {
+        0 => Vec::new(),
+        1 => vec![v[0] - 0.5, v[0] + 0.5],
+        n => {
+            let mut e = Vec::with_capacity(n + 1);
+            e.push(v[0] - 0.5 * (v[1] - v[0]));
+            for i in 0..n - 1 {
+                e.push(0.5 * (v[i] + v[i + 1]));
+            }
+            e.push(v[n - 1] + 0.5 * (v[n - 1] - v[n - 2]));
+            e
+        }
+    }
+}
+
+/// Renders a [`HeatMap`].
+pub fn heat_map(map: &HeatMap<'_>) -> Result<String, String> {
+    let (width, height) = (900u32, 760u32);
+    let values: Vec<f64> = map
+        .cells
+        .iter()
+        .filter_map(|c| match c {
+            Cell::Value(v) if v.is_finite() => Some(*v),
+            _ => None,
+        })
+        .collect();
+    let (vmin, vmax) = match (
+        values.iter().copied().reduce(f64::min),
+        values.iter().copied().reduce(f64::max),
+    ) {
+        (Some(a), Some(b)) if b > a => (a, b),
+        (Some(a), Some(_)) => (a - 0.5, a + 0.5),
+        _ => (0.0, 1.0),
+    };
+    let (ex, ey) = (edges(map.xs), edges(map.ys));
+    let (xlo, xhi) = (ex[0].min(ex[ex.len() - 1]), ex[0].max(ex[ex.len() - 1]));
+    let (ylo, yhi) = (ey[0].min(ey[ey.len() - 1]), ey[0].max(ey[ey.len() - 1]));
+    let empty_color = RGBColor(225, 225, 225);
+    let failed_color = RGBColor(200, 30, 30);
+    let any_empty = map.cells.contains(&Cell::Empty);
+    let any_failed = map.cells.contains(&Cell::Failed);
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (width * S as u32, height * S as u32))
+            .into_drawing_area();
+        root.fill(&WHITE).map_err(err)?;
+        let (head, body) = root.split_vertically(px(if any_empty || any_failed { 74 } else { 48 }));
+        head.draw(&Text::new(
+            map.title.to_string(),
+            (px(width as i32 / 2), px(14)),
+            (FONT, pt(20))
+                .into_font()
+                .color(&BLACK)
+                .pos(Pos::new(HPos::Center, VPos::Top)),
+        ))
+        .map_err(err)?;
+        let mut notes: Vec<(String, RGBColor)> = Vec::new();
+        if any_empty {
+            notes.push((map.empty_note.to_string(), empty_color));
+        }
+        if any_failed {
+            notes.push(("failed (see the CSV/JSON)".to_string(), failed_color));
+        }
+        let mut x = 120;
+        for (text, color) in notes {
+            head.draw(&Rectangle::new(
+                [(px(x), px(50)), (px(x + 16), px(64))],
+                color.filled(),
+            ))
+            .map_err(err)?;
+            head.draw(&Text::new(
+                text.clone(),
+                (px(x + 22), px(57)),
+                (FONT, pt(14))
+                    .into_font()
+                    .color(&BLACK)
+                    .pos(Pos::new(HPos::Left, VPos::Center)),
+            ))
+            .map_err(err)?;
+            x += 40 + (text.chars().count() as f64 * 7.6) as i32;
+        }
+        let (main, bar) = body.split_horizontally(px(width as i32 - 150));
+        let mut chart = ChartBuilder::on(&main)
+            .margin(px(14))
+            .x_label_area_size(px(50))
+            .y_label_area_size(px(70))
+            .build_cartesian_2d(xlo..xhi, ylo..yhi)
+            .map_err(err)?;
+        chart
+            .configure_mesh()
+            .disable_mesh()
+            .x_desc(map.x_label)
+            .y_desc(map.y_label)
+            .label_style((FONT, pt(13)))
+            .axis_desc_style((FONT, pt(15)))
+            .draw()
+            .map_err(err)?;
+        let nx = map.xs.len();
+        let cell_color = |c: &Cell| match c {
+            Cell::Value(v) => viridis((v - vmin) / (vmax - vmin)),
+            Cell::Empty => empty_color,
+            Cell::Failed => failed_color,
+        };
+        // Cells overlap their neighbours by about a pixel: no seams.
+        let (pw, ph) = chart.plotting_area().dim_in_pixel();
+        let gx = 1.5 * (xhi - xlo) / f64::from(pw.max(1));
+        let gy = 1.5 * (yhi - ylo) / f64::from(ph.max(1));
+        let grow = |a: f64, b: f64, g: f64| {
+            if b >= a {
+                (a - g, b + g)
+            } else {
+                (a + g, b - g)
+            }
+        };
+        chart
+            .draw_series(map.cells.iter().enumerate().map(|(k, c)| {
+                let (ix, iy) = (k % nx, k / nx);
+                let (xa, xb) = grow(ex[ix], ex[ix + 1], gx);
+                let (ya, yb) = grow(ey[iy], ey[iy + 1], gy);
+                let (xa, xb) = (xa.max(xlo), xb.min(xhi));
+                let (ya, yb) = (ya.max(ylo), yb.min(yhi));
+                Rectangle::new([(xa, ya), (xb, yb)], cell_color(c).filled())
+            }))
+            .map_err(err)?;
+        // Colour bar.
+        let mut cb = ChartBuilder::on(&bar)
+            .margin_top(px(14))
+            .margin_bottom(px(64))
+            .margin_right(px(8))
+            .y_label_area_size(0)
+            .right_y_label_area_size(px(84))
+            .build_cartesian_2d(0.0..1.0, vmin..vmax)
+            .map_err(err)?
+            .set_secondary_coord(0.0..1.0, vmin..vmax);
+        cb.configure_mesh()
+            .disable_mesh()
+            .disable_x_axis()
+            .disable_y_axis()
+            .draw()
+            .map_err(err)?;
+        cb.configure_secondary_axes()
+            .y_desc(map.value_label)
+            .label_style((FONT, pt(13)))
+            .axis_desc_style((FONT, pt(15)))
+            .y_labels(8)
+            .draw()
+            .map_err(err)?;
+        let steps = 120;
+        let overlap = 0.6 * (vmax - vmin) / steps as f64;
+        cb.draw_series((0..steps).map(|i| {
+            let a = vmin + (vmax - vmin) * i as f64 / steps as f64;
+            let b = vmin + (vmax - vmin) * (i + 1) as f64 / steps as f64;
+            let color = viridis((i as f64 + 0.5) / steps as f64);
+            Rectangle::new([(0.0, a), (1.0, (b + overlap).min(vmax))], color.filled())
+        }))
+        .map_err(err)?;
+        root.present().map_err(err)?;
+    }
+    Ok(finish(svg, width, height))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn segments_break_at_gaps() {
+        let s = segments(&[(0.0, 1.0), (1.0, f64::NAN), (2.0, 3.0), (3.0, 4.0)]);
+        assert_eq!(s.len(), 2);
+        assert_eq!(s[1].len(), 2);
+    }
+
+    #[test]
+    fn edges_surround_values() {
+        assert_eq!(edges(&[0.0, 1.0, 2.0]), vec![-0.5, 0.5, 1.5, 2.5]);
+        assert_eq!(edges(&[3.0]), vec![2.5, 3.5]);
+    }
+
+    #[test]
+    fn a_figure_renders() {
+        let panel = Panel {
+            caption: "(a)".into(),
+            x_label: "Γ_l (–)".into(),
+            y_label: "Re ω (–)".into(),
+            series: vec![Series {
+                name: "order 1".into(),
+                color: order_color(0),
+                style: Style::Line,
+                points: vec![(0.0, 1.0), (1.0, 2.0)],
+            }],
+            vlines: vec![VLine {
+                x: 0.5,
+                label: "V_cr1".into(),
+            }],
+            label_vlines: true,
+            top: Some(Secondary {
+                label: "U_l (m/s)".into(),
+                factor: 2.0,
+            }),
+            ..Default::default()
+        };
+        let svg = figure("t", &[panel], 600, 300).unwrap();
+        assert!(svg.starts_with("<svg width=\"600\" height=\"374\" viewBox=\"0 0 1200 748\""));
+        assert!(svg.contains("V_cr1"));
+    }
+}
