@@ -61,22 +61,31 @@ struct Cli {
 #[derive(Subcommand, Debug)]
 enum Command {
     /// Eigenvalues μ_i of the end conditions (the beam's auxiliary problem)
+    #[command(long_about = commands::modes::LONG_ABOUT)]
     Modes(commands::modes::ModesArgs),
     /// Complex frequencies ω at one liquid velocity Γ_l, with slot pattern and Hz
+    #[command(long_about = commands::frequencies::LONG_ABOUT)]
     Frequencies(commands::frequencies::FrequenciesArgs),
     /// First divergence velocity Γ_l,cr (with U_l,cr in m/s)
+    #[command(long_about = commands::critical::LONG_ABOUT)]
     Critical(commands::critical::CriticalArgs),
     /// Every change of the slot pattern of the lowest orders up to Γ_max, with the paper's labels
+    #[command(long_about = commands::events::LONG_ABOUT)]
     Events(commands::events::EventsArgs),
     /// Re ω and Im ω of the lowest orders along a range of Γ_l (table, CSV, figures)
+    #[command(long_about = commands::sweep::LONG_ABOUT)]
     Sweep(commands::sweep::SweepArgs),
     /// Frequencies against truncation order N_W (Table 2 for this case)
+    #[command(long_about = commands::convergence::LONG_ABOUT)]
     Convergence(commands::convergence::ConvergenceArgs),
     /// Γ_l,cr over a grid of two case parameters (table, CSV, heat map)
+    #[command(long_about = commands::map::LONG_ABOUT)]
     Map(commands::map::MapArgs),
     /// Free vibration w(x, τ) from w = 0, ∂w/∂τ = v0 sin(πx), solved exactly
+    #[command(long_about = commands::response::LONG_ABOUT)]
     Response(commands::response::ResponseArgs),
     /// Tables 1, 2 and 5 against the paper, plus Figures 3 and 5–14 (exit 1 if out of tolerance)
+    #[command(long_about = commands::reproduce::LONG_ABOUT)]
     Reproduce(commands::reproduce::ReproduceArgs),
 }
 

@@ -12,15 +12,15 @@ use crate::common::{
     mode_list, non_negative, order_count, print_json, warn,
 };
 
+/// The long help of the subcommand.
+pub const LONG_ABOUT: &str = "Convergence in the truncation order: the lowest orders' complex frequencies\n\
+ω (–, Re ω also in Hz) at one Γ_l for each N_W of --modes (the paper's Table 2 uses Γ_l = 4 and\n\
+N_W = 6, 8, 10, 12), with the relative change of Re ω against the largest N_W. The case's own\n\
+solver.modes is ignored.";
+
 /// Re ω of the lowest orders at one Γ_l for several N_W.
 #[derive(Args, Debug)]
-#[command(
-    allow_negative_numbers = true,
-    long_about = "Convergence in the truncation order: the lowest orders' complex frequencies \
-ω (–, Re ω also in Hz) at one Γ_l for each N_W of --modes (the paper's Table 2 uses Γ_l = 4 and \
-N_W = 6, 8, 10, 12), with the relative change of Re ω against the largest N_W. The case's own \
-solver.modes is ignored."
-)]
+#[command(allow_negative_numbers = true)]
 pub struct ConvergenceArgs {
     /// Dimensionless liquid velocity Γ_l (–), finite, >= 0
     #[arg(long = "gamma-l", value_name = "G", default_value = "4", value_parser = non_negative)]

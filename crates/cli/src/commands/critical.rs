@@ -9,15 +9,15 @@ use crate::common::{
     print_json,
 };
 
+/// The long help of the subcommand.
+pub const LONG_ABOUT: &str = "First divergence (buckling) velocity Γ_l,cr (–): the smallest Γ_l at which the\n\
+stiffness matrix K stops being positive definite (Table 1 of the paper), located to 1e-12 by\n\
+Brent's method, with the liquid velocity U_l,cr in m/s. `null` / \"none\" if K stays positive\n\
+definite up to --gamma-max.";
+
 /// First divergence velocity Γ_l,cr.
 #[derive(Args, Debug)]
-#[command(
-    allow_negative_numbers = true,
-    long_about = "First divergence (buckling) velocity Γ_l,cr (–): the smallest Γ_l at which the \
-stiffness matrix K stops being positive definite (Table 1 of the paper), located to 1e-12 by \
-Brent's method, with the liquid velocity U_l,cr in m/s. `null` / \"none\" if K stays positive \
-definite up to --gamma-max."
-)]
+#[command(allow_negative_numbers = true)]
 pub struct CriticalArgs {
     /// Upper end of the search in Γ_l (–), finite, > 0 [default: solver.gamma_max of the case,
     /// 30]

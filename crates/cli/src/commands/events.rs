@@ -10,16 +10,16 @@ use crate::common::{
     positive, print_json,
 };
 
+/// The long help of the subcommand.
+pub const LONG_ABOUT: &str = "Every change of the slot pattern of the lowest orders on [0, --gamma-max]\n\
+(model.md §8: S stable, D divergence, F f coupled-mode flutter), e.g. SSSS → DSSS, located to\n\
+--resolution, with the paper's labels (Table 5: V_cr1, V_cr1s, V_12, V_12d, V_23, V_12a, V_34;\n\
+none where the paper has no name) and U_l in m/s. A change and its reversal inside one\n\
+--step are not seen.";
+
 /// Every slot-pattern change of the lowest orders on [0, Γ_max].
 #[derive(Args, Debug)]
-#[command(
-    allow_negative_numbers = true,
-    long_about = "Every change of the slot pattern of the lowest orders on [0, --gamma-max] \
-(model.md §8: S stable, D divergence, F f coupled-mode flutter), e.g. SSSS → DSSS, located to \
---resolution, with the paper's labels (Table 5: V_cr1, V_cr1s, V_12, V_12d, V_23, V_12a, V_34; \
-none where the paper has no name) and U_l in m/s. A change and its reversal inside one \
---step are not seen."
-)]
+#[command(allow_negative_numbers = true)]
 pub struct EventsArgs {
     /// Upper end of the search in Γ_l (–), finite, > 0 [default: solver.gamma_max of the case,
     /// 30; the paper's Table 5 uses 15]

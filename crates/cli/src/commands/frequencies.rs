@@ -12,16 +12,16 @@ use crate::common::{
     print_json,
 };
 
+/// The long help of the subcommand.
+pub const LONG_ABOUT: &str = "Complex frequencies ω (–) of w̄ ∝ e^(iωτ) at one dimensionless liquid velocity\n\
+Γ_l: the eigenvalues with Re ω >= 0, ascending in Re ω, ties by Im ω (Im ω < 0 means growth).\n\
+Parts below the classification tolerance (1e-6 of the largest |ω|) are shown as 0. Also the\n\
+mode orders (slots S = stable, D = divergence, F f = coupled-mode flutter) of model.md §8, with\n\
+Re ω in Hz and Im ω in 1/s.";
+
 /// Complex frequencies ω at one Γ_l.
 #[derive(Args, Debug)]
-#[command(
-    allow_negative_numbers = true,
-    long_about = "Complex frequencies ω (–) of w̄ ∝ e^(iωτ) at one dimensionless liquid velocity \
-Γ_l: the eigenvalues with Re ω >= 0, ascending in Re ω, ties by Im ω (Im ω < 0 means growth). \
-Parts below the classification tolerance (1e-6 of the largest |ω|) are shown as 0. Also the \
-mode orders (slots S = stable, D = divergence, F f = coupled-mode flutter) of model.md §8, with \
-Re ω in Hz and Im ω in 1/s."
-)]
+#[command(allow_negative_numbers = true)]
 pub struct FrequenciesArgs {
     /// Dimensionless liquid velocity Γ_l (–), finite, >= 0 [default: 4, the paper's working
     /// velocity]

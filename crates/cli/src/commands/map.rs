@@ -14,18 +14,18 @@ use crate::common::{
 };
 use crate::plot::{Cell, HeatMap, heat_map};
 
+/// The long help of the subcommand.
+pub const LONG_ABOUT: &str = "The first divergence velocity Γ_l,cr (–) over a grid of two case parameters,\n\
+in parallel: each point is the case with --x and --y applied as --set overrides (any two case\n\
+keys, e.g. boundary.top.r × boundary.bottom.r, or fluid.eps_g × boundary.bottom.r). Axis\n\
+values: START:END:STEP (END included when on the grid), a single value, or a comma list; at\n\
+most 40000 grid points. Every axis value is checked against the case before the run (an\n\
+unknown key or a value out of range is bad input); a point that fails later is reported and\n\
+does not stop the others. \"none\": no divergence up to --gamma-max. The heat map is SVG.";
+
 /// Γ_l,cr over a two-parameter grid.
 #[derive(Args, Debug)]
-#[command(
-    allow_negative_numbers = true,
-    long_about = "The first divergence velocity Γ_l,cr (–) over a grid of two case parameters, \
-in parallel: each point is the case with --x and --y applied as --set overrides (any two case \
-keys, e.g. boundary.top.r × boundary.bottom.r, or fluid.eps_g × boundary.bottom.r). Axis \
-values: START:END:STEP (END included when on the grid), a single value, or a comma list; at \
-most 40000 grid points. Every axis value is checked against the case before the run (an \
-unknown key or a value out of range is bad input); a point that fails later is reported and \
-does not stop the others. \"none\": no divergence up to --gamma-max. The heat map is SVG."
-)]
+#[command(allow_negative_numbers = true)]
 pub struct MapArgs {
     /// x axis: KEY=VALUES, e.g. boundary.top.r=0:1:0.05
     #[arg(long, value_name = "KEY=A:B:STEP", default_value = "boundary.top.r=0:1:0.1",
@@ -154,6 +154,13 @@ pub fn compute(
     gamma_max: f64,
     json: bool,
 ) -> Result<CriticalMap, CliError> {
+    // Name the flag of a bad axis value before the library checks the grid.
+    for (flag, a) in [("--x", x), ("--y", y)] {
+        for &v in &a.values {
+            case.with_override(&a.key, &override_text(v))
+                .map_err(|e| CliError::Input(format!("{flag}: {e}")))?;
+        }
+    }
     let count = x.len().saturating_mul(y.len());
     let bar = progress(count.min(MAX_MAP_POINTS), json, "map");
     let map = critical_map_with(case, x, y, gamma_max, || bar.inc(1))

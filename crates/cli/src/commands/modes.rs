@@ -7,13 +7,13 @@ use crate::common::{
     CaseArgs, CliError, EXIT_OK, Table, Units, case_header, case_json, fmt, fmt_opt, print_json,
 };
 
+/// The long help of the subcommand.
+pub const LONG_ABOUT: &str = "Eigenvalues μ_i (–) of the auxiliary problem X'''' = μ⁴X on (0, 1) with the case's\n\
+end conditions, i = 1..N_W (solver.modes). Also shown: μ_i/π, and the frequency μ_i² (–) of the\n\
+bare beam (no flow, no gravity) with its value in Hz.";
+
 /// Eigenvalues μ_i of X'''' = μ⁴X with the case's end conditions.
 #[derive(Args, Debug)]
-#[command(
-    long_about = "Eigenvalues μ_i (–) of the auxiliary problem X'''' = μ⁴X on (0, 1) with the case's \
-end conditions, i = 1..N_W (solver.modes). Also shown: μ_i/π, and the frequency μ_i² (–) of the \
-bare beam (no flow, no gravity) with its value in Hz."
-)]
 pub struct ModesArgs {
     #[command(flatten)]
     case: CaseArgs,

@@ -20,13 +20,12 @@ use crate::common::{
 };
 use crate::plot::{Panel, Series, Style, figure, order_color};
 
-/// Tables 1, 2 and 5 against the paper, plus the figures.
-#[derive(Args, Debug)]
-#[command(
-    long_about = "Reproduces the paper's Tables 1, 2 and 5 from the library (the paper's values \
-are built into the binary and used only for comparison) and prints, for every entry, the \
-computed value, the paper's value and the deviation. Tolerances: Table 1 ±0.005, Table 2 \
-0.05 % relative, Table 5 ±0.015 (a \"-\" must have no such event). Always uses the paper's \
+/// The long help of the subcommand.
+pub const LONG_ABOUT: &str =
+    "Reproduces the paper's Tables 1, 2 and 5 from the library (the paper's values\n\
+are built into the binary and used only for comparison) and prints, for every entry, the\n\
+computed value, the paper's value and the deviation. Tolerances: Table 1 ±0.005, Table 2\n\
+0.05 % relative, Table 5 ±0.015 (a \"-\" must have no such event). Always uses the paper's\n\
 pipe (Table 3) with the settings of each table; it takes no case file.
 
 With --out DIR it writes to DIR (created if missing; files are written atomically):
@@ -38,9 +37,11 @@ With --out DIR it writes to DIR (created if missing; files are written atomicall
   map-r1-r2.svg, .csv  Γ_l,cr over r1 × r2 (ε_g = 0.5)
 Figures are SVG (this build has no bitmap backend, so no PNG).
 
-Exit code: 0 if every entry is within tolerance, 1 if any entry is outside it, 2 on bad input, \
-3 if a computation or a write fails."
-)]
+Exit code: 0 if every entry is within tolerance, 1 if any entry is outside it, 2 on bad input,\n\
+3 if a computation or a write fails.";
+
+/// Tables 1, 2 and 5 against the paper, plus the figures.
+#[derive(Args, Debug)]
 pub struct ReproduceArgs {
     /// Which tables: 1, 2, 5 or all (comma list allowed, e.g. 1,5)
     #[arg(long, value_name = "1|2|5|all", default_value = "all", value_delimiter = ',',

@@ -15,18 +15,18 @@ use crate::common::{
 };
 use crate::plot::{Panel, Secondary, Series, Style, figure, order_color};
 
+/// The long help of the subcommand.
+pub const LONG_ABOUT: &str = "Free vibration of the truncated system from w(x, 0) = 0, ∂w/∂τ(x, 0) =\n\
+v0 sin(πx): the deflection w(X, τ) (–, w = deflection/L; also in m) at x/L = X over a range of τ\n\
+(–, also in s). Solved exactly from the eigen-decomposition of the 2N × 2N state matrix (no time\n\
+stepping), so τ = 300 is as accurate as τ = 1. Near a collision of eigenvalues (the onset of\n\
+divergence or flutter) the eigenvector basis is nearly defective; the command then fails with\n\
+exit code 3 instead of printing inaccurate numbers. The paper's Figure 3: Γ_l = 4, ε_g = 0.5,\n\
+X = 1/2, τ ∈ [290, 300] (the defaults).";
+
 /// w(X, τ) from w = 0, ∂w/∂τ = v0 sin(πx).
 #[derive(Args, Debug)]
-#[command(
-    allow_negative_numbers = true,
-    long_about = "Free vibration of the truncated system from w(x, 0) = 0, ∂w/∂τ(x, 0) = \
-v0 sin(πx): the deflection w(X, τ) (–, w = deflection/L; also in m) at x/L = X over a range of τ \
-(–, also in s). Solved exactly from the eigen-decomposition of the 2N × 2N state matrix (no time \
-stepping), so τ = 300 is as accurate as τ = 1. Near a collision of eigenvalues (the onset of \
-divergence or flutter) the eigenvector basis is nearly defective; the command then fails with \
-exit code 3 instead of printing inaccurate numbers. The paper's Figure 3: Γ_l = 4, ε_g = 0.5, \
-X = 1/2, τ ∈ [290, 300] (the defaults)."
-)]
+#[command(allow_negative_numbers = true)]
 pub struct ResponseArgs {
     /// Dimensionless liquid velocity Γ_l (–), finite, >= 0
     #[arg(long = "gamma-l", value_name = "G", default_value = "4", value_parser = non_negative)]

@@ -21,15 +21,15 @@ use crate::common::{
 };
 use crate::plot::{Panel, Secondary, Series, Style, VLine, figure, order_color};
 
+/// The long help of the subcommand.
+pub const LONG_ABOUT: &str = "Re ω and Im ω (–) of the lowest orders (model.md §8) at each Γ_l of a range,\n\
+computed in parallel; Re ω also in Hz, Im ω in 1/s, Γ_l also as U_l in m/s. A point whose solve\n\
+fails is reported (error column / field) and does not stop the others. The stability events in\n\
+the range are listed and drawn as dashed lines. Figures are SVG (no bitmap backend in this build).";
+
 /// Re ω and Im ω of the lowest orders along Γ_l.
 #[derive(Args, Debug)]
-#[command(
-    allow_negative_numbers = true,
-    long_about = "Re ω and Im ω (–) of the lowest orders (model.md §8) at each Γ_l of a range, \
-computed in parallel; Re ω also in Hz, Im ω in 1/s, Γ_l also as U_l in m/s. A point whose solve \
-fails is reported (error column / field) and does not stop the others. The stability events in \
-the range are listed and drawn as dashed lines. Figures are SVG (no bitmap backend in this build)."
-)]
+#[command(allow_negative_numbers = true)]
 pub struct SweepArgs {
     /// Range of Γ_l (–): START:END:STEP (END included when on the grid), a single value, or a
     /// comma list; values >= 0, at most 100000 points
