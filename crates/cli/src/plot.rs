@@ -676,4 +676,33 @@ mod tests {
         assert!(svg.starts_with("<svg width=\"600\" height=\"374\" viewBox=\"0 0 1200 748\""));
         assert!(svg.contains("V_cr1"));
     }
+
+    #[test]
+    fn a_heat_map_marks_empty_and_failed_cells() {
+        let cells = [
+            Cell::Value(1.0),
+            Cell::Empty,
+            Cell::Failed,
+            Cell::Value(2.0),
+        ];
+        let svg = heat_map(&HeatMap {
+            title: "t",
+            x_label: "x (–)",
+            y_label: "y (–)",
+            value_label: "v (–)",
+            empty_note: "none",
+            xs: &[0.0, 1.0],
+            ys: &[0.0, 1.0],
+            cells: &cells,
+        })
+        .unwrap();
+        assert!(svg.contains("failed (see the CSV/JSON)") && svg.contains(">\nnone\n<"));
+    }
+
+    #[test]
+    fn viridis_ends() {
+        assert_eq!(viridis(0.0), RGBColor(68, 1, 84));
+        assert_eq!(viridis(1.0), RGBColor(253, 231, 37));
+        assert_eq!(viridis(f64::NAN), RGBColor(68, 1, 84));
+    }
 }

@@ -658,3 +658,26 @@ fn case_files_are_read() {
     ]);
     assert!((num(&v["gamma_l_cr"]) - 6.4889).abs() < 1e-3);
 }
+
+#[test]
+fn response_at_a_defective_point_fails_cleanly() {
+    // At Γ_l,cr two eigenvalues meet at 0: the modal basis is defective.
+    let v = json(&["critical", "--set", "solver.modes=4"]);
+    let g = num(&v["gamma_l_cr"]).to_string();
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("w.csv");
+    let r = run(&[
+        "response",
+        "--gamma-l",
+        &g,
+        "--set",
+        "solver.modes=4",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(r.code, 3, "{}", r.stderr);
+    assert!(r.stdout.is_empty());
+    assert_eq!(r.stderr.lines().count(), 1);
+    assert!(r.stderr.contains("nearly defective"), "{}", r.stderr);
+    assert!(!out.exists());
+}

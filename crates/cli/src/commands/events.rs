@@ -15,7 +15,7 @@ pub const LONG_ABOUT: &str = "Every change of the slot pattern of the lowest ord
 (model.md §8: S stable, D divergence, F f coupled-mode flutter), e.g. SSSS → DSSS, located to\n\
 --resolution, with the paper's labels (Table 5: V_cr1, V_cr1s, V_12, V_12d, V_23, V_12a, V_34;\n\
 none where the paper has no name) and U_l in m/s. A change and its reversal inside one\n\
---step are not seen.";
+--step are not seen. At most 1e6 coarse samples (--gamma-max / --step).";
 
 /// Every slot-pattern change of the lowest orders on [0, Γ_max].
 #[derive(Args, Debug)]
@@ -41,6 +41,9 @@ pub struct EventsArgs {
     #[command(flatten)]
     case: CaseArgs,
 }
+
+/// Largest number of coarse samples of one event search.
+pub const MAX_SAMPLES: f64 = 1e6;
 
 /// Finds and labels the events of `model` on [0, gamma_max].
 pub fn find_events(
@@ -81,6 +84,13 @@ pub fn run(args: &EventsArgs) -> Result<u8, CliError> {
         return Err(CliError::Input(format!(
             "--orders = {orders} is out of range: must be an integer in [1, {}] (solver.modes)",
             loaded.case.modes_count()
+        )));
+    }
+    if gamma_max / args.step > MAX_SAMPLES {
+        return Err(CliError::Input(format!(
+            "--gamma-max / --step = {gamma_max} / {} needs more than {MAX_SAMPLES} samples; \
+             use a larger --step or a smaller --gamma-max",
+            args.step
         )));
     }
     let model = loaded.case.model()?;

@@ -355,7 +355,14 @@ pub fn run(args: &ReproduceArgs) -> Result<u8, CliError> {
         }
     }
     let bar = progress(ids.len(), args.json, "tables");
-    let repro = reproduce(&ids).map_err(paper_error)?;
+    let mut repro = Reproduction::default();
+    for id in &ids {
+        let one = reproduce(&[*id]).map_err(paper_error)?;
+        repro.table1 = repro.table1.or(one.table1);
+        repro.table2 = repro.table2.or(one.table2);
+        repro.table5 = repro.table5.or(one.table5);
+        bar.inc(1);
+    }
     bar.finish_and_clear();
     let mut files = Vec::new();
     if let Some(dir) = &args.out {

@@ -342,7 +342,8 @@ pub fn run(args: &SweepArgs) -> Result<u8, CliError> {
     let events = if args.no_events {
         Vec::new()
     } else {
-        find_events(&model, hi, k, 0.05, 2e-5)?
+        // The coarse step grows for very long ranges (at most 2e5 samples).
+        find_events(&model, hi, k, (hi / 2e5).max(0.05), 2e-5)?
             .into_iter()
             .filter(|e| e.change.gamma_l >= lo)
             .collect()
@@ -469,4 +470,50 @@ pub fn run(args: &SweepArgs) -> Result<u8, CliError> {
         }
     }
     Ok(EXIT_OK)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use pipedyn::stability::{ComplexFrequency, Slot};
+
+    fn data() -> SweepData {
+        let s = |re| OrderFrequency {
+            slot: Slot::Stable,
+            omega: ComplexFrequency::new(re, 1e-14),
+        };
+        SweepData {
+            gamma: vec![0.0, 1.0],
+            points: vec![Ok(vec![s(1.0), s(2.0)]), Err("did not converge".into())],
+            k: 2,
+        }
+    }
+
+    #[test]
+    fn failed_points_are_rows_marked_with_their_error() {
+        let units = Units {
+            u_per_gamma: Some(0.5),
+            time_scale: Some(2.0),
+        };
+        let d = data();
+        assert_eq!(d.failures(), 1);
+        let csv = to_csv(&d, &units);
+        let lines: Vec<&str> = csv.lines().collect();
+        assert_eq!(lines.len(), 3);
+        let cols = lines[0].split(',').count();
+        assert!(lines.iter().all(|l| l.split(',').count() == cols), "{csv}");
+        assert!(lines[1].starts_with("0,0,SS,S,1,0,"));
+        assert!(lines[2].starts_with("1,0.5,,") && lines[2].ends_with(",did not converge"));
+        // The figure leaves a gap at the failed point.
+        let svg = frequency_figure("t", &d, &[], &units).unwrap();
+        assert!(svg.starts_with("<svg"));
+    }
+
+    #[test]
+    fn ends_are_labelled_by_their_factors() {
+        let case = Case::default_case();
+        assert_eq!(ends_label(&case), "r1 = 0.5, r2 = 0.5");
+        let c = case.with_override("boundary.top.model", "clamped").unwrap();
+        assert_eq!(ends_label(&c), "r1: clamped, r2 = 0.5");
+    }
 }
