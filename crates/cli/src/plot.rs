@@ -377,10 +377,12 @@ fn draw_panel(area: &DrawingArea<SVGBackend<'_>, Shift>, panel: &Panel) -> Resul
         let y_text = y1 - 0.02 * (y1 - y0);
         for (gx, labels) in groups {
             let text = labels.join(", ");
+            // Right of the line, or left of it at the right edge.
+            let dx = if x1 - gx < min_dx { -px(19) } else { px(4) };
             let label = EmptyElement::at((gx, y_text))
                 + Text::new(
                     text,
-                    (px(4), 0),
+                    (dx, 0),
                     (FONT, pt(13))
                         .into_font()
                         .transform(FontTransform::Rotate90)
