@@ -39,12 +39,13 @@
 //! ```
 
 use std::f64::consts::PI;
-use std::ops::{Add, Mul, Sub};
 
 use crate::case::{Case, CaseError};
 use crate::eigen::ModeSet;
 use crate::stability::{QepSolver, StabilityError};
 use crate::transform::TruncatedModel;
+use faer::linalg::solvers::Solve;
+use faer::{Mat, c64};
 
 /// Largest accepted reconstruction residual ‖V c − y(0)‖ / ‖y(0)‖.
 pub const MAX_RESIDUAL: f64 = 1e-10;
@@ -96,74 +97,11 @@ pub enum ResponseError {
     },
 }
 
-/// Minimal complex arithmetic (keeps faer out of this crate's API).
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-struct Cx {
-    re: f64,
-    im: f64,
-}
-
-impl Cx {
-    const ZERO: Cx = Cx { re: 0.0, im: 0.0 };
-
-    fn new(re: f64, im: f64) -> Self {
-        Self { re, im }
-    }
-
-    fn abs(self) -> f64 {
-        self.re.hypot(self.im)
-    }
-
-    fn div(self, d: Cx) -> Cx {
-        // Smith's algorithm: no overflow for large |d|.
-        if d.re.abs() >= d.im.abs() {
-            let r = d.im / d.re;
-            let den = d.re + d.im * r;
-            Cx::new((self.re + self.im * r) / den, (self.im - self.re * r) / den)
-        } else {
-            let r = d.re / d.im;
-            let den = d.re * r + d.im;
-            Cx::new((self.re * r + self.im) / den, (self.im * r - self.re) / den)
-        }
-    }
-
-    /// e^(self · t).
-    fn exp_times(self, t: f64) -> Cx {
-        let m = (self.re * t).exp();
-        let (s, c) = (self.im * t).sin_cos();
-        Cx::new(m * c, m * s)
-    }
-}
-
-impl Add for Cx {
-    type Output = Cx;
-    fn add(self, o: Cx) -> Cx {
-        Cx::new(self.re + o.re, self.im + o.im)
-    }
-}
-
-impl Sub for Cx {
-    type Output = Cx;
-    fn sub(self, o: Cx) -> Cx {
-        Cx::new(self.re - o.re, self.im - o.im)
-    }
-}
-
-impl Mul for Cx {
-    type Output = Cx;
-    fn mul(self, o: Cx) -> Cx {
-        Cx::new(
-            self.re * o.re - self.im * o.im,
-            self.re * o.im + self.im * o.re,
-        )
-    }
-}
-
-impl Mul<f64> for Cx {
-    type Output = Cx;
-    fn mul(self, o: f64) -> Cx {
-        Cx::new(self.re * o, self.im * o)
-    }
+/// e^(λτ).
+fn exp_times(l: c64, tau: f64) -> c64 {
+    let m = (l.re * tau).exp();
+    let (sn, cs) = (l.im * tau).sin_cos();
+    c64::new(m * cs, m * sn)
 }
 
 /// The exact free response of the truncated system at one Γ_l.
@@ -173,9 +111,9 @@ pub struct FreeResponse {
     v0: f64,
     modes: ModeSet,
     /// State eigenvalues λ_k (w̄ ∝ e^(λτ)).
-    lambda: Vec<Cx>,
+    lambda: Vec<c64>,
     /// c_k a_k: the contribution of eigenpair k to w̄ (N entries each).
-    weighted: Vec<Vec<Cx>>,
+    weighted: Vec<Vec<c64>>,
     initial_velocity: Vec<f64>,
     residual: f64,
     cancellation: f64,
@@ -223,52 +161,49 @@ pub fn free_response_of(
     let initial_velocity = model.operators().project(modes, |x| v0 * (PI * x).sin());
 
     // λ = iω; eigenvector v_k = (a_k, λ_k a_k / s).
-    let lambda: Vec<Cx> = eig
+    let lambda: Vec<c64> = eig
         .iter()
-        .map(|m| Cx::new(-m.omega.im, m.omega.re))
+        .map(|m| c64::new(-m.omega.im, m.omega.re))
         .collect();
-    let scale = lambda.iter().fold(0.0_f64, |m, l| m.max(l.abs()));
+    let scale = lambda.iter().fold(0.0_f64, |m, l| m.max(l.norm()));
     let scale = if scale > 0.0 && scale.is_finite() {
         scale
     } else {
         1.0
     };
     let m = 2 * n;
-    let mut v = vec![vec![Cx::ZERO; m]; m]; // v[row][col]
-    for (k, mode) in eig.iter().enumerate() {
-        for i in 0..n {
-            let a = Cx::new(mode.vector[i].re, mode.vector[i].im);
-            v[i][k] = a;
-            v[n + i][k] = lambda[k] * a * (1.0 / scale);
+    let v = Mat::<c64>::from_fn(m, m, |r, k| {
+        let a = eig[k].vector[r % n];
+        if r < n {
+            a
+        } else {
+            lambda[k] * a * (1.0 / scale)
         }
-    }
-    let y0: Vec<Cx> = (0..m)
-        .map(|r| {
-            if r < n {
-                Cx::ZERO
-            } else {
-                Cx::new(initial_velocity[r - n] / scale, 0.0)
-            }
-        })
-        .collect();
-    let y0_norm = norm(&y0);
+    });
+    let y0 = Mat::<c64>::from_fn(m, 1, |r, _| {
+        if r < n {
+            c64::new(0.0, 0.0)
+        } else {
+            c64::new(initial_velocity[r - n] / scale, 0.0)
+        }
+    });
+    let y0_norm = y0.norm_l2();
     let (coeffs, residual, cancellation) = if y0_norm == 0.0 {
-        (vec![Cx::ZERO; m], 0.0, 0.0)
+        (vec![c64::new(0.0, 0.0); m], 0.0, 0.0)
     } else {
-        let c = solve(&v, &y0).ok_or(ResponseError::IllConditioned {
-            gamma_l,
-            residual: f64::INFINITY,
-            cancellation: f64::INFINITY,
-        })?;
-        let recon: Vec<Cx> = (0..m)
-            .map(|r| (0..m).fold(Cx::ZERO, |acc, k| acc + v[r][k] * c[k]))
-            .collect();
-        let diff: Vec<Cx> = recon.iter().zip(&y0).map(|(a, b)| *a - *b).collect();
-        let residual = norm(&diff) / y0_norm;
+        let c = v.partial_piv_lu().solve(&y0);
+        let residual = (&v * &c - &y0).norm_l2() / y0_norm;
         let cancellation = (0..m)
-            .map(|k| c[k].abs() * norm(&(0..m).map(|r| v[r][k]).collect::<Vec<_>>()))
+            .map(|k| c[(k, 0)].norm() * v.col(k).norm_l2())
             .sum::<f64>()
             / y0_norm;
+        let c: Vec<c64> = (0..m).map(|k| c[(k, 0)]).collect();
+        // A singular basis gives non-finite coefficients: caught below.
+        let residual = if c.iter().all(|x| x.re.is_finite() && x.im.is_finite()) {
+            residual
+        } else {
+            f64::INFINITY
+        };
         (c, residual, cancellation)
     };
     if !(residual <= MAX_RESIDUAL && cancellation <= MAX_CANCELLATION) {
@@ -279,7 +214,7 @@ pub fn free_response_of(
         });
     }
     let weighted = (0..m)
-        .map(|k| (0..n).map(|i| v[i][k] * coeffs[k]).collect())
+        .map(|k| (0..n).map(|i| v[(i, k)] * coeffs[k]).collect())
         .collect();
     Ok(FreeResponse {
         gamma_l,
@@ -291,53 +226,6 @@ pub fn free_response_of(
         residual,
         cancellation,
     })
-}
-
-fn norm(x: &[Cx]) -> f64 {
-    x.iter()
-        .map(|c| c.re * c.re + c.im * c.im)
-        .sum::<f64>()
-        .sqrt()
-}
-
-/// Solves A x = b by Gaussian elimination with partial pivoting; `None` if
-/// A is singular to working precision.
-fn solve(a: &[Vec<Cx>], b: &[Cx]) -> Option<Vec<Cx>> {
-    let m = b.len();
-    let mut a: Vec<Vec<Cx>> = a.to_vec();
-    let mut b = b.to_vec();
-    for col in 0..m {
-        let piv = (col..m).max_by(|&i, &j| a[i][col].abs().total_cmp(&a[j][col].abs()))?;
-        let pivot = a[piv][col].abs();
-        if pivot == 0.0 || pivot.is_nan() {
-            return None;
-        }
-        a.swap(col, piv);
-        b.swap(col, piv);
-        let (upper, lower) = a.split_at_mut(col + 1);
-        let prow = &upper[col];
-        let p = prow[col];
-        for (offset, row) in lower.iter_mut().enumerate() {
-            let f = row[col].div(p);
-            if f == Cx::ZERO {
-                continue;
-            }
-            for (r, &t) in row[col..].iter_mut().zip(&prow[col..]) {
-                *r = *r - f * t;
-            }
-            let t = b[col];
-            let target = col + 1 + offset;
-            b[target] = b[target] - f * t;
-        }
-    }
-    let mut x = vec![Cx::ZERO; m];
-    for row in (0..m).rev() {
-        let s = (row + 1..m).fold(b[row], |acc, k| acc - a[row][k] * x[k]);
-        x[row] = s.div(a[row][row]);
-    }
-    x.iter()
-        .all(|c| c.re.is_finite() && c.im.is_finite())
-        .then_some(x)
 }
 
 impl FreeResponse {
@@ -383,7 +271,7 @@ impl FreeResponse {
         let mut w = vec![0.0; n];
         let mut dw = vec![0.0; n];
         for (l, vk) in self.lambda.iter().zip(&self.weighted) {
-            let e = l.exp_times(tau);
+            let e = exp_times(*l, tau);
             let de = *l * e;
             for i in 0..n {
                 w[i] += (vk[i] * e).re;
@@ -412,8 +300,8 @@ impl FreeResponse {
                 let d = vk
                     .iter()
                     .zip(phi)
-                    .fold(Cx::ZERO, |acc, (v, p)| acc + *v * *p);
-                (d * l.exp_times(tau)).re
+                    .fold(c64::new(0.0, 0.0), |acc, (v, p)| acc + *v * *p);
+                (d * exp_times(*l, tau)).re
             })
             .sum()
     }
@@ -452,21 +340,6 @@ impl FreeResponse {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn complex_solve_matches() {
-        let a = vec![
-            vec![Cx::new(1.0, 1.0), Cx::new(2.0, 0.0)],
-            vec![Cx::new(0.0, -1.0), Cx::new(3.0, 0.5)],
-        ];
-        let x = [Cx::new(0.5, -2.0), Cx::new(1.0, 1.0)];
-        let b: Vec<Cx> = (0..2).map(|r| a[r][0] * x[0] + a[r][1] * x[1]).collect();
-        let got = solve(&a, &b).unwrap();
-        for (g, e) in got.iter().zip(&x) {
-            assert!((*g - *e).abs() < 1e-14);
-        }
-        assert!(solve(&[vec![Cx::ZERO]], &[Cx::new(1.0, 0.0)]).is_none());
-    }
 
     #[test]
     fn initial_state_is_reproduced() {
