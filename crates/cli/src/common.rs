@@ -58,7 +58,11 @@ impl From<CaseError> for CliError {
 
 impl From<pipedyn::stability::StabilityError> for CliError {
     fn from(e: pipedyn::stability::StabilityError) -> Self {
-        CliError::Compute(e.to_string())
+        match e {
+            // An argument out of range is bad input, not a failed computation.
+            pipedyn::stability::StabilityError::OutOfRange { .. } => CliError::Input(e.to_string()),
+            _ => CliError::Compute(e.to_string()),
+        }
     }
 }
 
@@ -310,6 +314,27 @@ pub struct OutFile(pub PathBuf);
 
 /// Checks an output path before any work: its directory must exist and it
 /// must not be a directory. `ext` requires an extension (e.g. `svg`).
+/// Rejects two output flags naming the same file (the second write would
+/// silently replace the first).
+pub fn check_distinct_outputs(flags: &[(&str, &Option<PathBuf>)]) -> Result<(), CliError> {
+    for (i, (fa, pa)) in flags.iter().enumerate() {
+        for (fb, pb) in &flags[i + 1..] {
+            if let (Some(a), Some(b)) = (pa, pb) {
+                let same = a == b
+                    || matches!((fs::canonicalize(parent_dir(a)), fs::canonicalize(parent_dir(b))),
+                        (Ok(da), Ok(db)) if da == db && a.file_name() == b.file_name());
+                if same {
+                    return Err(CliError::Input(format!(
+                        "{fa} and {fb} name the same file `{}`; give two different paths",
+                        a.display()
+                    )));
+                }
+            }
+        }
+    }
+    Ok(())
+}
+
 pub fn check_out_file(
     flag: &str,
     path: &Option<PathBuf>,

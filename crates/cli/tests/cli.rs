@@ -681,3 +681,35 @@ fn response_at_a_defective_point_fails_cleanly() {
     assert!(r.stderr.contains("nearly defective"), "{}", r.stderr);
     assert!(!out.exists());
 }
+
+#[test]
+fn review_findings_are_bad_input() {
+    // Overflowing velocities, a resolution below float spacing, two output
+    // flags on one file, and two map axes on the same spring: exit 2 each.
+    let dir = tempfile::tempdir().unwrap();
+    let same = dir.path().join("same.svg");
+    let same = same.to_str().unwrap();
+    assert_bad(&["frequencies", "--gamma-l", "1e160"], "gamma_l");
+    assert_bad(&["critical", "--gamma-max", "1e200"], "gamma_max");
+    assert_bad(
+        &["events", "--resolution", "1e-16", "--set", "solver.modes=4"],
+        "resolution",
+    );
+    assert_bad(
+        &[
+            "response", "--tau", "0:1:0.5", "--out", same, "--plot", same,
+        ],
+        "same file",
+    );
+    assert_bad(
+        &[
+            "map",
+            "--x",
+            "boundary.top.r=0:1:0.5",
+            "--y",
+            "boundary.top.lambda=0:10:5",
+        ],
+        "same parameter",
+    );
+    assert!(listing(dir.path()).is_empty());
+}

@@ -6,7 +6,7 @@ use thiserror::Error;
 #[derive(Clone, Debug, Error, PartialEq)]
 pub enum EigenError {
     /// A numeric input is NaN, infinite or outside its valid range.
-    #[error("{field} = {value} is out of range: must be {expected}")]
+    #[error("{field} = {} is out of range: must be {expected}", crate::numeric::display_number(*value))]
     OutOfRange {
         /// Case-file key or parameter name, e.g. `r` or `boundary.top.r`.
         field: String,

@@ -4,6 +4,17 @@
 //! Both are classical algorithms (Golub & Welsch / Newton for the nodes;
 //! Brent 1973, *Algorithms for Minimization without Derivatives*, ch. 4).
 
+/// A number for an error message: plain for ordinary magnitudes,
+/// scientific beyond them (so 1e300 does not print 300 digits).
+pub fn display_number(v: f64) -> String {
+    let a = v.abs();
+    if a == 0.0 || !a.is_finite() || (1e-4..1e7).contains(&a) {
+        format!("{v}")
+    } else {
+        format!("{v:e}")
+    }
+}
+
 /// Gauss–Legendre nodes and weights on [−1, 1], `n` points, ascending nodes.
 ///
 /// Newton iteration on the three-term recurrence of P_n, started from the

@@ -9,7 +9,7 @@
 pub enum FlowError {
     /// A number outside its valid range, e.g.
     /// `pipe.ei = -1 is out of range: must be a finite number > 0`.
-    #[error("{field} = {value} is out of range: {expected}")]
+    #[error("{field} = {} is out of range: {expected}", display_number(*value))]
     OutOfRange {
         /// The case-file key or argument name of the value.
         field: String,
@@ -86,6 +86,17 @@ pub(crate) fn finite(field: &str, value: f64) -> Result<f64, FlowError> {
         Ok(value)
     } else {
         Err(FlowError::out_of_range(field, value, FINITE))
+    }
+}
+
+/// A number for an error message: plain for ordinary magnitudes,
+/// scientific beyond them (so 1e300 does not print 300 digits).
+pub fn display_number(v: f64) -> String {
+    let a = v.abs();
+    if a == 0.0 || !a.is_finite() || (1e-4..1e7).contains(&a) {
+        format!("{v}")
+    } else {
+        format!("{v:e}")
     }
 }
 

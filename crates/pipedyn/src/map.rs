@@ -250,7 +250,7 @@ pub enum MapError {
         max: usize,
     },
     /// `gamma_max` is not a finite number > 0.
-    #[error("gamma_max = {0} is out of range: must be a finite number > 0")]
+    #[error("gamma_max = {} is out of range: must be a finite number > 0", crate::eigen::numeric::display_number(*.0))]
     GammaMax(f64),
 }
 
@@ -329,10 +329,11 @@ pub fn critical_map_with(
             return Err(MapError::Axis(format!("axis `{}` has no values", axis.key)));
         }
     }
-    if x.key.trim() == y.key.trim() {
+    if conflicting_axes(&x.key, &y.key) {
         return Err(MapError::Axis(format!(
-            "both axes set `{}`; choose two different keys",
-            x.key
+            "axes `{}` and `{}` set the same parameter (one would overwrite the other); \
+             choose two independent keys",
+            x.key, y.key
         )));
     }
     let count = x.len().saturating_mul(y.len());
@@ -391,6 +392,32 @@ impl fmt::Display for Axis {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(f, "{} ({} values)", self.key, self.values.len())
     }
+}
+
+/// True if two override keys address the same parameter: equal after
+/// normalising the dotted segments, or alternative forms of one end's
+/// spring (`r`, `lambda`, `stiffness`) or its `model`, which replace each
+/// other in the case layer.
+fn conflicting_axes(a: &str, b: &str) -> bool {
+    let norm = |k: &str| -> Vec<String> { k.split('.').map(|p| p.trim().to_string()).collect() };
+    let (a, b) = (norm(a), norm(b));
+    if a == b {
+        return true;
+    }
+    let end_param = |k: &[String]| -> Option<(String, bool)> {
+        match k {
+            [root, end, p] if root == "boundary" => Some((
+                end.clone(),
+                matches!(p.as_str(), "r" | "lambda" | "stiffness" | "model"),
+            )),
+            [root, end] if root == "boundary" => Some((end.clone(), true)),
+            _ => None,
+        }
+    };
+    matches!(
+        (end_param(&a), end_param(&b)),
+        (Some((ea, true)), Some((eb, true))) if ea == eb
+    )
 }
 
 #[cfg(test)]
@@ -453,5 +480,24 @@ mod tests {
             critical_map(&case, &x, &y, 30.0),
             Err(MapError::Axis(_))
         ));
+    }
+}
+
+#[cfg(test)]
+mod axis_conflict_tests {
+    use super::conflicting_axes;
+
+    #[test]
+    fn alternative_spring_keys_conflict() {
+        assert!(conflicting_axes("boundary.top.r", "boundary.top.lambda"));
+        assert!(conflicting_axes(
+            "boundary.top.stiffness",
+            "boundary.top.model"
+        ));
+        assert!(conflicting_axes("boundary.top.r", " boundary . top . r"));
+        assert!(conflicting_axes("fluid.eps_g", "fluid.eps_g"));
+        assert!(!conflicting_axes("boundary.top.r", "boundary.bottom.r"));
+        assert!(!conflicting_axes("fluid.eps_g", "boundary.bottom.r"));
+        assert!(!conflicting_axes("pipe.ei", "pipe.length"));
     }
 }

@@ -129,6 +129,10 @@ pub struct Cell {
     /// comparison uses instead.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub paper_text: Option<f64>,
+    /// With `paper_text`: computed − the table's value, shown beside the
+    /// deviation from the text.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub table_deviation: Option<f64>,
 }
 
 impl Cell {
@@ -148,6 +152,7 @@ impl Cell {
             deviation,
             within,
             paper_text: None,
+            table_deviation: None,
         }
     }
 
@@ -158,6 +163,7 @@ impl Cell {
             deviation: reference.deviation,
             within: reference.within,
             paper_text: Some(text),
+            table_deviation: self.deviation,
             ..self
         }
     }
@@ -170,6 +176,7 @@ impl Cell {
             deviation: Some(deviation),
             within: (deviation / paper).abs() <= tol,
             paper_text: None,
+            table_deviation: None,
         }
     }
 
@@ -751,6 +758,7 @@ impl Table5 {
     pub fn compute() -> Result<Self, PaperError> {
         let csv = parse_csv("table5.csv", TABLE5_CSV)?;
         let errata = parse_csv("table5_errata.csv", TABLE5_ERRATA_CSV)?;
+        let mut matched = vec![false; errata.rows.len()];
         let r1 = eps_columns("table5.csv", &csv.header, "r1_")?;
         let mut r2s: Vec<f64> = Vec::new();
         for row in &csv.rows {
@@ -784,7 +792,7 @@ impl Table5 {
                 let computed = find_label(&events[k], compared_with);
                 let paper = optional_number("table5.csv", &row[2 + j])?;
                 let mut cell = Cell::absolute(computed, paper, tolerance::TABLE5);
-                for e in &errata.rows {
+                for (row_index, e) in errata.rows.iter().enumerate() {
                     let same = number("table5_errata.csv", &e[0])? == r2
                         && EventLabel::parse(&e[1]) == Some(event)
                         && number("table5_errata.csv", &e[2])? == a;
@@ -797,6 +805,7 @@ impl Table5 {
                         }
                         let text = number("table5_errata.csv", &e[4])?;
                         cell = cell.with_text_value(text, tolerance::TABLE5);
+                        matched[row_index] = true;
                     }
                 }
                 cells.push(cell);
@@ -808,7 +817,27 @@ impl Table5 {
                 cells,
             });
         }
+        if let Some(k) = matched.iter().position(|m| !m) {
+            return Err(PaperError::Fixture {
+                file: "table5_errata.csv",
+                message: format!("row {:?} matches no entry of Table 5", errata.rows[k]),
+            });
+        }
         Ok(Self { r1, rows })
+    }
+
+    /// Entries compared with the paper's text instead of its table:
+    /// (r2, event, r1, cell).
+    pub fn text_comparisons(&self) -> Vec<(f64, EventLabel, f64, Cell)> {
+        let mut out = Vec::new();
+        for r in &self.rows {
+            for (a, c) in self.r1.iter().zip(&r.cells) {
+                if c.paper_text.is_some() {
+                    out.push((r.r2, r.event, *a, *c));
+                }
+            }
+        }
+        out
     }
 
     /// Entries outside tolerance (including an event where the paper has
@@ -855,23 +884,38 @@ impl Table5 {
         }
         s.push_str("\n† the paper lists V_34 under V_23 for r2 ≥ 0.3 (model.md §8); compared with the computed V_34.\n");
         s.push_str("‡ the paper's table says the first value, its text the second (fixtures/table5_errata.csv); Δ is against the text.\n");
+        for (r2, event, r1, c) in self.text_comparisons() {
+            let _ = writeln!(
+                s,
+                "‡ r2 = {r2}, {event}, r1 = {r1}: computed {}, Δ from the table {}, from the text {}.",
+                fmt_opt(c.computed, 4),
+                fmt_dev(c.table_deviation, 4),
+                fmt_dev(c.deviation, 4)
+            );
+        }
         align_markdown(&s)
     }
 
-    /// CSV: r2, event, compared_with, r1, computed, paper, deviation, within.
+    /// CSV: r2, event, compared_with, r1, computed, paper, paper_text,
+    /// deviation (from paper_text where given, else from paper),
+    /// deviation_from_table, within.
     pub fn to_csv(&self) -> String {
-        let mut s = String::from("r2,event,compared_with,r1,computed,paper,deviation,within\n");
+        let mut s = String::from(
+            "r2,event,compared_with,r1,computed,paper,paper_text,deviation,deviation_from_table,within\n",
+        );
         for r in &self.rows {
             for (a, c) in self.r1.iter().zip(&r.cells) {
                 let _ = writeln!(
                     s,
-                    "{},{},{},{a},{},{},{},{}",
+                    "{},{},{},{a},{},{},{},{},{},{}",
                     r.r2,
                     r.event,
                     r.compared_with,
                     csv_opt(c.computed),
                     csv_opt(c.paper),
+                    csv_opt(c.paper_text),
                     csv_opt(c.deviation),
+                    csv_opt(c.table_deviation.or(c.deviation)),
                     c.within
                 );
             }
@@ -940,10 +984,11 @@ impl Reproduction {
             s.push_str(&t.to_markdown());
             let _ = writeln!(
                 s,
-                "\n{} of {} entries outside tolerance; largest |Δ| = {:.4}\n",
+                "\n{} of {} entries outside tolerance; largest |Δ| = {:.4}; {} compared with the paper's text (‡)\n",
                 t.failures(),
                 t.rows.len() * t.r1.len(),
-                t.worst_deviation()
+                t.worst_deviation(),
+                t.text_comparisons().len()
             );
         }
         s

@@ -58,7 +58,7 @@ pub const MAX_CANCELLATION: f64 = 1e6;
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum ResponseError {
     /// An argument outside its range.
-    #[error("{field} = {value} is out of range: must be {expected}")]
+    #[error("{field} = {} is out of range: must be {expected}", crate::eigen::numeric::display_number(*value))]
     OutOfRange {
         /// Argument name (`gamma_l`, `v0`, `x`, `tau`).
         field: &'static str,

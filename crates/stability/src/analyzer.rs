@@ -111,8 +111,25 @@ impl<'a> StabilityAnalyzer<'a> {
                 });
             }
         }
+        // Bisection cannot split an interval below a few ulps of Γ_max.
+        let finest = 8.0 * f64::EPSILON * gamma_max.max(1.0);
+        if options.resolution < finest {
+            return Err(StabilityError::OutOfRange {
+                field: "resolution".into(),
+                value: options.resolution,
+                expected: "a number >= 8 ε max(1, gamma_max) (about 1e-15 × gamma_max)",
+            });
+        }
+        let samples = (gamma_max / options.coarse_step).ceil().max(1.0);
+        if samples > MAX_EVENT_SAMPLES as f64 {
+            return Err(StabilityError::OutOfRange {
+                field: "coarse_step".into(),
+                value: options.coarse_step,
+                expected: "a step giving at most 1e6 samples on [0, gamma_max]",
+            });
+        }
         let k = options.orders;
-        let steps = (gamma_max / options.coarse_step).ceil().max(1.0) as usize;
+        let steps = samples as usize;
         let mut changes = Vec::new();
         let mut a = 0.0;
         let mut pa = self.pattern(a, k)?;
@@ -147,7 +164,8 @@ impl<'a> StabilityAnalyzer<'a> {
         resolution: f64,
         out: &mut Vec<PatternChange>,
     ) -> Result<(), StabilityError> {
-        if b - a <= resolution {
+        let m = 0.5 * (a + b);
+        if b - a <= resolution || m <= a || m >= b {
             out.push(PatternChange {
                 gamma_l: 0.5 * (a + b),
                 from: pa,
@@ -155,7 +173,6 @@ impl<'a> StabilityAnalyzer<'a> {
             });
             return Ok(());
         }
-        let m = 0.5 * (a + b);
         let pm = self.pattern(m, k)?;
         if pm != pa {
             self.refine(a, pa, m, pm.clone(), k, resolution, out)?;
@@ -185,14 +202,21 @@ fn merge_narrow(changes: Vec<PatternChange>, width: f64) -> Vec<PatternChange> {
     out
 }
 
+/// Largest Γ_l accepted: far beyond any physical flow (Γ_l of order 10),
+/// and small enough that Γ_l² and the system matrices stay finite.
+pub const MAX_GAMMA_L: f64 = 1e6;
+
+/// Most pattern samples one event search takes (coarse grid).
+pub const MAX_EVENT_SAMPLES: usize = 1_000_000;
+
 fn check_gamma(field: &str, g: f64) -> Result<(), StabilityError> {
-    if g.is_finite() && g >= 0.0 {
+    if g.is_finite() && (0.0..=MAX_GAMMA_L).contains(&g) {
         Ok(())
     } else {
         Err(StabilityError::OutOfRange {
             field: field.into(),
             value: g,
-            expected: "a finite number >= 0",
+            expected: "a finite number in [0, 1e6]",
         })
     }
 }

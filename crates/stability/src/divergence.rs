@@ -38,11 +38,11 @@ pub fn critical_gamma(
     model: &TruncatedModel,
     gamma_max: f64,
 ) -> Result<Option<f64>, StabilityError> {
-    if !(gamma_max.is_finite() && gamma_max > 0.0) {
+    if !(gamma_max.is_finite() && gamma_max > 0.0 && gamma_max <= crate::MAX_GAMMA_L) {
         return Err(StabilityError::OutOfRange {
             field: "gamma_max".into(),
             value: gamma_max,
-            expected: "a finite number > 0",
+            expected: "a finite number in (0, 1e6]",
         });
     }
     let mut work = Mat::zeros(model.order(), model.order());

@@ -18,7 +18,7 @@ pub enum StabilityError {
     #[error("the eigenvalue solver did not converge")]
     NoConvergence,
     /// A numeric argument is out of range.
-    #[error("{field} = {value} is out of range: must be {expected}")]
+    #[error("{field} = {} is out of range: must be {expected}", pipedyn_eigen::numeric::display_number(*value))]
     OutOfRange {
         /// Argument name, e.g. `gamma_max`.
         field: String,

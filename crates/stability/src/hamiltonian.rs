@@ -39,8 +39,9 @@ pub struct GyroscopicEigen {
 }
 
 impl GyroscopicEigen {
-    /// The 2N eigenvalues λ of λ²a + λ c a + k a = 0, with `k` symmetric and
-    /// `c` skew-symmetric (not checked here), appended to `out` as (re, im).
+    /// The 2N eigenvalues λ of λ²a + λ c a + k a = 0 (w̄ ∝ e^(λτ), so the
+    /// complex frequency is ω = −iλ), with `k` symmetric and `c`
+    /// skew-symmetric (not checked here), appended to `out` as (re, im).
     /// Returns `false` if the QR iteration failed to converge.
     pub fn eigenvalues(&mut self, k: &Mat<f64>, c: &Mat<f64>, out: &mut Vec<(f64, f64)>) -> bool {
         let n = k.nrows();

@@ -92,8 +92,10 @@ pub struct StabilityEvent {
 /// - V_cr1s: after it, the first change that leaves order 1 non-divergent;
 /// - V_12: the first change that makes orders 1–2 a flutter pair;
 /// - V_12d: after it, the first change that ends that pair;
-/// - V_23 and V_12a: after V_12d, the first change that makes orders 2–3,
-///   respectively 1–2, a flutter pair;
+/// - V_23: after (or at) V_12d, the first change that makes orders 2–3 a
+///   flutter pair;
+/// - V_12a: after V_12d, orders 1–2 flutter again: the last such change
+///   into F f F f (model.md §8), or the first restart if none reaches it;
 /// - V_34: the first change that makes orders 3–4 a flutter pair.
 ///
 /// Each label is given at most once. Table 5's V_23 entries for r2 ≥ 0.3
@@ -118,7 +120,6 @@ pub fn label_events(changes: &[PatternChange]) -> Vec<StabilityEvent> {
             (EventLabel::V12, starts(0)),
             (EventLabel::V12d, ends_12),
             (EventLabel::V23, after_12d && starts(1)),
-            (EventLabel::V12a, had(EventLabel::V12d) && starts(0)),
             (EventLabel::V34, starts(2)),
         ];
         let labels: Vec<EventLabel> = candidates
@@ -131,6 +132,28 @@ pub fn label_events(changes: &[PatternChange]) -> Vec<StabilityEvent> {
             change: c.clone(),
             labels,
         });
+    }
+    // V_12a: orders 1–2 flutter again after V_12d; model.md §8 names the
+    // last such change into F f F f, else the first restart.
+    if let Some(d) = out
+        .iter()
+        .position(|e| e.labels.contains(&EventLabel::V12d))
+    {
+        let restarts: Vec<usize> = (d + 1..out.len())
+            .filter(|&i| {
+                let c = &out[i].change;
+                !c.from.flutter_at(0) && c.to.flutter_at(0)
+            })
+            .collect();
+        let into_ffff = restarts
+            .iter()
+            .rev()
+            .find(|&&i| out[i].change.to.flutter_at(0) && out[i].change.to.flutter_at(2))
+            .or(restarts.first());
+        if let Some(&i) = into_ffff {
+            out[i].labels.push(EventLabel::V12a);
+            out[i].labels.sort();
+        }
     }
     out
 }

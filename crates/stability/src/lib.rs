@@ -13,9 +13,13 @@
 //!
 //! ## Principal types and functions
 //!
-//! - [`QepSolver`]: companion linearization [[0, I], [−K, −C]] solved with
-//!   faer's real Hessenberg–QR eigensolver; workspaces reused, eigenvalues
-//!   only unless [`QepSolver::modes`] asks for vectors. [`scaled_residual`]
+//! - [`QepSolver`]: eigenvalues of the QEP with reused workspaces. For the
+//!   gyroscopic systems of this model (K = Kᵀ, C = −Cᵀ, M = I) it uses the
+//!   structure-preserving square-reduced method on an N × N matrix
+//!   ([`GyroscopicEigen`]: stable roots exactly real, divergent exactly
+//!   imaginary); otherwise the scaled companion [[0, I], [−K, −C]] by a small
+//!   dense Francis QR ([`SmallEigen`], 2N ≤ 48) or faer's eigensolver.
+//!   [`QepSolver::modes`] adds eigenvectors (faer). [`scaled_residual`]
 //!   checks an eigenpair.
 //! - [`critical_gamma`]: Γ_l,cr, the smallest Γ_l at which K loses positive
 //!   definiteness, by bracketing and Brent's method.
@@ -45,7 +49,9 @@ mod qep;
 mod small_eig;
 mod sweep;
 
-pub use analyzer::{EventOptions, PatternChange, StabilityAnalyzer};
+pub use analyzer::{
+    EventOptions, MAX_EVENT_SAMPLES, MAX_GAMMA_L, PatternChange, StabilityAnalyzer,
+};
 pub use divergence::{critical_gamma, min_stiffness_eigenvalue};
 pub use error::StabilityError;
 pub use hamiltonian::GyroscopicEigen;

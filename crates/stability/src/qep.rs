@@ -267,7 +267,7 @@ impl QepSolver {
             .eigen()
             .map_err(|_| StabilityError::NoConvergence)?;
         let n = self.n;
-        let mut modes: Vec<QepMode> = (0..2 * n)
+        let modes: Vec<QepMode> = (0..2 * n)
             .map(|k| {
                 let l = eig.S()[k];
                 let col = eig.U().col(k);
@@ -280,16 +280,21 @@ impl QepSolver {
                 }
             })
             .collect();
-        let mut order: Vec<ComplexFrequency> = modes.iter().map(|m| m.omega).collect();
-        sort_frequencies(&mut order);
-        let mut sorted = Vec::with_capacity(modes.len());
-        for w in order {
-            let k = modes
-                .iter()
-                .position(|m| m.omega == w)
-                .expect("every sorted frequency comes from a mode");
-            sorted.push(modes.swap_remove(k));
+        let mut omegas: Vec<ComplexFrequency> = modes.iter().map(|m| m.omega).collect();
+        sort_frequencies(&mut omegas);
+        // Reorder the modes like the sorted frequencies (matched by value;
+        // a NaN never equals, so fall back to the next unused mode).
+        let mut used = vec![false; modes.len()];
+        let mut order = Vec::with_capacity(modes.len());
+        for w in &omegas {
+            let k = (0..modes.len())
+                .find(|&k| !used[k] && modes[k].omega == *w)
+                .or_else(|| (0..modes.len()).find(|&k| !used[k]))
+                .unwrap_or(0);
+            used[k] = true;
+            order.push(k);
         }
+        let sorted: Vec<QepMode> = order.into_iter().map(|k| modes[k].clone()).collect();
         Ok(sorted)
     }
 }

@@ -190,15 +190,24 @@ fn structured_solver_matches_the_general_companion_solver() {
                 let ours = solver.frequencies(&sys).unwrap();
                 let reference = companion_reference(&sys);
                 let scale = reference.iter().fold(1.0_f64, |s, w| s.max(w.abs()));
-                for w in &ours {
-                    let d = reference
-                        .iter()
-                        .map(|v| (v.re - w.re).hypot(v.im - w.im))
-                        .fold(f64::INFINITY, f64::min);
+                assert_eq!(ours.len(), reference.len());
+                // Element by element in the documented order: no root missing
+                // or duplicated.
+                for (w, v) in ours.iter().zip(&reference) {
+                    let d = (v.re - w.re).hypot(v.im - w.im);
                     assert!(
                         d < 1e-9 * scale,
-                        "r=({r1},{r2}) N={n} Γ={g}: {w:?} is {d:e} from the reference"
+                        "r=({r1},{r2}) N={n} Γ={g}: {w:?} vs reference {v:?} ({d:e})"
                     );
+                }
+                // The unstructured reference is Hamiltonian too: with ω,
+                // also −ω̄ (a property of the physics, not of our solver).
+                for w in &reference {
+                    let mirror = reference
+                        .iter()
+                        .map(|v| (v.re + w.re).hypot(v.im - w.im))
+                        .fold(f64::INFINITY, f64::min);
+                    assert!(mirror < 1e-8 * scale, "Γ={g}: no −conj partner for {w:?}");
                 }
             }
         }

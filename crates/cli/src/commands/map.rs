@@ -9,8 +9,8 @@ use pipedyn::map::{Axis, CriticalMap, MAX_MAP_POINTS, critical_map_with, overrid
 use serde_json::json;
 
 use crate::common::{
-    CaseArgs, CliError, EXIT_OK, Table, Units, case_header, case_json, check_out_file, csv_field,
-    csv_num, positive, print_json, progress, warn, write_atomic,
+    CaseArgs, CliError, EXIT_OK, Table, Units, case_header, case_json, check_distinct_outputs,
+    check_out_file, csv_field, csv_num, positive, print_json, progress, warn, write_atomic,
 };
 use crate::plot::{Cell, HeatMap, heat_map};
 
@@ -210,6 +210,7 @@ pub fn to_csv(case: &Case, map: &CriticalMap) -> String {
 /// Runs the subcommand.
 pub fn run(args: &MapArgs) -> Result<u8, CliError> {
     let loaded = args.case.load()?;
+    check_distinct_outputs(&[("--out", &args.out), ("--plot", &args.plot)])?;
     let out = check_out_file("--out", &args.out, None)?;
     let plot = check_out_file("--plot", &args.plot, Some("svg"))?;
     let case = &loaded.case;

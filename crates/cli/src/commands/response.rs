@@ -9,9 +9,9 @@ use pipedyn::response::{ResponseError, free_response};
 use serde_json::json;
 
 use crate::common::{
-    CaseArgs, CliError, EXIT_OK, Table, Units, Values, case_header, case_json, check_out_file,
-    csv_num, finite, fmt_opt, non_negative, non_negative_values, print_json, unit_interval,
-    write_atomic,
+    CaseArgs, CliError, EXIT_OK, Table, Units, Values, case_header, case_json,
+    check_distinct_outputs, check_out_file, csv_num, finite, fmt_opt, non_negative,
+    non_negative_values, print_json, unit_interval, write_atomic,
 };
 use crate::plot::{Panel, Secondary, Series, Style, figure, order_color};
 
@@ -106,6 +106,7 @@ pub fn trace_panel(
 /// Runs the subcommand.
 pub fn run(args: &ResponseArgs) -> Result<u8, CliError> {
     let loaded = args.case.load()?;
+    check_distinct_outputs(&[("--out", &args.out), ("--plot", &args.plot)])?;
     let out = check_out_file("--out", &args.out, None)?;
     let plot = check_out_file("--plot", &args.plot, Some("svg"))?;
     let case = &loaded.case;
@@ -115,13 +116,15 @@ pub fn run(args: &ResponseArgs) -> Result<u8, CliError> {
     let response = free_response(case, args.gamma_l, args.v0).map_err(response_error)?;
     let w = response.trace(args.at, taus).map_err(response_error)?;
     let t_s: Vec<Option<f64>> = taus.iter().map(|t| units.seconds(*t)).collect();
-    if let Some(f) = &out {
+    // Build every output before writing any, so a failure leaves no file.
+    let csv = out.as_ref().map(|f| {
         let mut s = String::from("tau,t_s,w,w_m\n");
         for ((tau, t), wi) in taus.iter().zip(&t_s).zip(&w) {
             let _ = writeln!(s, "{tau},{},{wi},{}", csv_num(*t), wi * length);
         }
-        write_atomic(&f.0, s.as_bytes())?;
-    }
+        (f, s)
+    });
+    let mut svg_out = None;
     if let Some(f) = &plot {
         let series = vec![Series {
             name: String::new(),
@@ -144,6 +147,12 @@ pub fn run(args: &ResponseArgs) -> Result<u8, CliError> {
             args.at,
         );
         let svg = figure(&title, &[panel], 1000, 520).map_err(CliError::Compute)?;
+        svg_out = Some((f, svg));
+    }
+    if let Some((f, s)) = &csv {
+        write_atomic(&f.0, s.as_bytes())?;
+    }
+    if let Some((f, svg)) = &svg_out {
         write_atomic(&f.0, svg.as_bytes())?;
     }
     if args.case.json {

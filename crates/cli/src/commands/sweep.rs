@@ -15,9 +15,9 @@ use serde_json::json;
 use super::events::{event_json, find_events};
 use super::frequencies::{clean, order_json};
 use crate::common::{
-    CaseArgs, CliError, EXIT_OK, Table, Units, Values, case_header, case_json, check_out_file,
-    csv_field, csv_num, fmt, fmt_opt, non_negative_values, order_count, print_json, progress, warn,
-    write_atomic,
+    CaseArgs, CliError, EXIT_OK, Table, Units, Values, case_header, case_json,
+    check_distinct_outputs, check_out_file, csv_field, csv_num, fmt, fmt_opt, non_negative_values,
+    order_count, print_json, progress, warn, write_atomic,
 };
 use crate::plot::{Panel, Secondary, Series, Style, VLine, figure, order_color};
 
@@ -320,6 +320,11 @@ pub fn to_csv(data: &SweepData, units: &Units) -> String {
 /// Runs the subcommand.
 pub fn run(args: &SweepArgs) -> Result<u8, CliError> {
     let loaded = args.case.load()?;
+    check_distinct_outputs(&[
+        ("--out", &args.out),
+        ("--plot", &args.plot),
+        ("--argand", &args.argand),
+    ])?;
     let out = check_out_file("--out", &args.out, None)?;
     let plot = check_out_file("--plot", &args.plot, Some("svg"))?;
     let argand = check_out_file("--argand", &args.argand, Some("svg"))?;
