@@ -5,6 +5,8 @@
 //! cargo xtask bench-report
 //! ```
 
+mod bench_report;
+
 use pipedyn::paper::{TableId, reproduce};
 use std::process::ExitCode;
 
@@ -13,12 +15,15 @@ const USAGE: &str = "usage:
       Reproduce the paper's tables: computed value, paper value (fixtures/), deviation.
       --check  exit 1 if any entry is outside tolerance (Table 1 ±0.005,
                Table 2 0.05 % relative, Table 5 ±0.015 and '-' means no event)
-      --json   print the tables as one JSON object instead of Markdown";
+      --json   print the tables as one JSON object instead of Markdown
+  cargo xtask bench-report [--skip-bench] [--skip-baseline] [--runs N]
+      Run the criterion benches and the NumPy baseline; write docs/benchmarks.md.";
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     match args.first().map(String::as_str) {
         Some("reproduce") => run_reproduce(&args[1..]),
+        Some("bench-report") => bench_report::run(&args[1..]),
         Some("-h" | "--help") | None => {
             println!("{USAGE}");
             ExitCode::SUCCESS
