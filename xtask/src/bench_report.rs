@@ -404,11 +404,10 @@ fn run_baseline(root: &Path, dir: &Path) -> Baseline {
     let parsed: Option<Value> = serde_json::from_str(&stdout).ok();
     match (out.status.code(), parsed) {
         (Some(0), Some(v)) => Baseline::Ran(v),
-        (Some(3), _) => Baseline::Skipped(
-            "numpy is not installed for `python3`: run `pip install numpy` (optionally \
+        (Some(3), _) => Baseline::Skipped(format!(
+            "numpy is not installed for `{python}`: run `pip install numpy` (optionally \
              `pip install threadpoolctl`) and re-run `cargo xtask bench-report`"
-                .into(),
-        ),
+        )),
         (code, v) => Baseline::Skipped(format!(
             "the baseline script failed (exit {code:?}): {}",
             v.and_then(|v| v.get("error").and_then(Value::as_str).map(str::to_string))
