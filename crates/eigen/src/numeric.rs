@@ -4,6 +4,35 @@
 //! Both are classical algorithms (Golub & Welsch / Newton for the nodes;
 //! Brent 1973, *Algorithms for Minimization without Derivatives*, ch. 4).
 
+/// Clears the upper halves of the vector registers (`vzeroupper`) where the
+/// CPU has AVX; a no-op elsewhere.
+///
+/// Call it after faer's dense kernels. faer's hand-written AVX-512 matmul
+/// kernels (crate private-gemm-x86) return without `vzeroupper`, and the
+/// dirty upper state they leave makes all later SSE-encoded scalar code run
+/// many times slower until something clears it; a context switch does not.
+/// Measured (docs/benchmarks.md): the eigenvalue scan at N_W = 10 took
+/// 1.19 ms after a matmul against 82 µs clean.
+#[inline]
+pub fn clear_upper_vector_state() {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx") {
+        // SAFETY: `vzeroupper` (AVX, checked above) zeroes bits 128 and up
+        // of ymm0–15 and touches nothing else; xmm0–15 are declared
+        // clobbered, so the compiler keeps no value in them across it.
+        unsafe {
+            std::arch::asm!(
+                "vzeroupper",
+                out("xmm0") _, out("xmm1") _, out("xmm2") _, out("xmm3") _,
+                out("xmm4") _, out("xmm5") _, out("xmm6") _, out("xmm7") _,
+                out("xmm8") _, out("xmm9") _, out("xmm10") _, out("xmm11") _,
+                out("xmm12") _, out("xmm13") _, out("xmm14") _, out("xmm15") _,
+                options(nomem, nostack, preserves_flags),
+            )
+        };
+    }
+}
+
 /// A number for an error message: plain for ordinary magnitudes,
 /// scientific beyond them (so 1e300 does not print 300 digits).
 pub fn display_number(v: f64) -> String {

@@ -193,6 +193,7 @@ pub fn free_response_of(
     } else {
         let c = v.partial_piv_lu().solve(&y0);
         let residual = (&v * &c - &y0).norm_l2() / y0_norm;
+        crate::eigen::numeric::clear_upper_vector_state();
         let cancellation = (0..m)
             .map(|k| c[(k, 0)].norm() * v.col(k).norm_l2())
             .sum::<f64>()

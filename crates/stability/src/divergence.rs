@@ -17,9 +17,9 @@ pub fn min_stiffness_eigenvalue(
     if !sym.is_all_finite() {
         return Err(StabilityError::NotFinite);
     }
-    let eig = sym
-        .self_adjoint_eigenvalues(Side::Lower)
-        .map_err(|_| StabilityError::NoConvergence)?;
+    let eig = sym.self_adjoint_eigenvalues(Side::Lower);
+    pipedyn_eigen::numeric::clear_upper_vector_state();
+    let eig = eig.map_err(|_| StabilityError::NoConvergence)?;
     Ok(eig[0])
 }
 

@@ -29,10 +29,13 @@ use faer::{Mat, c64};
 #[derive(Clone, Debug, Default)]
 pub struct GyroscopicEigen {
     a: Vec<f64>,
+    k: Vec<f64>,
     a2: Vec<f64>,
+    a3: Vec<f64>,
     ka: Vec<f64>,
     w: Vec<f64>,
     v: Vec<f64>,
+    s: Vec<f64>,
     e: Vec<f64>,
     wr: Vec<f64>,
     wi: Vec<f64>,
@@ -46,23 +49,39 @@ impl GyroscopicEigen {
     pub fn eigenvalues(&mut self, k: &Mat<f64>, c: &Mat<f64>, out: &mut Vec<(f64, f64)>) -> bool {
         let n = k.nrows();
         let m = 2 * n;
+        // Row-major copies: A = −C/2 and K.
         self.a.clear();
         self.a
             .extend((0..n * n).map(|idx| -0.5 * c[(idx / n, idx % n)]));
-        let a = &self.a;
-        // A², KA (row-major).
-        self.a2.clear();
-        self.a2.resize(n * n, 0.0);
-        self.ka.clear();
-        self.ka.resize(n * n, 0.0);
+        self.k.clear();
+        self.k.extend((0..n * n).map(|idx| k[(idx / n, idx % n)]));
+        let (a, kk) = (&self.a, &self.k);
+        // A², KA and A³ = A²·A, row by row (contiguous inner loops).
+        for buf in [&mut self.a2, &mut self.ka, &mut self.a3] {
+            buf.clear();
+            buf.resize(n * n, 0.0);
+        }
         for i in 0..n {
             for l in 0..n {
-                let (ail, kil) = (a[i * n + l], k[(i, l)]);
-                if ail != 0.0 || kil != 0.0 {
-                    for j in 0..n {
-                        self.a2[i * n + j] += ail * a[l * n + j];
-                        self.ka[i * n + j] += kil * a[l * n + j];
-                    }
+                let (ail, kil) = (a[i * n + l], kk[i * n + l]);
+                let src = &a[l * n..(l + 1) * n];
+                let a2_row = &mut self.a2[i * n..(i + 1) * n];
+                for (d, s) in a2_row.iter_mut().zip(src) {
+                    *d += ail * s;
+                }
+                let ka_row = &mut self.ka[i * n..(i + 1) * n];
+                for (d, s) in ka_row.iter_mut().zip(src) {
+                    *d += kil * s;
+                }
+            }
+        }
+        for i in 0..n {
+            for l in 0..n {
+                let a2il = self.a2[i * n + l];
+                let src = &a[l * n..(l + 1) * n];
+                let row = &mut self.a3[i * n..(i + 1) * n];
+                for (d, s) in row.iter_mut().zip(src) {
+                    *d += a2il * s;
                 }
             }
         }
@@ -72,15 +91,12 @@ impl GyroscopicEigen {
         let w = &mut self.w;
         for i in 0..n {
             for j in 0..n {
-                let e = 2.0 * self.a2[i * n + j] - k[(i, j)];
+                let e = 2.0 * self.a2[i * n + j] - kk[i * n + j];
                 w[i * m + j] = e;
                 w[(n + j) * m + (n + i)] = e;
                 w[i * m + n + j] = 2.0 * a[i * n + j];
-                let mut a3 = 0.0;
-                for l in 0..n {
-                    a3 += self.a2[i * n + l] * a[l * n + j];
-                }
-                w[(n + i) * m + j] = 2.0 * a3 - self.ka[i * n + j] + self.ka[j * n + i];
+                w[(n + i) * m + j] =
+                    2.0 * self.a3[i * n + j] - self.ka[i * n + j] + self.ka[j * n + i];
             }
         }
         // Paige–Van Loan reduction, column by column.
@@ -88,7 +104,7 @@ impl GyroscopicEigen {
         for j in 0..n.saturating_sub(1) {
             let kk = j + 1;
             // 1. Householder ⊕ Householder zeroing F[kk+1.., j].
-            householder_pair(w, m, n, kk, j, n, &mut self.v);
+            householder_pair(w, m, n, kk, j, n, &mut self.v, &mut self.s);
             // 2. Symplectic Givens on (kk, n + kk) zeroing F[kk, j].
             let t = w[kk * m + j];
             let b = w[(n + kk) * m + j];
@@ -107,7 +123,7 @@ impl GyroscopicEigen {
                 }
             }
             // 3. Householder ⊕ Householder zeroing E[kk+1.., j].
-            householder_pair(w, m, n, kk, j, 0, &mut self.v);
+            householder_pair(w, m, n, kk, j, 0, &mut self.v, &mut self.s);
         }
         self.e.clear();
         for i in 0..n {
@@ -134,6 +150,7 @@ impl GyroscopicEigen {
 /// is the Householder reflector on indices kk..n that zeros the entries
 /// kk+1..n of column `col` in the block row starting at `offset` (0: E
 /// block, n: F block).
+#[allow(clippy::too_many_arguments)]
 fn householder_pair(
     w: &mut [f64],
     m: usize,
@@ -142,6 +159,7 @@ fn householder_pair(
     col: usize,
     offset: usize,
     v: &mut [f64],
+    acc: &mut Vec<f64>,
 ) {
     let len = n - kk;
     if len < 2 {
@@ -161,18 +179,27 @@ fn householder_pair(
     let vtv = tail + v[0] * v[0];
     let beta = 2.0 / vtv;
     let v = &v[..len];
+    // Columns before `col` are already reduced: in rows kk.. of both block
+    // rows they are zero and stay zero, so the left product skips them.
+    let width = m - col;
+    acc.clear();
+    acc.resize(width, 0.0);
     for block in [0, n] {
-        // Left: rows block+kk.. .
-        for c in 0..m {
-            let mut s = 0.0;
-            for (i, vi) in v.iter().enumerate() {
-                s += vi * w[(block + kk + i) * m + c];
+        // Left: s = β vᵀ W[rows], then W[rows] −= v sᵀ, row by row.
+        acc.iter_mut().for_each(|x| *x = 0.0);
+        for (i, vi) in v.iter().enumerate() {
+            let r = block + kk + i;
+            let row = &w[r * m + col..(r + 1) * m];
+            for (a, x) in acc.iter_mut().zip(row) {
+                *a += vi * x;
             }
-            s *= beta;
-            if s != 0.0 {
-                for (i, vi) in v.iter().enumerate() {
-                    w[(block + kk + i) * m + c] -= s * vi;
-                }
+        }
+        acc.iter_mut().for_each(|x| *x *= beta);
+        for (i, vi) in v.iter().enumerate() {
+            let r = block + kk + i;
+            let row = &mut w[r * m + col..(r + 1) * m];
+            for (x, a) in row.iter_mut().zip(acc.iter()) {
+                *x -= vi * a;
             }
         }
     }

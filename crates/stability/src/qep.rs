@@ -8,6 +8,7 @@ use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::evd::{self, ComputeEigenvectors};
 use faer::linalg::solvers::Solve;
 use faer::{Mat, Par, c64};
+use pipedyn_eigen::numeric::clear_upper_vector_state;
 use pipedyn_transform::TruncatedSystem;
 use serde::Serialize;
 
@@ -137,7 +138,9 @@ impl QepSolver {
             (None, None)
         } else {
             let lu = sys.mass.partial_piv_lu();
-            (Some(lu.solve(&sys.stiffness)), Some(lu.solve(&sys.damping)))
+            let solved = (Some(lu.solve(&sys.stiffness)), Some(lu.solve(&sys.damping)));
+            clear_upper_vector_state();
+            solved
         };
         let k = k.as_ref().unwrap_or(&sys.stiffness);
         let c = c.as_ref().unwrap_or(&sys.damping);
@@ -226,7 +229,7 @@ impl QepSolver {
             );
         } else {
             let stack = MemStack::new(&mut self.buffer);
-            evd::evd_real(
+            let result = evd::evd_real(
                 self.companion.as_ref(),
                 self.s_re.as_mut(),
                 self.s_im.as_mut(),
@@ -236,7 +239,9 @@ impl QepSolver {
                 stack,
                 Default::default(),
             )
-            .map_err(|_| StabilityError::NoConvergence)?;
+            .map_err(|_| StabilityError::NoConvergence);
+            clear_upper_vector_state();
+            result?;
             let (re, im) = (self.s_re.column_vector(), self.s_im.column_vector());
             out.extend((0..m).map(|k| ComplexFrequency::from_lambda(alpha * re[k], alpha * im[k])));
         }
@@ -262,10 +267,9 @@ impl QepSolver {
             let (k, c) = (self.k_scaled.clone(), self.c_scaled.clone());
             self.fill_companion(&k, &c, 1.0, 1.0);
         }
-        let eig = self
-            .companion
-            .eigen()
-            .map_err(|_| StabilityError::NoConvergence)?;
+        let eig = self.companion.eigen();
+        clear_upper_vector_state();
+        let eig = eig.map_err(|_| StabilityError::NoConvergence)?;
         let n = self.n;
         let modes: Vec<QepMode> = (0..2 * n)
             .map(|k| {

@@ -76,6 +76,7 @@ impl GittOperators {
         matmul(&mut a, Accum::Replace, &xw, &d2, 1.0, Par::Seq);
         matmul(&mut b, Accum::Replace, &xw_arm, &d2, 1.0, Par::Seq);
         matmul(&mut g, Accum::Replace, &xw, &d1, 1.0, Par::Seq);
+        pipedyn_eigen::numeric::clear_upper_vector_state();
         Self {
             mu4: modes.mu().iter().map(|m| m.powi(4)).collect(),
             a,
