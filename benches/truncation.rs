@@ -25,7 +25,10 @@
 //! determinant scan and Brent of `eigen::solve`, the quadrature loops, …)
 //! run several times slower until something clears it. The ratio
 //! `eigen / eigen_clean` measures that penalty; the plain figures are what
-//! the library costs in a process that has run a matmul before.
+//! the library costs in a process that has run a matmul before. The library
+//! now clears the state after each of its faer calls
+//! (`pipedyn::eigen::numeric::clear_upper_vector_state`), so the ratio should
+//! stay ≈ 1; the diagnostic guards against a regression.
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use pipedyn::Case;
@@ -40,26 +43,11 @@ const ORDERS: [usize; 9] = [4, 6, 8, 10, 12, 16, 20, 30, 40];
 /// Γ_l of the single-point evaluations.
 const GAMMA_L: f64 = 4.0;
 
-/// Clears the upper halves of the vector registers (see the module docs),
-/// where the CPU has AVX; a no-op elsewhere.
+/// Clears the upper halves of the vector registers (see the module docs):
+/// the library's own helper, which it also calls after every faer kernel.
 #[inline(always)]
 fn clear_upper_state() {
-    #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx") {
-        // SAFETY: `vzeroupper` (AVX, checked above) zeroes bits 128 and up
-        // of ymm0–15 and touches nothing else; xmm0–15 are declared
-        // clobbered, so the compiler keeps no value in them across it.
-        unsafe {
-            std::arch::asm!(
-                "vzeroupper",
-                out("xmm0") _, out("xmm1") _, out("xmm2") _, out("xmm3") _,
-                out("xmm4") _, out("xmm5") _, out("xmm6") _, out("xmm7") _,
-                out("xmm8") _, out("xmm9") _, out("xmm10") _, out("xmm11") _,
-                out("xmm12") _, out("xmm13") _, out("xmm14") _, out("xmm15") _,
-                options(nomem, nostack, preserves_flags),
-            )
-        };
-    }
+    pipedyn::eigen::numeric::clear_upper_vector_state();
 }
 
 fn case(n: usize) -> Case {
