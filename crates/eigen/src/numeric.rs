@@ -111,13 +111,22 @@ impl CompositeRule {
     /// Builds the rule. `panels` and `order` are clamped to at least 1.
     pub fn new(panels: usize, order: usize) -> Self {
         let (panels, order) = (panels.max(1), order.max(1));
-        let (xi, wi) = gauss_legendre(order);
+        // The 20-node rule serves every default assembly: compute it once.
+        static GL20: std::sync::OnceLock<(Vec<f64>, Vec<f64>)> = std::sync::OnceLock::new();
+        let owned;
+        let (xi, wi) = if order == 20 {
+            let (x, w) = GL20.get_or_init(|| gauss_legendre(20));
+            (x.as_slice(), w.as_slice())
+        } else {
+            owned = gauss_legendre(order);
+            (owned.0.as_slice(), owned.1.as_slice())
+        };
         let h = 1.0 / panels as f64;
         let mut nodes = Vec::with_capacity(panels * order);
         let mut weights = Vec::with_capacity(panels * order);
         for p in 0..panels {
             let a = p as f64 * h;
-            for (x, w) in xi.iter().zip(&wi) {
+            for (x, w) in xi.iter().zip(wi) {
                 nodes.push(a + 0.5 * h * (x + 1.0));
                 weights.push(0.5 * h * w);
             }

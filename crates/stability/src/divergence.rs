@@ -23,17 +23,19 @@ pub fn min_stiffness_eigenvalue(
     Ok(eig[0])
 }
 
-/// Number of coarse intervals used to bracket the first sign change.
-const BRACKETS: usize = 64;
+/// Number of intervals used to bracket the first sign change. One would do
+/// (see [`critical_gamma`]); a few guard against rounding near a tangency.
+const BRACKETS: usize = 4;
 
 /// Γ_l,cr: the smallest Γ_l in [0, `gamma_max`] at which K(Γ_l) loses
 /// positive definiteness (model.md §8, Table 1), or `None` if it stays
 /// positive definite. Located to 1e-12 absolute by Brent's method.
 ///
-/// The smallest eigenvalue of K = K₀ + (ΣΓ_k²)A is concave and, with A
-/// negative definite (pinned ends), decreasing in ΣΓ_k², so it has at most
-/// one root; the 64-interval bracket only guards plugin models without
-/// that property.
+/// K = K₀ + s A with s = ΣΓ_k² increasing in Γ_l, and the smallest
+/// eigenvalue of the symmetric part of an affine matrix family is concave
+/// in s. A concave function positive at s = 0 crosses zero at most once for
+/// s > 0, so a sign change on [0, Γ_max] brackets the only root: no grid
+/// scan is needed, and none can miss a root.
 pub fn critical_gamma(
     model: &TruncatedModel,
     gamma_max: f64,
