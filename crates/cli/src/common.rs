@@ -312,8 +312,13 @@ pub fn order_count(s: &str) -> Result<usize, String> {
 #[derive(Clone, Debug)]
 pub struct OutFile(pub PathBuf);
 
-/// Checks an output path before any work: its directory must exist and it
-/// must not be a directory. `ext` requires an extension (e.g. `svg`).
+impl OutFile {
+    /// The path as JSON output reports it (`null` when the flag is absent).
+    pub fn shown(file: &Option<OutFile>) -> Option<String> {
+        file.as_ref().map(|f| f.0.display().to_string())
+    }
+}
+
 /// Rejects two output flags naming the same file (the second write would
 /// silently replace the first).
 pub fn check_distinct_outputs(flags: &[(&str, &Option<PathBuf>)]) -> Result<(), CliError> {
@@ -335,6 +340,8 @@ pub fn check_distinct_outputs(flags: &[(&str, &Option<PathBuf>)]) -> Result<(), 
     Ok(())
 }
 
+/// Checks an output path before any work: its directory must exist and it
+/// must not be a directory. `ext` requires an extension (e.g. `svg`).
 pub fn check_out_file(
     flag: &str,
     path: &Option<PathBuf>,

@@ -179,15 +179,7 @@ pub fn figure(
             .into_drawing_area();
         root.fill(&WHITE).map_err(err)?;
         let (head, body) = root.split_vertically(px((title_h + legend_h) as i32));
-        head.draw(&Text::new(
-            title.to_string(),
-            (px(width as i32 / 2), px(14)),
-            (FONT, pt(20))
-                .into_font()
-                .color(&BLACK)
-                .pos(Pos::new(HPos::Center, VPos::Top)),
-        ))
-        .map_err(err)?;
+        draw_title(&head, title, width)?;
         if !legend.is_empty() {
             draw_legend(&head, &legend, width, title_h as i32 + 12)?;
         }
@@ -237,6 +229,23 @@ fn draw_legend(
         x += w;
     }
     Ok(())
+}
+
+/// The figure title, centred at the top of `area` (`width` in logical px).
+fn draw_title(
+    area: &DrawingArea<SVGBackend<'_>, Shift>,
+    title: &str,
+    width: u32,
+) -> Result<(), String> {
+    area.draw(&Text::new(
+        title.to_string(),
+        (px(width as i32 / 2), px(14)),
+        (FONT, pt(20))
+            .into_font()
+            .color(&BLACK)
+            .pos(Pos::new(HPos::Center, VPos::Top)),
+    ))
+    .map_err(err)
 }
 
 fn draw_panel(area: &DrawingArea<SVGBackend<'_>, Shift>, panel: &Panel) -> Result<(), String> {
@@ -520,15 +529,7 @@ pub fn heat_map(map: &HeatMap<'_>) -> Result<String, String> {
             .into_drawing_area();
         root.fill(&WHITE).map_err(err)?;
         let (head, body) = root.split_vertically(px(if any_empty || any_failed { 74 } else { 48 }));
-        head.draw(&Text::new(
-            map.title.to_string(),
-            (px(width as i32 / 2), px(14)),
-            (FONT, pt(20))
-                .into_font()
-                .color(&BLACK)
-                .pos(Pos::new(HPos::Center, VPos::Top)),
-        ))
-        .map_err(err)?;
+        draw_title(&head, map.title, width)?;
         let mut notes: Vec<(String, RGBColor)> = Vec::new();
         if any_empty {
             notes.push((map.empty_note.to_string(), empty_color));

@@ -9,8 +9,9 @@ use pipedyn::map::{Axis, CriticalMap, MAX_MAP_POINTS, critical_map_with, overrid
 use serde_json::json;
 
 use crate::common::{
-    CaseArgs, CliError, EXIT_OK, Table, Units, case_header, case_json, check_distinct_outputs,
-    check_out_file, csv_field, csv_num, positive, print_json, progress, warn, write_atomic,
+    CaseArgs, CliError, EXIT_OK, OutFile, Table, Units, case_header, case_json,
+    check_distinct_outputs, check_out_file, csv_field, csv_num, positive, print_json, progress,
+    warn, write_atomic,
 };
 use crate::plot::{Cell, HeatMap, heat_map};
 
@@ -269,8 +270,8 @@ pub fn run(args: &MapArgs) -> Result<u8, CliError> {
             "points": points,
             "failed": map.failures(),
             "files": {
-                "csv": out.as_ref().map(|f| f.0.display().to_string()),
-                "plot": plot.as_ref().map(|f| f.0.display().to_string()),
+                "csv": OutFile::shown(&out),
+                "plot": OutFile::shown(&plot),
             },
         }));
         return Ok(EXIT_OK);

@@ -9,7 +9,7 @@ use pipedyn::response::{ResponseError, free_response};
 use serde_json::json;
 
 use crate::common::{
-    CaseArgs, CliError, EXIT_OK, Table, Units, Values, case_header, case_json,
+    CaseArgs, CliError, EXIT_OK, OutFile, Table, Units, Values, case_header, case_json,
     check_distinct_outputs, check_out_file, csv_num, finite, fmt_opt, non_negative,
     non_negative_values, print_json, unit_interval, write_atomic,
 };
@@ -170,8 +170,8 @@ pub fn run(args: &ResponseArgs) -> Result<u8, CliError> {
             "residual": response.residual(),
             "cancellation": response.cancellation(),
             "files": {
-                "csv": out.as_ref().map(|f| f.0.display().to_string()),
-                "plot": plot.as_ref().map(|f| f.0.display().to_string()),
+                "csv": OutFile::shown(&out),
+                "plot": OutFile::shown(&plot),
             },
         }));
         return Ok(EXIT_OK);

@@ -15,7 +15,7 @@ use serde_json::json;
 use super::events::{event_json, find_events};
 use super::frequencies::{clean, order_json};
 use crate::common::{
-    CaseArgs, CliError, EXIT_OK, Table, Units, Values, case_header, case_json,
+    CaseArgs, CliError, EXIT_OK, OutFile, Table, Units, Values, case_header, case_json,
     check_distinct_outputs, check_out_file, csv_field, csv_num, fmt, fmt_opt, non_negative_values,
     order_count, print_json, progress, warn, write_atomic,
 };
@@ -418,9 +418,9 @@ pub fn run(args: &SweepArgs) -> Result<u8, CliError> {
             "failed": data.failures(),
             "events": events.iter().map(|e| event_json(e, &units)).collect::<Vec<_>>(),
             "files": {
-                "csv": out.as_ref().map(|f| f.0.display().to_string()),
-                "plot": plot.as_ref().map(|f| f.0.display().to_string()),
-                "argand": argand.as_ref().map(|f| f.0.display().to_string()),
+                "csv": OutFile::shown(&out),
+                "plot": OutFile::shown(&plot),
+                "argand": OutFile::shown(&argand),
             },
         }));
         return Ok(EXIT_OK);
