@@ -120,10 +120,12 @@ impl QepSolver {
         self.n
     }
 
-    /// Fills the companion matrix [[0, I], [−M⁻¹K/α², −M⁻¹C/α]] of the
-    /// scaled problem λ = αν, with α = √(‖M⁻¹K‖) (Fan–Lin–Van Dooren
+    /// Scales the problem to λ = αν with α = √‖M⁻¹K‖ (Fan–Lin–Van Dooren
     /// scaling: balances the blocks so that the backward error of the
-    /// linearization is that of the QEP). Returns α.
+    /// linearization is that of the QEP), stores the scaled K and C, and
+    /// records whether the system is gyroscopic. Only an unstructured
+    /// system gets its companion [[0, I], [−M⁻¹K/α², −M⁻¹C/α]] filled here.
+    /// Returns α.
     fn linearize(&mut self, sys: &TruncatedSystem) -> Result<f64, StabilityError> {
         let n = self.n;
         if sys.order() != n {
@@ -170,22 +172,20 @@ impl QepSolver {
             // companion is filled only if it fails (see `fill_companion`).
             return Ok(alpha);
         }
-        self.fill_companion(k, c, sk, sc);
+        fill_companion(&mut self.companion, k, c, sk, sc);
         Ok(alpha)
     }
 
-    /// The companion matrix [[0, I], [−K·sk, −C·sc]].
-    fn fill_companion(&mut self, k: &Mat<f64>, c: &Mat<f64>, sk: f64, sc: f64) {
-        let n = self.n;
-        let a = &mut self.companion;
-        for j in 0..n {
-            for i in 0..n {
-                a[(i, j)] = 0.0;
-                a[(i, n + j)] = if i == j { 1.0 } else { 0.0 };
-                a[(n + i, j)] = -k[(i, j)] * sk;
-                a[(n + i, n + j)] = -c[(i, j)] * sc;
-            }
-        }
+    /// Fills the companion from the stored scaled K and C (the structured
+    /// path skips it; eigenvectors and the fallback need it).
+    fn fill_companion_from_scaled(&mut self) {
+        fill_companion(
+            &mut self.companion,
+            &self.k_scaled,
+            &self.c_scaled,
+            1.0,
+            1.0,
+        );
     }
 
     /// All 2N complex frequencies, sorted by [`sort_frequencies`], written
@@ -214,8 +214,7 @@ impl QepSolver {
         }
         if self.gyroscopic {
             // The structured QR did not converge: fall back to the companion.
-            let (k, c) = (self.k_scaled.clone(), self.c_scaled.clone());
-            self.fill_companion(&k, &c, 1.0, 1.0);
+            self.fill_companion_from_scaled();
         }
         let companion = &self.companion;
         if m <= SMALL_EIG_MAX
@@ -264,8 +263,7 @@ impl QepSolver {
     pub fn modes(&mut self, sys: &TruncatedSystem) -> Result<Vec<QepMode>, StabilityError> {
         let alpha = self.linearize(sys)?;
         if self.gyroscopic {
-            let (k, c) = (self.k_scaled.clone(), self.c_scaled.clone());
-            self.fill_companion(&k, &c, 1.0, 1.0);
+            self.fill_companion_from_scaled();
         }
         let eig = self.companion.eigen();
         clear_upper_vector_state();
@@ -300,6 +298,19 @@ impl QepSolver {
         }
         let sorted: Vec<QepMode> = order.into_iter().map(|k| modes[k].clone()).collect();
         Ok(sorted)
+    }
+}
+
+/// The companion matrix [[0, I], [−K·sk, −C·sc]] of order 2N.
+fn fill_companion(a: &mut Mat<f64>, k: &Mat<f64>, c: &Mat<f64>, sk: f64, sc: f64) {
+    let n = k.nrows();
+    for j in 0..n {
+        for i in 0..n {
+            a[(i, j)] = 0.0;
+            a[(i, n + j)] = if i == j { 1.0 } else { 0.0 };
+            a[(n + i, j)] = -k[(i, j)] * sk;
+            a[(n + i, n + j)] = -c[(i, j)] * sc;
+        }
     }
 }
 
