@@ -162,6 +162,7 @@ pub struct BuildContext {
 ///     pipedyn_eigen::BoundaryModelEntry {
 ///         name: "my-end",
 ///         summary: "what it is",
+///         params: &[],
 ///         build: |params, ctx| { /* parse params */ Ok(Box::new(MyEnd)) },
 ///     }
 /// }
@@ -175,6 +176,10 @@ pub struct BoundaryModelEntry {
     pub name: &'static str,
     /// One line for `--help`-style listings.
     pub summary: &'static str,
+    /// The parameters the builder accepts, as (key, meaning with unit and
+    /// valid range), for listings such as `pipedyn plugins`. Empty for a
+    /// model without parameters.
+    pub params: &'static [(&'static str, &'static str)],
     /// Builds the model from its parameter table (the case file's
     /// `[boundary.top]` table without the `model` key). Unknown keys must be
     /// rejected.
@@ -268,6 +273,7 @@ inventory::submit! {
     BoundaryModelEntry {
         name: "simply-supported",
         summary: "pinned end: X = 0, X'' = 0",
+        params: &[],
         build: |params, _| {
             parse_params::<NoParams>("simply-supported", params)?;
             Ok(Box::new(SimplySupported))
@@ -279,6 +285,7 @@ inventory::submit! {
     BoundaryModelEntry {
         name: "clamped",
         summary: "clamped end: X = 0, X' = 0",
+        params: &[],
         build: |params, _| {
             parse_params::<NoParams>("clamped", params)?;
             Ok(Box::new(Clamped))
@@ -290,6 +297,11 @@ inventory::submit! {
     BoundaryModelEntry {
         name: "rotational-spring",
         summary: "pinned end with a torsion spring: one of r in [0, 1], lambda = kL/EI >= 0, or stiffness k (N·m/rad)",
+        params: &[
+            ("r", "rotational stiffness factor r = lambda/(lambda + 3), in [0, 1] (0 pinned, 1 clamped)"),
+            ("lambda", "dimensionless rotational stiffness lambda = kL/EI, >= 0 (alternative to r)"),
+            ("stiffness", "torsion spring stiffness k in N·m/rad, >= 0 (alternative to r; needs pipe.ei, pipe.length)"),
+        ],
         build: build_spring,
     }
 }

@@ -27,6 +27,7 @@ struct NoParams {}
 
 pipedyn_eigen::inventory::submit! {
     BoundaryModelEntry {
+        params: &[],
         name: "guided",
         summary: "test plugin: sliding clamp",
         build: |params, _| {

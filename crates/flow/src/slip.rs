@@ -38,6 +38,7 @@
 //!
 //! pipedyn_flow::inventory::submit! {
 //!     SlipModelEntry {
+//!         params: &[],
 //!         name: "doc-constant-slip",
 //!         summary: "K = k, a constant",
 //!         build,
@@ -87,6 +88,10 @@ pub struct SlipModelEntry {
     pub name: &'static str,
     /// One line describing the model, for listings.
     pub summary: &'static str,
+    /// The parameters the builder accepts, as (key, meaning with unit and
+    /// valid range), for listings such as `pipedyn plugins`. Empty for a
+    /// model without parameters.
+    pub params: &'static [(&'static str, &'static str)],
     /// Builds the model from its parameter table (the TOML table of the case
     /// file). Models without parameters must reject any key; [`parse_params`]
     /// with a `#[serde(deny_unknown_fields)]` struct does that.
@@ -204,6 +209,7 @@ fn build_homogeneous(params: &toml::Table) -> Result<Box<dyn SlipModel>, FlowErr
 
 inventory::submit! {
     SlipModelEntry {
+        params: &[],
         name: "monette-pettigrew",
         summary: "K = sqrt(eps_g / (1 - eps_g)) (Monette & Pettigrew 2004); no parameters",
         build: build_monette_pettigrew,
@@ -212,6 +218,7 @@ inventory::submit! {
 
 inventory::submit! {
     SlipModelEntry {
+        params: &[],
         name: "homogeneous",
         summary: "K = 1, no slip: void fraction equals eps_g; no parameters",
         build: build_homogeneous,

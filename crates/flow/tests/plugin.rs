@@ -39,6 +39,7 @@ fn build_constant_slip(params: &toml::Table) -> Result<Box<dyn SlipModel>, FlowE
 
 pipedyn_flow::inventory::submit! {
     SlipModelEntry {
+        params: &[],
         name: "constant-slip",
         summary: "K = k, a constant (test plugin)",
         build: build_constant_slip,

@@ -3,13 +3,13 @@
 use crate::error::StabilityError;
 use crate::pattern::{OrderFrequency, SlotPattern, orders, pattern};
 use crate::qep::{ComplexFrequency, QepSolver};
-use pipedyn_transform::{TruncatedModel, TruncatedSystem};
+use pipedyn_transform::{SystemFamily, TruncatedSystem};
 use serde::Serialize;
 
 /// Evaluates one [`TruncatedModel`] at many Γ_l, reusing its workspaces.
 #[derive(Debug)]
 pub struct StabilityAnalyzer<'a> {
-    model: &'a TruncatedModel,
+    model: &'a dyn SystemFamily,
     solver: QepSolver,
     system: TruncatedSystem,
     freqs: Vec<ComplexFrequency>,
@@ -50,7 +50,7 @@ pub struct PatternChange {
 
 impl<'a> StabilityAnalyzer<'a> {
     /// An analyzer for `model`.
-    pub fn new(model: &'a TruncatedModel) -> Self {
+    pub fn new(model: &'a dyn SystemFamily) -> Self {
         let n = model.order();
         Self {
             model,
@@ -61,7 +61,7 @@ impl<'a> StabilityAnalyzer<'a> {
     }
 
     /// The model analysed.
-    pub fn model(&self) -> &TruncatedModel {
+    pub fn model(&self) -> &dyn SystemFamily {
         self.model
     }
 

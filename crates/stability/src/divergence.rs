@@ -3,11 +3,11 @@
 use crate::error::StabilityError;
 use faer::{Mat, Side};
 use pipedyn_eigen::numeric::brent;
-use pipedyn_transform::TruncatedModel;
+use pipedyn_transform::SystemFamily;
 
 /// Smallest eigenvalue of the symmetric part of K(Γ_l).
 pub fn min_stiffness_eigenvalue(
-    model: &TruncatedModel,
+    model: &dyn SystemFamily,
     gamma_l: f64,
     work: &mut Mat<f64>,
 ) -> Result<f64, StabilityError> {
@@ -37,7 +37,7 @@ const BRACKETS: usize = 4;
 /// s > 0, so a sign change on [0, Γ_max] brackets the only root: no grid
 /// scan is needed, and none can miss a root.
 pub fn critical_gamma(
-    model: &TruncatedModel,
+    model: &dyn SystemFamily,
     gamma_max: f64,
 ) -> Result<Option<f64>, StabilityError> {
     if !(gamma_max.is_finite() && gamma_max > 0.0 && gamma_max <= crate::MAX_GAMMA_L) {

@@ -3,7 +3,7 @@
 use crate::analyzer::StabilityAnalyzer;
 use crate::error::StabilityError;
 use crate::pattern::OrderFrequency;
-use pipedyn_transform::TruncatedModel;
+use pipedyn_transform::SystemFamily;
 use rayon::prelude::*;
 use serde::Serialize;
 
@@ -20,7 +20,7 @@ pub struct SweepPoint {
 /// (rayon; one analyzer per worker). A point that fails is returned as its
 /// error and does not stop the others. Output order follows `grid`.
 pub fn sweep(
-    model: &TruncatedModel,
+    model: &dyn SystemFamily,
     grid: &[f64],
     k: usize,
 ) -> Vec<Result<SweepPoint, StabilityError>> {
@@ -31,7 +31,7 @@ pub fn sweep(
 
 /// The same as [`sweep`] on the calling thread only.
 pub fn sweep_serial(
-    model: &TruncatedModel,
+    model: &dyn SystemFamily,
     grid: &[f64],
     k: usize,
 ) -> Vec<Result<SweepPoint, StabilityError>> {

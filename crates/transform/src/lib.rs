@@ -178,6 +178,46 @@ impl TruncatedSystem {
     }
 }
 
+/// A one-parameter family of linear systems
+/// M q'' + C(Γ_l) q' + K(Γ_l) q = 0 in dimensionless time τ, indexed by the
+/// liquid velocity Γ_l.
+///
+/// This is what the stability analysis consumes. [`TruncatedModel`] (GITT)
+/// implements it; a second discretization of the same equation (e.g.
+/// spectral collocation with the boundary rows eliminated) can implement it
+/// too, and every analysis (frequencies, critical velocity, events, sweeps)
+/// then runs on it unchanged. Implementations must not assume, and the
+/// analysis does not assume, any symmetry: structure is checked numerically
+/// where a fast path needs it.
+pub trait SystemFamily: Send + Sync + std::fmt::Debug {
+    /// Order N of the systems (number of generalized coordinates).
+    fn order(&self) -> usize;
+
+    /// Writes M, C and K at Γ_l into `out` (resized if its order differs).
+    fn system_into(&self, gamma_l: f64, out: &mut TruncatedSystem);
+
+    /// Writes K(Γ_l) alone into `out` (resized to N × N if needed). The
+    /// default forms the whole system; implementations override it when K
+    /// is cheaper alone.
+    fn stiffness_into(&self, gamma_l: f64, out: &mut Mat<f64>) {
+        let mut sys = TruncatedSystem::zeros(self.order());
+        self.system_into(gamma_l, &mut sys);
+        *out = sys.stiffness;
+    }
+}
+
+impl SystemFamily for TruncatedModel {
+    fn order(&self) -> usize {
+        TruncatedModel::order(self)
+    }
+    fn system_into(&self, gamma_l: f64, out: &mut TruncatedSystem) {
+        TruncatedModel::system_into(self, gamma_l, out)
+    }
+    fn stiffness_into(&self, gamma_l: f64, out: &mut Mat<f64>) {
+        TruncatedModel::stiffness_into(self, gamma_l, out)
+    }
+}
+
 /// GITT operators bound to a two-phase flow state.
 #[derive(Clone, Debug)]
 pub struct TruncatedModel {

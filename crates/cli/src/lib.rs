@@ -1,0 +1,153 @@
+//! # pipedyn-cli: the `pipedyn` command as a library
+//!
+//! Linear dynamics and stability of a vertical pipe conveying gas–liquid
+//! two-phase flow (after Fu et al., J. Mar. Sci. Eng. 2025, 13, 1524) from
+//! the command line. See `pipedyn --help`.
+//!
+//! The command is a library so that a user's own binary can link extra
+//! plugin crates (boundary models, slip models) and still be the full
+//! `pipedyn` command. Plugins register through `inventory` at link time, and
+//! the linker drops a crate that nothing references, so the binary names
+//! each plugin crate:
+//!
+//! ```text
+//! use my_plugins as _;
+//! fn main() -> std::process::ExitCode {
+//!     pipedyn_cli::main()
+//! }
+//! ```
+
+mod commands;
+mod common;
+mod plot;
+
+use std::process::ExitCode;
+
+use clap::error::ErrorKind;
+use clap::{Parser, Subcommand};
+
+use crate::common::{CliError, one_line};
+
+const ABOUT: &str = "Linear dynamics and stability of a vertical pipe conveying gas–liquid two-phase flow \
+(Fu et al., J. Mar. Sci. Eng. 2025, 13, 1524)";
+
+const LONG_ABOUT: &str = "\
+Linear dynamics and stability of a vertical pipe conveying gas–liquid two-phase flow
+(Fu et al., J. Mar. Sci. Eng. 2025, 13, 1524), with rotationally restrained ends.
+
+Every subcommand reads a case file (--case FILE, TOML in SI units; default: the paper's
+pipe of Table 3, built in), applies --set KEY=VALUE overrides, prints an aligned table,
+or exactly one JSON object with --json.
+
+Units: Γ_l is the dimensionless liquid velocity (the paper's \"flow velocity\") and is
+shown with U_l in m/s; ω is the dimensionless complex frequency of w̄ ∝ e^(iωτ)
+(Re ω: frequency, also in Hz; Im ω < 0: growth, also in 1/s); τ is dimensionless time
+(also in s); x is x/L. Dimensionless quantities are marked (–).";
+
+const AFTER_HELP: &str = "\
+Exit codes:
+  0  success
+  1  reproduce: some entry is outside its tolerance
+  2  bad input: missing or malformed file, unknown key or model, value out of range,
+     malformed range, unusable output path (one line on stderr; no file is written)
+  3  a computation failed (e.g. the eigensolver did not converge) or an output file
+     could not be written
+
+Examples:
+  pipedyn reproduce --out results
+  pipedyn critical --set fluid.eps_g=0.9
+  pipedyn sweep --gamma-l 0:15:0.02 --plot fig.svg --argand argand.svg
+  pipedyn map --x boundary.top.r=0:1:0.05 --y boundary.bottom.r=0:1:0.05 --plot map.svg";
+
+#[derive(Parser, Debug)]
+#[command(
+    name = "pipedyn",
+    version,
+    about = ABOUT,
+    long_about = LONG_ABOUT,
+    after_help = AFTER_HELP,
+    propagate_version = true
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Eigenvalues μ_i of the end conditions (the beam's auxiliary problem)
+    #[command(long_about = commands::modes::LONG_ABOUT)]
+    Modes(commands::modes::ModesArgs),
+    /// Complex frequencies ω at one liquid velocity Γ_l, with slot pattern and Hz
+    #[command(long_about = commands::frequencies::LONG_ABOUT)]
+    Frequencies(commands::frequencies::FrequenciesArgs),
+    /// First divergence velocity Γ_l,cr (with U_l,cr in m/s)
+    #[command(long_about = commands::critical::LONG_ABOUT)]
+    Critical(commands::critical::CriticalArgs),
+    /// Every change of the slot pattern of the lowest orders up to Γ_max, with the paper's labels
+    #[command(long_about = commands::events::LONG_ABOUT)]
+    Events(commands::events::EventsArgs),
+    /// Re ω and Im ω of the lowest orders along a range of Γ_l (table, CSV, figures)
+    #[command(long_about = commands::sweep::LONG_ABOUT)]
+    Sweep(commands::sweep::SweepArgs),
+    /// Frequencies against truncation order N_W (Table 2 for this case)
+    #[command(long_about = commands::convergence::LONG_ABOUT)]
+    Convergence(commands::convergence::ConvergenceArgs),
+    /// Γ_l,cr over a grid of two case parameters (table, CSV, heat map)
+    #[command(long_about = commands::map::LONG_ABOUT)]
+    Map(commands::map::MapArgs),
+    /// Free vibration w(x, τ) from w = 0, ∂w/∂τ = v0 sin(πx), solved exactly
+    #[command(long_about = commands::response::LONG_ABOUT)]
+    Response(commands::response::ResponseArgs),
+    /// Tables 1, 2 and 5 against the paper, plus Figures 3 and 5–14 (exit 1 if out of tolerance)
+    #[command(long_about = commands::reproduce::LONG_ABOUT)]
+    Reproduce(commands::reproduce::ReproduceArgs),
+}
+
+/// Runs the `pipedyn` command on the process's arguments and returns its
+/// exit code (0 ok, 1 table check failed, 2 bad input, 3 computation or
+/// output failed).
+pub fn main() -> ExitCode {
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => match e.kind() {
+            // A rejected value: one line naming the flag, exit 2.
+            ErrorKind::ValueValidation | ErrorKind::InvalidValue => {
+                let text = e.render().to_string();
+                let first = text.lines().next().unwrap_or("error: invalid value");
+                eprintln!("{}", one_line(first));
+                return ExitCode::from(common::EXIT_INPUT);
+            }
+            _ => e.exit(),
+        },
+    };
+    let result: Result<u8, CliError> = match &cli.command {
+        Command::Modes(a) => commands::modes::run(a),
+        Command::Frequencies(a) => commands::frequencies::run(a),
+        Command::Critical(a) => commands::critical::run(a),
+        Command::Events(a) => commands::events::run(a),
+        Command::Sweep(a) => commands::sweep::run(a),
+        Command::Convergence(a) => commands::convergence::run(a),
+        Command::Map(a) => commands::map::run(a),
+        Command::Response(a) => commands::response::run(a),
+        Command::Reproduce(a) => commands::reproduce::run(a),
+    };
+    match result {
+        Ok(code) => ExitCode::from(code),
+        Err(e) => {
+            eprintln!("error: {}", one_line(e.message()));
+            ExitCode::from(e.code())
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use clap::CommandFactory;
+
+    #[test]
+    fn the_command_line_is_consistent() {
+        Cli::command().debug_assert();
+    }
+}
