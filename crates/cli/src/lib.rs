@@ -35,9 +35,10 @@ const LONG_ABOUT: &str = "\
 Linear dynamics and stability of a vertical pipe conveying gas–liquid two-phase flow
 (Fu et al., J. Mar. Sci. Eng. 2025, 13, 1524), with rotationally restrained ends.
 
-Every subcommand reads a case file (--case FILE, TOML in SI units; default: the paper's
-pipe of Table 3, built in), applies --set KEY=VALUE overrides, prints an aligned table,
-or exactly one JSON object with --json.
+Every analysis subcommand reads a case file (--case FILE, TOML in SI units or with a
+[dimensionless] table; default: the paper's pipe of Table 3, built in), applies --set
+KEY=VALUE overrides, prints an aligned table, or exactly one JSON object with --json.
+`pipedyn plugins` lists the boundary and slip models a case can name.
 
 Units: Γ_l is the dimensionless liquid velocity (the paper's \"flow velocity\") and is
 shown with U_l in m/s; ω is the dimensionless complex frequency of w̄ ∝ e^(iωτ)
@@ -57,7 +58,8 @@ Examples:
   pipedyn reproduce --out results
   pipedyn critical --set fluid.eps_g=0.9
   pipedyn sweep --gamma-l 0:15:0.02 --plot fig.svg --argand argand.svg
-  pipedyn map --x boundary.top.r=0:1:0.05 --y boundary.bottom.r=0:1:0.05 --plot map.svg";
+  pipedyn map --x boundary.top.r=0:1:0.05 --y boundary.bottom.r=0:1:0.05 --plot map.svg
+  pipedyn plugins              # the boundary and slip models this binary knows";
 
 #[derive(Parser, Debug)]
 #[command(
@@ -102,6 +104,9 @@ enum Command {
     /// Tables 1, 2 and 5 against the paper, plus Figures 3 and 5–14 (exit 1 if out of tolerance)
     #[command(long_about = commands::reproduce::LONG_ABOUT)]
     Reproduce(commands::reproduce::ReproduceArgs),
+    /// Every registered boundary model and slip model (built-in and plugins), with its parameters
+    #[command(long_about = commands::plugins::LONG_ABOUT)]
+    Plugins(commands::plugins::PluginsArgs),
 }
 
 /// Runs the `pipedyn` command on the process's arguments and returns its
@@ -131,6 +136,7 @@ pub fn main() -> ExitCode {
         Command::Map(a) => commands::map::run(a),
         Command::Response(a) => commands::response::run(a),
         Command::Reproduce(a) => commands::reproduce::run(a),
+        Command::Plugins(a) => commands::plugins::run(a),
     };
     match result {
         Ok(code) => ExitCode::from(code),

@@ -58,8 +58,8 @@
 //!   and the velocities do not vary with x or t, and there is no friction or
 //!   pressurization term.
 //! - Validation is strict: NaN and infinities are rejected everywhere, and
-//!   gravity must be > 0 in a dimensional [`Pipe`]; the no-gravity limit
-//!   exists only as a [`TwoPhaseState::dimensionless`] state with γ = 0.
+//!   gravity must be >= 0 in a dimensional [`Pipe`] (g = 0 is a horizontal
+//!   pipe, γ = 0).
 //! - A dimensionless-only state has no pipe or densities: its masses and ε_g
 //!   are `None`, its void fraction is NaN when it has gas, and its unit
 //!   conversions fail with [`FlowError::NoPipe`].

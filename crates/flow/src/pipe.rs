@@ -8,11 +8,11 @@ use crate::error::{non_negative, positive};
 
 /// Pipe properties in SI units: the `[pipe]` table of a case file.
 ///
-/// Valid values ([`Pipe::validate`]): every field finite; `ei`, `length`,
-/// `inner_diameter` and `gravity` > 0; `mass_per_length` >= 0 (a massless pipe
-/// is physically odd but harmless: then β_l + β_g = 1). The no-gravity
-/// limit has no dimensional form; build it with
-/// [`TwoPhaseState::dimensionless`](crate::TwoPhaseState::dimensionless) and γ = 0.
+/// Valid values ([`Pipe::validate`]): every field finite; `ei`, `length` and
+/// `inner_diameter` > 0; `mass_per_length` >= 0 (a massless pipe is
+/// physically odd but harmless: then β_l + β_g = 1); `gravity` >= 0, where
+/// g = 0 is a horizontal pipe (γ = 0; g only ever multiplies, so nothing
+/// divides by it).
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Pipe {
@@ -24,7 +24,7 @@ pub struct Pipe {
     pub mass_per_length: f64,
     /// Inner diameter D, m; the flow area is A = π D² / 4.
     pub inner_diameter: f64,
-    /// Gravitational acceleration g, m/s².
+    /// Gravitational acceleration g along the pipe, m/s² (0: a horizontal pipe).
     pub gravity: f64,
 }
 
@@ -37,7 +37,8 @@ impl Pipe {
         positive("pipe.length", self.length)?;
         non_negative("pipe.mass_per_length", self.mass_per_length)?;
         positive("pipe.inner_diameter", self.inner_diameter)?;
-        positive("pipe.gravity", self.gravity)?;
+        // g = 0 is a horizontal pipe: gravity only enters as γ = g L³ (ΣM_k + m) / EI.
+        non_negative("pipe.gravity", self.gravity)?;
         Ok(())
     }
 
@@ -139,13 +140,6 @@ mod tests {
             ),
             (
                 Pipe {
-                    gravity: 0.0,
-                    ..base.clone()
-                },
-                "pipe.gravity = 0 ",
-            ),
-            (
-                Pipe {
                     gravity: -9.81,
                     ..base.clone()
                 },
@@ -161,6 +155,11 @@ mod tests {
             ..pipe()
         };
         assert_eq!(massless.validate(), Ok(()));
+        let horizontal = Pipe {
+            gravity: 0.0,
+            ..pipe()
+        };
+        assert_eq!(horizontal.validate(), Ok(()));
     }
 
     #[test]

@@ -105,7 +105,10 @@ fn invalid_fields(pipe: &Pipe, rho_gas: f64, rho_liquid: f64, eps_g: f64) -> Vec
             pipe.mass_per_length.is_finite() && pipe.mass_per_length >= 0.0,
         ),
         ("pipe.inner_diameter", is_positive(pipe.inner_diameter)),
-        ("pipe.gravity", is_positive(pipe.gravity)),
+        (
+            "pipe.gravity",
+            pipe.gravity.is_finite() && pipe.gravity >= 0.0,
+        ),
         ("fluid.rho_gas", is_positive(rho_gas)),
         ("fluid.rho_liquid", is_positive(rho_liquid)),
         ("fluid.eps_g", (0.0..1.0).contains(&eps_g)),

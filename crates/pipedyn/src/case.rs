@@ -9,17 +9,40 @@
 //! | `pipe.length` | number | yes | length L, m (> 0) |
 //! | `pipe.mass_per_length` | number | yes | pipe mass per length m, kg/m (>= 0) |
 //! | `pipe.inner_diameter` | number | yes | inner diameter D, m (> 0) |
-//! | `pipe.gravity` | number | yes | g, m/s² (> 0) |
+//! | `pipe.gravity` | number | yes | g, m/s² (>= 0; 0 is a horizontal pipe) |
 //! | `fluid.rho_gas` | number | yes | ρ_g, kg/m³ (> 0) |
 //! | `fluid.rho_liquid` | number | yes | ρ_l, kg/m³ (> 0) |
 //! | `fluid.eps_g` | number | yes | gas volume fraction ε_g in [0, 1) |
 //! | `fluid.slip` | string | yes | slip model name ([`pipedyn_flow::slip_models`]) |
 //! | `fluid.slip_params` | table | no (empty) | passed to the slip model's builder |
+//! | `dimensionless.beta` | number | instead of `pipe`, `fluid` | liquid mass ratio β_l in [0, 1] |
+//! | `dimensionless.gamma` | number | with `beta` | gravity parameter γ (finite, >= 0) |
+//! | `dimensionless.beta_g` | number | no (0) | gas mass ratio β_g in [0, 1], β_l + β_g <= 1 |
+//! | `dimensionless.gas_velocity_ratio` | number | no (0) | Γ_g/Γ_l (finite, >= 0; 0 when β_g = 0) |
 //! | `boundary.top` | table | yes | end at x = 0: `model = "…"` plus the model's parameters |
 //! | `boundary.bottom` | table | yes | end at x = L, same form |
 //! | `solver.modes` | integer | no (10) | truncation order N_W in [1, [`MAX_MODES`]] |
 //! | `solver.gamma_max` | number | no (30) | upper Γ_l bound of critical/event searches, finite, > 0 |
 //! | `solver.orders` | integer | no (min(4, modes)) | mode orders reported, in [1, modes] |
+//!
+//! # SI or dimensionless
+//!
+//! A case describes its flow in exactly one of two ways:
+//!
+//! - `[pipe]` and `[fluid]` in SI units (the paper's form): the groups β_l,
+//!   β_g, γ and Γ_g/Γ_l are computed ([`TwoPhaseState::new`]), and results
+//!   can be shown in m/s, s and Hz;
+//! - `[dimensionless]`, the groups themselves (the literature's form; for
+//!   one phase β_l is Païdoussis's β and γ his γ), built with
+//!   [`TwoPhaseState::dimensionless`]. One line is a whole flow, e.g.
+//!   `dimensionless = { beta = 0.2, gamma = 0 }`. Such a case has no SI
+//!   scale: [`Case::pipe`] is `None`, conversions to m/s or Hz are
+//!   unavailable (the CLI prints "–" / `null`), and a spring given by
+//!   `stiffness` (N·m/rad) is an error; give `r` or `lambda`.
+//!
+//! The two are mutually exclusive: `[dimensionless]` together with `[pipe]`
+//! or `[fluid]` is a [`CaseError::Invalid`] naming `pipe` (or `fluid`),
+//! also when one of them comes from a `--set` override.
 //!
 //! "number" accepts TOML integers and floats; "integer" accepts integers
 //! only (`modes = 12.0` is rejected). NaN and infinities are rejected
@@ -86,7 +109,7 @@ pub const DEFAULT_GAMMA_MAX: f64 = 30.0;
 /// Default of `solver.orders` (capped at `solver.modes`).
 pub const DEFAULT_ORDERS: usize = 4;
 
-const ROOT_KEYS: &[&str] = &["pipe", "fluid", "boundary", "solver"];
+const ROOT_KEYS: &[&str] = &["pipe", "fluid", "dimensionless", "boundary", "solver"];
 const PIPE_KEYS: &[&str] = &[
     "ei",
     "length",
@@ -95,6 +118,7 @@ const PIPE_KEYS: &[&str] = &[
     "gravity",
 ];
 const FLUID_KEYS: &[&str] = &["rho_gas", "rho_liquid", "eps_g", "slip", "slip_params"];
+const DIMENSIONLESS_KEYS: &[&str] = &["beta", "gamma", "beta_g", "gas_velocity_ratio"];
 const BOUNDARY_KEYS: &[&str] = &["top", "bottom"];
 const SOLVER_KEYS: &[&str] = &["modes", "gamma_max", "orders"];
 const SPRING_KEYS: &[&str] = &["r", "lambda", "stiffness"];
@@ -169,7 +193,6 @@ pub enum CaseError {
 #[derive(Clone, Debug)]
 pub struct Case {
     raw: Table,
-    pipe: Pipe,
     state: TwoPhaseState,
     top: Arc<dyn BoundaryCondition>,
     bottom: Arc<dyn BoundaryCondition>,
@@ -262,9 +285,9 @@ impl Case {
         Self::from_table(raw)
     }
 
-    /// The pipe, in SI units.
-    pub fn pipe(&self) -> &Pipe {
-        &self.pipe
+    /// The pipe, in SI units; `None` for a `[dimensionless]` case.
+    pub fn pipe(&self) -> Option<&Pipe> {
+        self.state.pipe()
     }
 
     /// The validated flow state (its fluid is `state().fluid()`).
@@ -313,11 +336,15 @@ impl Case {
             Some(Value::Table(t)) => t,
             _ => &empty,
         };
-        write_table(&mut out, "pipe", section("pipe"), PIPE_KEYS, &[]);
-        let fluid = section("fluid");
-        write_table(&mut out, "fluid", fluid, FLUID_KEYS, &["slip_params"]);
-        if let Some(Value::Table(params)) = fluid.get("slip_params") {
-            write_table(&mut out, "fluid.slip_params", params, &[], &[]);
+        if let Some(Value::Table(groups)) = self.raw.get("dimensionless") {
+            write_table(&mut out, "dimensionless", groups, DIMENSIONLESS_KEYS, &[]);
+        } else {
+            write_table(&mut out, "pipe", section("pipe"), PIPE_KEYS, &[]);
+            let fluid = section("fluid");
+            write_table(&mut out, "fluid", fluid, FLUID_KEYS, &["slip_params"]);
+            if let Some(Value::Table(params)) = fluid.get("slip_params") {
+                write_table(&mut out, "fluid.slip_params", params, &[], &[]);
+            }
         }
         let boundary = section("boundary");
         for end in BOUNDARY_KEYS {
@@ -351,37 +378,15 @@ impl Case {
 fn build(raw: Table) -> Result<Case, CaseError> {
     check_unknown_keys(&raw)?;
 
-    let pipe_t = required_table(&raw, "", "pipe")?;
-    let pipe = Pipe {
-        ei: required_number(pipe_t, "pipe", "ei")?,
-        length: required_number(pipe_t, "pipe", "length")?,
-        mass_per_length: required_number(pipe_t, "pipe", "mass_per_length")?,
-        inner_diameter: required_number(pipe_t, "pipe", "inner_diameter")?,
-        gravity: required_number(pipe_t, "pipe", "gravity")?,
+    let state = match optional_table(&raw, "", "dimensionless")? {
+        Some(groups) => dimensionless_state(&raw, groups)?,
+        None => dimensional_state(&raw)?,
     };
-    pipe.validate()?;
-
-    let fluid_t = required_table(&raw, "", "fluid")?;
-    let rho_gas = required_number(fluid_t, "fluid", "rho_gas")?;
-    let rho_liquid = required_number(fluid_t, "fluid", "rho_liquid")?;
-    let eps_g = required_number(fluid_t, "fluid", "eps_g")?;
-    let slip_name = required_string(fluid_t, "fluid", "slip")?;
-    let slip_params = optional_table(fluid_t, "fluid", "slip_params")?
-        .cloned()
-        .unwrap_or_default();
-    let slip = slip_model(slip_name, &slip_params).map_err(|e| slip_error(e, &slip_params))?;
-    let fluid = Fluid {
-        rho_gas,
-        rho_liquid,
-        eps_g,
-        slip: Arc::from(slip),
-    };
-    let state = TwoPhaseState::new(pipe.clone(), fluid).map_err(slip_field_error)?;
 
     let boundary_t = required_table(&raw, "", "boundary")?;
     let ctx = BuildContext {
-        ei: Some(pipe.ei),
-        length: Some(pipe.length),
+        ei: state.pipe().map(|p| p.ei),
+        length: state.pipe().map(|p| p.length),
     };
     let top = build_end(boundary_t, "top", &ctx)?;
     let bottom = build_end(boundary_t, "bottom", &ctx)?;
@@ -420,13 +425,77 @@ fn build(raw: Table) -> Result<Case, CaseError> {
 
     Ok(Case {
         raw,
-        pipe,
         state,
         top: Arc::from(top),
         bottom: Arc::from(bottom),
         modes,
         gamma_max,
         orders,
+    })
+}
+
+/// The `[pipe]` and `[fluid]` tables, in SI units.
+fn dimensional_state(raw: &Table) -> Result<TwoPhaseState, CaseError> {
+    let pipe_t = required_table(raw, "", "pipe")?;
+    let pipe = Pipe {
+        ei: required_number(pipe_t, "pipe", "ei")?,
+        length: required_number(pipe_t, "pipe", "length")?,
+        mass_per_length: required_number(pipe_t, "pipe", "mass_per_length")?,
+        inner_diameter: required_number(pipe_t, "pipe", "inner_diameter")?,
+        gravity: required_number(pipe_t, "pipe", "gravity")?,
+    };
+    pipe.validate()?;
+
+    let fluid_t = required_table(raw, "", "fluid")?;
+    let rho_gas = required_number(fluid_t, "fluid", "rho_gas")?;
+    let rho_liquid = required_number(fluid_t, "fluid", "rho_liquid")?;
+    let eps_g = required_number(fluid_t, "fluid", "eps_g")?;
+    let slip_name = required_string(fluid_t, "fluid", "slip")?;
+    let slip_params = optional_table(fluid_t, "fluid", "slip_params")?
+        .cloned()
+        .unwrap_or_default();
+    let slip = slip_model(slip_name, &slip_params).map_err(|e| slip_error(e, &slip_params))?;
+    let fluid = Fluid {
+        rho_gas,
+        rho_liquid,
+        eps_g,
+        slip: Arc::from(slip),
+    };
+    TwoPhaseState::new(pipe, fluid).map_err(slip_field_error)
+}
+
+/// The `[dimensionless]` table: the groups of the equation of motion given
+/// directly. Excludes `[pipe]` and `[fluid]` (see the module docs).
+fn dimensionless_state(raw: &Table, groups: &Table) -> Result<TwoPhaseState, CaseError> {
+    const PREFIX: &str = "dimensionless";
+    if let Some(other) = ["pipe", "fluid"].into_iter().find(|k| raw.contains_key(*k)) {
+        return Err(CaseError::Invalid {
+            key: other.into(),
+            message: "not allowed together with [dimensionless]: a case gives either [pipe] and \
+                      [fluid] in SI units or the dimensionless groups, not both"
+                .into(),
+        });
+    }
+    let beta_l = required_number(groups, PREFIX, "beta")?;
+    let gamma = required_number(groups, PREFIX, "gamma")?;
+    let beta_g = optional_number(groups, PREFIX, "beta_g")?.unwrap_or(0.0);
+    let ratio = optional_number(groups, PREFIX, "gas_velocity_ratio")?.unwrap_or(0.0);
+    TwoPhaseState::dimensionless(beta_l, beta_g, gamma, ratio).map_err(|e| match e {
+        // The constructor names its arguments; name the case keys instead.
+        FlowError::OutOfRange {
+            field,
+            value,
+            expected,
+        } => CaseError::Flow(FlowError::OutOfRange {
+            field: match field.as_str() {
+                "beta_l" => "dimensionless.beta".into(),
+                "beta_l + beta_g" => "dimensionless.beta + dimensionless.beta_g".into(),
+                other => dotted(PREFIX, other),
+            },
+            value,
+            expected,
+        }),
+        other => CaseError::Flow(other),
     })
 }
 
@@ -565,6 +634,7 @@ fn check_unknown_keys(raw: &Table) -> Result<(), CaseError> {
     for (name, keys) in [
         ("pipe", PIPE_KEYS),
         ("fluid", FLUID_KEYS),
+        ("dimensionless", DIMENSIONLESS_KEYS),
         ("boundary", BOUNDARY_KEYS),
         ("solver", SOLVER_KEYS),
     ] {

@@ -57,7 +57,7 @@ fn slip_name(case: &Case) -> &'static str {
 #[test]
 fn default_case_parses_and_matches_table_3() {
     let case = Case::default_case();
-    let pipe = case.pipe();
+    let pipe = case.pipe().expect("an SI case has a pipe");
     assert_eq!(pipe.ei, 0.003);
     assert_eq!(pipe.length, 0.547);
     assert_eq!(pipe.mass_per_length, 0.0657);

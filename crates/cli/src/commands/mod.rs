@@ -6,6 +6,7 @@ pub mod events;
 pub mod frequencies;
 pub mod map;
 pub mod modes;
+pub mod plugins;
 pub mod reproduce;
 pub mod response;
 pub mod sweep;

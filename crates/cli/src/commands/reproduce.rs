@@ -215,7 +215,7 @@ fn figure3(dir: &Path, bar: &ProgressBar) -> Result<Vec<PathBuf>, CliError> {
             caption,
             series,
             &units,
-            Some(case.pipe().length),
+            case.pipe().map(|p| p.length),
             0.5,
         ));
     }

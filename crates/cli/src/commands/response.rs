@@ -103,6 +103,11 @@ pub fn trace_panel(
     }
 }
 
+/// w·L in m as a CSV field: as before for a case with a pipe, empty without.
+fn csv_m(w: f64, length: Option<f64>) -> String {
+    length.map_or(String::new(), |l| format!("{}", w * l))
+}
+
 /// Runs the subcommand.
 pub fn run(args: &ResponseArgs) -> Result<u8, CliError> {
     let loaded = args.case.load()?;
@@ -112,7 +117,8 @@ pub fn run(args: &ResponseArgs) -> Result<u8, CliError> {
     let case = &loaded.case;
     let taus = &args.tau.0;
     let units = Units::of(case);
-    let length = case.pipe().length;
+    // L in m; None for a [dimensionless] case, whose w·L columns are then empty.
+    let length = case.pipe().map(|p| p.length);
     let response = free_response(case, args.gamma_l, args.v0).map_err(response_error)?;
     let w = response.trace(args.at, taus).map_err(response_error)?;
     let t_s: Vec<Option<f64>> = taus.iter().map(|t| units.seconds(*t)).collect();
@@ -120,7 +126,7 @@ pub fn run(args: &ResponseArgs) -> Result<u8, CliError> {
     let csv = out.as_ref().map(|f| {
         let mut s = String::from("tau,t_s,w,w_m\n");
         for ((tau, t), wi) in taus.iter().zip(&t_s).zip(&w) {
-            let _ = writeln!(s, "{tau},{},{wi},{}", csv_num(*t), wi * length);
+            let _ = writeln!(s, "{tau},{},{wi},{}", csv_num(*t), csv_m(*wi, length));
         }
         (f, s)
     });
@@ -143,7 +149,7 @@ pub fn run(args: &ResponseArgs) -> Result<u8, CliError> {
             "from w = 0, ∂w/∂τ = v0 sin(πx) at τ = 0".into(),
             series,
             &units,
-            Some(length),
+            length,
             args.at,
         );
         let svg = figure(&title, &[panel], 1000, 520).map_err(CliError::Compute)?;
@@ -166,7 +172,7 @@ pub fn run(args: &ResponseArgs) -> Result<u8, CliError> {
             "tau": taus,
             "t_s": t_s,
             "w": w,
-            "w_m": w.iter().map(|x| x * length).collect::<Vec<_>>(),
+            "w_m": w.iter().map(|x| length.map(|l| x * l)).collect::<Vec<_>>(),
             "residual": response.residual(),
             "cancellation": response.cancellation(),
             "files": {
@@ -193,7 +199,7 @@ modal solve residual {:.1e}, cancellation factor {:.1e}\n",
             format!("{tau}"),
             fmt_opt(*ts, 5),
             format!("{wi:.9e}"),
-            format!("{:.6e}", wi * length),
+            length.map_or("–".into(), |l| format!("{:.6e}", wi * l)),
         ]);
     }
     print!("{}", t.render());

@@ -1,0 +1,142 @@
+//! `pipedyn plugins` (assert_cmd): the JSON contract
+//! `{"boundary": [...], "slip": [...]}` and the terminal table, checked
+//! against the registries of the library itself.
+
+use assert_cmd::Command;
+use serde_json::Value;
+
+fn pipedyn(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_pipedyn"))
+        .args(args)
+        .output()
+        .expect("the binary runs");
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8(out.stdout).unwrap(),
+        String::from_utf8(out.stderr).unwrap(),
+    )
+}
+
+fn keys(v: &Value) -> Vec<&str> {
+    let mut k: Vec<&str> = v.as_object().unwrap().keys().map(String::as_str).collect();
+    k.sort();
+    k
+}
+
+/// The registry as the library sees it: (name, summary, params).
+type Listing = Vec<(String, String, Vec<(String, String)>)>;
+
+fn registry() -> (Listing, Listing) {
+    let own = |p: &[(&str, &str)]| {
+        p.iter()
+            .map(|(a, b)| (a.to_string(), b.to_string()))
+            .collect()
+    };
+    let boundary = pipedyn::eigen::boundary_models()
+        .into_iter()
+        .map(|e| (e.name.to_string(), e.summary.to_string(), own(e.params)))
+        .collect();
+    let slip = pipedyn::flow::slip_models()
+        .map(|e| (e.name.to_string(), e.summary.to_string(), own(e.params)))
+        .collect();
+    (boundary, slip)
+}
+
+fn listing(v: &Value) -> Listing {
+    v.as_array()
+        .unwrap()
+        .iter()
+        .map(|e| {
+            assert_eq!(keys(e), ["description", "name", "params"], "{e}");
+            let params = e["params"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|p| {
+                    assert_eq!(keys(p), ["description", "name"], "{p}");
+                    (
+                        p["name"].as_str().unwrap().to_string(),
+                        p["description"].as_str().unwrap().to_string(),
+                    )
+                })
+                .collect();
+            (
+                e["name"].as_str().unwrap().to_string(),
+                e["description"].as_str().unwrap().to_string(),
+                params,
+            )
+        })
+        .collect()
+}
+
+#[test]
+fn json_lists_every_registered_model_with_its_parameters() {
+    let (code, stdout, stderr) = pipedyn(&["plugins", "--json"]);
+    assert_eq!(code, 0, "{stderr}");
+    assert!(stderr.is_empty(), "{stderr}");
+    let v: Value = serde_json::from_str(&stdout).expect("one JSON object");
+    assert_eq!(keys(&v), ["boundary", "slip"]);
+    let (boundary, slip) = registry();
+    assert_eq!(listing(&v["boundary"]), boundary);
+    assert_eq!(listing(&v["slip"]), slip);
+
+    // The built-ins, sorted by name, with the spring's three alternatives.
+    let names: Vec<&str> = boundary.iter().map(|e| e.0.as_str()).collect();
+    assert_eq!(names, ["clamped", "rotational-spring", "simply-supported"]);
+    let spring: Vec<&str> = boundary[1].2.iter().map(|p| p.0.as_str()).collect();
+    assert_eq!(spring, ["r", "lambda", "stiffness"]);
+    assert!(boundary[0].2.is_empty());
+    let names: Vec<&str> = slip.iter().map(|e| e.0.as_str()).collect();
+    assert_eq!(names, ["homogeneous", "monette-pettigrew"]);
+}
+
+#[test]
+fn table_shows_models_parameters_and_where_they_go() {
+    let (code, stdout, stderr) = pipedyn(&["plugins"]);
+    assert_eq!(code, 0, "{stderr}");
+    assert!(stderr.is_empty(), "{stderr}");
+    let (boundary, slip) = registry();
+    for (name, summary, params) in boundary.iter().chain(&slip) {
+        let line = stdout
+            .lines()
+            .find(|l| l.starts_with(&format!("{name} ")))
+            .unwrap_or_else(|| panic!("no row for {name}:\n{stdout}"));
+        assert!(line.ends_with(summary.as_str()), "{line}");
+        for (key, meaning) in params {
+            assert!(
+                stdout
+                    .lines()
+                    .any(|l| l.trim_start().starts_with(&format!("{key} "))
+                        && l.ends_with(meaning.as_str())),
+                "no row for parameter {key} of {name}:\n{stdout}"
+            );
+        }
+    }
+    // Aligned: every description starts in the same column.
+    let column = |l: &str, text: &str| l.find(text).map(|b| l[..b].chars().count());
+    let rows: Vec<usize> = boundary
+        .iter()
+        .filter_map(|(n, s, _)| {
+            stdout
+                .lines()
+                .find(|l| l.starts_with(&format!("{n} ")))
+                .and_then(|l| column(l, s))
+        })
+        .collect();
+    assert!(rows.windows(2).all(|w| w[0] == w[1]), "{rows:?}\n{stdout}");
+    assert!(stdout.contains("fluid.slip_params"));
+    assert!(stdout.contains("[boundary.top]"));
+}
+
+#[test]
+fn help_and_top_level_help_mention_plugins() {
+    let (code, stdout, _) = pipedyn(&["--help"]);
+    assert_eq!(code, 0);
+    assert!(stdout.contains("  plugins "), "{stdout}");
+    let (code, stdout, _) = pipedyn(&["plugins", "--help"]);
+    assert_eq!(code, 0);
+    assert!(
+        stdout.contains("--json") && stdout.contains("\"params\""),
+        "{stdout}"
+    );
+}
