@@ -157,7 +157,7 @@ fn compliance_end_matches_the_closed_form_eigenvalues() {
         let n = (i + 1) as f64;
         let exact = bisect(f, n * PI + 1e-9, (n + 0.5) * PI - 1e-9);
         assert!(
-            (num(m) - exact).abs() < 1e-9,
+            (num(m) - exact).abs() < 1e-12,
             "mu_{}: {} vs {exact}",
             i + 1,
             num(m)
@@ -207,8 +207,9 @@ fn constant_slip_and_compliance_give_the_closed_form_divergence() {
     let ratio = k * (m_g / m_l).sqrt();
     let expected = v_cr / (1.0 + ratio * ratio).sqrt();
     let computed = num(&v["gamma_l_cr"]);
+    // Measured: 3.5e-7 at N_W = 10, 1.2e-8 at 20, 1.7e-9 at 30 (this case).
     assert!(
-        (computed - expected).abs() < 1e-5,
+        (computed - expected).abs() < 1e-7,
         "Γ_l,cr = {computed}, closed form {expected}"
     );
     // U_l,cr = Γ_l,cr / (L sqrt(M_l / EI)), in m/s.
