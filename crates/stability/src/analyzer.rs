@@ -1,12 +1,14 @@
 //! Frequencies, slot patterns and pattern-change events along Γ_l.
 
 use crate::error::StabilityError;
-use crate::pattern::{OrderFrequency, SlotPattern, orders, pattern};
+use crate::classify::{RootTolerance, general_orders, orders_with, pattern_with};
+use crate::pattern::{OrderFrequency, SlotPattern, hamiltonian_orders};
 use crate::qep::{ComplexFrequency, QepSolver};
+use crate::structure::Structure;
 use pipedyn_transform::{SystemFamily, TruncatedSystem};
 use serde::Serialize;
 
-/// Evaluates one [`TruncatedModel`] at many Γ_l, reusing its workspaces.
+/// Evaluates one [`SystemFamily`] at many Γ_l, reusing its workspaces.
 #[derive(Debug)]
 pub struct StabilityAnalyzer<'a> {
     model: &'a dyn SystemFamily,
@@ -75,17 +77,79 @@ impl<'a> StabilityAnalyzer<'a> {
             .map(|_| self.freqs.as_slice())
     }
 
-    /// The mode orders at Γ_l, lowest first (model.md §8).
-    pub fn orders(&mut self, gamma_l: f64) -> Result<Vec<OrderFrequency>, StabilityError> {
-        self.frequencies(gamma_l).map(orders)
+    /// The [`Structure`] of the system at Γ_l (checked on its matrices with
+    /// [`crate::STRUCTURE_RTOL`]; no eigenvalues are computed).
+    pub fn structure(&mut self, gamma_l: f64) -> Result<Structure, StabilityError> {
+        check_gamma("gamma_l", gamma_l)?;
+        self.model.system_into(gamma_l, &mut self.system);
+        Ok(Structure::of(&self.system))
     }
 
-    /// The slot pattern of the lowest `k` orders at Γ_l.
+    /// The frequencies at Γ_l with the structure of the system they
+    /// belong to (the solver's own check).
+    pub fn frequencies_with_structure(
+        &mut self,
+        gamma_l: f64,
+    ) -> Result<(&[ComplexFrequency], Structure), StabilityError> {
+        self.frequencies(gamma_l)?;
+        Ok((self.freqs.as_slice(), self.solver.structure()))
+    }
+
+    /// The mode orders at Γ_l, lowest first (docs/model.md §Stability):
+    /// the paper's S / D / F f slots if the system is gyroscopic, the
+    /// general per-order kinds otherwise (see [`crate::orders_with`]).
+    pub fn orders(&mut self, gamma_l: f64) -> Result<Vec<OrderFrequency>, StabilityError> {
+        let (f, s) = self.frequencies_with_structure(gamma_l)?;
+        Ok(orders_with(f, s))
+    }
+
+    /// The slot pattern of the lowest `k` orders at Γ_l (see
+    /// [`Self::orders`]).
     pub fn pattern(&mut self, gamma_l: f64, k: usize) -> Result<SlotPattern, StabilityError> {
-        self.frequencies(gamma_l).map(|f| pattern(f, k))
+        let (f, s) = self.frequencies_with_structure(gamma_l)?;
+        Ok(pattern_with(f, s, k))
+    }
+
+    /// The pattern of the lowest `k` orders in one classification mode, so
+    /// that all patterns of one event search are comparable.
+    fn pattern_in(
+        &mut self,
+        gamma_l: f64,
+        k: usize,
+        mode: PatternMode,
+    ) -> Result<SlotPattern, StabilityError> {
+        let (f, s) = self.frequencies_with_structure(gamma_l)?;
+        match mode {
+            PatternMode::Hamiltonian if s.is_gyroscopic() => Ok(SlotPattern(
+                hamiltonian_orders(f)
+                    .into_iter()
+                    .take(k)
+                    .map(|o| o.slot)
+                    .collect(),
+            )),
+            PatternMode::Hamiltonian => Err(StabilityError::StructureChanged { gamma_l }),
+            // Each point keeps the tolerance of its own structure (a
+            // gyroscopic point's neutral roots are stable), but the orders
+            // are the general ones, never F f pairs.
+            PatternMode::General => Ok(SlotPattern(
+                general_orders(f, &RootTolerance::new(f, s))
+                    .into_iter()
+                    .take(k)
+                    .map(|o| o.kind.slot())
+                    .collect(),
+            )),
+        }
     }
 
     /// Every change of the slot pattern on [0, `gamma_max`], ascending.
+    ///
+    /// If the system is gyroscopic at every coarse sample (checked with
+    /// [`crate::STRUCTURE_RTOL`]), the patterns are the paper's S / D / F f
+    /// slots; a refinement point that is not gyroscopic then fails with
+    /// [`StabilityError::StructureChanged`]. Otherwise every pattern is the
+    /// general per-order kind S / D / F / ? of [`crate::general_orders`];
+    /// [`crate::instability_events`] turns either into onsets and
+    /// restabilizations.
     ///
     /// Patterns are sampled every `coarse_step`; each interval whose ends
     /// differ is bisected, both halves recursively, until narrower than
@@ -130,12 +194,21 @@ impl<'a> StabilityAnalyzer<'a> {
         }
         let k = options.orders;
         let steps = samples as usize;
+        let at = |s: usize| (gamma_max * s as f64 / steps as f64).min(gamma_max);
+        // The structure check is O(N²) per sample, far below one solve.
+        let mut mode = PatternMode::Hamiltonian;
+        for s in 0..=steps {
+            if !self.structure(at(s))?.is_gyroscopic() {
+                mode = PatternMode::General;
+                break;
+            }
+        }
         let mut changes = Vec::new();
         let mut a = 0.0;
-        let mut pa = self.pattern(a, k)?;
+        let mut pa = self.pattern_in(a, k, mode)?;
         for s in 1..=steps {
-            let b = (gamma_max * s as f64 / steps as f64).min(gamma_max);
-            let pb = self.pattern(b, k)?;
+            let b = at(s);
+            let pb = self.pattern_in(b, k, mode)?;
             if pb != pa {
                 self.refine(
                     a,
@@ -143,6 +216,7 @@ impl<'a> StabilityAnalyzer<'a> {
                     b,
                     pb.clone(),
                     k,
+                    mode,
                     options.resolution,
                     &mut changes,
                 )?;
@@ -161,6 +235,7 @@ impl<'a> StabilityAnalyzer<'a> {
         b: f64,
         pb: SlotPattern,
         k: usize,
+        mode: PatternMode,
         resolution: f64,
         out: &mut Vec<PatternChange>,
     ) -> Result<(), StabilityError> {
@@ -173,15 +248,24 @@ impl<'a> StabilityAnalyzer<'a> {
             });
             return Ok(());
         }
-        let pm = self.pattern(m, k)?;
+        let pm = self.pattern_in(m, k, mode)?;
         if pm != pa {
-            self.refine(a, pa, m, pm.clone(), k, resolution, out)?;
+            self.refine(a, pa, m, pm.clone(), k, mode, resolution, out)?;
         }
         if pm != pb {
-            self.refine(m, pm, b, pb, k, resolution, out)?;
+            self.refine(m, pm, b, pb, k, mode, resolution, out)?;
         }
         Ok(())
     }
+}
+
+/// How the patterns of one event search are formed.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum PatternMode {
+    /// The paper's slots (every point gyroscopic).
+    Hamiltonian,
+    /// General per-order kinds.
+    General,
 }
 
 /// Collapses consecutive changes closer than `width`: A → B, B → C becomes

@@ -1,8 +1,10 @@
-//! The first divergence velocity Γ_l,cr: where K stops being positive definite.
+//! The first divergence velocity Γ_l,cr: where a root reaches ω = 0
+//! (det K = 0; for symmetric K, where K stops being positive definite).
 
 use crate::error::StabilityError;
 use faer::{Mat, Side};
 use pipedyn_eigen::numeric::brent;
+use crate::structure::{STRUCTURE_RTOL, is_symmetric};
 use pipedyn_transform::SystemFamily;
 
 /// Smallest eigenvalue of the symmetric part of K(Γ_l).
@@ -23,19 +25,40 @@ pub fn min_stiffness_eigenvalue(
     Ok(eig[0])
 }
 
-/// Number of intervals used to bracket the first sign change. One would do
-/// (see [`critical_gamma`]); a few guard against rounding near a tangency.
+/// Number of intervals used to bracket the first sign change on the
+/// symmetric path. One would do (see [`critical_gamma`]); a few guard
+/// against rounding near a tangency.
 const BRACKETS: usize = 4;
 
-/// Γ_l,cr: the smallest Γ_l in [0, `gamma_max`] at which K(Γ_l) loses
-/// positive definiteness (model.md §8, Table 1), or `None` if it stays
-/// positive definite. Located to 1e-12 absolute by Brent's method.
+/// Grid step in Γ_l of the scans that bracket a sign change where no
+/// concavity argument applies: det K(Γ_l) for a non-symmetric K here, the
+/// growth rate in [`crate::first_instability`]. A pair of sign changes
+/// (a root that crosses and crosses back, or two roots crossing together)
+/// inside one step is not seen.
+pub const SCAN_STEP: f64 = 0.05;
+
+/// Most samples one scan takes: [0, `gamma_max`] must hold at most this
+/// many steps of [`SCAN_STEP`].
+pub const MAX_SCAN_SAMPLES: usize = 1_000_000;
+
+/// Γ_l,cr, the first divergence: the smallest Γ_l in [0, `gamma_max`] at
+/// which a root reaches ω = 0, i.e. det K(Γ_l) = 0 (docs/model.md
+/// §Stability, Table 1), or `None` if none does. `Some(0.0)` if K(0) is
+/// already singular or has det K ≤ 0 (symmetric path: not positive
+/// definite). Located to 1e-12 absolute by Brent's method.
 ///
-/// K = K₀ + s A with s = ΣΓ_k² increasing in Γ_l, and the smallest
-/// eigenvalue of the symmetric part of an affine matrix family is concave
-/// in s. A concave function positive at s = 0 crosses zero at most once for
-/// s > 0, so a sign change on [0, Γ_max] brackets the only root: no grid
-/// scan is needed, and none can miss a root.
+/// Symmetric path (K = Kᵀ within [`crate::STRUCTURE_RTOL`] at every bracket
+/// point, and K affine in Γ_l², checked at the interior bracket points): K
+/// = K₀ + s A with s = ΣΓ_k², and the smallest eigenvalue of a symmetric
+/// affine family is concave in s. A concave function positive at s = 0
+/// crosses zero at most once for s > 0, so a sign change on [0, Γ_max]
+/// brackets the only root: no grid scan is needed, and none can miss a
+/// root. Here Γ_l,cr is where K stops being positive definite.
+///
+/// General path (any other K): det K is scanned every [`SCAN_STEP`] for its
+/// first sign change (an odd number of real eigenvalues of K through zero),
+/// then Brent's method. Two real eigenvalues crossing zero inside one step
+/// (no sign change) are missed.
 pub fn critical_gamma(
     model: &dyn SystemFamily,
     gamma_max: f64,
@@ -47,39 +70,188 @@ pub fn critical_gamma(
             expected: "a finite number in (0, 1e6]",
         });
     }
-    let mut work = Mat::zeros(model.order(), model.order());
-    let mut f = |g: f64| min_stiffness_eigenvalue(model, g, &mut work);
+    let n = model.order();
+    let mut work = Mat::zeros(n, n);
+    if let Some(result) = symmetric_critical_gamma(model, gamma_max, &mut work)? {
+        return Ok(result);
+    }
+    determinant_critical_gamma(model, gamma_max, &mut work)
+}
+
+/// The concavity path, or `None` if K is not symmetric and affine in Γ_l²
+/// at the bracket points.
+fn symmetric_critical_gamma(
+    model: &dyn SystemFamily,
+    gamma_max: f64,
+    work: &mut Mat<f64>,
+) -> Result<Option<Option<f64>>, StabilityError> {
+    let points: Vec<f64> = (0..=BRACKETS)
+        .map(|k| gamma_max * k as f64 / BRACKETS as f64)
+        .collect();
+    let ks: Vec<Mat<f64>> = points
+        .iter()
+        .map(|&g| {
+            model.stiffness_into(g, work);
+            work.clone()
+        })
+        .collect();
+    if !ks.iter().all(|k| k.is_all_finite()) {
+        return Err(StabilityError::NotFinite);
+    }
+    if !ks.iter().all(is_symmetric) {
+        return Ok(None);
+    }
+    // Affine in Γ_l²: K(g) − K(0) = (g / Γ_max)² (K(Γ_max) − K(0)).
+    let (k0, k1) = (&ks[0], &ks[BRACKETS]);
+    let tol = STRUCTURE_RTOL * k0.norm_max().max(k1.norm_max());
+    for (g, k) in points.iter().zip(&ks).skip(1).take(BRACKETS - 1) {
+        let t = (g / gamma_max).powi(2);
+        let n = k.nrows();
+        for j in 0..n {
+            for i in 0..n {
+                let affine = k0[(i, j)] + t * (k1[(i, j)] - k0[(i, j)]);
+                if (k[(i, j)] - affine).abs() > tol {
+                    return Ok(None);
+                }
+            }
+        }
+    }
+    let mut f = |g: f64| min_stiffness_eigenvalue(model, g, work);
     let mut a = 0.0;
     let mut fa = f(a)?;
     if fa <= 0.0 {
-        return Ok(Some(0.0));
+        return Ok(Some(Some(0.0)));
     }
-    for k in 1..=BRACKETS {
-        let b = gamma_max * k as f64 / BRACKETS as f64;
+    for &b in points.iter().skip(1) {
         let fb = f(b)?;
         if fb <= 0.0 {
-            let mut failure = None;
-            let root = brent(
-                |g| match f(g) {
-                    Ok(v) => v,
-                    Err(e) => {
-                        failure = Some(e);
-                        f64::NAN
-                    }
-                },
-                a,
-                b,
-                fa,
-                fb,
-                1e-12,
-            );
-            if let Some(e) = failure {
-                return Err(e);
-            }
-            return root.map(Some).map_err(|_| StabilityError::NoConvergence);
+            return root_in(&mut f, a, b, fa, fb).map(|r| Some(Some(r)));
         }
         a = b;
         fa = fb;
     }
+    Ok(Some(None))
+}
+
+/// The general path: first sign change of det K on the [`SCAN_STEP`] grid.
+fn determinant_critical_gamma(
+    model: &dyn SystemFamily,
+    gamma_max: f64,
+    work: &mut Mat<f64>,
+) -> Result<Option<f64>, StabilityError> {
+    let steps = scan_steps(gamma_max)?;
+    let mut lu = Vec::new();
+    let mut det = |g: f64, work: &mut Mat<f64>| -> Result<(f64, f64), StabilityError> {
+        model.stiffness_into(g, work);
+        log_determinant(work, &mut lu)
+    };
+    let (sign0, log0) = det(0.0, work)?;
+    if sign0 <= 0.0 {
+        return Ok(Some(0.0));
+    }
+    let (mut a, mut log_a) = (0.0, log0);
+    for s in 1..=steps {
+        let b = (gamma_max * s as f64 / steps as f64).min(gamma_max);
+        let (sign_b, log_b) = det(b, work)?;
+        if sign_b <= 0.0 {
+            // det K / |det K(a)|: the same zeros, of order 1 in the bracket.
+            let mut f = |g: f64| -> Result<f64, StabilityError> {
+                let (sg, lg) = det(g, work)?;
+                Ok(if sg == 0.0 {
+                    0.0
+                } else {
+                    sg * (lg - log_a).clamp(-700.0, 700.0).exp()
+                })
+            };
+            let fb = if sign_b == 0.0 {
+                0.0
+            } else {
+                -(log_b - log_a).clamp(-700.0, 700.0).exp()
+            };
+            return root_in(&mut f, a, b, 1.0, fb).map(Some);
+        }
+        a = b;
+        log_a = log_b;
+    }
     Ok(None)
+}
+
+/// Number of [`SCAN_STEP`] steps on [0, `gamma_max`] (at least 1).
+pub(crate) fn scan_steps(gamma_max: f64) -> Result<usize, StabilityError> {
+    let steps = (gamma_max / SCAN_STEP).ceil().max(1.0);
+    if steps > MAX_SCAN_SAMPLES as f64 {
+        return Err(StabilityError::OutOfRange {
+            field: "gamma_max".into(),
+            value: gamma_max,
+            expected: "at most 5e4 for a system without the symmetric-stiffness shortcut (1e6 scan steps of 0.05)",
+        });
+    }
+    Ok(steps as usize)
+}
+
+/// Brent's method on a fallible `f` (errors inside are returned).
+pub(crate) fn root_in(
+    f: &mut dyn FnMut(f64) -> Result<f64, StabilityError>,
+    a: f64,
+    b: f64,
+    fa: f64,
+    fb: f64,
+) -> Result<f64, StabilityError> {
+    let mut failure = None;
+    let root = brent(
+        |g| match f(g) {
+            Ok(v) => v,
+            Err(e) => {
+                failure.get_or_insert(e);
+                f64::NAN
+            }
+        },
+        a,
+        b,
+        fa,
+        fb,
+        1e-12,
+    );
+    if let Some(e) = failure {
+        return Err(e);
+    }
+    root.map_err(|_| StabilityError::NoConvergence)
+}
+
+/// (sign of det K, ln |det K|) by LU with partial pivoting; sign 0 for an
+/// exactly singular K. `lu` is a reusable row-major workspace.
+pub fn log_determinant(k: &Mat<f64>, lu: &mut Vec<f64>) -> Result<(f64, f64), StabilityError> {
+    let n = k.nrows();
+    if !k.is_all_finite() {
+        return Err(StabilityError::NotFinite);
+    }
+    lu.clear();
+    lu.extend((0..n * n).map(|idx| k[(idx / n, idx % n)]));
+    let (mut sign, mut log) = (1.0_f64, 0.0_f64);
+    for c in 0..n {
+        let p = (c..n)
+            .max_by(|&x, &y| lu[x * n + c].abs().total_cmp(&lu[y * n + c].abs()))
+            .unwrap_or(c);
+        let pivot = lu[p * n + c];
+        if pivot == 0.0 {
+            return Ok((0.0, f64::NEG_INFINITY));
+        }
+        if p != c {
+            for j in 0..n {
+                lu.swap(p * n + j, c * n + j);
+            }
+            sign = -sign;
+        }
+        sign *= pivot.signum();
+        log += pivot.abs().ln();
+        for r in c + 1..n {
+            let factor = lu[r * n + c] / pivot;
+            if factor != 0.0 {
+                for j in c + 1..n {
+                    lu[r * n + j] -= factor * lu[c * n + j];
+                }
+            }
+        }
+    }
+    Ok((sign, log))
 }

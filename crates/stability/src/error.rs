@@ -17,6 +17,27 @@ pub enum StabilityError {
     /// The eigenvalue iteration did not converge.
     #[error("the eigenvalue solver did not converge")]
     NoConvergence,
+    /// The event search classified a gyroscopic family with the paper's
+    /// slots, but the system at this Γ_l is not gyroscopic.
+    #[error("the system at Gamma_l = {gamma_l} is not gyroscopic although every coarse sample was (structure tolerance 1e-12)")]
+    StructureChanged {
+        /// Where the structure check failed.
+        gamma_l: f64,
+    },
+    /// The classification cannot decide whether the system is stable: a
+    /// growth rate within the tolerance of zero in a system without the
+    /// gyroscopic structure.
+    #[error("cannot decide stability at Gamma_l = {gamma_l}: growth rate {growth:e} is within the tolerance {tolerance:e} of zero ({what})")]
+    Undecided {
+        /// Where.
+        gamma_l: f64,
+        /// The largest growth rate −min Im ω there.
+        growth: f64,
+        /// The tolerance on Im ω.
+        tolerance: f64,
+        /// What was being decided.
+        what: &'static str,
+    },
     /// A numeric argument is out of range.
     #[error("{field} = {} is out of range: must be {expected}", pipedyn_eigen::numeric::display_number(*value))]
     OutOfRange {

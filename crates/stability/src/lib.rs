@@ -1,33 +1,50 @@
 //! # pipedyn-stability: complex frequencies, divergence and flutter
 //!
-//! Solves the gyroscopic quadratic eigenvalue problem of the truncated GITT
-//! system (model.md §7) and classifies its spectrum into the stability events
-//! of the paper (model.md §8, Fu et al. 2025, Tables 1 and 5).
+//! Solves the quadratic eigenvalue problem of the truncated GITT system
+//! (docs/model.md) and classifies its spectrum into
+//! stability events: the paper's slot patterns and labels for its
+//! gyroscopic conservative pipe (Fu et al. 2025, Tables 1 and 5), and
+//! onsets and restabilizations of divergence and flutter for any system
+//! (a free end, damping, a follower load; docs/model.md §Stability).
 //!
 //! ## Conventions
 //!
 //! w̄ = a e^(iωτ), so (−ω²M + iωC + K) a = 0. A [`ComplexFrequency`] is
 //! ω = re + i·im: `re` is the dimensionless frequency, **im < 0 means
 //! growth** (instability). Spectra are returned sorted ascending in Re ω,
-//! ties by Im ω (faer's own order is unspecified).
+//! ties by Im ω (faer's own order is unspecified). Γ_l is the
+//! dimensionless liquid velocity; mode orders are 1-based where reported.
 //!
 //! ## Principal types and functions
 //!
-//! - [`QepSolver`]: eigenvalues of the QEP with reused workspaces. For the
-//!   gyroscopic systems of this model (K = Kᵀ, C = −Cᵀ, M = I) it uses the
-//!   structure-preserving square-reduced method on an N × N matrix
-//!   ([`GyroscopicEigen`]: stable roots exactly real, divergent exactly
-//!   imaginary); otherwise the scaled companion [[0, I], [−K, −C]] by a small
-//!   dense Francis QR ([`SmallEigen`], 2N ≤ 48) or faer's eigensolver.
-//!   [`QepSolver::modes`] adds eigenvectors (faer). [`scaled_residual`]
-//!   checks an eigenpair.
-//! - [`critical_gamma`]: Γ_l,cr, the smallest Γ_l at which K loses positive
-//!   definiteness, by bracketing and Brent's method.
-//! - [`orders`] / [`pattern`]: the slot classification S / D / F f of
-//!   model.md §8 with scale-aware tolerance [`CLASSIFY_RTOL`].
+//! - [`Structure`]: whether a system is gyroscopic conservative (M = I,
+//!   K = Kᵀ, C = −Cᵀ within [`STRUCTURE_RTOL`] = 1e-12), checked on the
+//!   matrices. Only then is the spectrum Hamiltonian; every shortcut that
+//!   needs it checks it.
+//! - [`QepSolver`]: eigenvalues of the QEP with reused workspaces: the
+//!   structure-preserving square-reduced method on an N × N matrix for
+//!   gyroscopic systems ([`GyroscopicEigen`]: stable roots exactly real,
+//!   divergent exactly imaginary); otherwise the scaled companion
+//!   [[0, I], [−K, −C]] by a small dense Francis QR ([`SmallEigen`],
+//!   2N ≤ 48) or faer's eigensolver. [`QepSolver::modes`] adds
+//!   eigenvectors (faer). [`scaled_residual`] checks an eigenpair.
+//! - [`RootTolerance`] / [`RootKind`]: one root is stable, divergent,
+//!   fluttering or undecided, with scale-aware tolerances
+//!   ([`CLASSIFY_RTOL`], [`GENERAL_IM_RTOL`]).
+//! - [`orders`] / [`pattern`] (spectrum only) and [`orders_with`] /
+//!   [`pattern_with`] (structure known): the paper's slots S / D / F f for
+//!   a gyroscopic system, the general per-order kinds S / D / F / ? of
+//!   [`general_orders`] otherwise.
+//! - [`critical_gamma`]: Γ_l,cr, the first divergence (det K = 0): the
+//!   concavity shortcut on λ_min(K) where K is symmetric and affine in Γ_l²
+//!   (checked), a det K scan plus Brent otherwise.
+//! - [`first_instability`]: the first Γ_l at which any root grows, with its
+//!   [`InstabilityKind`], order and ω ([`Instability`]).
 //! - [`StabilityAnalyzer`]: one model at many Γ_l; [`StabilityAnalyzer::events`]
 //!   finds every pattern change on [0, Γ_max] by sampling and recursive
-//!   bisection; [`label_events`] names them (V_cr1, V_cr1s, V_12, …).
+//!   bisection; [`label_events`] names the paper's (V_cr1, V_cr1s, V_12, …),
+//!   [`instability_events`] gives generic per-order onsets and
+//!   restabilizations ([`InstabilityEvent`]).
 //! - [`sweep`]: the lowest orders over a grid of Γ_l, in parallel.
 //!
 //! ## Limitations
@@ -35,28 +52,47 @@
 //! - The event search samples patterns every `coarse_step` (default 0.05):
 //!   a change *and its reversal* both inside one step (an excursion
 //!   narrower than the step) is not seen. Changes closer than the step
-//!   but not returning to the same pattern are all found.
-//! - The classification tolerance assumes eigenvalue errors near a double
-//!   root of order √ε × spectral scale; at N_W beyond ~100 it may need care.
+//!   but not returning to the same pattern are all found. The scans of
+//!   [`first_instability`] and of [`critical_gamma`]'s general path have
+//!   the same limit at [`SCAN_STEP`] = 0.05.
+//! - The gyroscopic classification tolerance assumes eigenvalue errors
+//!   near a double root of order √ε × spectral scale; at N_W beyond ~100
+//!   it may need care.
+//! - A general system without damping (C = 0 with a non-symmetric K, e.g.
+//!   a free top end at Γ_l = 0 with gravity) has neutral roots whose sign of
+//!   Im ω the general tolerance cannot decide: they are reported undecided.
 
 mod analyzer;
+mod classify;
 mod divergence;
 mod error;
+mod events;
 mod hamiltonian;
+mod instability;
 mod labels;
 mod pattern;
 mod qep;
 mod small_eig;
+mod structure;
 mod sweep;
 
 pub use analyzer::{
     EventOptions, MAX_EVENT_SAMPLES, MAX_GAMMA_L, PatternChange, StabilityAnalyzer,
 };
-pub use divergence::{critical_gamma, min_stiffness_eigenvalue};
+pub use classify::{
+    GENERAL_IM_RTOL, OrderKind, RootKind, RootTolerance, general_orders, has_hamiltonian_pairing,
+    max_growth, orders_with, pattern_with,
+};
+pub use divergence::{
+    MAX_SCAN_SAMPLES, SCAN_STEP, critical_gamma, log_determinant, min_stiffness_eigenvalue,
+};
+pub use events::{InstabilityEvent, Transition, instability_events};
+pub use instability::{Instability, InstabilityKind, first_instability};
 pub use error::StabilityError;
 pub use hamiltonian::GyroscopicEigen;
 pub use labels::{EventLabel, StabilityEvent, find_label, label_events};
 pub use pattern::{CLASSIFY_RTOL, OrderFrequency, Slot, SlotPattern, orders, pattern};
 pub use qep::{ComplexFrequency, QepMode, QepSolver, scaled_residual, sort_frequencies};
 pub use small_eig::{SMALL_EIG_MAX, SmallEigen};
+pub use structure::{STRUCTURE_RTOL, Structure, is_symmetric};
 pub use sweep::{SweepPoint, linspace, sweep, sweep_serial};

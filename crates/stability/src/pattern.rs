@@ -1,5 +1,5 @@
 //! Slot patterns: which mode orders are stable, divergent or fluttering
-//! (model.md §8).
+//! (docs/model.md §Stability).
 
 use crate::qep::ComplexFrequency;
 use serde::Serialize;
@@ -12,10 +12,16 @@ pub enum Slot {
     Stable,
     /// A pair ±iσ on the imaginary axis: divergence (buckling). Shown as `D`.
     Divergent,
-    /// First slot of a quadruple ±a ± ib: coupled-mode flutter. Shown as `F`.
+    /// Flutter, shown as `F`. In a gyroscopic (Hamiltonian) spectrum: the
+    /// first slot of a quadruple ±a ± ib, coupled-mode flutter, followed by
+    /// its partner `f`. In a general spectrum: one order whose root grows
+    /// while oscillating (Re ω ≠ 0, Im ω < 0), with no partner.
     Flutter,
     /// Second slot of that quadruple. Shown as `f`.
     FlutterPartner,
+    /// A general system's order whose root the tolerance cannot decide
+    /// (|Im ω| within [`crate::GENERAL_IM_RTOL`] of zero). Shown as `?`.
+    Undecided,
 }
 
 impl Slot {
@@ -26,6 +32,7 @@ impl Slot {
             Slot::Divergent => 'D',
             Slot::Flutter => 'F',
             Slot::FlutterPartner => 'f',
+            Slot::Undecided => '?',
         }
     }
 }
@@ -97,7 +104,23 @@ pub const CLASSIFY_RTOL: f64 = 1e-6;
 /// Classifies sorted frequencies (all 2N of them, as returned by
 /// [`crate::QepSolver::frequencies`]) into mode orders, lowest first:
 /// divergent pairs first (they sit at Re ω = 0), then by ascending Re ω.
+///
+/// The paper's S / D / F f slots describe a Hamiltonian spectrum. Without
+/// the system at hand this function checks the spectrum itself
+/// ([`crate::has_hamiltonian_pairing`]): a spectrum without the pairing
+/// (damped roots, a free end) is classified by the general rules of
+/// [`crate::general_orders`] with its structure unknown. With the system
+/// known, prefer [`crate::orders_with`] and [`crate::Structure`].
 pub fn orders(freqs: &[ComplexFrequency]) -> Vec<OrderFrequency> {
+    let paired = crate::RootTolerance::new(freqs, crate::Structure::Gyroscopic);
+    if !crate::has_hamiltonian_pairing(freqs, &paired) {
+        return crate::orders_with(freqs, crate::Structure::General);
+    }
+    hamiltonian_orders(freqs)
+}
+
+/// The paper's slot classification of a Hamiltonian spectrum.
+pub(crate) fn hamiltonian_orders(freqs: &[ComplexFrequency]) -> Vec<OrderFrequency> {
     let scale = freqs.iter().fold(1.0_f64, |m, w| m.max(w.abs()));
     let tol = CLASSIFY_RTOL * scale;
     let mut out = Vec::with_capacity(freqs.len() / 2);

@@ -3,6 +3,7 @@
 use crate::error::StabilityError;
 use crate::hamiltonian::GyroscopicEigen;
 use crate::small_eig::{SMALL_EIG_MAX, SmallEigen};
+use crate::structure::Structure;
 use faer::diag::Diag;
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::evd::{self, ComputeEigenvectors};
@@ -72,7 +73,7 @@ pub struct QepSolver {
     gyro: GyroscopicEigen,
     k_scaled: Mat<f64>,
     c_scaled: Mat<f64>,
-    gyroscopic: bool,
+    structure: Structure,
     lambdas: Vec<(f64, f64)>,
     wr: Vec<f64>,
     wi: Vec<f64>,
@@ -105,7 +106,7 @@ impl QepSolver {
             gyro: GyroscopicEigen::default(),
             k_scaled: Mat::zeros(n, n),
             c_scaled: Mat::zeros(n, n),
-            gyroscopic: false,
+            structure: Structure::General,
             lambdas: Vec::with_capacity(m),
             wr: vec![0.0; m],
             wi: vec![0.0; m],
@@ -113,6 +114,12 @@ impl QepSolver {
             s_im: Diag::zeros(m),
             buffer: MemBuffer::new(req),
         }
+    }
+
+    /// The [`Structure`] of the system last solved (General before any
+    /// solve). Gyroscopic systems were solved by the structured method.
+    pub fn structure(&self) -> Structure {
+        self.structure
     }
 
     /// Order N of the systems this solver takes.
@@ -134,8 +141,13 @@ impl QepSolver {
                 found: sys.order(),
             });
         }
-        let identity_mass =
-            (0..n).all(|j| (0..n).all(|i| sys.mass[(i, j)] == if i == j { 1.0 } else { 0.0 }));
+        // One structure test for the solver and the classification
+        // (crate::Structure, tolerance STRUCTURE_RTOL): a gyroscopic
+        // system is solved with M taken as I by the N × N structured method.
+        let structure = Structure::of(sys);
+        let gyroscopic = structure.is_gyroscopic();
+        let identity_mass = gyroscopic
+            || (0..n).all(|j| (0..n).all(|i| sys.mass[(i, j)] == if i == j { 1.0 } else { 0.0 }));
         let (k, c) = if identity_mass {
             (None, None)
         } else {
@@ -152,21 +164,17 @@ impl QepSolver {
         let k_norm = k.norm_max();
         let alpha = if k_norm > 0.0 { k_norm.sqrt() } else { 1.0 };
         let (sk, sc) = (1.0 / (alpha * alpha), 1.0 / alpha);
-        // Gyroscopic structure (K = Kᵀ, C = −Cᵀ, M = I) to rounding level
-        // allows the N × N structured solver.
-        let c_norm = c.norm_max();
-        let mut gyroscopic = identity_mass;
-        for j in 0..n {
-            for i in 0..n {
-                let ks = 0.5 * (k[(i, j)] + k[(j, i)]);
-                let ca = 0.5 * (c[(i, j)] - c[(j, i)]);
-                gyroscopic &= (k[(i, j)] - ks).abs() <= 1e-12 * k_norm
-                    && (c[(i, j)] - ca).abs() <= 1e-12 * c_norm;
-                self.k_scaled[(i, j)] = ks * sk;
-                self.c_scaled[(i, j)] = ca * sc;
+        if gyroscopic {
+            // The structured solver takes the exactly symmetric / skew
+            // parts, scaled.
+            for j in 0..n {
+                for i in 0..n {
+                    self.k_scaled[(i, j)] = 0.5 * (k[(i, j)] + k[(j, i)]) * sk;
+                    self.c_scaled[(i, j)] = 0.5 * (c[(i, j)] - c[(j, i)]) * sc;
+                }
             }
         }
-        self.gyroscopic = gyroscopic;
+        self.structure = structure;
         if gyroscopic {
             // The structured solver works on the scaled K and C alone; the
             // companion is filled only if it fails (see `fill_companion`).
@@ -199,7 +207,7 @@ impl QepSolver {
         let m = 2 * self.n;
         out.clear();
         self.lambdas.clear();
-        if self.gyroscopic
+        if self.structure.is_gyroscopic()
             && self
                 .gyro
                 .eigenvalues(&self.k_scaled, &self.c_scaled, &mut self.lambdas)
@@ -212,7 +220,7 @@ impl QepSolver {
             sort_frequencies(out);
             return Ok(());
         }
-        if self.gyroscopic {
+        if self.structure.is_gyroscopic() {
             // The structured QR did not converge: fall back to the companion.
             self.fill_companion_from_scaled();
         }
@@ -262,7 +270,7 @@ impl QepSolver {
     /// the same order as [`Self::frequencies`].
     pub fn modes(&mut self, sys: &TruncatedSystem) -> Result<Vec<QepMode>, StabilityError> {
         let alpha = self.linearize(sys)?;
-        if self.gyroscopic {
+        if self.structure.is_gyroscopic() {
             self.fill_companion_from_scaled();
         }
         let eig = self.companion.eigen();

@@ -1,0 +1,253 @@
+//! The first instability of any system: the smallest Γ_l at which a root
+//! grows (docs/model.md §Stability).
+
+use crate::analyzer::StabilityAnalyzer;
+use crate::classify::{OrderKind, RootKind, RootTolerance, general_orders, max_growth};
+use crate::divergence::{SCAN_STEP, critical_gamma, root_in, scan_steps};
+use crate::error::StabilityError;
+use crate::qep::ComplexFrequency;
+use pipedyn_transform::SystemFamily;
+use serde::Serialize;
+
+/// The kind of an instability.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum InstabilityKind {
+    /// A root grows on the imaginary axis (Re ω = 0): static buckling.
+    Divergence,
+    /// A root grows while oscillating (Re ω ≠ 0).
+    Flutter,
+}
+
+impl InstabilityKind {
+    /// "divergence" or "flutter".
+    pub fn name(self) -> &'static str {
+        match self {
+            InstabilityKind::Divergence => "divergence",
+            InstabilityKind::Flutter => "flutter",
+        }
+    }
+
+    /// The kind of an unstable root kind (`None` for stable or undecided).
+    pub fn of(kind: RootKind) -> Option<Self> {
+        match kind {
+            RootKind::Divergence => Some(InstabilityKind::Divergence),
+            RootKind::Flutter => Some(InstabilityKind::Flutter),
+            _ => None,
+        }
+    }
+}
+
+/// The onset of the first instability.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Instability {
+    /// Where it begins (dimensionless liquid velocity Γ_l).
+    pub gamma_l: f64,
+    /// Divergence or flutter, read from the growing root just above onset.
+    pub kind: InstabilityKind,
+    /// 1-based mode order of the growing root just above onset (orders as
+    /// in [`crate::general_orders`]: axis orders first, then ascending
+    /// Re ω).
+    pub order: usize,
+    /// That root at the onset itself (Im ω ≈ 0; ω ≈ 0 for divergence).
+    pub omega: ComplexFrequency,
+}
+
+/// The first instability on [0, `gamma_max`]: the smallest Γ_l at which
+/// any root of the system becomes unstable, or `None` if every root stays
+/// stable (docs/model.md §Stability).
+///
+/// Algorithm:
+/// 1. Divergence: [`critical_gamma`], the first Γ_l with det K = 0 (an
+///    ω = 0 root), by the concavity shortcut where K is symmetric (checked)
+///    and by a det K sign scan plus Brent otherwise.
+/// 2. Any instability before it: the largest growth rate g = −min Im ω is
+///    sampled every [`SCAN_STEP`] on [0, Γ_d] (Γ_d the divergence, or
+///    `gamma_max`). At the first sample with an unstable root (g beyond the
+///    tolerance of [`RootTolerance`]) the onset is located to 1e-12: by
+///    Brent's method on g (general systems, where g crosses zero with a
+///    finite slope), or by bisection on "some root is unstable" where both
+///    ends are gyroscopic (stable roots there are exactly neutral, g = 0,
+///    and flutter starts with a square-root branch).
+/// 3. The kind and order are read from the classification just above the
+///    onset, never assumed.
+///
+/// What it can miss: an unstable window narrower than [`SCAN_STEP`] (0.05)
+/// that lies entirely between two samples, and two roots crossing ω = 0
+/// within one step (see [`critical_gamma`]).
+///
+/// # Errors
+///
+/// `OutOfRange` for `gamma_max`; [`StabilityError::Undecided`] where a
+/// sample of a system without the gyroscopic structure has a growth rate
+/// within the tolerance of zero and no unstable sample follows it
+/// directly; solver errors.
+pub fn first_instability(
+    model: &dyn SystemFamily,
+    gamma_max: f64,
+) -> Result<Option<Instability>, StabilityError> {
+    let divergence = critical_gamma(model, gamma_max)?;
+    let end = divergence.unwrap_or(gamma_max);
+    let mut an = StabilityAnalyzer::new(model);
+    let first = sample(&mut an, 0.0)?;
+    if first.unstable {
+        return describe(&mut an, 0.0, 0.0).map(Some);
+    }
+    if end > 0.0 {
+        let steps = scan_steps(end)?;
+        // The last sample with g ≤ 0 (or a gyroscopic stable one), and any
+        // undecided sample after it.
+        let mut last_stable = (0.0, first);
+        let mut undecided: Option<(f64, Sample)> = first.undecided.then_some((0.0, first));
+        for s in 1..=steps {
+            let b = (end * s as f64 / steps as f64).min(end);
+            let sb = sample(&mut an, b)?;
+            if sb.unstable {
+                let onset = locate(&mut an, last_stable, undecided, (b, sb))?;
+                return describe(&mut an, onset, b).map(Some);
+            }
+            if sb.undecided {
+                undecided.get_or_insert((b, sb));
+                continue;
+            }
+            if let Some((g, u)) = undecided {
+                return Err(StabilityError::Undecided {
+                    gamma_l: g,
+                    growth: u.growth,
+                    tolerance: u.tol,
+                    what: "first instability",
+                });
+            }
+            last_stable = (b, sb);
+        }
+    }
+    match divergence {
+        Some(g) => describe(&mut an, g, gamma_max).map(Some),
+        None => Ok(None),
+    }
+}
+
+/// The growth rate and classification at one Γ_l.
+#[derive(Clone, Copy, Debug)]
+struct Sample {
+    growth: f64,
+    tol: f64,
+    gyroscopic: bool,
+    unstable: bool,
+    undecided: bool,
+}
+
+fn sample(an: &mut StabilityAnalyzer<'_>, g: f64) -> Result<Sample, StabilityError> {
+    let (freqs, structure) = an.frequencies_with_structure(g)?;
+    let tol = RootTolerance::new(freqs, structure);
+    let kinds = freqs.iter().map(|&w| tol.classify(w));
+    let (mut unstable, mut undecided) = (false, false);
+    for k in kinds {
+        unstable |= k.is_unstable();
+        undecided |= k == RootKind::Undecided;
+    }
+    let growth = max_growth(freqs).map_or(f64::NEG_INFINITY, |(g, _)| g);
+    Ok(Sample {
+        growth,
+        tol: tol.im,
+        gyroscopic: structure.is_gyroscopic(),
+        unstable,
+        undecided: undecided && !unstable,
+    })
+}
+
+/// The onset in the bracket ending at the unstable sample `b`.
+fn locate(
+    an: &mut StabilityAnalyzer<'_>,
+    last_stable: (f64, Sample),
+    undecided: Option<(f64, Sample)>,
+    b: (f64, Sample),
+) -> Result<f64, StabilityError> {
+    // Undecided samples between the last stable one and `b` have g within
+    // the tolerance of zero: the root crosses zero after `last_stable`.
+    let (a, sa) = last_stable;
+    let (hi, sb) = b;
+    // The first sample after `a` (the bracket of the sign change of g).
+    let next = if undecided.is_some() {
+        let steps_between = ((hi - a) / SCAN_STEP).round().max(1.0);
+        (a + (hi - a) / steps_between).min(hi)
+    } else {
+        hi
+    };
+    if sa.gyroscopic && sb.gyroscopic && undecided.is_none() {
+        let (mut lo, mut up) = (a, hi);
+        while up - lo > 1e-12 * up.max(1.0) {
+            let m = 0.5 * (lo + up);
+            if m <= lo || m >= up {
+                break;
+            }
+            if sample(an, m)?.unstable {
+                up = m;
+            } else {
+                lo = m;
+            }
+        }
+        return Ok(0.5 * (lo + up));
+    }
+    let mut growth = |g: f64| -> Result<f64, StabilityError> { Ok(sample(an, g)?.growth) };
+    let ga = if sa.growth <= 0.0 { sa.growth } else { 0.0 };
+    let g_next = growth(next)?;
+    if g_next <= 0.0 {
+        // g is still ≤ 0 at the next sample: the crossing is further on.
+        let gb = sb.growth;
+        return root_in(&mut growth, next, hi, g_next, gb);
+    }
+    root_in(&mut growth, a, next, ga, g_next)
+}
+
+/// Kind, order and ω of the instability that begins at `onset`, read just
+/// above it (at most up to `limit`, where the system is known unstable).
+fn describe(
+    an: &mut StabilityAnalyzer<'_>,
+    onset: f64,
+    limit: f64,
+) -> Result<Instability, StabilityError> {
+    let scale = onset.max(1.0);
+    let mut probe = None;
+    for delta in [1e-8, 1e-6, 1e-4, 1e-2] {
+        let g = (onset + delta * scale).min(limit.max(onset));
+        let (freqs, structure) = an.frequencies_with_structure(g)?;
+        let tol = RootTolerance::new(freqs, structure);
+        let orders = general_orders(freqs, &tol);
+        if let Some((k, o)) = orders
+            .iter()
+            .enumerate()
+            .find(|(_, o)| o.kind.is_unstable())
+        {
+            probe = Some((k, *o));
+            break;
+        }
+        if g >= limit {
+            break;
+        }
+    }
+    let (k, o): (usize, OrderKind) = probe.ok_or(StabilityError::Undecided {
+        gamma_l: onset,
+        growth: 0.0,
+        tolerance: 0.0,
+        what: "kind of the first instability (no root unstable just above the onset)",
+    })?;
+    let kind = InstabilityKind::of(o.kind).ok_or(StabilityError::NoConvergence)?;
+    // ω at the onset: the root there nearest to the growing one.
+    let freqs = an.frequencies(onset)?;
+    let omega = freqs
+        .iter()
+        .copied()
+        .min_by(|a, b| {
+            let da = (a.re - o.omega.re).hypot(a.im - o.omega.im);
+            let db = (b.re - o.omega.re).hypot(b.im - o.omega.im);
+            da.total_cmp(&db)
+        })
+        .unwrap_or(o.omega);
+    Ok(Instability {
+        gamma_l: onset,
+        kind,
+        order: k + 1,
+        omega,
+    })
+}
