@@ -48,9 +48,11 @@ fn benches(c: &mut Criterion) {
         .measurement_time(Duration::from_secs(2))
         .sample_size(10);
     for (name, model) in [("cantilever", &cant), ("default", &default)] {
-        g.bench_with_input(BenchmarkId::new("sweep_1500_serial", name), &grid, |b, grid| {
-            b.iter(|| sweep_serial(model, black_box(grid), 4))
-        });
+        g.bench_with_input(
+            BenchmarkId::new("sweep_1500_serial", name),
+            &grid,
+            |b, grid| b.iter(|| sweep_serial(model, black_box(grid), 4)),
+        );
         g.bench_function(BenchmarkId::new("first_instability", name), |b| {
             b.iter(|| first_instability(model, black_box(15.0)).expect("first instability"))
         });

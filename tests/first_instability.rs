@@ -50,7 +50,8 @@ fn paper_events_are_hamiltonian_and_generic_events_follow() {
     assert!(
         events
             .iter()
-            .any(|e| e.label == "flutter onset, order 2" || e.label == "divergence to flutter, order 1"),
+            .any(|e| e.label == "flutter onset, order 2"
+                || e.label == "divergence to flutter, order 1"),
         "{events:#?}"
     );
     let json = serde_json::to_value(&events).unwrap();

@@ -1,7 +1,7 @@
 //! Frequencies, slot patterns and pattern-change events along Γ_l.
 
-use crate::error::StabilityError;
 use crate::classify::{RootTolerance, general_orders, orders_with, pattern_with};
+use crate::error::StabilityError;
 use crate::pattern::{OrderFrequency, SlotPattern, hamiltonian_orders};
 use crate::qep::{ComplexFrequency, QepSolver};
 use crate::structure::Structure;

@@ -172,8 +172,7 @@ pub fn general_orders(freqs: &[ComplexFrequency], tol: &RootTolerance) -> Vec<Or
             OrderKind { kind, omega }
         })
         .collect();
-    let mut off: Vec<ComplexFrequency> =
-        freqs.iter().copied().filter(|w| w.re > tol.re).collect();
+    let mut off: Vec<ComplexFrequency> = freqs.iter().copied().filter(|w| w.re > tol.re).collect();
     off.sort_by(|a, b| a.re.total_cmp(&b.re));
     out.extend(off.into_iter().map(|w| OrderKind {
         kind: tol.classify(w),

@@ -2,9 +2,9 @@
 //! (det K = 0; for symmetric K, where K stops being positive definite).
 
 use crate::error::StabilityError;
+use crate::structure::{STRUCTURE_RTOL, is_symmetric};
 use faer::{Mat, Side};
 use pipedyn_eigen::numeric::brent;
-use crate::structure::{STRUCTURE_RTOL, is_symmetric};
 use pipedyn_transform::SystemFamily;
 
 /// Smallest eigenvalue of the symmetric part of K(Γ_l).

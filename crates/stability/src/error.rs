@@ -19,7 +19,9 @@ pub enum StabilityError {
     NoConvergence,
     /// The event search classified a gyroscopic family with the paper's
     /// slots, but the system at this Γ_l is not gyroscopic.
-    #[error("the system at Gamma_l = {gamma_l} is not gyroscopic although every coarse sample was (structure tolerance 1e-12)")]
+    #[error(
+        "the system at Gamma_l = {gamma_l} is not gyroscopic although every coarse sample was (structure tolerance 1e-12)"
+    )]
     StructureChanged {
         /// Where the structure check failed.
         gamma_l: f64,
@@ -27,7 +29,9 @@ pub enum StabilityError {
     /// The classification cannot decide whether the system is stable: a
     /// growth rate within the tolerance of zero in a system without the
     /// gyroscopic structure.
-    #[error("cannot decide stability at Gamma_l = {gamma_l}: growth rate {growth:e} is within the tolerance {tolerance:e} of zero ({what})")]
+    #[error(
+        "cannot decide stability at Gamma_l = {gamma_l}: growth rate {growth:e} is within the tolerance {tolerance:e} of zero ({what})"
+    )]
     Undecided {
         /// Where.
         gamma_l: f64,

@@ -86,10 +86,10 @@ pub use classify::{
 pub use divergence::{
     MAX_SCAN_SAMPLES, SCAN_STEP, critical_gamma, log_determinant, min_stiffness_eigenvalue,
 };
-pub use events::{InstabilityEvent, Transition, instability_events};
-pub use instability::{Instability, InstabilityKind, first_instability};
 pub use error::StabilityError;
+pub use events::{InstabilityEvent, Transition, instability_events};
 pub use hamiltonian::GyroscopicEigen;
+pub use instability::{Instability, InstabilityKind, first_instability};
 pub use labels::{EventLabel, StabilityEvent, find_label, label_events};
 pub use pattern::{CLASSIFY_RTOL, OrderFrequency, Slot, SlotPattern, orders, pattern};
 pub use qep::{ComplexFrequency, QepMode, QepSolver, scaled_residual, sort_frequencies};

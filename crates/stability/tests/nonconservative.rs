@@ -307,7 +307,10 @@ fn first_instability_matches_brute_force_scan() {
         match (fi, brute) {
             (None, None) => {}
             (Some(fi), Some((g, k))) => {
-                assert!(fi.gamma_l <= g + 1e-9 && fi.gamma_l > g - step - 1e-9, "{what}");
+                assert!(
+                    fi.gamma_l <= g + 1e-9 && fi.gamma_l > g - step - 1e-9,
+                    "{what}"
+                );
                 assert_eq!(Some(fi.kind), InstabilityKind::of(k), "{what}");
             }
             _ => panic!("{what}"),

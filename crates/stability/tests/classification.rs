@@ -1,0 +1,127 @@
+//! Root classification and generic events on hand-made spectra and
+//! patterns. Source: the classification rules of docs/model.md §Stability
+//! (a root ω of e^(iωτ) grows iff Im ω < 0; on the imaginary axis that is
+//! divergence, off it flutter), applied to values constructed by hand.
+
+use pipedyn_stability::{
+    ComplexFrequency, InstabilityKind, PatternChange, RootKind, RootTolerance, Slot, SlotPattern,
+    Structure, Transition, general_orders, instability_events, orders, orders_with,
+};
+
+fn w(re: f64, im: f64) -> ComplexFrequency {
+    ComplexFrequency::new(re, im)
+}
+
+#[test]
+fn root_kinds_follow_the_sign_rules() {
+    let spectrum = [w(-10.0, 0.5), w(10.0, 0.5), w(0.0, 2.0), w(0.0, -1.0)];
+    for structure in [Structure::General, Structure::Gyroscopic] {
+        let tol = RootTolerance::new(&spectrum, structure);
+        assert_eq!(tol.classify(w(3.0, 0.5)), RootKind::Stable);
+        assert_eq!(tol.classify(w(0.0, 0.5)), RootKind::Stable, "overdamped");
+        assert_eq!(tol.classify(w(0.0, -0.5)), RootKind::Divergence);
+        assert_eq!(tol.classify(w(3.0, -0.5)), RootKind::Flutter);
+    }
+    // Within the tolerance of neutral: stable only with the structure.
+    let general = RootTolerance::new(&spectrum, Structure::General);
+    let gyro = RootTolerance::new(&spectrum, Structure::Gyroscopic);
+    let tiny = w(3.0, -0.1 * general.im);
+    assert_eq!(general.classify(tiny), RootKind::Undecided);
+    assert_eq!(gyro.classify(tiny), RootKind::Stable);
+    assert_eq!(general.classify(w(f64::NAN, 0.0)), RootKind::Undecided);
+}
+
+#[test]
+fn damped_spectrum_is_not_flutter_and_overdamped_is_not_divergence() {
+    // Two damped oscillatory roots (with their mirrors −ω̄) and an
+    // overdamped pair on the imaginary axis: three stable orders.
+    let spectrum = [
+        w(-7.0, 0.3),
+        w(-2.0, 0.1),
+        w(0.0, 0.5),
+        w(0.0, 4.0),
+        w(2.0, 0.1),
+        w(7.0, 0.3),
+    ];
+    for o in orders(&spectrum) {
+        assert_eq!(o.slot, Slot::Stable, "{o:?}");
+    }
+    let tol = RootTolerance::new(&spectrum, Structure::General);
+    let ords = general_orders(&spectrum, &tol);
+    assert_eq!(ords.len(), 3);
+    assert!(ords.iter().all(|o| o.kind == RootKind::Stable));
+    // One decaying and one growing root on the axis: one divergent order.
+    let spectrum = [w(-2.0, 0.1), w(0.0, -0.5), w(0.0, 4.0), w(2.0, 0.1)];
+    let ords = orders_with(&spectrum, Structure::General);
+    assert_eq!(ords[0].slot, Slot::Divergent);
+    assert_eq!(ords[0].omega, w(0.0, -0.5));
+    assert_eq!(ords[1].slot, Slot::Stable);
+}
+
+#[test]
+fn hamiltonian_quadruple_is_still_f_f() {
+    // ±a ± ib: the paper's coupled-mode flutter pair.
+    let spectrum = [w(-3.0, -1.0), w(-3.0, 1.0), w(3.0, -1.0), w(3.0, 1.0)];
+    let s: String = orders(&spectrum).iter().map(|o| o.slot.code()).collect();
+    assert_eq!(s, "Ff");
+    // The same roots of a general system are two orders... here one root
+    // per order with Re ω > 0: the growing one is flutter.
+    let s: String = orders_with(&spectrum, Structure::General)
+        .iter()
+        .map(|o| o.slot.code())
+        .collect();
+    assert_eq!(s, "FS");
+}
+
+fn change(g: f64, from: &str, to: &str) -> PatternChange {
+    let p = |s: &str| {
+        SlotPattern(
+            s.chars()
+                .map(|c| match c {
+                    'S' => Slot::Stable,
+                    'D' => Slot::Divergent,
+                    'F' => Slot::Flutter,
+                    'f' => Slot::FlutterPartner,
+                    _ => Slot::Undecided,
+                })
+                .collect(),
+        )
+    };
+    PatternChange {
+        gamma_l: g,
+        from: p(from),
+        to: p(to),
+    }
+}
+
+#[test]
+fn instability_events_name_onsets_restabilizations_and_skip_renumbering() {
+    let changes = [
+        change(1.0, "SSS", "S?S"),
+        change(1.1, "S?S", "SFS"),
+        change(2.0, "SFS", "FSS"), // two orders cross in Re ω
+        change(3.0, "FSS", "SSS"),
+        change(4.0, "SSS", "DSS"),
+        change(5.0, "DSS", "FfS"),
+    ];
+    let events = instability_events(&changes);
+    let labels: Vec<&str> = events.iter().map(|e| e.label.as_str()).collect();
+    assert_eq!(
+        labels,
+        [
+            "flutter onset, order 2",
+            "restabilization, order 1",
+            "divergence onset, order 1",
+            "divergence to flutter, order 1",
+            "flutter onset, order 2",
+        ]
+    );
+    assert_eq!(events[0].gamma_l, 1.1);
+    assert_eq!(events[1].transition, Transition::Restabilization);
+    assert_eq!(events[1].kind, InstabilityKind::Flutter);
+    let json = serde_json::to_string(&events[2]).unwrap();
+    assert_eq!(
+        json,
+        r#"{"gamma_l":4.0,"order":1,"transition":"onset","kind":"divergence","label":"divergence onset, order 1"}"#
+    );
+}
