@@ -1,18 +1,21 @@
 //! Shared pieces of the subcommands: case loading, errors and exit codes,
-//! argument parsers, aligned tables, atomic output files, progress bars and
-//! unit conversions.
+//! argument parsers, aligned tables, output-path checks and unit
+//! conversions. Output files are written by [`crate::outputs`], progress by
+//! [`crate::progress`].
 
 use std::fmt::Write as _;
-use std::fs;
-use std::io::{IsTerminal, Write as _};
-use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicU64, Ordering};
+use std::path::PathBuf;
 
 use clap::Args;
-use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use pipedyn::map::{MAX_VALUES, parse_values};
+use pipedyn::stability::MAX_GAMMA_L;
 use pipedyn::{Case, CaseError, FU2025_CASE};
 use serde_json::{Value, json};
+
+pub use crate::outputs::{
+    OutFile, check_distinct_outputs, check_out_dir, check_out_file, prepare_out_dir,
+};
+use crate::stdio::{ECHO_MAX_CHARS, bounded, elide, stderr_line};
 
 /// Exit code: success.
 pub const EXIT_OK: u8 = 0;
@@ -126,6 +129,22 @@ impl CaseArgs {
                 "built-in paper case (fixtures/fu2025.toml)".to_string(),
             ),
         };
+        if case.gamma_max() > MAX_GAMMA_L {
+            return Err(CliError::Input(format!(
+                "solver.gamma_max = {} is out of range: must be a finite number in (0, {MAX_GAMMA_L:e}]",
+                num(case.gamma_max())
+            )));
+        }
+        if let Some(f) = case.state().fluid()
+            && f.rho_gas > f.rho_liquid
+        {
+            warn(&format!(
+                "fluid.rho_gas = {} kg/m³ is larger than fluid.rho_liquid = {} kg/m³: \
+                 a gas denser than its liquid is unusual; check the case",
+                num(f.rho_gas),
+                num(f.rho_liquid)
+            ));
+        }
         Ok(Loaded { case, source })
     }
 }
@@ -228,12 +247,26 @@ impl Units {
 
 // --------------------------------------------------------------- parsers
 
-/// A finite number ≥ 0 (Γ_l, Γ_max, …).
-pub fn non_negative(s: &str) -> Result<f64, String> {
+/// A dimensionless liquid velocity Γ_l in [0, 1e6] (the library's
+/// `MAX_GAMMA_L`).
+pub fn gamma_l_value(s: &str) -> Result<f64, String> {
     match s.trim().parse::<f64>() {
-        Ok(v) if v.is_finite() && v >= 0.0 => Ok(v),
-        Ok(_) => Err("must be a finite number >= 0".into()),
-        Err(_) => Err("not a number; must be a finite number >= 0".into()),
+        Ok(v) if v.is_finite() && (0.0..=MAX_GAMMA_L).contains(&v) => Ok(v),
+        Ok(_) => Err(format!("must be a finite number in [0, {MAX_GAMMA_L:e}]")),
+        Err(_) => Err(format!(
+            "not a number; must be a finite number in [0, {MAX_GAMMA_L:e}]"
+        )),
+    }
+}
+
+/// An upper end of a search in Γ_l, in (0, 1e6].
+pub fn gamma_max_value(s: &str) -> Result<f64, String> {
+    match s.trim().parse::<f64>() {
+        Ok(v) if v.is_finite() && v > 0.0 && v <= MAX_GAMMA_L => Ok(v),
+        Ok(_) => Err(format!("must be a finite number in (0, {MAX_GAMMA_L:e}]")),
+        Err(_) => Err(format!(
+            "not a number; must be a finite number in (0, {MAX_GAMMA_L:e}]"
+        )),
     }
 }
 
@@ -273,7 +306,19 @@ pub struct Values(pub Vec<f64>);
 pub fn non_negative_values(s: &str) -> Result<Values, String> {
     let values = parse_values(s, MAX_VALUES).map_err(|e| e.to_string())?;
     if values.iter().any(|v| *v < 0.0) {
-        return Err(format!("`{s}`: values must be >= 0"));
+        return Err(format!("`{}`: values must be >= 0", elide(s, ECHO_MAX_CHARS)));
+    }
+    Ok(Values(values))
+}
+
+/// A value list of Γ_l, each in [0, 1e6] (see [`non_negative_values`]).
+pub fn gamma_values(s: &str) -> Result<Values, String> {
+    let values = parse_values(s, MAX_VALUES).map_err(|e| e.to_string())?;
+    if values.iter().any(|v| *v < 0.0 || *v > MAX_GAMMA_L) {
+        return Err(format!(
+            "`{}`: values must be in [0, {MAX_GAMMA_L:e}]",
+            elide(s, ECHO_MAX_CHARS)
+        ));
     }
     Ok(Values(values))
 }
@@ -308,155 +353,10 @@ pub fn order_count(s: &str) -> Result<usize, String> {
 
 // ---------------------------------------------------------------- output
 
-/// A validated output file path.
-#[derive(Clone, Debug)]
-pub struct OutFile(pub PathBuf);
-
-impl OutFile {
-    /// The path as JSON output reports it (`null` when the flag is absent).
-    pub fn shown(file: &Option<OutFile>) -> Option<String> {
-        file.as_ref().map(|f| f.0.display().to_string())
-    }
-}
-
-/// Rejects two output flags naming the same file (the second write would
-/// silently replace the first).
-pub fn check_distinct_outputs(flags: &[(&str, &Option<PathBuf>)]) -> Result<(), CliError> {
-    for (i, (fa, pa)) in flags.iter().enumerate() {
-        for (fb, pb) in &flags[i + 1..] {
-            if let (Some(a), Some(b)) = (pa, pb) {
-                let same = a == b
-                    || matches!((fs::canonicalize(parent_dir(a)), fs::canonicalize(parent_dir(b))),
-                        (Ok(da), Ok(db)) if da == db && a.file_name() == b.file_name());
-                if same {
-                    return Err(CliError::Input(format!(
-                        "{fa} and {fb} name the same file `{}`; give two different paths",
-                        a.display()
-                    )));
-                }
-            }
-        }
-    }
-    Ok(())
-}
-
-/// Checks an output path before any work: its directory must exist and it
-/// must not be a directory. `ext` requires an extension (e.g. `svg`).
-pub fn check_out_file(
-    flag: &str,
-    path: &Option<PathBuf>,
-    ext: Option<&str>,
-) -> Result<Option<OutFile>, CliError> {
-    let Some(path) = path else {
-        return Ok(None);
-    };
-    let shown = path.display();
-    if path.as_os_str().is_empty() || path.file_name().is_none() {
-        return Err(CliError::Input(format!(
-            "{flag} `{shown}` is not a file path"
-        )));
-    }
-    if path.is_dir() {
-        return Err(CliError::Input(format!(
-            "{flag} `{shown}` is a directory; give a file path"
-        )));
-    }
-    let dir = parent_dir(path);
-    if !dir.is_dir() {
-        return Err(CliError::Input(format!(
-            "{flag} `{shown}`: directory `{}` does not exist",
-            dir.display()
-        )));
-    }
-    if let Some(ext) = ext {
-        let ok = path
-            .extension()
-            .and_then(|e| e.to_str())
-            .is_some_and(|e| e.eq_ignore_ascii_case(ext));
-        if !ok {
-            return Err(CliError::Input(format!(
-                "{flag} `{shown}` must end in .{ext} (figures are SVG; this build has no bitmap backend)"
-            )));
-        }
-    }
-    Ok(Some(OutFile(path.clone())))
-}
-
-/// Checks (and creates, if missing) an output directory.
-pub fn prepare_out_dir(flag: &str, dir: &Path) -> Result<(), CliError> {
-    if dir.exists() && !dir.is_dir() {
-        return Err(CliError::Input(format!(
-            "{flag} `{}` exists and is not a directory",
-            dir.display()
-        )));
-    }
-    let parent = parent_dir(dir);
-    if !dir.exists() && !parent.is_dir() {
-        return Err(CliError::Input(format!(
-            "{flag} `{}`: parent directory `{}` does not exist",
-            dir.display(),
-            parent.display()
-        )));
-    }
-    fs::create_dir_all(dir).map_err(|e| {
-        CliError::Input(format!(
-            "{flag} `{}`: cannot create the directory: {}",
-            dir.display(),
-            one_line(&e.to_string())
-        ))
-    })
-}
-
-fn parent_dir(path: &Path) -> PathBuf {
-    match path.parent() {
-        Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
-        _ => PathBuf::from("."),
-    }
-}
-
-static TMP_COUNTER: AtomicU64 = AtomicU64::new(0);
-
-/// Writes `bytes` to `path` atomically: a temporary file in the same
-/// directory, flushed, then renamed over `path`. On failure nothing is left.
-pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), CliError> {
-    let dir = parent_dir(path);
-    let name = path
-        .file_name()
-        .map(|n| n.to_string_lossy().into_owned())
-        .unwrap_or_else(|| "out".into());
-    let tmp = dir.join(format!(
-        ".{name}.tmp-{}-{}",
-        std::process::id(),
-        TMP_COUNTER.fetch_add(1, Ordering::Relaxed)
-    ));
-    let fail = |e: std::io::Error| {
-        CliError::Compute(format!(
-            "cannot write `{}`: {}",
-            path.display(),
-            one_line(&e.to_string())
-        ))
-    };
-    let result = (|| {
-        let mut f = fs::OpenOptions::new()
-            .write(true)
-            .create_new(true)
-            .open(&tmp)?;
-        f.write_all(bytes)?;
-        f.sync_all()?;
-        drop(f);
-        fs::rename(&tmp, path)
-    })();
-    if let Err(e) = result {
-        let _ = fs::remove_file(&tmp);
-        return Err(fail(e));
-    }
-    Ok(())
-}
-
 /// Prints one JSON object on stdout.
 pub fn print_json(value: &Value) {
     let text = serde_json::to_string_pretty(value).unwrap_or_else(|_| "{}".into());
-    println!("{text}");
+    outln!("{text}");
 }
 
 /// Serializes to JSON (infallible for our types).
@@ -555,10 +455,23 @@ impl Table {
     }
 }
 
-/// `v` with `d` decimals, or `–`.
+/// Magnitudes from this on are shown in scientific notation in tables.
+pub const SCIENTIFIC_FROM: f64 = 1e12;
+
+/// `v` with `d` decimals, or `–`. A value that `d` decimals would show as
+/// zero (1.8e-10 with 6 decimals), or that is at least [`SCIENTIFIC_FROM`],
+/// is shown in scientific notation with `d` decimals instead.
 pub fn fmt_opt(v: Option<f64>, d: usize) -> String {
     match v {
-        Some(x) if x.is_finite() => format!("{x:.d$}"),
+        Some(x) if x.is_finite() => {
+            let a = x.abs();
+            let vanishes = a > 0.0 && a < 0.5 * 10f64.powi(-(d.min(300) as i32));
+            if vanishes || a >= SCIENTIFIC_FROM {
+                format!("{x:.d$e}")
+            } else {
+                format!("{x:.d$}")
+            }
+        }
         Some(_) => "nan".into(),
         None => "–".into(),
     }
@@ -567,6 +480,18 @@ pub fn fmt_opt(v: Option<f64>, d: usize) -> String {
 /// `v` with `d` decimals.
 pub fn fmt(v: f64, d: usize) -> String {
     fmt_opt(Some(v), d)
+}
+
+/// An echoed number (a flag's value, an axis value): shortest round-trip
+/// form between 1e-4 and 1e12, scientific notation outside (no 300-digit
+/// numbers).
+pub fn num(v: f64) -> String {
+    let a = v.abs();
+    if a == 0.0 || !a.is_finite() || (1e-4..SCIENTIFIC_FROM).contains(&a) {
+        format!("{v}")
+    } else {
+        format!("{v:e}")
+    }
 }
 
 /// A CSV field: quoted if it contains a comma, quote or line break.
@@ -586,24 +511,39 @@ pub fn csv_num(v: Option<f64>) -> String {
     }
 }
 
-// -------------------------------------------------------------- progress
-
-/// A progress bar on stderr, shown only when both stdout and stderr are
-/// terminals and `--json` is off; otherwise hidden (and free).
-pub fn progress(len: usize, json: bool, what: &str) -> ProgressBar {
-    let visible = !json && std::io::stdout().is_terminal() && std::io::stderr().is_terminal();
-    if !visible {
-        return ProgressBar::hidden();
-    }
-    let bar = ProgressBar::with_draw_target(Some(len as u64), ProgressDrawTarget::stderr());
-    if let Ok(style) = ProgressStyle::with_template("{msg} [{bar:40}] {pos}/{len} ({eta} left)") {
-        bar.set_style(style.progress_chars("=> "));
-    }
-    bar.set_message(what.to_string());
-    bar
-}
+// ------------------------------------------------------------- messages
 
 /// Prints a warning line on stderr.
 pub fn warn(msg: &str) {
-    eprintln!("warning: {}", one_line(msg));
+    stderr_line(&format!("warning: {}", bounded(msg)));
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn tables_switch_to_scientific_notation_outside_a_sane_range() {
+        // Issue 13: 1.8e-10 was printed as 0.000000, 1e300 as 301 digits.
+        assert_eq!(fmt(1.8e-10, 6), "1.800000e-10");
+        assert_eq!(fmt(1e300, 4), "1.0000e300");
+        // Ordinary values, and exact zeros, keep the fixed format.
+        assert_eq!(fmt(0.0, 6), "0.000000");
+        assert_eq!(fmt(-0.5, 4), "-0.5000");
+        assert_eq!(fmt(123456.789, 3), "123456.789");
+        assert_eq!(fmt(4e-7, 6), "4.000000e-7");
+        assert_eq!(fmt(6e-7, 6), "0.000001");
+        assert_eq!(num(1e300), "1e300");
+        assert_eq!(num(0.05), "0.05");
+        assert_eq!(num(1e-9), "1e-9");
+    }
+
+    #[test]
+    fn gamma_flags_stop_at_the_library_limit() {
+        assert_eq!(gamma_l_value("1e6"), Ok(1e6));
+        assert!(gamma_l_value("1.0000001e6").unwrap_err().contains("[0, 1e6]"));
+        assert!(gamma_max_value("0").unwrap_err().contains("(0, 1e6]"));
+        assert!(gamma_values("0:2e6:1e5").unwrap_err().contains("[0, 1e6]"));
+        assert_eq!(gamma_values("0:1:0.5"), Ok(Values(vec![0.0, 0.5, 1.0])));
+    }
 }

@@ -17,16 +17,22 @@
 //! }
 //! ```
 
+#[macro_use]
+mod stdio;
 mod commands;
 mod common;
+mod outputs;
 mod plot;
+mod progress;
+mod runtime;
 
 use std::process::ExitCode;
 
 use clap::error::ErrorKind;
-use clap::{Parser, Subcommand};
+use clap::{CommandFactory, Parser, Subcommand};
 
-use crate::common::{CliError, one_line};
+use crate::common::CliError;
+use crate::stdio::{StdoutStatus, bounded, stderr_line, stdout_status};
 
 const ABOUT: &str = "Linear dynamics and stability of a vertical pipe conveying gas–liquid two-phase flow \
 (Fu et al., J. Mar. Sci. Eng. 2025, 13, 1524)";
@@ -51,7 +57,8 @@ Exit codes:
   2  bad input: missing or malformed file, unknown key or model, value out of range,
      malformed range, unusable output path (one line on stderr; no file is written)
   3  a computation failed (e.g. the eigensolver did not converge) or an output file
-     could not be written
+     or standard output could not be written (no output file is left behind)
+  130  interrupted by SIGINT or SIGTERM (temporary files removed, no output written)
 
 Examples:
   pipedyn reproduce --out results
@@ -69,6 +76,10 @@ Examples:
     propagate_version = true
 )]
 struct Cli {
+    /// No cost estimate and no progress lines on stderr (warnings and errors stay)
+    #[arg(long, global = true)]
+    quiet: bool,
+
     #[command(subcommand)]
     command: Command,
 }
@@ -106,21 +117,65 @@ enum Command {
 
 /// Runs the `pipedyn` command on the process's arguments and returns its
 /// exit code (0 ok, 1 table check failed, 2 bad input, 3 computation or
-/// output failed).
+/// output failed, 130 interrupted). Never panics on its environment: a
+/// closed stdout ends quietly, a full disk is exit 3, a refused thread pool
+/// falls back to one thread.
 pub fn main() -> ExitCode {
+    ExitCode::from(runtime::run(command))
+}
+
+/// The subcommand the arguments name, for the `--help` hint of an error.
+fn subcommand_named() -> Option<String> {
+    let cmd = Cli::command();
+    let names: Vec<String> = cmd
+        .get_subcommands()
+        .map(|c| c.get_name().to_string())
+        .collect();
+    std::env::args()
+        .skip(1)
+        .find(|a| !a.starts_with('-'))
+        .filter(|a| names.contains(a))
+}
+
+/// A parser error as one line with a `--help` hint.
+fn parse_error_line(e: &clap::Error) -> String {
+    let text = e.render().to_string();
+    let first = text
+        .lines()
+        .map(str::trim)
+        .find(|l| !l.is_empty())
+        .unwrap_or("error: invalid arguments");
+    let first = first.strip_prefix("error: ").unwrap_or(first);
+    let hint = match subcommand_named() {
+        Some(sub) => format!("pipedyn {sub} --help"),
+        None => "pipedyn --help".into(),
+    };
+    match e.kind() {
+        // A rejected value names the flag and its range already.
+        ErrorKind::ValueValidation | ErrorKind::InvalidValue => format!("error: {}", bounded(first)),
+        ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand | ErrorKind::MissingSubcommand => {
+            format!("error: no subcommand given; try '{hint}'")
+        }
+        _ => format!("error: {}; try '{hint}'", bounded(first)),
+    }
+}
+
+/// Parses the arguments and runs the subcommand (on a pool thread).
+fn command() -> u8 {
     let cli = match Cli::try_parse() {
         Ok(cli) => cli,
         Err(e) => match e.kind() {
-            // A rejected value: one line naming the flag, exit 2.
-            ErrorKind::ValueValidation | ErrorKind::InvalidValue => {
-                let text = e.render().to_string();
-                let first = text.lines().next().unwrap_or("error: invalid value");
-                eprintln!("{}", one_line(first));
-                return ExitCode::from(common::EXIT_INPUT);
+            ErrorKind::DisplayHelp | ErrorKind::DisplayVersion => {
+                out!("{}", e.render());
+                return finish(Ok(common::EXIT_OK));
             }
-            _ => e.exit(),
+            _ => {
+                stderr_line(&parse_error_line(&e));
+                return common::EXIT_INPUT;
+            }
         },
     };
+    progress::set_quiet(cli.quiet);
     let result: Result<u8, CliError> = match &cli.command {
         Command::Modes(a) => commands::modes::run(a),
         Command::Frequencies(a) => commands::frequencies::run(a),
@@ -132,19 +187,35 @@ pub fn main() -> ExitCode {
         Command::Response(a) => commands::response::run(a),
         Command::Reproduce(a) => commands::reproduce::run(a),
     };
+    finish(result)
+}
+
+/// The exit code of a finished command, after flushing stdout: a command
+/// error is one line; a closed stdout is quiet; another stdout error is
+/// one line and exit 3.
+fn finish(result: Result<u8, CliError>) -> u8 {
+    let status = stdout_status();
     match result {
-        Ok(code) => ExitCode::from(code),
         Err(e) => {
-            eprintln!("error: {}", one_line(e.message()));
-            ExitCode::from(e.code())
+            stderr_line(&format!("error: {}", bounded(e.message())));
+            e.code()
         }
+        Ok(code) => match status {
+            StdoutStatus::Ok | StdoutStatus::Closed => code,
+            StdoutStatus::Failed(why) => {
+                stderr_line(&format!(
+                    "error: cannot write to standard output: {}",
+                    bounded(&why)
+                ));
+                common::EXIT_COMPUTE
+            }
+        },
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use clap::CommandFactory;
 
     #[test]
     fn the_command_line_is_consistent() {

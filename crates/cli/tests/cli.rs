@@ -689,8 +689,9 @@ fn review_findings_are_bad_input() {
     let dir = tempfile::tempdir().unwrap();
     let same = dir.path().join("same.svg");
     let same = same.to_str().unwrap();
-    assert_bad(&["frequencies", "--gamma-l", "1e160"], "gamma_l");
-    assert_bad(&["critical", "--gamma-max", "1e200"], "gamma_max");
+    // Issue 13: the message names the flag the user gave.
+    assert_bad(&["frequencies", "--gamma-l", "1e160"], "--gamma-l");
+    assert_bad(&["critical", "--gamma-max", "1e200"], "--gamma-max");
     assert_bad(
         &["events", "--resolution", "1e-16", "--set", "solver.modes=4"],
         "resolution",

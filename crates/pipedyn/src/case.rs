@@ -178,6 +178,39 @@ pub struct Case {
     orders: usize,
 }
 
+/// Largest case file read, in bytes (16 MiB; the paper's case is 1 KiB).
+pub const MAX_CASE_FILE_BYTES: u64 = 16 << 20;
+
+/// Reads a case file's text: a regular file of at most
+/// [`MAX_CASE_FILE_BYTES`] (not a directory, device or pipe, which could
+/// block or never end), read with that cap even if the file grows meanwhile.
+fn read_case_text(path: &Path) -> Result<String, CaseError> {
+    use std::io::Read as _;
+    let io = |message: String| CaseError::Io {
+        path: path.to_path_buf(),
+        message,
+    };
+    let meta = std::fs::metadata(path).map_err(|e| io(e.to_string()))?;
+    if !meta.is_file() {
+        return Err(io(
+            "not a regular file (a directory, device or pipe cannot be a case file)".into(),
+        ));
+    }
+    let too_big = || io(format!("larger than the limit of {MAX_CASE_FILE_BYTES} bytes (16 MiB)"));
+    if meta.len() > MAX_CASE_FILE_BYTES {
+        return Err(too_big());
+    }
+    let file = std::fs::File::open(path).map_err(|e| io(e.to_string()))?;
+    let mut bytes = Vec::new();
+    file.take(MAX_CASE_FILE_BYTES + 1)
+        .read_to_end(&mut bytes)
+        .map_err(|e| io(e.to_string()))?;
+    if bytes.len() as u64 > MAX_CASE_FILE_BYTES {
+        return Err(too_big());
+    }
+    String::from_utf8(bytes).map_err(|_| io("not UTF-8 text".into()))
+}
+
 impl Case {
     /// Parses and validates a case file's text. Strict: unknown keys are
     /// errors naming the full dotted key.
@@ -197,10 +230,7 @@ impl Case {
         path: &Path,
         overrides: &[(String, String)],
     ) -> Result<Case, CaseError> {
-        let src = std::fs::read_to_string(path).map_err(|e| CaseError::Io {
-            path: path.to_path_buf(),
-            message: e.to_string(),
-        })?;
+        let src = read_case_text(path)?;
         let mut raw = parse_document(&src).map_err(|e| match e {
             CaseError::Parse { message } => CaseError::Parse {
                 message: format!("{}: {message}", one_line(&path.display().to_string())),

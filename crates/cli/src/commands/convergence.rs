@@ -9,7 +9,7 @@ use serde_json::json;
 use super::frequencies::order_json;
 use crate::common::{
     CaseArgs, CliError, EXIT_OK, ModeList, Table, Units, case_header, case_json, fmt, fmt_opt,
-    mode_list, non_negative, order_count, print_json, warn,
+    gamma_l_value, mode_list, order_count, print_json, warn,
 };
 
 /// The long help of the subcommand.
@@ -22,16 +22,19 @@ solver.modes is ignored.";
 #[derive(Args, Debug)]
 #[command(allow_negative_numbers = true)]
 pub struct ConvergenceArgs {
-    /// Dimensionless liquid velocity Γ_l (–), finite, >= 0
-    #[arg(long = "gamma-l", value_name = "G", default_value = "4", value_parser = non_negative)]
+    /// Dimensionless liquid velocity Γ_l (–), finite, in [0, 1e6]
+    #[arg(long = "gamma-l", value_name = "G", default_value = "4", value_parser = gamma_l_value,
+          allow_hyphen_values = true)]
     gamma_l: f64,
 
     /// Truncation orders N_W: a comma list or START:END:STEP, integers in [1, 200]
-    #[arg(long, value_name = "LIST", default_value = "6,8,10,12", value_parser = mode_list)]
+    #[arg(long, value_name = "LIST", default_value = "6,8,10,12", value_parser = mode_list,
+          allow_hyphen_values = true)]
     modes: ModeList,
 
     /// Number of lowest orders reported [default: 4, capped at the smallest N_W]
-    #[arg(long, value_name = "K", value_parser = order_count)]
+    #[arg(long, value_name = "K", value_parser = order_count,
+          allow_hyphen_values = true)]
     orders: Option<usize>,
 
     #[command(flatten)]
@@ -117,8 +120,8 @@ pub fn run(args: &ConvergenceArgs) -> Result<u8, CliError> {
         }));
         return Ok(EXIT_OK);
     }
-    print!("{}", case_header(&loaded));
-    println!(
+    out!("{}", case_header(&loaded));
+    outln!(
         "\nRe ω of the lowest {k} orders at Γ_l = {} (U_l = {} m/s) against N_W; Δ is relative to N_W = {}:",
         args.gamma_l,
         fmt_opt(units.u_l(args.gamma_l), 4),
@@ -148,6 +151,6 @@ pub fn run(args: &ConvergenceArgs) -> Result<u8, CliError> {
         }
         t.row(row);
     }
-    print!("{}", t.render());
+    out!("{}", t.render());
     Ok(EXIT_OK)
 }

@@ -5,8 +5,8 @@ use pipedyn::stability::critical_gamma;
 use serde_json::json;
 
 use crate::common::{
-    CaseArgs, CliError, EXIT_OK, Table, Units, case_header, case_json, fmt_opt, positive,
-    print_json,
+    CaseArgs, CliError, EXIT_OK, Table, Units, case_header, case_json, fmt_opt,
+    gamma_max_value, print_json,
 };
 
 /// The long help of the subcommand.
@@ -19,9 +19,10 @@ definite up to --gamma-max.";
 #[derive(Args, Debug)]
 #[command(allow_negative_numbers = true)]
 pub struct CriticalArgs {
-    /// Upper end of the search in Γ_l (–), finite, > 0 [default: solver.gamma_max of the case,
+    /// Upper end of the search in Γ_l (–), in (0, 1e6] [default: solver.gamma_max of the case,
     /// 30]
-    #[arg(long = "gamma-max", value_name = "G", value_parser = positive)]
+    #[arg(long = "gamma-max", value_name = "G", value_parser = gamma_max_value,
+          allow_hyphen_values = true)]
     gamma_max: Option<f64>,
 
     #[command(flatten)]
@@ -46,8 +47,8 @@ pub fn run(args: &CriticalArgs) -> Result<u8, CliError> {
         }));
         return Ok(EXIT_OK);
     }
-    print!("{}", case_header(&loaded));
-    println!();
+    out!("{}", case_header(&loaded));
+    outln!();
     let mut t = Table::new(&["quantity", "value"]).left(0);
     t.row(vec![
         "Γ_l,cr (–)".into(),
@@ -55,6 +56,6 @@ pub fn run(args: &CriticalArgs) -> Result<u8, CliError> {
     ]);
     t.row(vec!["U_l,cr (m/s)".into(), fmt_opt(u, 5)]);
     t.row(vec!["searched Γ_l (–)".into(), format!("[0, {gamma_max}]")]);
-    print!("{}", t.render());
+    out!("{}", t.render());
     Ok(EXIT_OK)
 }

@@ -5,9 +5,11 @@ use pipedyn::stability::{EventOptions, StabilityAnalyzer, StabilityEvent, label_
 use pipedyn::transform::TruncatedModel;
 use serde_json::{Value, json};
 
+use crate::progress::{announce, estimate, timed};
+
 use crate::common::{
     CaseArgs, CliError, EXIT_OK, Table, Units, case_header, case_json, fmt, fmt_opt, order_count,
-    positive, print_json,
+    gamma_max_value, num, positive, print_json,
 };
 
 /// The long help of the subcommand.
@@ -21,21 +23,25 @@ none where the paper has no name) and U_l in m/s. A change and its reversal insi
 #[derive(Args, Debug)]
 #[command(allow_negative_numbers = true)]
 pub struct EventsArgs {
-    /// Upper end of the search in Γ_l (–), finite, > 0 [default: solver.gamma_max of the case,
+    /// Upper end of the search in Γ_l (–), in (0, 1e6] [default: solver.gamma_max of the case,
     /// 30; the paper's Table 5 uses 15]
-    #[arg(long = "gamma-max", value_name = "G", value_parser = positive)]
+    #[arg(long = "gamma-max", value_name = "G", value_parser = gamma_max_value,
+          allow_hyphen_values = true)]
     gamma_max: Option<f64>,
 
     /// Number of lowest orders whose pattern is tracked [default: solver.orders, 4]
-    #[arg(long, value_name = "K", value_parser = order_count)]
+    #[arg(long, value_name = "K", value_parser = order_count,
+          allow_hyphen_values = true)]
     orders: Option<usize>,
 
     /// Coarse sampling step in Γ_l (–) before bisection
-    #[arg(long, value_name = "S", default_value = "0.05", value_parser = positive)]
+    #[arg(long, value_name = "S", default_value = "0.05", value_parser = positive,
+          allow_hyphen_values = true)]
     step: f64,
 
     /// Width in Γ_l (–) to which each change is bracketed
-    #[arg(long, value_name = "R", default_value = "2e-5", value_parser = positive)]
+    #[arg(long, value_name = "R", default_value = "2e-5", value_parser = positive,
+          allow_hyphen_values = true)]
     resolution: f64,
 
     #[command(flatten)]
@@ -88,13 +94,25 @@ pub fn run(args: &EventsArgs) -> Result<u8, CliError> {
     }
     if gamma_max / args.step > MAX_SAMPLES {
         return Err(CliError::Input(format!(
-            "--gamma-max / --step = {gamma_max} / {} needs more than {MAX_SAMPLES} samples; \
+            "--gamma-max / --step = {} / {} needs more than {MAX_SAMPLES:e} samples; \
              use a larger --step or a smaller --gamma-max",
-            args.step
+            num(gamma_max),
+            num(args.step)
         )));
     }
     let model = loaded.case.model()?;
     let units = Units::of(&loaded.case);
+    // Each coarse sample is one eigensolve: time one for the estimate.
+    let samples = (gamma_max / args.step).ceil() + 1.0;
+    let (_, per_sample) = timed(|| StabilityAnalyzer::new(&model).orders(gamma_max));
+    announce(
+        estimate(samples, per_sample, 1),
+        &format!(
+            "{samples} samples of Γ_l × {:.3} s each",
+            per_sample.as_secs_f64()
+        ),
+        args.case.json,
+    );
     let events = find_events(&model, gamma_max, orders, args.step, args.resolution)?;
     if args.case.json {
         print_json(&json!({
@@ -106,8 +124,8 @@ pub fn run(args: &EventsArgs) -> Result<u8, CliError> {
         }));
         return Ok(EXIT_OK);
     }
-    print!("{}", case_header(&loaded));
-    println!(
+    out!("{}", case_header(&loaded));
+    outln!(
         "\nSlot-pattern changes of the lowest {orders} orders on Γ_l ∈ [0, {gamma_max}] \
 (S stable, D divergence, F f flutter pair):"
     );
@@ -127,9 +145,9 @@ pub fn run(args: &EventsArgs) -> Result<u8, CliError> {
         ]);
     }
     if t.is_empty() {
-        println!("  none: the pattern does not change.");
+        outln!("  none: the pattern does not change.");
     } else {
-        print!("{}", t.render());
+        out!("{}", t.render());
     }
     Ok(EXIT_OK)
 }

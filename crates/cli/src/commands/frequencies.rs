@@ -8,8 +8,8 @@ use pipedyn::stability::{
 use serde_json::{Value, json};
 
 use crate::common::{
-    CaseArgs, CliError, EXIT_OK, Table, Units, case_header, case_json, fmt, fmt_opt, non_negative,
-    print_json,
+    CaseArgs, CliError, EXIT_OK, Table, Units, case_header, case_json, fmt, fmt_opt,
+    gamma_l_value, print_json,
 };
 
 /// The long help of the subcommand.
@@ -23,9 +23,10 @@ Re ω in Hz and Im ω in 1/s.";
 #[derive(Args, Debug)]
 #[command(allow_negative_numbers = true)]
 pub struct FrequenciesArgs {
-    /// Dimensionless liquid velocity Γ_l (–), finite, >= 0 [default: 4, the paper's working
+    /// Dimensionless liquid velocity Γ_l (–), finite, in [0, 1e6] [default: 4, the paper's working
     /// velocity]
-    #[arg(long = "gamma-l", value_name = "G", default_value = "4", value_parser = non_negative)]
+    #[arg(long = "gamma-l", value_name = "G", default_value = "4", value_parser = gamma_l_value,
+          allow_hyphen_values = true)]
     gamma_l: f64,
 
     #[command(flatten)]
@@ -107,13 +108,13 @@ pub fn run(args: &FrequenciesArgs) -> Result<u8, CliError> {
         }));
         return Ok(EXIT_OK);
     }
-    print!("{}", case_header(&loaded));
-    println!(
+    out!("{}", case_header(&loaded));
+    outln!(
         "\nΓ_l = {} (U_l = {} m/s); pattern of the lowest {k} orders: {pattern}\n",
         args.gamma_l,
         fmt_opt(units.u_l(args.gamma_l), 4)
     );
-    println!("Mode orders (S stable, D divergence, F f flutter pair):");
+    outln!("Mode orders (S stable, D divergence, F f flutter pair):");
     let mut t = Table::new(&[
         "order",
         "slot",
@@ -133,8 +134,8 @@ pub fn run(args: &FrequenciesArgs) -> Result<u8, CliError> {
             fmt_opt(units.per_s(w.im), 4),
         ]);
     }
-    print!("{}", t.render());
-    println!("\nEigenvalues with Re ω >= 0 (ascending Re ω, ties by Im ω):");
+    out!("{}", t.render());
+    outln!("\nEigenvalues with Re ω >= 0 (ascending Re ω, ties by Im ω):");
     let mut t = Table::new(&["#", "Re ω (–)", "Im ω (–)", "Re ω (Hz)", "Im ω (1/s)"]);
     for (i, w) in half.iter().enumerate() {
         t.row(vec![
@@ -145,7 +146,7 @@ pub fn run(args: &FrequenciesArgs) -> Result<u8, CliError> {
             fmt_opt(units.per_s(w.im), 4),
         ]);
     }
-    print!("{}", t.render());
+    out!("{}", t.render());
     Ok(EXIT_OK)
 }
 

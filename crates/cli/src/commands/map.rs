@@ -10,9 +10,11 @@ use serde_json::json;
 
 use crate::common::{
     CaseArgs, CliError, EXIT_OK, OutFile, Table, Units, case_header, case_json,
-    check_distinct_outputs, check_out_file, csv_field, csv_num, positive, print_json, progress,
-    warn, write_atomic,
+    check_distinct_outputs, check_out_file, csv_field, csv_num, gamma_max_value, num, print_json,
+    warn,
 };
+use crate::outputs::Outputs;
+use crate::progress::{announce, estimate, progress, threads, timed};
 use crate::plot::{Cell, HeatMap, heat_map};
 
 /// The long help of the subcommand.
@@ -30,17 +32,20 @@ does not stop the others. \"none\": no divergence up to --gamma-max. The heat ma
 pub struct MapArgs {
     /// x axis: KEY=VALUES, e.g. boundary.top.r=0:1:0.05
     #[arg(long, value_name = "KEY=A:B:STEP", default_value = "boundary.top.r=0:1:0.1",
-          value_parser = axis)]
+          value_parser = axis,
+          allow_hyphen_values = true)]
     x: Axis,
 
     /// y axis: KEY=VALUES, e.g. boundary.bottom.r=0:1:0.05 or fluid.eps_g=0,0.1,0.5,0.9
     #[arg(long, value_name = "KEY=A:B:STEP", default_value = "boundary.bottom.r=0:1:0.1",
-          value_parser = axis)]
+          value_parser = axis,
+          allow_hyphen_values = true)]
     y: Axis,
 
-    /// Upper end of each search in Γ_l (–), finite, > 0 [default: solver.gamma_max of the case,
+    /// Upper end of each search in Γ_l (–), in (0, 1e6] [default: solver.gamma_max of the case,
     /// 30]
-    #[arg(long = "gamma-max", value_name = "G", value_parser = positive)]
+    #[arg(long = "gamma-max", value_name = "G", value_parser = gamma_max_value,
+          allow_hyphen_values = true)]
     gamma_max: Option<f64>,
 
     /// Write the grid as CSV (one row per point) to FILE (atomically)
@@ -163,7 +168,23 @@ pub fn compute(
         }
     }
     let count = x.len().saturating_mul(y.len());
-    let bar = progress(count.min(MAX_MAP_POINTS), json, "map");
+    if count <= MAX_MAP_POINTS {
+        // One search, timed on the base case, gives the estimate.
+        if let Ok(model) = case.model() {
+            let (_, per_point) =
+                timed(|| pipedyn::stability::critical_gamma(&model, gamma_max));
+            let threads = threads();
+            announce(
+                estimate(count as f64, per_point, threads),
+                &format!(
+                    "{count} grid points × {:.2} s on {threads} threads",
+                    per_point.as_secs_f64()
+                ),
+                json,
+            );
+        }
+    }
+    let bar = progress(count.min(MAX_MAP_POINTS), json, "map grid points");
     let map = critical_map_with(case, x, y, gamma_max, || bar.inc(1))
         .map_err(|e| CliError::Input(format!("--x/--y: {e}")));
     bar.finish_and_clear();
@@ -229,12 +250,14 @@ pub fn run(args: &MapArgs) -> Result<u8, CliError> {
         .as_ref()
         .map(|_| map_figure(&map, &title))
         .transpose()?;
+    let mut files = Outputs::new();
     if let Some(f) = &out {
-        write_atomic(&f.0, to_csv(case, &map).as_bytes())?;
+        files.stage(&f.0, to_csv(case, &map).as_bytes())?;
     }
     if let (Some(f), Some(svg)) = (&plot, &svg) {
-        write_atomic(&f.0, svg.as_bytes())?;
+        files.stage(&f.0, svg.as_bytes())?;
     }
+    files.commit()?;
     if args.case.json {
         let grid: Vec<Vec<Option<f64>>> = (0..map.y.len())
             .map(|iy| {
@@ -276,16 +299,18 @@ pub fn run(args: &MapArgs) -> Result<u8, CliError> {
         }));
         return Ok(EXIT_OK);
     }
-    print!("{}", case_header(&loaded));
-    println!(
-        "\nΓ_l,cr (–) on [0, {gamma_max}]; rows: {} (y), columns: {} (x); \"none\": no divergence; \"failed\": see below",
-        map.y.key, map.x.key
+    out!("{}", case_header(&loaded));
+    outln!(
+        "\nΓ_l,cr (–) on [0, {}]; rows: {} (y), columns: {} (x); \"none\": no divergence; \"failed\": see below",
+        num(gamma_max),
+        map.y.key,
+        map.x.key
     );
     let mut headers = vec!["y \\ x".to_string()];
-    headers.extend(map.x.values.iter().map(|v| format!("{v}")));
+    headers.extend(map.x.values.iter().map(|v| num(*v)));
     let mut t = Table::new(&headers);
     for (iy, yv) in map.y.values.iter().enumerate() {
-        let mut row = vec![format!("{yv}")];
+        let mut row = vec![num(*yv)];
         for ix in 0..map.x.len() {
             row.push(match map.get(ix, iy).map(|p| &p.gamma_l_cr) {
                 Some(Ok(Some(g))) => format!("{g:.4}"),
@@ -295,15 +320,15 @@ pub fn run(args: &MapArgs) -> Result<u8, CliError> {
         }
         t.row(row);
     }
-    print!("{}", t.render());
+    out!("{}", t.render());
     for p in map.points.iter().filter(|p| p.gamma_l_cr.is_err()) {
         if let Err(e) = &p.gamma_l_cr {
-            println!("  failed at x = {}, y = {}: {e}", p.x, p.y);
+            outln!("  failed at x = {}, y = {}: {e}", p.x, p.y);
         }
     }
     for (what, f) in [("CSV", &out), ("heat map", &plot)] {
         if let Some(f) = f {
-            println!("wrote {what}: {}", f.0.display());
+            outln!("wrote {what}: {}", f.0.display());
         }
     }
     Ok(EXIT_OK)

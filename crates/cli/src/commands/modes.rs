@@ -38,8 +38,8 @@ pub fn run(args: &ModesArgs) -> Result<u8, CliError> {
         }));
         return Ok(EXIT_OK);
     }
-    print!("{}", case_header(&loaded));
-    println!();
+    out!("{}", case_header(&loaded));
+    outln!();
     let mut t = Table::new(&[
         "i",
         "μ_i (–)",
@@ -56,6 +56,6 @@ pub fn run(args: &ModesArgs) -> Result<u8, CliError> {
             fmt_opt(hz[i], 3),
         ]);
     }
-    print!("{}", t.render());
+    out!("{}", t.render());
     Ok(EXIT_OK)
 }

@@ -4,7 +4,6 @@
 use std::path::{Path, PathBuf};
 
 use clap::Args;
-use indicatif::ProgressBar;
 use pipedyn::Case;
 use pipedyn::map::Axis;
 use pipedyn::paper::{FIGURES, FigureSpec, Reproduction, TableId, reproduce};
@@ -15,9 +14,11 @@ use serde_json::json;
 use super::events::find_events;
 use super::{map, response, sweep};
 use crate::common::{
-    CliError, EXIT_OK, EXIT_TOLERANCE, Units, one_line, prepare_out_dir, print_json, progress,
-    to_json, write_atomic,
+    CliError, EXIT_OK, EXIT_TOLERANCE, Units, check_out_dir, one_line, prepare_out_dir, print_json,
+    to_json,
 };
+use crate::outputs::Outputs;
+use crate::progress::{Progress, progress};
 use crate::plot::{Panel, Series, Style, figure, order_color};
 
 /// The long help of the subcommand.
@@ -93,22 +94,23 @@ fn paper_error(e: impl std::fmt::Display) -> CliError {
 fn frequency_figure(
     spec: &FigureSpec,
     dir: &Path,
-    bar: &ProgressBar,
+    bar: &Progress,
+    outs: &mut Outputs,
 ) -> Result<Vec<PathBuf>, CliError> {
     let case = spec.case()?;
     let model = case.model()?;
     let units = Units::of(&case);
     let (a, b, n) = FIGURE_GAMMA;
     let grid = linspace(a, b, n);
-    let data = sweep::compute(&model, &grid, 4, &ProgressBar::hidden());
+    let data = sweep::compute(&model, &grid, 4, &Progress::hidden());
     let events = find_events(&model, b, 4, 0.05, 2e-5)?;
     let svg = sweep::frequency_figure(spec.title, &data, &events, &units)?;
     let mut files = Vec::new();
     let p = dir.join(format!("{}.svg", spec.id));
-    write_atomic(&p, svg.as_bytes())?;
+    outs.stage(&p, svg.as_bytes())?;
     files.push(p);
     let p = dir.join(format!("{}.csv", spec.id));
-    write_atomic(&p, sweep::to_csv(&data, &units).as_bytes())?;
+    outs.stage(&p, sweep::to_csv(&data, &units).as_bytes())?;
     files.push(p);
     if spec.id == "fig07" {
         let svg = sweep::argand_figure(
@@ -117,7 +119,7 @@ fn frequency_figure(
             &units,
         )?;
         let p = dir.join("fig07-argand.svg");
-        write_atomic(&p, svg.as_bytes())?;
+        outs.stage(&p, svg.as_bytes())?;
         files.push(p);
     }
     bar.inc(1);
@@ -136,7 +138,7 @@ fn paper_case(eps_g: f64, r1: f64, r2: f64) -> Result<Case, CliError> {
 }
 
 /// Figure 10: Re ω of the first four orders against ε_g at Γ_l = 4.
-fn figure10(dir: &Path, bar: &ProgressBar) -> Result<Vec<PathBuf>, CliError> {
+fn figure10(dir: &Path, bar: &Progress, outs: &mut Outputs) -> Result<Vec<PathBuf>, CliError> {
     let eps: Vec<f64> = (0..=99).map(|i| i as f64 / 100.0).collect();
     let mut panels = Vec::new();
     for (tag, r) in [("(a)", 0.3), ("(b)", 0.5)] {
@@ -184,13 +186,13 @@ fn figure10(dir: &Path, bar: &ProgressBar) -> Result<Vec<PathBuf>, CliError> {
     )
     .map_err(CliError::Compute)?;
     let p = dir.join("fig10.svg");
-    write_atomic(&p, svg.as_bytes())?;
+    outs.stage(&p, svg.as_bytes())?;
     bar.inc(1);
     Ok(vec![p])
 }
 
 /// Figure 3: w(1/2, τ) on [290, 300] at Γ_l = 4, ε_g = 0.5.
-fn figure3(dir: &Path, bar: &ProgressBar) -> Result<Vec<PathBuf>, CliError> {
+fn figure3(dir: &Path, bar: &Progress, outs: &mut Outputs) -> Result<Vec<PathBuf>, CliError> {
     let taus = linspace(290.0, 300.0, 1001);
     let lambda100 = 100.0 / 103.0;
     let mut panels = Vec::new();
@@ -227,13 +229,17 @@ fn figure3(dir: &Path, bar: &ProgressBar) -> Result<Vec<PathBuf>, CliError> {
     )
     .map_err(CliError::Compute)?;
     let p = dir.join("fig03.svg");
-    write_atomic(&p, svg.as_bytes())?;
+    outs.stage(&p, svg.as_bytes())?;
     bar.inc(1);
     Ok(vec![p])
 }
 
 /// Γ_l,cr over r1 × r2 at ε_g = 0.5.
-fn critical_map(dir: &Path, bar: &ProgressBar) -> Result<Vec<PathBuf>, CliError> {
+fn critical_map(
+    dir: &Path,
+    bar: &Progress,
+    outs: &mut Outputs,
+) -> Result<Vec<PathBuf>, CliError> {
     let case = paper_case(0.5, 0.5, 0.5)?;
     let axis = |key: &str| Axis::new(key, linspace(0.0, 1.0, 21));
     let m = map::compute(
@@ -245,9 +251,9 @@ fn critical_map(dir: &Path, bar: &ProgressBar) -> Result<Vec<PathBuf>, CliError>
     )?;
     let svg = map::map_figure(&m, &map::map_title(&m, &case))?;
     let p = dir.join("map-r1-r2.svg");
-    write_atomic(&p, svg.as_bytes())?;
+    outs.stage(&p, svg.as_bytes())?;
     let c = dir.join("map-r1-r2.csv");
-    write_atomic(&c, map::to_csv(&case, &m).as_bytes())?;
+    outs.stage(&c, map::to_csv(&case, &m).as_bytes())?;
     bar.inc(1);
     Ok(vec![p, c])
 }
@@ -256,11 +262,12 @@ fn write_tables(
     repro: &Reproduction,
     ids: &[TableId],
     dir: &Path,
+    outs: &mut Outputs,
 ) -> Result<Vec<PathBuf>, CliError> {
     let mut files = Vec::new();
     let mut put = |name: String, text: String| -> Result<(), CliError> {
         let p = dir.join(name);
-        write_atomic(&p, text.as_bytes())?;
+        outs.stage(&p, text.as_bytes())?;
         files.push(p);
         Ok(())
     };
@@ -323,6 +330,29 @@ fn summary_json(repro: &Reproduction, files: &[PathBuf]) -> serde_json::Value {
     v
 }
 
+/// Stages every table and figure, then renames them all into `dir`.
+fn write_all(
+    repro: &Reproduction,
+    ids: &[TableId],
+    dir: &Path,
+    args: &ReproduceArgs,
+) -> Result<Vec<PathBuf>, CliError> {
+    let mut outs = Outputs::new();
+    let mut files = write_tables(repro, ids, dir, &mut outs)?;
+    if !args.no_figures {
+        let bar = progress(FIGURES.len() + 3, args.json, "figures");
+        for spec in &FIGURES {
+            files.extend(frequency_figure(spec, dir, &bar, &mut outs)?);
+        }
+        files.extend(figure10(dir, &bar, &mut outs)?);
+        files.extend(figure3(dir, &bar, &mut outs)?);
+        files.extend(critical_map(dir, &bar, &mut outs)?);
+        bar.finish_and_clear();
+    }
+    outs.commit()?;
+    Ok(files)
+}
+
 /// Runs the subcommand.
 pub fn run(args: &ReproduceArgs) -> Result<u8, CliError> {
     let mut ids: Vec<TableId> = Vec::new();
@@ -336,23 +366,7 @@ pub fn run(args: &ReproduceArgs) -> Result<u8, CliError> {
     ids.sort_by_key(|id| table_name(*id));
     if let Some(dir) = &args.out {
         // Checked before any work; created only when there is something to write.
-        if dir.exists() && !dir.is_dir() {
-            return Err(CliError::Input(format!(
-                "--out `{}` exists and is not a directory",
-                dir.display()
-            )));
-        }
-        let parent = dir
-            .parent()
-            .filter(|p| !p.as_os_str().is_empty())
-            .unwrap_or(Path::new("."));
-        if !dir.exists() && !parent.is_dir() {
-            return Err(CliError::Input(format!(
-                "--out `{}`: parent directory `{}` does not exist",
-                dir.display(),
-                parent.display()
-            )));
-        }
+        check_out_dir("--out", dir)?;
     }
     let bar = progress(ids.len(), args.json, "tables");
     let mut repro = Reproduction::default();
@@ -366,17 +380,17 @@ pub fn run(args: &ReproduceArgs) -> Result<u8, CliError> {
     bar.finish_and_clear();
     let mut files = Vec::new();
     if let Some(dir) = &args.out {
-        prepare_out_dir("--out", dir)?;
-        files.extend(write_tables(&repro, &ids, dir)?);
-        if !args.no_figures {
-            let bar = progress(FIGURES.len() + 3, args.json, "figures");
-            for spec in &FIGURES {
-                files.extend(frequency_figure(spec, dir, &bar)?);
+        let created = prepare_out_dir("--out", dir)?;
+        let written = write_all(&repro, &ids, dir, args);
+        match written {
+            Ok(list) => files = list,
+            Err(e) => {
+                // Every temporary file is gone; so goes a directory made for them.
+                if created {
+                    let _ = std::fs::remove_dir(dir);
+                }
+                return Err(e);
             }
-            files.extend(figure10(dir, &bar)?);
-            files.extend(figure3(dir, &bar)?);
-            files.extend(critical_map(dir, &bar)?);
-            bar.finish_and_clear();
         }
     }
     let code = if repro.failures() == 0 {
@@ -388,17 +402,17 @@ pub fn run(args: &ReproduceArgs) -> Result<u8, CliError> {
         print_json(&summary_json(&repro, &files));
         return Ok(code);
     }
-    print!("{}", repro.to_markdown());
+    out!("{}", repro.to_markdown());
     if repro.failures() == 0 {
-        println!("All entries within tolerance.");
+        outln!("All entries within tolerance.");
     } else {
-        println!(
+        outln!(
             "{} entries outside tolerance (exit code 1).",
             repro.failures()
         );
     }
     if !files.is_empty() {
-        println!(
+        outln!(
             "\nWrote {} files to {}:",
             files.len(),
             args.out
@@ -406,7 +420,7 @@ pub fn run(args: &ReproduceArgs) -> Result<u8, CliError> {
                 .map_or(String::new(), |d| d.display().to_string())
         );
         for f in &files {
-            println!(
+            outln!(
                 "  {}",
                 f.file_name()
                     .map_or(String::new(), |n| n.to_string_lossy().into_owned())

@@ -6,13 +6,15 @@ use std::path::PathBuf;
 use clap::Args;
 use pipedyn::Case;
 use pipedyn::response::{ResponseError, free_response};
+use pipedyn::stability::StabilityAnalyzer;
 use serde_json::json;
 
 use crate::common::{
     CaseArgs, CliError, EXIT_OK, OutFile, Table, Units, Values, case_header, case_json,
-    check_distinct_outputs, check_out_file, csv_num, finite, fmt_opt, non_negative,
-    non_negative_values, print_json, unit_interval, write_atomic,
+    check_distinct_outputs, check_out_file, csv_num, finite, fmt_opt, gamma_l_value,
+    non_negative_values, num, print_json, unit_interval,
 };
+use crate::outputs::Outputs;
 use crate::plot::{Panel, Secondary, Series, Style, figure, order_color};
 
 /// The long help of the subcommand.
@@ -28,22 +30,25 @@ X = 1/2, τ ∈ [290, 300] (the defaults).";
 #[derive(Args, Debug)]
 #[command(allow_negative_numbers = true)]
 pub struct ResponseArgs {
-    /// Dimensionless liquid velocity Γ_l (–), finite, >= 0
-    #[arg(long = "gamma-l", value_name = "G", default_value = "4", value_parser = non_negative)]
+    /// Dimensionless liquid velocity Γ_l (–), finite, in [0, 1e6]
+    #[arg(long = "gamma-l", value_name = "G", default_value = "4", value_parser = gamma_l_value,
+          allow_hyphen_values = true)]
     gamma_l: f64,
 
     /// Dimensionless times τ (–): START:END:STEP (END included when on the grid), a single
     /// value, or a comma list; values >= 0, at most 100000
     #[arg(long, value_name = "A:B:STEP", default_value = "290:300:0.01",
-          value_parser = non_negative_values)]
+          value_parser = non_negative_values, allow_hyphen_values = true)]
     tau: Values,
 
     /// Position X = x/L (–) in [0, 1] where w is evaluated
-    #[arg(long, value_name = "X", default_value = "0.5", value_parser = unit_interval)]
+    #[arg(long, value_name = "X", default_value = "0.5", value_parser = unit_interval,
+          allow_hyphen_values = true)]
     at: f64,
 
     /// Initial velocity amplitude v0 (–): ∂w/∂τ(x, 0) = v0 sin(πx)
-    #[arg(long, value_name = "V0", default_value = "1", value_parser = finite)]
+    #[arg(long, value_name = "V0", default_value = "1", value_parser = finite,
+          allow_hyphen_values = true)]
     v0: f64,
 
     /// Write τ, t, w as CSV to FILE (atomically)
@@ -68,6 +73,49 @@ pub fn trace(
 ) -> Result<Vec<f64>, CliError> {
     let r = free_response(case, gamma_l, v0).map_err(response_error)?;
     r.trace(at, taus).map_err(response_error)
+}
+
+/// Relative rounding of a double (2⁻⁵²).
+const EPS: f64 = f64::EPSILON;
+
+/// Largest phase error (rad) of exp(iωτ) that the trace accepts.
+pub const MAX_PHASE_ERROR: f64 = 1e-3;
+
+/// Refuses τ so large that the phase ω·τ of the fastest eigenvalue is not
+/// resolved to [`MAX_PHASE_ERROR`] rad in double precision (its rounding is
+/// about |ω|·τ·ε): the result would be noise, whatever the stability.
+pub fn check_precision(case: &Case, gamma_l: f64, taus: &[f64]) -> Result<(), CliError> {
+    let tau_max = taus.iter().fold(0.0_f64, |m, t| m.max(t.abs()));
+    if tau_max == 0.0 {
+        return Ok(());
+    }
+    let model = case.model()?;
+    let freqs = StabilityAnalyzer::new(&model)
+        .frequencies(gamma_l)?
+        .to_vec();
+    let fastest = freqs.iter().fold(0.0_f64, |m, w| m.max(w.abs()));
+    let limit = MAX_PHASE_ERROR / (EPS * fastest.max(f64::MIN_POSITIVE));
+    if tau_max > limit {
+        return Err(CliError::Input(format!(
+            "--tau up to {} loses precision: the fastest eigenvalue (|ω| = {}) turns by {} rad, \
+             more than double precision resolves (τ must be <= {} here for a phase error below {MAX_PHASE_ERROR} rad)",
+            num(tau_max),
+            num(fastest),
+            num(fastest * tau_max),
+            num(limit)
+        )));
+    }
+    Ok(())
+}
+
+/// True when every eigenvalue at Γ_l is stable (no growth beyond rounding).
+fn is_stable(case: &Case, gamma_l: f64) -> bool {
+    let Ok(model) = case.model() else {
+        return false;
+    };
+    let mut an = StabilityAnalyzer::new(&model);
+    an.orders(gamma_l)
+        .is_ok_and(|o| o.iter().all(|x| x.slot == pipedyn::stability::Slot::Stable))
 }
 
 /// Input errors stay input errors; numerical trouble is a computation error.
@@ -113,8 +161,17 @@ pub fn run(args: &ResponseArgs) -> Result<u8, CliError> {
     let taus = &args.tau.0;
     let units = Units::of(case);
     let length = case.pipe().length;
+    check_precision(case, args.gamma_l, taus)?;
     let response = free_response(case, args.gamma_l, args.v0).map_err(response_error)?;
-    let w = response.trace(args.at, taus).map_err(response_error)?;
+    let w = response.trace(args.at, taus).map_err(|e| match e {
+        // Overflow at a stable Γ_l is lost precision, not growth.
+        ResponseError::Overflow { tau } if is_stable(case, args.gamma_l) => CliError::Compute(format!(
+            "--tau {} loses all precision: at a stable Γ_l the response cannot overflow, \
+             but rounding in exp(iωτ) at τ this large does; use smaller τ",
+            num(tau)
+        )),
+        e => response_error(e),
+    })?;
     let t_s: Vec<Option<f64>> = taus.iter().map(|t| units.seconds(*t)).collect();
     // Build every output before writing any, so a failure leaves no file.
     let csv = out.as_ref().map(|f| {
@@ -149,12 +206,14 @@ pub fn run(args: &ResponseArgs) -> Result<u8, CliError> {
         let svg = figure(&title, &[panel], 1000, 520).map_err(CliError::Compute)?;
         svg_out = Some((f, svg));
     }
+    let mut files = Outputs::new();
     if let Some((f, s)) = &csv {
-        write_atomic(&f.0, s.as_bytes())?;
+        files.stage(&f.0, s.as_bytes())?;
     }
     if let Some((f, svg)) = &svg_out {
-        write_atomic(&f.0, svg.as_bytes())?;
+        files.stage(&f.0, svg.as_bytes())?;
     }
+    files.commit()?;
     if args.case.json {
         print_json(&json!({
             "command": "response",
@@ -176,8 +235,8 @@ pub fn run(args: &ResponseArgs) -> Result<u8, CliError> {
         }));
         return Ok(EXIT_OK);
     }
-    print!("{}", case_header(&loaded));
-    println!(
+    out!("{}", case_header(&loaded));
+    outln!(
         "\nw(X = {}, τ) at Γ_l = {} (U_l = {} m/s), from w = 0, ∂w/∂τ = {} sin(πx); \
 modal solve residual {:.1e}, cancellation factor {:.1e}\n",
         args.at,
@@ -196,10 +255,10 @@ modal solve residual {:.1e}, cancellation factor {:.1e}\n",
             format!("{:.6e}", wi * length),
         ]);
     }
-    print!("{}", t.render());
+    out!("{}", t.render());
     for (what, f) in [("CSV", &out), ("figure", &plot)] {
         if let Some(f) = f {
-            println!("wrote {what}: {}", f.0.display());
+            outln!("wrote {what}: {}", f.0.display());
         }
     }
     Ok(EXIT_OK)

@@ -5,7 +5,6 @@ use std::fmt::Write as _;
 use std::path::PathBuf;
 
 use clap::Args;
-use indicatif::ProgressBar;
 use pipedyn::Case;
 use pipedyn::stability::{OrderFrequency, StabilityAnalyzer, StabilityEvent};
 use pipedyn::transform::TruncatedModel;
@@ -16,9 +15,11 @@ use super::events::{event_json, find_events};
 use super::frequencies::{clean, order_json};
 use crate::common::{
     CaseArgs, CliError, EXIT_OK, OutFile, Table, Units, Values, case_header, case_json,
-    check_distinct_outputs, check_out_file, csv_field, csv_num, fmt, fmt_opt, non_negative_values,
-    order_count, print_json, progress, warn, write_atomic,
+    check_distinct_outputs, check_out_file, csv_field, csv_num, fmt, fmt_opt, gamma_values,
+    order_count, print_json, warn,
 };
+use crate::outputs::Outputs;
+use crate::progress::{Progress, announce, estimate, progress, threads, timed};
 use crate::plot::{Panel, Secondary, Series, Style, VLine, figure, order_color};
 
 /// The long help of the subcommand.
@@ -32,13 +33,14 @@ the range are listed and drawn as dashed lines. Figures are SVG (no bitmap backe
 #[command(allow_negative_numbers = true)]
 pub struct SweepArgs {
     /// Range of Γ_l (–): START:END:STEP (END included when on the grid), a single value, or a
-    /// comma list; values >= 0, at most 100000 points
+    /// comma list; values in [0, 1e6], at most 100000 points
     #[arg(long = "gamma-l", value_name = "A:B:STEP", default_value = "0:15:0.05",
-          value_parser = non_negative_values)]
+          value_parser = gamma_values, allow_hyphen_values = true)]
     gamma_l: Values,
 
     /// Number of lowest orders reported [default: solver.orders, 4]
-    #[arg(long, value_name = "K", value_parser = order_count)]
+    #[arg(long, value_name = "K", value_parser = order_count,
+          allow_hyphen_values = true)]
     orders: Option<usize>,
 
     /// Write the sweep as CSV to FILE (atomically)
@@ -80,7 +82,7 @@ impl SweepData {
 
 /// Evaluates the lowest `k` orders on `grid` in parallel (one analyzer per
 /// worker), ticking `bar` per point.
-pub fn compute(model: &TruncatedModel, grid: &[f64], k: usize, bar: &ProgressBar) -> SweepData {
+pub fn compute(model: &TruncatedModel, grid: &[f64], k: usize, bar: &Progress) -> SweepData {
     let points = grid
         .par_iter()
         .map_init(
@@ -339,7 +341,20 @@ pub fn run(args: &SweepArgs) -> Result<u8, CliError> {
     let model = case.model()?;
     let units = Units::of(case);
     let grid = &args.gamma_l.0;
-    let bar = progress(grid.len(), args.case.json, "sweep");
+    // One point, timed, gives the estimate of the whole run.
+    let g0 = grid.first().copied().unwrap_or(0.0);
+    let (_, per_point) = timed(|| StabilityAnalyzer::new(&model).orders(g0));
+    let threads = threads();
+    announce(
+        estimate(grid.len() as f64, per_point, threads),
+        &format!(
+            "{} points × {:.2} s on {threads} threads",
+            grid.len(),
+            per_point.as_secs_f64()
+        ),
+        args.case.json,
+    );
+    let bar = progress(grid.len(), args.case.json, "sweep points");
     let data = compute(&model, grid, k, &bar);
     bar.finish_and_clear();
     let hi = grid.iter().copied().fold(0.0_f64, f64::max);
@@ -378,15 +393,17 @@ pub fn run(args: &SweepArgs) -> Result<u8, CliError> {
             )
         })
         .transpose()?;
+    let mut files = Outputs::new();
     if let Some(f) = &out {
-        write_atomic(&f.0, to_csv(&data, &units).as_bytes())?;
+        files.stage(&f.0, to_csv(&data, &units).as_bytes())?;
     }
     if let (Some(f), Some(svg)) = (&plot, &figure_svg) {
-        write_atomic(&f.0, svg.as_bytes())?;
+        files.stage(&f.0, svg.as_bytes())?;
     }
     if let (Some(f), Some(svg)) = (&argand, &argand_svg) {
-        write_atomic(&f.0, svg.as_bytes())?;
+        files.stage(&f.0, svg.as_bytes())?;
     }
+    files.commit()?;
     if args.case.json {
         let points: Vec<_> = data
             .gamma
@@ -425,8 +442,8 @@ pub fn run(args: &SweepArgs) -> Result<u8, CliError> {
         }));
         return Ok(EXIT_OK);
     }
-    print!("{}", case_header(&loaded));
-    println!();
+    out!("{}", case_header(&loaded));
+    outln!();
     let mut headers = vec!["Γ_l (–)".to_string(), "U_l (m/s)".into(), "pattern".into()];
     for i in 1..=k {
         headers.push(format!("Re ω{i} (–)"));
@@ -448,15 +465,15 @@ pub fn run(args: &SweepArgs) -> Result<u8, CliError> {
         }
         t.row(row);
     }
-    print!("{}", t.render());
+    out!("{}", t.render());
     if !args.no_events {
-        println!("\nEvents in the range:");
+        outln!("\nEvents in the range:");
         if events.is_empty() {
-            println!("  none");
+            outln!("  none");
         }
         for e in &events {
             let labels: Vec<&str> = e.labels.iter().map(|l| l.name()).collect();
-            println!(
+            outln!(
                 "  Γ_l = {:.4}  {} → {}  {}",
                 e.change.gamma_l,
                 e.change.from,
@@ -471,7 +488,7 @@ pub fn run(args: &SweepArgs) -> Result<u8, CliError> {
         ("Argand diagram", &argand),
     ] {
         if let Some(f) = f {
-            println!("wrote {flag}: {}", f.0.display());
+            outln!("wrote {flag}: {}", f.0.display());
         }
     }
     Ok(EXIT_OK)

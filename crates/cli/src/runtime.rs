@@ -1,0 +1,168 @@
+//! Where the command runs: a thread pool with explicit stack sizes, a
+//! bounded thread count, a one-thread fallback, and SIGINT / SIGTERM
+//! handling that removes the run's temporary files and exits 130.
+//!
+//! The command itself runs as a job on the pool, never on the main thread:
+//! the main thread's stack is whatever `ulimit -s` says (64 KiB is enough
+//! to abort a deep eigensolve), a pool thread's is [`STACK_BYTES`]. The main
+//! thread meanwhile waits for the job and watches for signals.
+
+use std::num::NonZeroUsize;
+use std::sync::mpsc;
+use std::time::Duration;
+
+use rayon::{ThreadPool, ThreadPoolBuilder};
+use signal_hook::consts::{SIGINT, SIGTERM};
+use signal_hook::iterator::Signals;
+
+use crate::outputs;
+use crate::stdio::stderr_line;
+
+/// Stack of every thread that does the work (bytes). Ample for the deepest
+/// recursion (event bisection, faer's blocked kernels); only touched pages
+/// are ever committed.
+pub const STACK_BYTES: usize = 16 << 20;
+
+/// Exit code after SIGINT or SIGTERM (128 + 2, the shell's convention for
+/// an interrupted command).
+pub const EXIT_INTERRUPTED: u8 = 130;
+
+/// Most worker threads `RAYON_NUM_THREADS` may ask for: 4 per core, at
+/// least 4, at most 256. More threads than that only cost memory.
+pub fn max_threads(cores: usize) -> usize {
+    cores.saturating_mul(4).clamp(4, 256)
+}
+
+/// The thread count from `RAYON_NUM_THREADS` (`None`: unset) and the core
+/// count, with a notice when the value is not used as given.
+pub fn thread_count(env: Option<&str>, cores: usize) -> (usize, Option<String>) {
+    let cores = cores.max(1);
+    let bound = max_threads(cores);
+    let Some(raw) = env else {
+        return (cores, None);
+    };
+    let shown = crate::stdio::elide(raw.trim(), 40);
+    match raw.trim().parse::<usize>() {
+        Ok(0) => (cores, None),
+        Ok(n) if n <= bound => (n, None),
+        Ok(_) => (
+            bound,
+            Some(format!(
+                "RAYON_NUM_THREADS = {shown} is above the bound of {bound} threads ({cores} cores); using {bound}"
+            )),
+        ),
+        Err(_) => (
+            cores,
+            Some(format!(
+                "RAYON_NUM_THREADS = `{shown}` is not a whole number; using {cores} threads"
+            )),
+        ),
+    }
+}
+
+/// Builds the pool: `threads` workers with [`STACK_BYTES`] stacks, or, if
+/// the system refuses threads (`ulimit -u`), the current thread alone.
+fn build_pool(threads: usize) -> Result<ThreadPool, (ThreadPool, String)> {
+    match ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .stack_size(STACK_BYTES)
+        .thread_name(|i| format!("pipedyn-{i}"))
+        .build()
+    {
+        Ok(pool) => Ok(pool),
+        Err(e) => {
+            let why = crate::common::one_line(&e.to_string());
+            match ThreadPoolBuilder::new()
+                .num_threads(1)
+                .use_current_thread()
+                .build()
+            {
+                Ok(pool) => Err((pool, why)),
+                // Cannot happen (no thread is spawned); keep going without rayon's help.
+                Err(e2) => {
+                    stderr_line(&format!(
+                        "error: cannot set up even a one-thread pool: {}",
+                        crate::common::one_line(&e2.to_string())
+                    ));
+                    std::process::exit(i32::from(crate::common::EXIT_COMPUTE));
+                }
+            }
+        }
+    }
+}
+
+/// Runs `work` on the pool and returns its exit code; see the module docs.
+pub fn run(work: fn() -> u8) -> u8 {
+    let cores = std::thread::available_parallelism().map_or(1, NonZeroUsize::get);
+    let env = std::env::var("RAYON_NUM_THREADS").ok();
+    let (threads, notice) = thread_count(env.as_deref(), cores);
+    if let Some(n) = notice {
+        stderr_line(&format!("warning: {n}"));
+    }
+    let pool = match build_pool(threads) {
+        Ok(pool) => pool,
+        Err((pool, why)) => {
+            stderr_line(&format!(
+                "warning: cannot start worker threads ({why}); running on one thread, \
+                 and SIGINT will not remove temporary files (the next run does)"
+            ));
+            // The main thread is the pool's only thread; its stack is the
+            // system's, which is all there is.
+            return pool.install(work);
+        }
+    };
+    // Signals are taken over only now that a thread exists to do the work.
+    let mut signals = Signals::new([SIGINT, SIGTERM]).ok();
+    let (tx, rx) = mpsc::channel::<u8>();
+    pool.spawn(move || {
+        let code = std::panic::catch_unwind(work).unwrap_or(101);
+        let _ = tx.send(code);
+    });
+    loop {
+        match rx.recv_timeout(Duration::from_millis(20)) {
+            Ok(code) => return code,
+            Err(mpsc::RecvTimeoutError::Disconnected) => return 101,
+            Err(mpsc::RecvTimeoutError::Timeout) => {}
+        }
+        if let Some(s) = signals.as_mut()
+            && s.pending().next().is_some()
+        {
+            // Hold the registry so that no commit starts, and leave.
+            let _guard = outputs::remove_all_staged();
+            stderr_line("interrupted: temporary files removed, no output written");
+            std::process::exit(i32::from(EXIT_INTERRUPTED));
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn thread_count_is_bounded_and_notices_say_why() {
+        assert_eq!(thread_count(None, 2), (2, None));
+        assert_eq!(thread_count(Some("3"), 2), (3, None));
+        assert_eq!(thread_count(Some("0"), 2), (2, None));
+        let (n, note) = thread_count(Some("100000"), 2);
+        assert_eq!(n, 8);
+        assert!(note.unwrap().contains("bound of 8"));
+        let (n, note) = thread_count(Some("many"), 2);
+        assert_eq!(n, 2);
+        assert!(note.unwrap().contains("not a whole number"));
+        assert_eq!(max_threads(1000), 256);
+    }
+
+    #[test]
+    fn the_work_runs_on_a_thread_with_the_stated_stack() {
+        // A frame of 4 MiB would abort on a 64 KiB main-thread stack (and
+        // on Rust's default 2 MiB spawned-thread stack).
+        fn deep() -> u8 {
+            let big = [1u8; 4 << 20];
+            std::hint::black_box(&big);
+            u8::from(big[12345] == 1)
+        }
+        let pool = build_pool(2).unwrap_or_else(|(p, _)| p);
+        assert_eq!(pool.install(deep), 1);
+    }
+}

@@ -1,0 +1,522 @@
+//! The `pipedyn` binary against a hostile environment (issue 13): closed
+//! pipes, full disks, oversized or irregular case files, unwritable and
+//! too-long output paths, a failing second output, SIGINT mid-write, Γ_l out
+//! of range on every subcommand, parser errors and negative numbers. Each
+//! test checks the exit code, the number of stderr lines and that no file
+//! is left behind; `soak_*` runs 20 concurrent writers to one output with
+//! kills at random moments.
+
+use std::fs;
+use std::io::{BufRead, BufReader};
+use std::path::Path;
+use std::process::{Child, Command, Stdio};
+use std::thread::sleep;
+use std::time::{Duration, Instant};
+
+const BIN: &str = env!("CARGO_BIN_EXE_pipedyn");
+
+struct Run {
+    code: Option<i32>,
+    stdout: String,
+    stderr: String,
+}
+
+fn run_cmd(mut c: Command) -> Run {
+    let out = c.output().expect("the binary runs");
+    Run {
+        code: out.status.code(),
+        stdout: String::from_utf8_lossy(&out.stdout).into_owned(),
+        stderr: String::from_utf8_lossy(&out.stderr).into_owned(),
+    }
+}
+
+fn run(args: &[&str]) -> Run {
+    let mut c = Command::new(BIN);
+    c.args(args);
+    run_cmd(c)
+}
+
+/// Runs `pipedyn ARGS` from `sh` after the shell command `setup` (ulimit, trap).
+fn run_sh(setup: &str, args: &[&str], dir: &Path) -> Run {
+    let quoted: Vec<String> = args.iter().map(|a| format!("'{a}'")).collect();
+    let mut c = Command::new("sh");
+    c.current_dir(dir)
+        .arg("-c")
+        .arg(format!("{setup}; exec '{BIN}' {}", quoted.join(" ")));
+    run_cmd(c)
+}
+
+fn listing(dir: &Path) -> Vec<String> {
+    let mut v: Vec<String> = fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    v.sort();
+    v
+}
+
+/// Exit `code`, exactly one stderr line starting with `error: ` and
+/// containing `needle`, nothing on stdout.
+fn assert_one_error(r: &Run, code: i32, needle: &str, what: &str) {
+    assert_eq!(r.code, Some(code), "{what}: stderr {:?}", r.stderr);
+    assert!(r.stdout.is_empty(), "{what}: stdout {:?}", r.stdout);
+    let lines: Vec<&str> = r.stderr.lines().collect();
+    assert_eq!(lines.len(), 1, "{what}: stderr {:?}", r.stderr);
+    assert!(lines[0].starts_with("error: "), "{what}: {}", lines[0]);
+    assert!(
+        lines[0].contains(needle),
+        "{what}: `{}` lacks `{needle}`",
+        lines[0]
+    );
+}
+
+// ------------------------------------------------------- stdout / stderr
+
+#[test]
+fn a_pipe_closed_early_ends_quietly() {
+    // ~1500 table rows, far more than a pipe buffer: the writes hit EPIPE.
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("sweep.csv");
+    let mut child = Command::new(BIN)
+        .args(["sweep", "--quiet", "--gamma-l", "0:15:0.01", "--no-events", "--out"])
+        .arg(&out)
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut first = String::new();
+    BufReader::new(child.stdout.take().unwrap())
+        .read_line(&mut first)
+        .unwrap();
+    // The reader is dropped here: the pipe is closed (like `| head -1`).
+    let out_err = child.wait_with_output().unwrap();
+    assert!(first.starts_with("case: "), "{first}");
+    assert_eq!(out_err.status.code(), Some(0), "{out_err:?}");
+    assert!(out_err.stderr.is_empty(), "{}", String::from_utf8_lossy(&out_err.stderr));
+    // The file was complete before stdout was written.
+    assert_eq!(fs::read_to_string(&out).unwrap().lines().count(), 1502);
+    assert_eq!(listing(dir.path()), vec!["sweep.csv"]);
+}
+
+#[test]
+fn a_full_disk_on_stdout_is_one_line_and_exit_3() {
+    let full = fs::OpenOptions::new().write(true).open("/dev/full").unwrap();
+    let mut c = Command::new(BIN);
+    c.args(["critical", "--set", "solver.modes=4"]).stdout(full);
+    let r = run_cmd(c);
+    assert_one_error(&r, 3, "cannot write to standard output", "/dev/full");
+    // --json too.
+    let full = fs::OpenOptions::new().write(true).open("/dev/full").unwrap();
+    let mut c = Command::new(BIN);
+    c.args(["modes", "--json"]).stdout(full);
+    assert_one_error(&run_cmd(c), 3, "No space left", "/dev/full --json");
+}
+
+// ------------------------------------------------------------ case files
+
+#[test]
+fn oversized_and_irregular_case_files_are_bad_input() {
+    let dir = tempfile::tempdir().unwrap();
+    let big = dir.path().join("big.toml");
+    // Sparse: 17 MiB of zeros costs no disk.
+    fs::File::create(&big).unwrap().set_len(17 << 20).unwrap();
+    let fifo = dir.path().join("fifo.toml");
+    assert!(Command::new("mkfifo").arg(&fifo).status().unwrap().success());
+    let sub = dir.path().join("sub");
+    fs::create_dir(&sub).unwrap();
+    for (path, needle) in [
+        (big.as_path(), "16 MiB"),
+        (Path::new("/dev/zero"), "not a regular file"),
+        (fifo.as_path(), "not a regular file"),
+        (sub.as_path(), "not a regular file"),
+    ] {
+        let t0 = Instant::now();
+        let r = run(&["critical", "--case", path.to_str().unwrap()]);
+        assert_one_error(&r, 2, needle, &path.display().to_string());
+        assert!(t0.elapsed() < Duration::from_secs(30));
+    }
+    assert_eq!(listing(dir.path()), vec!["big.toml", "fifo.toml", "sub"]);
+}
+
+// ---------------------------------------------------------- output paths
+
+#[test]
+fn unwritable_and_irregular_output_paths_are_bad_input_before_any_work() {
+    let dir = tempfile::tempdir().unwrap();
+    let good = dir.path().join("good.csv");
+    let t0 = Instant::now();
+    // The second output is unwritable: the first must not be written either.
+    let r = run(&[
+        "sweep",
+        "--gamma-l",
+        "0:15:0.001",
+        "--out",
+        good.to_str().unwrap(),
+        "--plot",
+        "/proc/bad.svg",
+    ]);
+    assert_one_error(&r, 2, "--plot `/proc/bad.svg`", "/proc");
+    // Checked before the 15001-point sweep.
+    assert!(t0.elapsed() < Duration::from_secs(20), "{:?}", t0.elapsed());
+    assert!(listing(dir.path()).is_empty(), "{:?}", listing(dir.path()));
+    // A device is never replaced.
+    let r = run(&["response", "--tau", "0:1:0.5", "--out", "/dev/null"]);
+    assert_one_error(&r, 2, "not a regular file", "/dev/null");
+    assert!(Path::new("/dev/null").exists());
+    let r = run(&["reproduce", "--table", "1", "--out", "/proc/x"]);
+    assert_one_error(&r, 2, "--out `/proc/x`", "reproduce /proc");
+}
+
+#[test]
+fn names_up_to_255_bytes_work_and_longer_ones_are_bad_input() {
+    let dir = tempfile::tempdir().unwrap();
+    // 255 bytes: a temporary name built from it would exceed the limit.
+    let ok = dir.path().join(format!("{}.csv", "n".repeat(251)));
+    let r = run(&[
+        "response",
+        "--tau",
+        "0:1:0.5",
+        "--set",
+        "solver.modes=4",
+        "--out",
+        ok.to_str().unwrap(),
+    ]);
+    assert_eq!(r.code, Some(0), "{}", r.stderr);
+    assert!(r.stderr.is_empty(), "{}", r.stderr);
+    assert_eq!(fs::read_to_string(&ok).unwrap().lines().count(), 4);
+    fs::remove_file(&ok).unwrap();
+    let long = dir.path().join(format!("{}.csv", "n".repeat(252)));
+    let r = run(&["response", "--tau", "0:1:0.5", "--out", long.to_str().unwrap()]);
+    assert_one_error(&r, 2, "256 bytes long", "256-byte name");
+    assert!(listing(dir.path()).is_empty(), "{:?}", listing(dir.path()));
+}
+
+#[test]
+fn a_failing_second_output_leaves_no_file() {
+    // `ulimit -f` caps every file at a few KiB: the CSV (3 rows) fits, the
+    // SVG does not, so its write fails like a full disk (SIGXFSZ ignored).
+    let dir = tempfile::tempdir().unwrap();
+    let r = run_sh(
+        "trap '' XFSZ; ulimit -f 8",
+        &[
+            "sweep",
+            "--gamma-l",
+            "0:1:0.5",
+            "--no-events",
+            "--out",
+            "a.csv",
+            "--plot",
+            "b.svg",
+        ],
+        dir.path(),
+    );
+    assert_one_error(&r, 3, "cannot write `b.svg`", "ulimit -f");
+    assert!(listing(dir.path()).is_empty(), "{:?}", listing(dir.path()));
+}
+
+#[test]
+fn an_existing_output_survives_a_failed_run() {
+    let dir = tempfile::tempdir().unwrap();
+    fs::write(dir.path().join("a.csv"), "old\n").unwrap();
+    let r = run_sh(
+        "trap '' XFSZ; ulimit -f 8",
+        &["sweep", "--gamma-l", "0:1:0.5", "--out", "a.csv", "--plot", "b.svg"],
+        dir.path(),
+    );
+    assert_eq!(r.code, Some(3), "{}", r.stderr);
+    assert_eq!(fs::read_to_string(dir.path().join("a.csv")).unwrap(), "old\n");
+    assert_eq!(listing(dir.path()), vec!["a.csv"]);
+}
+
+// ---------------------------------------------------------------- signals
+
+fn temp_files(dir: &Path) -> Vec<String> {
+    listing(dir)
+        .into_iter()
+        .filter(|n| n.starts_with(".pipedyn-"))
+        .collect()
+}
+
+fn kill(child: &Child, sig: &str) {
+    let ok = Command::new("kill")
+        .args([sig, &child.id().to_string()])
+        .status()
+        .unwrap()
+        .success();
+    assert!(ok, "kill {sig}");
+}
+
+#[test]
+fn sigint_mid_write_removes_every_temporary_file_and_exits_130() {
+    let dir = tempfile::tempdir().unwrap();
+    fs::write(dir.path().join("a.csv"), "old\n").unwrap();
+    let child = Command::new(BIN)
+        .current_dir(dir.path())
+        .env("PIPEDYN_TEST_COMMIT_DELAY_MS", "20000")
+        .args([
+            "sweep", "--gamma-l", "0:1:0.5", "--no-events", "--out", "a.csv", "--plot", "b.svg",
+        ])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    // Wait until both outputs are staged (two temporary files exist).
+    let t0 = Instant::now();
+    while temp_files(dir.path()).len() < 2 {
+        assert!(t0.elapsed() < Duration::from_secs(60), "never staged");
+        sleep(Duration::from_millis(20));
+    }
+    kill(&child, "-INT");
+    let out = child.wait_with_output().unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(130), "{stderr}");
+    assert_eq!(stderr.lines().count(), 1, "{stderr}");
+    assert!(stderr.contains("interrupted"), "{stderr}");
+    assert!(out.stdout.is_empty());
+    assert_eq!(listing(dir.path()), vec!["a.csv"]);
+    assert_eq!(fs::read_to_string(dir.path().join("a.csv")).unwrap(), "old\n");
+}
+
+#[test]
+fn sigterm_is_handled_like_sigint_and_sigkill_leftovers_are_swept() {
+    let dir = tempfile::tempdir().unwrap();
+    let args = ["response", "--tau", "0:1:0.5", "--set", "solver.modes=4", "--out", "w.csv"];
+    let start = |delay: &str| {
+        Command::new(BIN)
+            .current_dir(dir.path())
+            .env("PIPEDYN_TEST_COMMIT_DELAY_MS", delay)
+            .args(args)
+            .stdout(Stdio::null())
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap()
+    };
+    let wait_staged = || {
+        let t0 = Instant::now();
+        while temp_files(dir.path()).is_empty() {
+            assert!(t0.elapsed() < Duration::from_secs(60), "never staged");
+            sleep(Duration::from_millis(20));
+        }
+    };
+    let mut child = start("20000");
+    wait_staged();
+    kill(&child, "-TERM");
+    assert_eq!(child.wait().unwrap().code(), Some(130));
+    assert!(listing(dir.path()).is_empty(), "{:?}", listing(dir.path()));
+    // SIGKILL cannot be handled: the temporary file stays ...
+    let mut child = start("20000");
+    wait_staged();
+    kill(&child, "-KILL");
+    let _ = child.wait();
+    assert_eq!(temp_files(dir.path()).len(), 1);
+    // ... until the next run writing the same output.
+    let mut c = Command::new(BIN);
+    c.current_dir(dir.path()).args(args);
+    let r = run_cmd(c);
+    assert_eq!(r.code, Some(0), "{}", r.stderr);
+    assert_eq!(listing(dir.path()), vec!["w.csv"]);
+}
+
+// --------------------------------------------------------------- Γ_l range
+
+#[test]
+fn gamma_l_beyond_1e6_is_bad_input_on_every_subcommand() {
+    let cases: &[(&[&str], &str)] = &[
+        (&["sweep", "--gamma-l", "1e7"], "--gamma-l"),
+        (&["sweep", "--gamma-l", "0:2e6:1e5"], "--gamma-l"),
+        (&["convergence", "--gamma-l", "1e7"], "--gamma-l"),
+        (&["frequencies", "--gamma-l", "1e7"], "--gamma-l"),
+        (&["response", "--gamma-l", "1e7"], "--gamma-l"),
+        (&["critical", "--gamma-max", "1e7"], "--gamma-max"),
+        (&["events", "--gamma-max", "1e7"], "--gamma-max"),
+        (&["map", "--gamma-max", "1e7"], "--gamma-max"),
+        (&["map", "--set", "solver.gamma_max=1e7"], "solver.gamma_max"),
+        (&["critical", "--set", "solver.gamma_max=1e7"], "solver.gamma_max"),
+    ];
+    for (args, needle) in cases {
+        let r = run(args);
+        assert_one_error(&r, 2, needle, &format!("{args:?}"));
+        assert!(r.stderr.contains("1e6"), "{args:?}: {}", r.stderr);
+    }
+}
+
+// ------------------------------------------------------------- the parser
+
+#[test]
+fn parser_errors_are_one_line_with_a_help_hint() {
+    let cases: &[(&[&str], &str)] = &[
+        (&["critical", "--gamma-max", "1", "--gamma-max", "2"], "cannot be used multiple times"),
+        (&["frobnicate"], "frobnicate"),
+        (&["critical", "stray"], "stray"),
+        (&[], "no subcommand"),
+        (&["sweep", "--no-such-flag"], "--no-such-flag"),
+    ];
+    for (args, needle) in cases {
+        let r = run(args);
+        assert_one_error(&r, 2, needle, &format!("{args:?}"));
+        assert!(r.stderr.contains("--help"), "{args:?}: {}", r.stderr);
+    }
+    // The hint names the subcommand.
+    let r = run(&["critical", "stray"]);
+    assert!(r.stderr.contains("pipedyn critical --help"), "{}", r.stderr);
+}
+
+#[test]
+fn negative_numbers_parse_and_are_then_range_checked() {
+    for (args, needle) in [
+        (vec!["sweep", "--gamma-l", "-1:1:0.1"], "[0, 1e6]"),
+        (vec!["frequencies", "--gamma-l", "-1"], "[0, 1e6]"),
+        (vec!["critical", "--gamma-max", "-5"], "(0, 1e6]"),
+        (vec!["response", "--at", "-0.5"], "[0, 1]"),
+        (vec!["events", "--step", "-0.1"], "> 0"),
+    ] {
+        let r = run(&args);
+        assert_one_error(&r, 2, needle, &format!("{args:?}"));
+        assert!(r.stderr.contains("invalid value '-"), "{}", r.stderr);
+    }
+    // A negative value that is valid is accepted.
+    let r = run(&["response", "--tau", "0:1:0.5", "--v0", "-1", "--set", "solver.modes=4"]);
+    assert_eq!(r.code, Some(0), "{}", r.stderr);
+    assert!(r.stderr.is_empty());
+}
+
+// ---------------------------------------------------------------- messages
+
+#[test]
+fn huge_tau_at_a_stable_velocity_reports_lost_precision() {
+    let r = run(&["response", "--gamma-l", "1", "--tau", "1e15,1e16"]);
+    assert_one_error(&r, 2, "loses precision", "huge tau");
+    assert!(!r.stderr.contains("unstable"), "{}", r.stderr);
+}
+
+#[test]
+fn echoed_values_are_cut_to_about_80_characters() {
+    let long = format!("boundary.top.model={}", "x".repeat(100_000));
+    let r = run(&["critical", "--set", &long]);
+    assert_one_error(&r, 2, "boundary.top.model", "long model name");
+    assert!(r.stderr.len() < 600, "{} bytes", r.stderr.len());
+    let long = format!("{}:1:0.1", "9".repeat(100_000));
+    let r = run(&["sweep", "--gamma-l", &long]);
+    assert_eq!(r.code, Some(2));
+    assert!(r.stderr.len() < 600, "{} bytes", r.stderr.len());
+}
+
+#[test]
+fn a_gas_denser_than_its_liquid_is_a_warning() {
+    let r = run(&["critical", "--set", "fluid.rho_gas=2000", "--set", "solver.modes=4"]);
+    assert_eq!(r.code, Some(0), "{}", r.stderr);
+    let lines: Vec<&str> = r.stderr.lines().collect();
+    assert_eq!(lines.len(), 1, "{}", r.stderr);
+    assert!(lines[0].starts_with("warning: ") && lines[0].contains("fluid.rho_gas"));
+}
+
+// ------------------------------------------------------------ environment
+
+#[test]
+fn thread_and_stack_limits_do_not_abort() {
+    let dir = tempfile::tempdir().unwrap();
+    // A 64 KiB main-thread stack: the work runs on threads with their own.
+    let r = run_sh("ulimit -s 64", &["critical", "--set", "solver.modes=12"], dir.path());
+    assert_eq!(r.code, Some(0), "{}", r.stderr);
+    assert!(r.stderr.is_empty(), "{}", r.stderr);
+    // An absurd RAYON_NUM_THREADS is bounded, with one notice.
+    let mut c = Command::new(BIN);
+    c.env("RAYON_NUM_THREADS", "100000")
+        .args(["critical", "--set", "solver.modes=4"]);
+    let r = run_cmd(c);
+    assert_eq!(r.code, Some(0), "{}", r.stderr);
+    let lines: Vec<&str> = r.stderr.lines().collect();
+    assert_eq!(lines.len(), 1, "{}", r.stderr);
+    assert!(lines[0].contains("RAYON_NUM_THREADS"), "{}", lines[0]);
+    assert!(listing(dir.path()).is_empty());
+}
+
+// -------------------------------------------------------------------- soak
+
+/// A small deterministic generator for the kill moments (xorshift64*).
+struct Rng(u64);
+
+impl Rng {
+    fn next(&mut self) -> u64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        self.0.wrapping_mul(0x2545_f491_4f6c_dd1d)
+    }
+}
+
+#[test]
+fn soak_concurrent_writers_with_kills_leave_old_or_complete_output() {
+    let dir = tempfile::tempdir().unwrap();
+    let args = [
+        "response", "--tau", "0:50:0.01", "--set", "solver.modes=4", "--out", "w.csv",
+    ];
+    // The complete new output, from a clean run elsewhere.
+    let reference = tempfile::tempdir().unwrap();
+    let mut c = Command::new(BIN);
+    c.current_dir(reference.path()).args(args);
+    assert_eq!(run_cmd(c).code, Some(0));
+    let complete = fs::read(reference.path().join("w.csv")).unwrap();
+    let old = b"old contents\n".to_vec();
+    fs::write(dir.path().join("w.csv"), &old).unwrap();
+
+    let seed = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map_or(1, |d| d.as_nanos() as u64)
+        | 1;
+    let mut rng = Rng(seed);
+    let t0 = Instant::now();
+    let mut children: Vec<(Child, u64, &str)> = (0..20)
+        .map(|i| {
+            let child = Command::new(BIN)
+                .current_dir(dir.path())
+                .args(args)
+                .stdout(Stdio::null())
+                .stderr(Stdio::null())
+                .spawn()
+                .unwrap();
+            // Every other writer is killed after a random delay, by SIGKILL or SIGINT.
+            let delay = rng.next() % 1500;
+            let sig = match (i % 2, rng.next() % 2) {
+                (0, _) => "",
+                (_, 0) => "-KILL",
+                _ => "-INT",
+            };
+            (child, delay, sig)
+        })
+        .collect();
+    for (child, delay, sig) in &mut children {
+        if sig.is_empty() {
+            continue;
+        }
+        let due = Duration::from_millis(*delay);
+        if let Some(left) = due.checked_sub(t0.elapsed()) {
+            sleep(left);
+        }
+        let _ = Command::new("kill")
+            .args([*sig, &child.id().to_string()])
+            .stderr(Stdio::null())
+            .status();
+    }
+    for (child, _, sig) in &mut children {
+        let status = child.wait().unwrap();
+        if sig.is_empty() {
+            assert_eq!(status.code(), Some(0), "seed {seed}");
+        }
+        // A killed writer either finished first (0), handled SIGINT (130),
+        // or died (no code).
+        assert!(
+            matches!(status.code(), None | Some(0) | Some(130)),
+            "seed {seed}: {status:?}"
+        );
+    }
+    let now = fs::read(dir.path().join("w.csv")).unwrap();
+    assert!(now == old || now == complete, "seed {seed}: a torn output");
+    // One more writer sweeps what SIGKILL left behind.
+    let mut c = Command::new(BIN);
+    c.current_dir(dir.path()).args(args);
+    assert_eq!(run_cmd(c).code, Some(0));
+    assert_eq!(listing(dir.path()), vec!["w.csv"], "seed {seed}");
+    assert_eq!(fs::read(dir.path().join("w.csv")).unwrap(), complete);
+    assert!(t0.elapsed() < Duration::from_secs(120), "{:?}", t0.elapsed());
+}
