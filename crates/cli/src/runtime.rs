@@ -154,15 +154,14 @@ mod tests {
     }
 
     #[test]
-    fn the_work_runs_on_a_thread_with_the_stated_stack() {
-        // A frame of 4 MiB would abort on a 64 KiB main-thread stack (and
-        // on Rust's default 2 MiB spawned-thread stack).
-        fn deep() -> u8 {
-            let big = [1u8; 4 << 20];
-            std::hint::black_box(&big);
-            u8::from(big[12345] == 1)
-        }
-        let pool = build_pool(2).unwrap_or_else(|(p, _)| p);
-        assert_eq!(pool.install(deep), 1);
+    fn the_work_runs_on_a_pool_thread_not_the_callers() {
+        // The stack size itself is checked end to end under `ulimit -s 64`
+        // (tests/hostile.rs).
+        let pool = match build_pool(2) {
+            Ok(p) => p,
+            Err((_, why)) => panic!("no pool: {why}"),
+        };
+        let name = pool.install(|| std::thread::current().name().map(str::to_owned));
+        assert!(name.is_some_and(|n| n.starts_with("pipedyn-")));
     }
 }
