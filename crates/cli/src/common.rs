@@ -306,7 +306,10 @@ pub struct Values(pub Vec<f64>);
 pub fn non_negative_values(s: &str) -> Result<Values, String> {
     let values = parse_values(s, MAX_VALUES).map_err(|e| e.to_string())?;
     if values.iter().any(|v| *v < 0.0) {
-        return Err(format!("`{}`: values must be >= 0", elide(s, ECHO_MAX_CHARS)));
+        return Err(format!(
+            "`{}`: values must be >= 0",
+            elide(s, ECHO_MAX_CHARS)
+        ));
     }
     Ok(Values(values))
 }
@@ -541,7 +544,11 @@ mod tests {
     #[test]
     fn gamma_flags_stop_at_the_library_limit() {
         assert_eq!(gamma_l_value("1e6"), Ok(1e6));
-        assert!(gamma_l_value("1.0000001e6").unwrap_err().contains("[0, 1e6]"));
+        assert!(
+            gamma_l_value("1.0000001e6")
+                .unwrap_err()
+                .contains("[0, 1e6]")
+        );
         assert!(gamma_max_value("0").unwrap_err().contains("(0, 1e6]"));
         assert!(gamma_values("0:2e6:1e5").unwrap_err().contains("[0, 1e6]"));
         assert_eq!(gamma_values("0:1:0.5"), Ok(Values(vec![0.0, 0.5, 1.0])));

@@ -152,7 +152,9 @@ fn parse_error_line(e: &clap::Error) -> String {
     };
     match e.kind() {
         // A rejected value names the flag and its range already.
-        ErrorKind::ValueValidation | ErrorKind::InvalidValue => format!("error: {}", bounded(first)),
+        ErrorKind::ValueValidation | ErrorKind::InvalidValue => {
+            format!("error: {}", bounded(first))
+        }
         ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand | ErrorKind::MissingSubcommand => {
             format!("error: no subcommand given; try '{hint}'")
         }

@@ -56,7 +56,10 @@ fn fnv1a(bytes: &[u8]) -> u64 {
 
 /// `.pipedyn-<h>-`: the prefix of every temporary file for `target`.
 fn target_prefix(target: &Path) -> String {
-    let name = target.file_name().map(|n| n.as_encoded_bytes()).unwrap_or(b"");
+    let name = target
+        .file_name()
+        .map(|n| n.as_encoded_bytes())
+        .unwrap_or(b"");
     format!("{PREFIX}{:016x}-", fnv1a(name))
 }
 
@@ -110,13 +113,19 @@ pub fn sweep_stale(target: &Path) {
     }
 }
 
-/// A new, empty temporary file for `target`, in its directory.
+/// A new, empty temporary file for `target`, in its directory. Created
+/// with mode 0666 less the umask, like any new file (tempfile's default,
+/// 0600, would make the outputs private once renamed).
 fn temp_for(target: &Path) -> std::io::Result<NamedTempFile> {
-    tempfile::Builder::new()
-        .prefix(&format!("{}{}-", target_prefix(target), std::process::id()))
-        .suffix(".tmp")
-        .rand_bytes(10)
-        .tempfile_in(parent_dir(target))
+    let mut builder = tempfile::Builder::new();
+    let prefix = format!("{}{}-", target_prefix(target), std::process::id());
+    builder.prefix(&prefix).suffix(".tmp").rand_bytes(10);
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt as _;
+        builder.permissions(fs::Permissions::from_mode(0o666));
+    }
+    builder.tempfile_in(parent_dir(target))
 }
 
 fn io_message(e: &std::io::Error) -> String {

@@ -80,7 +80,9 @@ pub fn stdout_status() -> StdoutStatus {
     match *failed {
         None => StdoutStatus::Ok,
         Some(io::ErrorKind::BrokenPipe) => StdoutStatus::Closed,
-        Some(_) => StdoutStatus::Failed(STDOUT_MESSAGE.lock().map(|m| m.clone()).unwrap_or_default()),
+        Some(_) => {
+            StdoutStatus::Failed(STDOUT_MESSAGE.lock().map(|m| m.clone()).unwrap_or_default())
+        }
     }
 }
 
@@ -159,7 +161,10 @@ mod tests {
     fn messages_are_bounded_and_keep_short_values() {
         let short = "unknown model `hinged` for boundary.top.model";
         assert_eq!(bounded(short), short);
-        let long = format!("unknown model `{}` for boundary.top.model", "x".repeat(10_000));
+        let long = format!(
+            "unknown model `{}` for boundary.top.model",
+            "x".repeat(10_000)
+        );
         let b = bounded(&long);
         assert!(b.chars().count() < 140, "{b}");
         assert!(b.ends_with("…` for boundary.top.model"), "{b}");

@@ -78,7 +78,14 @@ fn a_pipe_closed_early_ends_quietly() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("sweep.csv");
     let mut child = Command::new(BIN)
-        .args(["sweep", "--quiet", "--gamma-l", "0:15:0.01", "--no-events", "--out"])
+        .args([
+            "sweep",
+            "--quiet",
+            "--gamma-l",
+            "0:15:0.01",
+            "--no-events",
+            "--out",
+        ])
         .arg(&out)
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
@@ -92,7 +99,11 @@ fn a_pipe_closed_early_ends_quietly() {
     let out_err = child.wait_with_output().unwrap();
     assert!(first.starts_with("case: "), "{first}");
     assert_eq!(out_err.status.code(), Some(0), "{out_err:?}");
-    assert!(out_err.stderr.is_empty(), "{}", String::from_utf8_lossy(&out_err.stderr));
+    assert!(
+        out_err.stderr.is_empty(),
+        "{}",
+        String::from_utf8_lossy(&out_err.stderr)
+    );
     // The file was complete before stdout was written.
     assert_eq!(fs::read_to_string(&out).unwrap().lines().count(), 1502);
     assert_eq!(listing(dir.path()), vec!["sweep.csv"]);
@@ -100,13 +111,19 @@ fn a_pipe_closed_early_ends_quietly() {
 
 #[test]
 fn a_full_disk_on_stdout_is_one_line_and_exit_3() {
-    let full = fs::OpenOptions::new().write(true).open("/dev/full").unwrap();
+    let full = fs::OpenOptions::new()
+        .write(true)
+        .open("/dev/full")
+        .unwrap();
     let mut c = Command::new(BIN);
     c.args(["critical", "--set", "solver.modes=4"]).stdout(full);
     let r = run_cmd(c);
     assert_one_error(&r, 3, "cannot write to standard output", "/dev/full");
     // --json too.
-    let full = fs::OpenOptions::new().write(true).open("/dev/full").unwrap();
+    let full = fs::OpenOptions::new()
+        .write(true)
+        .open("/dev/full")
+        .unwrap();
     let mut c = Command::new(BIN);
     c.args(["modes", "--json"]).stdout(full);
     assert_one_error(&run_cmd(c), 3, "No space left", "/dev/full --json");
@@ -121,7 +138,13 @@ fn oversized_and_irregular_case_files_are_bad_input() {
     // Sparse: 17 MiB of zeros costs no disk.
     fs::File::create(&big).unwrap().set_len(17 << 20).unwrap();
     let fifo = dir.path().join("fifo.toml");
-    assert!(Command::new("mkfifo").arg(&fifo).status().unwrap().success());
+    assert!(
+        Command::new("mkfifo")
+            .arg(&fifo)
+            .status()
+            .unwrap()
+            .success()
+    );
     let sub = dir.path().join("sub");
     fs::create_dir(&sub).unwrap();
     for (path, needle) in [
@@ -186,7 +209,13 @@ fn names_up_to_255_bytes_work_and_longer_ones_are_bad_input() {
     assert_eq!(fs::read_to_string(&ok).unwrap().lines().count(), 4);
     fs::remove_file(&ok).unwrap();
     let long = dir.path().join(format!("{}.csv", "n".repeat(252)));
-    let r = run(&["response", "--tau", "0:1:0.5", "--out", long.to_str().unwrap()]);
+    let r = run(&[
+        "response",
+        "--tau",
+        "0:1:0.5",
+        "--out",
+        long.to_str().unwrap(),
+    ]);
     assert_one_error(&r, 2, "256 bytes long", "256-byte name");
     assert!(listing(dir.path()).is_empty(), "{:?}", listing(dir.path()));
 }
@@ -220,11 +249,22 @@ fn an_existing_output_survives_a_failed_run() {
     fs::write(dir.path().join("a.csv"), "old\n").unwrap();
     let r = run_sh(
         "trap '' XFSZ; ulimit -f 8",
-        &["sweep", "--gamma-l", "0:1:0.5", "--out", "a.csv", "--plot", "b.svg"],
+        &[
+            "sweep",
+            "--gamma-l",
+            "0:1:0.5",
+            "--out",
+            "a.csv",
+            "--plot",
+            "b.svg",
+        ],
         dir.path(),
     );
     assert_eq!(r.code, Some(3), "{}", r.stderr);
-    assert_eq!(fs::read_to_string(dir.path().join("a.csv")).unwrap(), "old\n");
+    assert_eq!(
+        fs::read_to_string(dir.path().join("a.csv")).unwrap(),
+        "old\n"
+    );
     assert_eq!(listing(dir.path()), vec!["a.csv"]);
 }
 
@@ -254,7 +294,14 @@ fn sigint_mid_write_removes_every_temporary_file_and_exits_130() {
         .current_dir(dir.path())
         .env("PIPEDYN_TEST_COMMIT_DELAY_MS", "20000")
         .args([
-            "sweep", "--gamma-l", "0:1:0.5", "--no-events", "--out", "a.csv", "--plot", "b.svg",
+            "sweep",
+            "--gamma-l",
+            "0:1:0.5",
+            "--no-events",
+            "--out",
+            "a.csv",
+            "--plot",
+            "b.svg",
         ])
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
@@ -274,13 +321,24 @@ fn sigint_mid_write_removes_every_temporary_file_and_exits_130() {
     assert!(stderr.contains("interrupted"), "{stderr}");
     assert!(out.stdout.is_empty());
     assert_eq!(listing(dir.path()), vec!["a.csv"]);
-    assert_eq!(fs::read_to_string(dir.path().join("a.csv")).unwrap(), "old\n");
+    assert_eq!(
+        fs::read_to_string(dir.path().join("a.csv")).unwrap(),
+        "old\n"
+    );
 }
 
 #[test]
 fn sigterm_is_handled_like_sigint_and_sigkill_leftovers_are_swept() {
     let dir = tempfile::tempdir().unwrap();
-    let args = ["response", "--tau", "0:1:0.5", "--set", "solver.modes=4", "--out", "w.csv"];
+    let args = [
+        "response",
+        "--tau",
+        "0:1:0.5",
+        "--set",
+        "solver.modes=4",
+        "--out",
+        "w.csv",
+    ];
     let start = |delay: &str| {
         Command::new(BIN)
             .current_dir(dir.path())
@@ -330,8 +388,14 @@ fn gamma_l_beyond_1e6_is_bad_input_on_every_subcommand() {
         (&["critical", "--gamma-max", "1e7"], "--gamma-max"),
         (&["events", "--gamma-max", "1e7"], "--gamma-max"),
         (&["map", "--gamma-max", "1e7"], "--gamma-max"),
-        (&["map", "--set", "solver.gamma_max=1e7"], "solver.gamma_max"),
-        (&["critical", "--set", "solver.gamma_max=1e7"], "solver.gamma_max"),
+        (
+            &["map", "--set", "solver.gamma_max=1e7"],
+            "solver.gamma_max",
+        ),
+        (
+            &["critical", "--set", "solver.gamma_max=1e7"],
+            "solver.gamma_max",
+        ),
     ];
     for (args, needle) in cases {
         let r = run(args);
@@ -345,7 +409,10 @@ fn gamma_l_beyond_1e6_is_bad_input_on_every_subcommand() {
 #[test]
 fn parser_errors_are_one_line_with_a_help_hint() {
     let cases: &[(&[&str], &str)] = &[
-        (&["critical", "--gamma-max", "1", "--gamma-max", "2"], "cannot be used multiple times"),
+        (
+            &["critical", "--gamma-max", "1", "--gamma-max", "2"],
+            "cannot be used multiple times",
+        ),
         (&["frobnicate"], "frobnicate"),
         (&["critical", "stray"], "stray"),
         (&[], "no subcommand"),
@@ -375,7 +442,15 @@ fn negative_numbers_parse_and_are_then_range_checked() {
         assert!(r.stderr.contains("invalid value '-"), "{}", r.stderr);
     }
     // A negative value that is valid is accepted.
-    let r = run(&["response", "--tau", "0:1:0.5", "--v0", "-1", "--set", "solver.modes=4"]);
+    let r = run(&[
+        "response",
+        "--tau",
+        "0:1:0.5",
+        "--v0",
+        "-1",
+        "--set",
+        "solver.modes=4",
+    ]);
     assert_eq!(r.code, Some(0), "{}", r.stderr);
     assert!(r.stderr.is_empty());
 }
@@ -403,7 +478,13 @@ fn echoed_values_are_cut_to_about_80_characters() {
 
 #[test]
 fn a_gas_denser_than_its_liquid_is_a_warning() {
-    let r = run(&["critical", "--set", "fluid.rho_gas=2000", "--set", "solver.modes=4"]);
+    let r = run(&[
+        "critical",
+        "--set",
+        "fluid.rho_gas=2000",
+        "--set",
+        "solver.modes=4",
+    ]);
     assert_eq!(r.code, Some(0), "{}", r.stderr);
     let lines: Vec<&str> = r.stderr.lines().collect();
     assert_eq!(lines.len(), 1, "{}", r.stderr);
@@ -416,7 +497,11 @@ fn a_gas_denser_than_its_liquid_is_a_warning() {
 fn thread_and_stack_limits_do_not_abort() {
     let dir = tempfile::tempdir().unwrap();
     // A 64 KiB main-thread stack: the work runs on threads with their own.
-    let r = run_sh("ulimit -s 64", &["critical", "--set", "solver.modes=12"], dir.path());
+    let r = run_sh(
+        "ulimit -s 64",
+        &["critical", "--set", "solver.modes=12"],
+        dir.path(),
+    );
     assert_eq!(r.code, Some(0), "{}", r.stderr);
     assert!(r.stderr.is_empty(), "{}", r.stderr);
     // An absurd RAYON_NUM_THREADS is bounded, with one notice.
@@ -449,7 +534,13 @@ impl Rng {
 fn soak_concurrent_writers_with_kills_leave_old_or_complete_output() {
     let dir = tempfile::tempdir().unwrap();
     let args = [
-        "response", "--tau", "0:50:0.01", "--set", "solver.modes=4", "--out", "w.csv",
+        "response",
+        "--tau",
+        "0:50:0.01",
+        "--set",
+        "solver.modes=4",
+        "--out",
+        "w.csv",
     ];
     // The complete new output, from a clean run elsewhere.
     let reference = tempfile::tempdir().unwrap();
@@ -518,5 +609,47 @@ fn soak_concurrent_writers_with_kills_leave_old_or_complete_output() {
     assert_eq!(run_cmd(c).code, Some(0));
     assert_eq!(listing(dir.path()), vec!["w.csv"], "seed {seed}");
     assert_eq!(fs::read(dir.path().join("w.csv")).unwrap(), complete);
-    assert!(t0.elapsed() < Duration::from_secs(120), "{:?}", t0.elapsed());
+    assert!(
+        t0.elapsed() < Duration::from_secs(120),
+        "{:?}",
+        t0.elapsed()
+    );
+}
+
+#[test]
+fn reproduce_on_a_full_disk_leaves_no_file_and_no_directory() {
+    // Issue 13: `reproduce --out` on a full disk left 5 of 34 files.
+    let dir = tempfile::tempdir().unwrap();
+    let r = run_sh(
+        "trap '' XFSZ; ulimit -f 2",
+        &["reproduce", "--table", "1", "--no-figures", "--out", "d"],
+        dir.path(),
+    );
+    assert_one_error(&r, 3, "cannot write `d/", "reproduce, ulimit -f");
+    assert!(listing(dir.path()).is_empty(), "{:?}", listing(dir.path()));
+}
+
+#[test]
+fn outputs_get_the_usual_permissions() {
+    use std::os::unix::fs::PermissionsExt as _;
+    let dir = tempfile::tempdir().unwrap();
+    let r = run_sh(
+        "umask 022",
+        &[
+            "response",
+            "--tau",
+            "0:1:0.5",
+            "--set",
+            "solver.modes=4",
+            "--out",
+            "w.csv",
+        ],
+        dir.path(),
+    );
+    assert_eq!(r.code, Some(0), "{}", r.stderr);
+    let mode = fs::metadata(dir.path().join("w.csv"))
+        .unwrap()
+        .permissions()
+        .mode();
+    assert_eq!(mode & 0o777, 0o644);
 }

@@ -196,7 +196,11 @@ fn read_case_text(path: &Path) -> Result<String, CaseError> {
             "not a regular file (a directory, device or pipe cannot be a case file)".into(),
         ));
     }
-    let too_big = || io(format!("larger than the limit of {MAX_CASE_FILE_BYTES} bytes (16 MiB)"));
+    let too_big = || {
+        io(format!(
+            "larger than the limit of {MAX_CASE_FILE_BYTES} bytes (16 MiB)"
+        ))
+    };
     if meta.len() > MAX_CASE_FILE_BYTES {
         return Err(too_big());
     }

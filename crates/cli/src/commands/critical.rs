@@ -5,8 +5,8 @@ use pipedyn::stability::critical_gamma;
 use serde_json::json;
 
 use crate::common::{
-    CaseArgs, CliError, EXIT_OK, Table, Units, case_header, case_json, fmt_opt,
-    gamma_max_value, print_json,
+    CaseArgs, CliError, EXIT_OK, Table, Units, case_header, case_json, fmt_opt, gamma_max_value,
+    print_json,
 };
 
 /// The long help of the subcommand.

@@ -8,8 +8,8 @@ use serde_json::{Value, json};
 use crate::progress::{announce, estimate, timed};
 
 use crate::common::{
-    CaseArgs, CliError, EXIT_OK, Table, Units, case_header, case_json, fmt, fmt_opt, order_count,
-    gamma_max_value, num, positive, print_json,
+    CaseArgs, CliError, EXIT_OK, Table, Units, case_header, case_json, fmt, fmt_opt,
+    gamma_max_value, num, order_count, positive, print_json,
 };
 
 /// The long help of the subcommand.

@@ -8,8 +8,8 @@ use pipedyn::stability::{
 use serde_json::{Value, json};
 
 use crate::common::{
-    CaseArgs, CliError, EXIT_OK, Table, Units, case_header, case_json, fmt, fmt_opt,
-    gamma_l_value, print_json,
+    CaseArgs, CliError, EXIT_OK, Table, Units, case_header, case_json, fmt, fmt_opt, gamma_l_value,
+    print_json,
 };
 
 /// The long help of the subcommand.

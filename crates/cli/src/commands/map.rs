@@ -14,8 +14,8 @@ use crate::common::{
     warn,
 };
 use crate::outputs::Outputs;
-use crate::progress::{announce, estimate, progress, threads, timed};
 use crate::plot::{Cell, HeatMap, heat_map};
+use crate::progress::{announce, estimate, progress, threads, timed};
 
 /// The long help of the subcommand.
 pub const LONG_ABOUT: &str = "The first divergence velocity Γ_l,cr (–) over a grid of two case parameters,\n\
@@ -171,8 +171,7 @@ pub fn compute(
     if count <= MAX_MAP_POINTS {
         // One search, timed on the base case, gives the estimate.
         if let Ok(model) = case.model() {
-            let (_, per_point) =
-                timed(|| pipedyn::stability::critical_gamma(&model, gamma_max));
+            let (_, per_point) = timed(|| pipedyn::stability::critical_gamma(&model, gamma_max));
             let threads = threads();
             announce(
                 estimate(count as f64, per_point, threads),

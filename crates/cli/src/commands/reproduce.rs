@@ -18,8 +18,8 @@ use crate::common::{
     to_json,
 };
 use crate::outputs::Outputs;
-use crate::progress::{Progress, progress};
 use crate::plot::{Panel, Series, Style, figure, order_color};
+use crate::progress::{Progress, progress};
 
 /// The long help of the subcommand.
 pub const LONG_ABOUT: &str =
@@ -235,11 +235,7 @@ fn figure3(dir: &Path, bar: &Progress, outs: &mut Outputs) -> Result<Vec<PathBuf
 }
 
 /// Γ_l,cr over r1 × r2 at ε_g = 0.5.
-fn critical_map(
-    dir: &Path,
-    bar: &Progress,
-    outs: &mut Outputs,
-) -> Result<Vec<PathBuf>, CliError> {
+fn critical_map(dir: &Path, bar: &Progress, outs: &mut Outputs) -> Result<Vec<PathBuf>, CliError> {
     let case = paper_case(0.5, 0.5, 0.5)?;
     let axis = |key: &str| Axis::new(key, linspace(0.0, 1.0, 21));
     let m = map::compute(

@@ -100,12 +100,17 @@ pub fn check_precision(case: &Case, gamma_l: f64, taus: &[f64]) -> Result<(), Cl
             "--tau up to {} loses precision: the fastest eigenvalue (|ω| = {}) turns by {} rad, \
              more than double precision resolves (τ must be <= {} here for a phase error below {MAX_PHASE_ERROR} rad)",
             num(tau_max),
-            num(fastest),
-            num(fastest * tau_max),
-            num(limit)
+            short(fastest),
+            short(fastest * tau_max),
+            short(limit)
         )));
     }
     Ok(())
+}
+
+/// Four significant digits: `1006`, `1.006e19`.
+fn short(v: f64) -> String {
+    num(format!("{v:.3e}").parse().unwrap_or(v))
 }
 
 /// True when every eigenvalue at Γ_l is stable (no growth beyond rounding).
@@ -165,11 +170,13 @@ pub fn run(args: &ResponseArgs) -> Result<u8, CliError> {
     let response = free_response(case, args.gamma_l, args.v0).map_err(response_error)?;
     let w = response.trace(args.at, taus).map_err(|e| match e {
         // Overflow at a stable Γ_l is lost precision, not growth.
-        ResponseError::Overflow { tau } if is_stable(case, args.gamma_l) => CliError::Compute(format!(
-            "--tau {} loses all precision: at a stable Γ_l the response cannot overflow, \
+        ResponseError::Overflow { tau } if is_stable(case, args.gamma_l) => {
+            CliError::Compute(format!(
+                "--tau {} loses all precision: at a stable Γ_l the response cannot overflow, \
              but rounding in exp(iωτ) at τ this large does; use smaller τ",
-            num(tau)
-        )),
+                num(tau)
+            ))
+        }
         e => response_error(e),
     })?;
     let t_s: Vec<Option<f64>> = taus.iter().map(|t| units.seconds(*t)).collect();

@@ -19,8 +19,8 @@ use crate::common::{
     order_count, print_json, warn,
 };
 use crate::outputs::Outputs;
-use crate::progress::{Progress, announce, estimate, progress, threads, timed};
 use crate::plot::{Panel, Secondary, Series, Style, VLine, figure, order_color};
+use crate::progress::{Progress, announce, estimate, progress, threads, timed};
 
 /// The long help of the subcommand.
 pub const LONG_ABOUT: &str = "Re ω and Im ω (–) of the lowest orders (model.md §8) at each Γ_l of a range,\n\
