@@ -559,15 +559,19 @@ fn soak_concurrent_writers_with_kills_leave_old_or_complete_output() {
     let t0 = Instant::now();
     let mut children: Vec<(Child, u64, &str)> = (0..20)
         .map(|i| {
+            // A random pause with every file staged widens the window in
+            // which a kill finds temporary files.
+            let pause = (rng.next() % 80).to_string();
             let child = Command::new(BIN)
                 .current_dir(dir.path())
+                .env("PIPEDYN_TEST_COMMIT_DELAY_MS", pause)
                 .args(args)
                 .stdout(Stdio::null())
                 .stderr(Stdio::null())
                 .spawn()
                 .unwrap();
             // Every other writer is killed after a random delay, by SIGKILL or SIGINT.
-            let delay = rng.next() % 1500;
+            let delay = rng.next() % 400;
             let sig = match (i % 2, rng.next() % 2) {
                 (0, _) => "",
                 (_, 0) => "-KILL",
@@ -589,8 +593,10 @@ fn soak_concurrent_writers_with_kills_leave_old_or_complete_output() {
             .stderr(Stdio::null())
             .status();
     }
+    let mut statuses = Vec::new();
     for (child, _, sig) in &mut children {
         let status = child.wait().unwrap();
+        statuses.push(status);
         if sig.is_empty() {
             assert_eq!(status.code(), Some(0), "seed {seed}");
         }
@@ -603,6 +609,11 @@ fn soak_concurrent_writers_with_kills_leave_old_or_complete_output() {
     }
     let now = fs::read(dir.path().join("w.csv")).unwrap();
     assert!(now == old || now == complete, "seed {seed}: a torn output");
+    let codes: Vec<Option<i32>> = statuses.iter().map(|s| s.code()).collect();
+    eprintln!(
+        "soak: seed {seed}, exit codes {codes:?}, {} temporary files left by SIGKILL",
+        temp_files(dir.path()).len()
+    );
     // One more writer sweeps what SIGKILL left behind.
     let mut c = Command::new(BIN);
     c.current_dir(dir.path()).args(args);
@@ -652,4 +663,66 @@ fn outputs_get_the_usual_permissions() {
         .permissions()
         .mode();
     assert_eq!(mode & 0o777, 0o644);
+}
+
+#[test]
+fn long_runs_are_announced_and_quiet_silences_it() {
+    // ~75000 points at N_W = 40: far beyond the 20 s threshold anywhere.
+    let args = [
+        "sweep",
+        "--gamma-l",
+        "0:15:0.0002",
+        "--no-events",
+        "--set",
+        "solver.modes=40",
+    ];
+    let mut child = Command::new(BIN)
+        .args(args)
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut stderr = BufReader::new(child.stderr.take().unwrap());
+    let mut first = String::new();
+    stderr.read_line(&mut first).unwrap();
+    assert!(
+        first.starts_with("note: this run will take about"),
+        "{first}"
+    );
+    assert!(
+        first.contains("points") && first.contains("--quiet"),
+        "{first}"
+    );
+    // Off a terminal, a progress line follows after 5 s.
+    let t0 = Instant::now();
+    let mut second = String::new();
+    stderr.read_line(&mut second).unwrap();
+    assert!(second.starts_with("sweep points: "), "{second}");
+    assert!(
+        second.contains("/75001 (") && second.contains("elapsed"),
+        "{second}"
+    );
+    assert!(t0.elapsed() >= Duration::from_secs(3), "{:?}", t0.elapsed());
+    // SIGINT during the computation: exit 130, nothing written.
+    kill(&child, "-INT");
+    let mut rest = String::new();
+    std::io::Read::read_to_string(&mut stderr, &mut rest).unwrap();
+    assert_eq!(child.wait().unwrap().code(), Some(130));
+    assert_eq!(rest.lines().count(), 1, "{rest}");
+    // --quiet: no note (and no progress lines).
+    let mut quiet: Vec<&str> = args.to_vec();
+    quiet.push("--quiet");
+    let child = Command::new(BIN)
+        .args(&quiet)
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    sleep(Duration::from_millis(1500));
+    kill(&child, "-INT");
+    let out = child.wait_with_output().unwrap();
+    let text = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(130), "{text}");
+    assert_eq!(text.lines().count(), 1, "{text}");
+    assert!(text.starts_with("interrupted"), "{text}");
 }
