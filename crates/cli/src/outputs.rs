@@ -256,12 +256,26 @@ fn register(path: &Path) {
         .push(path.to_path_buf());
 }
 
-/// Removes every temporary file of this process and keeps the registry
+/// An output directory this run created (`reproduce --out`), removed again
+/// if the run is interrupted before anything was renamed into it.
+static CREATED_DIR: Mutex<Option<PathBuf>> = Mutex::new(None);
+
+/// Records that this run created `dir` (see [`remove_all_staged`]).
+pub fn created_dir(dir: Option<&Path>) {
+    *CREATED_DIR.lock().unwrap_or_else(|p| p.into_inner()) = dir.map(Path::to_path_buf);
+}
+
+/// Removes every temporary file of this process (and an output directory
+/// it created, if that is empty now) and keeps the registry
 /// locked (the caller exits right after), so that no commit starts.
 pub fn remove_all_staged() -> std::sync::MutexGuard<'static, Vec<PathBuf>> {
     let mut live = STAGED.lock().unwrap_or_else(|p| p.into_inner());
     for p in live.drain(..) {
         let _ = fs::remove_file(p);
+    }
+    if let Some(dir) = CREATED_DIR.lock().unwrap_or_else(|p| p.into_inner()).take() {
+        // Fails, as it should, if the directory is not empty.
+        let _ = fs::remove_dir(dir);
     }
     live
 }

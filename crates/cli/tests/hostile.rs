@@ -726,3 +726,26 @@ fn long_runs_are_announced_and_quiet_silences_it() {
     assert_eq!(text.lines().count(), 1, "{text}");
     assert!(text.starts_with("interrupted"), "{text}");
 }
+
+#[test]
+fn sigint_during_reproduce_removes_the_directory_it_made() {
+    let dir = tempfile::tempdir().unwrap();
+    let child = Command::new(BIN)
+        .current_dir(dir.path())
+        .env("PIPEDYN_TEST_COMMIT_DELAY_MS", "20000")
+        .args(["reproduce", "--table", "1", "--no-figures", "--out", "d"])
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let t0 = Instant::now();
+    while !dir.path().join("d").is_dir() || temp_files(&dir.path().join("d")).len() < 5 {
+        assert!(t0.elapsed() < Duration::from_secs(120), "never staged");
+        sleep(Duration::from_millis(20));
+    }
+    kill(&child, "-INT");
+    let out = child.wait_with_output().unwrap();
+    assert_eq!(out.status.code(), Some(130));
+    assert_eq!(String::from_utf8_lossy(&out.stderr).lines().count(), 1);
+    assert!(listing(dir.path()).is_empty(), "{:?}", listing(dir.path()));
+}

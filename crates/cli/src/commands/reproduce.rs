@@ -377,7 +377,9 @@ pub fn run(args: &ReproduceArgs) -> Result<u8, CliError> {
     let mut files = Vec::new();
     if let Some(dir) = &args.out {
         let created = prepare_out_dir("--out", dir)?;
+        crate::outputs::created_dir(created.then_some(dir.as_path()));
         let written = write_all(&repro, &ids, dir, args);
+        crate::outputs::created_dir(None);
         match written {
             Ok(list) => files = list,
             Err(e) => {
