@@ -128,8 +128,12 @@ fn temp_for(target: &Path) -> std::io::Result<NamedTempFile> {
     builder.tempfile_in(parent_dir(target))
 }
 
+/// The system's reason, without the temporary file's name that tempfile
+/// appends (`… at path "/dir/.pipedyn-…"`): the user named the target.
 fn io_message(e: &std::io::Error) -> String {
-    one_line(&e.to_string())
+    let text = e.to_string();
+    let reason = text.split(" at path \"").next().unwrap_or(&text);
+    one_line(reason)
 }
 
 /// Checks before any work that `target` can be written: its name fits the

@@ -179,6 +179,8 @@ fn unwritable_and_irregular_output_paths_are_bad_input_before_any_work() {
         "/proc/bad.svg",
     ]);
     assert_one_error(&r, 2, "--plot `/proc/bad.svg`", "/proc");
+    // The message names the target, not the temporary file.
+    assert!(!r.stderr.contains(".pipedyn-"), "{}", r.stderr);
     // Checked before the 15001-point sweep.
     assert!(t0.elapsed() < Duration::from_secs(20), "{:?}", t0.elapsed());
     assert!(listing(dir.path()).is_empty(), "{:?}", listing(dir.path()));

@@ -222,7 +222,8 @@ impl Case {
         Self::from_toml_str_with_overrides(src, &[])
     }
 
-    /// Reads and parses a case file. A missing or unreadable file is
+    /// Reads and parses a case file. A missing or unreadable file, one that
+    /// is not a regular file, or one larger than [`MAX_CASE_FILE_BYTES`] is
     /// [`CaseError::Io`] naming the path; TOML syntax errors name it too.
     pub fn from_file(path: &Path) -> Result<Case, CaseError> {
         Self::from_file_with_overrides(path, &[])
