@@ -104,16 +104,16 @@ pub fn run(args: &PluginsArgs) -> Result<u8, CliError> {
         }));
         return Ok(EXIT_OK);
     }
-    println!(
+    outln!(
         "Boundary models ({}), chosen by `model` in [boundary.top] and [boundary.bottom];",
         boundary.len()
     );
-    println!("parameters are the other keys of that table:\n");
-    print!("{}", entries_table(&boundary));
-    println!(
+    outln!("parameters are the other keys of that table:\n");
+    out!("{}", entries_table(&boundary));
+    outln!(
         "\nSlip models ({}), chosen by fluid.slip; parameters go in [fluid.slip_params]:\n",
         slip.len()
     );
-    print!("{}", entries_table(&slip));
+    out!("{}", entries_table(&slip));
     Ok(EXIT_OK)
 }
