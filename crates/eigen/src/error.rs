@@ -39,6 +39,42 @@ pub enum EigenError {
         /// Wavenumber at which it happened.
         mu: f64,
     },
+    /// The roots of the characteristic equation below `MU_SCAN_START` cannot
+    /// be represented as real beam modes.
+    #[error("end conditions top = {top}, bottom = {bottom}: {reason}")]
+    SmallRoots {
+        /// Description of the top end.
+        top: String,
+        /// Description of the bottom end.
+        bottom: String,
+        /// What is wrong.
+        reason: String,
+    },
+    /// Two computed beam modes are not orthogonal in L²(0, 1): the end
+    /// relations are not self-adjoint, and the GITT projection (which
+    /// assumes ∫ X̃_i X̃_j = δ_ij) would be wrong.
+    #[error(
+        "beam modes {i} and {j} (mu = {mu_i}, {mu_j}) are not orthogonal: |integral X_i X_j| = {} > {tolerance:e}; the end conditions top = {top}, bottom = {bottom} are not self-adjoint, and the GITT needs an orthonormal basis",
+        crate::numeric::display_number(*inner)
+    )]
+    NotOrthonormal {
+        /// First mode (0-based).
+        i: usize,
+        /// Second mode (0-based).
+        j: usize,
+        /// μ of mode i.
+        mu_i: f64,
+        /// μ of mode j.
+        mu_j: f64,
+        /// ∫₀¹ X̃_i X̃_j dx.
+        inner: f64,
+        /// The tolerance it exceeded.
+        tolerance: f64,
+        /// Description of the top end.
+        top: String,
+        /// Description of the bottom end.
+        bottom: String,
+    },
     /// The root scan did not find the requested number of eigenvalues.
     #[error("found only {found} of {requested} eigenvalues below mu = {mu_max}")]
     RootsNotFound {

@@ -52,13 +52,21 @@ mod boundary;
 mod error;
 mod modes;
 pub mod numeric;
+mod small;
 
+pub use boundary::classic::{Clamped, RotationalSpring, SimplySupported};
+pub use boundary::elastic::{Elastic, Free, Guided};
+pub use boundary::linear::Linear;
 pub use boundary::{
-    BoundaryCondition, BoundaryModelEntry, BuildContext, BuildFn, Clamped, RotationalSpring,
-    SimplySupported, boundary_model, boundary_models, parse_params,
+    BoundaryCondition, BoundaryModelEntry, BuildContext, BuildFn, boundary_model, boundary_models,
+    parse_params,
 };
 pub use error::EigenError;
-pub use modes::{MAX_MODES, MU_SCAN_START, ModeSet, characteristic_determinant, solve};
+pub use modes::{
+    MAX_MODES, MU_SCAN_START, ModeBasis, ModeSet, ORTHONORMALITY_TOL, characteristic_determinant,
+    solve,
+};
+pub use small::RIGID_TOL;
 
 // Re-exported so plugin crates register with the same `inventory` version.
 pub use inventory;

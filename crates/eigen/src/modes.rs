@@ -4,32 +4,61 @@
 use crate::boundary::BoundaryCondition;
 use crate::error::EigenError;
 use crate::numeric::{CompositeRule, brent};
+use crate::small::{KrylovMode, krylov_derivatives, small_modes};
 use std::f64::consts::PI;
 
 /// Largest truncation order [`solve`] accepts. The exponential basis stays
 /// accurate far beyond it; the bound keeps quadrature and memory modest.
 pub const MAX_MODES: usize = 200;
 
-/// Smallest wavenumber the root scan considers. μ = 0 is a trivial root of
-/// the characteristic determinant (the basis degenerates), so rigid-body
-/// modes are not represented.
+/// Where the exponential-basis root scan starts. μ = 0 is a trivial root of
+/// its determinant (the basis degenerates), so roots below this, including
+/// rigid-body modes at μ = 0, are found in the Krylov basis instead (see
+/// [`ModeBasis`] and docs/model.md §3 Boundary conditions).
 pub const MU_SCAN_START: f64 = 0.25;
+
+/// Largest |∫₀¹ X̃_i X̃_j dx| (i ≠ j) that [`solve`] accepts. The integrals
+/// are evaluated exactly from the end values (see [`solve`]), so
+/// self-adjoint ends give rounding-level values (≲ 1e-12).
+pub const ORTHONORMALITY_TOL: f64 = 1e-8;
 
 /// Scan step: an eighth of π, far below the ≈ π spacing of beam eigenvalues.
 const SCAN_STEP: f64 = PI / 8.0;
 
 /// Normalized eigenfunctions X̃_1..X̃_N of X'''' = μ⁴X on (0, 1).
 ///
-/// Each mode is X(x) = a0 sin(μx) + a1 cos(μx) + a2 e^(−μx) + a3 e^(−μ(1−x))
-/// (model.md §5), whose entries stay O(1) for any μ. Normalization:
-/// ∫₀¹ X̃_i² dx = 1. Sign: the larger in magnitude of a0, a1 is positive
-/// (for SS, X̃_i = +√2 sin(iπx)).
+/// A mode with μ ≥ [`MU_SCAN_START`] is
+/// X(x) = a0 sin(μx) + a1 cos(μx) + a2 e^(−μx) + a3 e^(−μ(1−x))
+/// (docs/model.md §5), whose entries stay O(1) for any μ; its sign makes the
+/// larger in magnitude of a0, a1 positive (for SS, X̃_i = +√2 sin(iπx)).
+/// A mode with μ < [`MU_SCAN_START`] (rigid-body modes at μ = 0 first, then
+/// low roots of soft springs) is X = Σ a_j F_j(μ⁴, x) in the Krylov basis
+/// F_j = Σ_k μ^(4k) x^(4k+j)/(4k+j)! (1, x, x²/2, x³/6 at μ = 0; see
+/// [`ModeBasis`]). Rigid-body modes are ordered by polynomial degree and
+/// have a positive leading coefficient; other Krylov modes have their
+/// largest coefficient positive. Normalization: ∫₀¹ X̃_i² dx = 1.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ModeSet {
     mu: Vec<f64>,
-    coeffs: Vec<[f64; 4]>,
+    shapes: Vec<Shape>,
     top: String,
     bottom: String,
+}
+
+/// Which basis a mode's [`ModeSet::coefficients`] refer to.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ModeBasis {
+    /// (sin μx, cos μx, e^(−μx), e^(−μ(1−x))), for μ ≥ [`MU_SCAN_START`].
+    Exponential,
+    /// Krylov functions F_0..F_3 of ν = μ⁴ (1, x, x²/2, x³/6 at μ = 0), for
+    /// μ < [`MU_SCAN_START`].
+    Krylov,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Shape {
+    Exponential([f64; 4]),
+    Krylov(KrylovMode),
 }
 
 /// The four basis functions and their scaled derivatives Φ_k = X^(k)/μ^k at x,
@@ -99,7 +128,7 @@ fn det3(m: [[f64; 3]; 3]) -> f64 {
 
 /// Cofactor vector of row `k`: v_j = (−1)^j det(B without row k, column j).
 /// B·v vanishes in every row but k, where it equals ±det B.
-fn cofactors(m: &[[f64; 4]; 4], k: usize) -> [f64; 4] {
+pub(crate) fn cofactors(m: &[[f64; 4]; 4], k: usize) -> [f64; 4] {
     let rows: Vec<usize> = (0..4).filter(|&r| r != k).collect();
     let mut v = [0.0; 4];
     for (j, vj) in v.iter_mut().enumerate() {
@@ -116,7 +145,7 @@ fn cofactors(m: &[[f64; 4]; 4], k: usize) -> [f64; 4] {
     v
 }
 
-fn det4(m: &[[f64; 4]; 4]) -> f64 {
+pub(crate) fn det4(m: &[[f64; 4]; 4]) -> f64 {
     let v = cofactors(m, 0);
     (0..4).map(|j| m[0][j] * v[j]).sum()
 }
@@ -134,10 +163,19 @@ pub fn characteristic_determinant(
 /// Solves for the first `n` eigenvalues and normalized eigenfunctions with
 /// `top` at x = 0 and `bottom` at x = 1.
 ///
-/// Roots are bracketed by sign changes of det B(μ) on a grid of step π/8 from
-/// [`MU_SCAN_START`], then polished with Brent's method to rounding level.
-/// Eigenvalues of separated self-adjoint end conditions are simple and
-/// spaced ≈ π apart, so no root is missed or counted twice.
+/// 1. Below [`MU_SCAN_START`] (Krylov basis): rigid-body modes at μ = 0 from
+///    the null space of the relations on 1, x, x², x³, then the roots of a
+///    deflated determinant on a geometric grid in μ⁴ down to 0 (soft springs
+///    on free or guided ends); see docs/model.md §3 Boundary conditions.
+/// 2. From [`MU_SCAN_START`] up: roots are bracketed by sign changes of
+///    det B(μ) on a grid of step π/8, then polished with Brent's method to
+///    rounding level. Eigenvalues of separated self-adjoint end conditions
+///    are simple and spaced ≈ π apart, so no root is missed or counted twice.
+/// 3. Orthonormality check: for i ≠ j with |μ_i⁴ − μ_j⁴| ≥ 1,
+///    ∫X̃_iX̃_j = [X_i'''X_j − X_i''X_j' + X_i'X_j'' − X_iX_j''']₀¹/(μ_i⁴ − μ_j⁴)
+///    exactly (integrate X_i''''X_j − X_iX_j'''' by parts), which vanishes
+///    for self-adjoint ends only; closer pairs use the quadrature rule. Any
+///    |∫X̃_iX̃_j| > [`ORTHONORMALITY_TOL`] is [`EigenError::NotOrthonormal`].
 pub fn solve(
     top: &dyn BoundaryCondition,
     bottom: &dyn BoundaryCondition,
@@ -150,40 +188,70 @@ pub fn solve(
             expected: "an integer in [1, 200]",
         });
     }
+    let mut small = small_modes(top, bottom)?;
+    small.truncate(n);
+    let n_main = n - small.len();
     let det = |mu: f64| characteristic_determinant(top, bottom, mu);
     let mu_max = (n as f64 + 4.0) * PI;
-    let mut roots = Vec::with_capacity(n);
-    let mut a = MU_SCAN_START;
-    let mut fa = det(a)?;
-    // A NaN from a plugin stops the scan cleanly instead of poisoning Brent.
-    let mut failure = None;
-    while roots.len() < n && a < mu_max {
-        let b = a + SCAN_STEP;
-        let fb = det(b)?;
-        if fa == 0.0 {
-            roots.push(a);
-        } else if fa.signum() != fb.signum() && fb != 0.0 {
-            let f = |mu: f64| det(mu).unwrap_or(f64::NAN);
-            match brent(f, a, b, fa, fb, 0.0) {
-                Ok(r) => roots.push(r),
-                Err(_) => {
-                    failure = Some(());
-                    break;
+    let mut roots = Vec::with_capacity(n_main);
+    if n_main > 0 {
+        let mut a = MU_SCAN_START;
+        let mut fa = det(a)?;
+        // A NaN from a plugin stops the scan cleanly instead of poisoning Brent.
+        let mut failure = None;
+        while roots.len() < n_main && a < mu_max {
+            let b = a + SCAN_STEP;
+            let fb = det(b)?;
+            if fa == 0.0 {
+                roots.push(a);
+            } else if fa.signum() != fb.signum() && fb != 0.0 {
+                let f = |mu: f64| det(mu).unwrap_or(f64::NAN);
+                match brent(f, a, b, fa, fb, 0.0) {
+                    Ok(r) => roots.push(r),
+                    Err(_) => {
+                        failure = Some(());
+                        break;
+                    }
                 }
             }
+            a = b;
+            fa = fb;
         }
-        a = b;
-        fa = fb;
+        if roots.len() < n_main || failure.is_some() {
+            return Err(EigenError::RootsNotFound {
+                requested: n,
+                found: small.len() + roots.len(),
+                mu_max,
+            });
+        }
     }
-    if roots.len() < n || failure.is_some() {
-        return Err(EigenError::RootsNotFound {
-            requested: n,
-            found: roots.len(),
-            mu_max,
-        });
+    let mu_last = roots
+        .last()
+        .copied()
+        .unwrap_or_else(|| small.last().map_or(0.0, |m| m.nu.powf(0.25)));
+    let rule = CompositeRule::for_wavenumber(mu_last);
+    let mut mu_all = Vec::with_capacity(n);
+    let mut shapes = Vec::with_capacity(n);
+    for mode in small {
+        let l2 = rule.integrate(|x| krylov_derivatives(&mode, x)[0].powi(2));
+        // Rigid-body modes come with their sign fixed; others get the sign
+        // of their largest coefficient.
+        let sign = if mode.nu == 0.0 {
+            1.0
+        } else {
+            let lead = mode
+                .a
+                .iter()
+                .fold(0.0_f64, |m, &c| if c.abs() > m.abs() { c } else { m });
+            if lead < 0.0 { -1.0 } else { 1.0 }
+        };
+        let scale = sign / l2.sqrt();
+        mu_all.push(mode.nu.powf(0.25));
+        shapes.push(Shape::Krylov(KrylovMode {
+            nu: mode.nu,
+            a: mode.a.map(|c| c * scale),
+        }));
     }
-    let rule = CompositeRule::for_wavenumber(roots[n - 1]);
-    let mut coeffs = Vec::with_capacity(n);
     for &mu in &roots {
         let m = characteristic(top, bottom, mu)?;
         let mut best = [0.0; 4];
@@ -210,14 +278,17 @@ pub fn solve(
         if lead < 0.0 {
             scale = -scale;
         }
-        coeffs.push(best.map(|c| c * scale));
+        mu_all.push(mu);
+        shapes.push(Shape::Exponential(best.map(|c| c * scale)));
     }
-    Ok(ModeSet {
-        mu: roots,
-        coeffs,
+    let set = ModeSet {
+        mu: mu_all,
+        shapes,
         top: top.describe(),
         bottom: bottom.describe(),
-    })
+    };
+    set.check_orthonormal(&rule)?;
+    Ok(set)
 }
 
 impl ModeSet {
@@ -236,9 +307,27 @@ impl ModeSet {
         &self.mu
     }
 
-    /// Basis coefficients (a0, a1, a2, a3) of mode `i` (0-based), normalized.
+    /// Basis coefficients (a0, a1, a2, a3) of mode `i` (0-based),
+    /// normalized, in the basis given by [`Self::basis`].
     pub fn coefficients(&self, i: usize) -> [f64; 4] {
-        self.coeffs[i]
+        match self.shapes[i] {
+            Shape::Exponential(a) => a,
+            Shape::Krylov(m) => m.a,
+        }
+    }
+
+    /// The basis of mode `i` (0-based): Krylov for μ < [`MU_SCAN_START`],
+    /// exponential otherwise.
+    pub fn basis(&self, i: usize) -> ModeBasis {
+        match self.shapes[i] {
+            Shape::Exponential(_) => ModeBasis::Exponential,
+            Shape::Krylov(_) => ModeBasis::Krylov,
+        }
+    }
+
+    /// Number of rigid-body modes (μ = 0); they come first.
+    pub fn rigid_body_count(&self) -> usize {
+        self.mu.iter().take_while(|&&m| m == 0.0).count()
     }
 
     /// Descriptions of the top and bottom end conditions.
@@ -250,7 +339,10 @@ impl ModeSet {
     /// `[X, X', X'', X''', X'''']`.
     pub fn derivatives(&self, i: usize, x: f64) -> [f64; 5] {
         let mu = self.mu[i];
-        let a = &self.coeffs[i];
+        let a = match &self.shapes[i] {
+            Shape::Exponential(a) => a,
+            Shape::Krylov(m) => return krylov_derivatives(m, x),
+        };
         let phi = basis(mu, x);
         let mut out = [0.0; 5];
         let mut f = 1.0;
@@ -264,5 +356,40 @@ impl ModeSet {
     /// X̃_i(x) (mode `i` 0-based).
     pub fn value(&self, i: usize, x: f64) -> f64 {
         self.derivatives(i, x)[0]
+    }
+
+    /// The orthonormality check of [`solve`] (see there).
+    fn check_orthonormal(&self, rule: &CompositeRule) -> Result<(), EigenError> {
+        let n = self.len();
+        let nu: Vec<f64> = self.mu.iter().map(|m| m.powi(4)).collect();
+        let ends: Vec<([f64; 5], [f64; 5])> = (0..n)
+            .map(|i| (self.derivatives(i, 0.0), self.derivatives(i, 1.0)))
+            .collect();
+        // [X_i'''X_j − X_i''X_j' + X_i'X_j'' − X_iX_j''']₀¹.
+        let form =
+            |u: &[f64; 5], v: &[f64; 5]| u[3] * v[0] - u[2] * v[1] + u[1] * v[2] - u[0] * v[3];
+        for i in 0..n {
+            for j in i + 1..n {
+                let gap = nu[i] - nu[j];
+                let inner = if gap.abs() >= 1.0 {
+                    (form(&ends[i].1, &ends[j].1) - form(&ends[i].0, &ends[j].0)) / gap
+                } else {
+                    rule.integrate(|x| self.value(i, x) * self.value(j, x))
+                };
+                if !(inner.abs() <= ORTHONORMALITY_TOL) {
+                    return Err(EigenError::NotOrthonormal {
+                        i,
+                        j,
+                        mu_i: self.mu[i],
+                        mu_j: self.mu[j],
+                        inner,
+                        tolerance: ORTHONORMALITY_TOL,
+                        top: self.top.clone(),
+                        bottom: self.bottom.clone(),
+                    });
+                }
+            }
+        }
+        Ok(())
     }
 }

@@ -8,13 +8,14 @@ use pipedyn_eigen::{
 };
 use std::f64::consts::PI;
 
-/// A guided (sliding) end: no rotation, no shear: X' = 0, X''' = 0.
+/// A guided (sliding) end defined outside the crate: no rotation, no
+/// shear: X' = 0, X''' = 0 (the built-in `guided` is the same end).
 #[derive(Debug)]
-struct Guided;
+struct PluginGuided;
 
-impl BoundaryCondition for Guided {
+impl BoundaryCondition for PluginGuided {
     fn name(&self) -> &'static str {
-        "guided"
+        "plugin-guided"
     }
     fn relations(&self, _mu: f64) -> [[f64; 4]; 2] {
         [[0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 0.0, 1.0]]
@@ -28,11 +29,11 @@ struct NoParams {}
 pipedyn_eigen::inventory::submit! {
     BoundaryModelEntry {
         params: &[],
-        name: "guided",
+        name: "plugin-guided",
         summary: "test plugin: sliding clamp",
         build: |params, _| {
-            parse_params::<NoParams>("guided", params)?;
-            Ok(Box::new(Guided))
+            parse_params::<NoParams>("plugin-guided", params)?;
+            Ok(Box::new(PluginGuided))
         },
     }
 }
@@ -40,9 +41,9 @@ pipedyn_eigen::inventory::submit! {
 #[test]
 fn plugin_model_is_found_by_name_and_solved() {
     let names: Vec<_> = boundary_models().iter().map(|e| e.name).collect();
-    assert!(names.contains(&"guided"), "{names:?}");
+    assert!(names.contains(&"plugin-guided"), "{names:?}");
     let ctx = BuildContext::default();
-    let bottom = boundary_model("guided", &toml::Table::new(), &ctx).unwrap();
+    let bottom = boundary_model("plugin-guided", &toml::Table::new(), &ctx).unwrap();
     let top = boundary_model("simply-supported", &toml::Table::new(), &ctx).unwrap();
     // Pinned–guided: cos μ = 0 ⇒ μ_i = (i − 1/2)π (closed form).
     let modes = solve(top.as_ref(), bottom.as_ref(), 8).unwrap();
@@ -55,7 +56,15 @@ fn plugin_model_is_found_by_name_and_solved() {
 #[test]
 fn builtin_models_are_registered() {
     let names: Vec<_> = boundary_models().iter().map(|e| e.name).collect();
-    for n in ["clamped", "rotational-spring", "simply-supported"] {
+    for n in [
+        "clamped",
+        "elastic",
+        "free",
+        "guided",
+        "linear",
+        "rotational-spring",
+        "simply-supported",
+    ] {
         assert!(names.contains(&n), "{n} missing from {names:?}");
     }
 }

@@ -1,32 +1,9 @@
-//! End conditions of the beam and their plugin registry.
+//! The paper's end conditions: simply supported, clamped, and a pinned end
+//! with a torsion spring (docs/model.md §3 Boundary conditions).
 
+use super::{BoundaryCondition, BoundaryModelEntry, BuildContext, NoParams, parse_params};
 use crate::error::{EigenError, check_range};
 use serde::Deserialize;
-use std::fmt::Debug;
-
-/// One end of the beam: two linear relations among X, X', X'', X''' that
-/// hold there.
-///
-/// Relations are written in the **outward** coordinate s of the end
-/// (s = −x at the top, x = 0; s = x − 1 at the bottom, x = 1), so a model is
-/// the same object at either end: row `[c0, c1, c2, c3]` means
-/// c0 X + c1 dX/ds + c2 d²X/ds² + c3 d³X/ds³ = 0. The solver handles the sign
-/// flip of odd derivatives at the top and the scaling by powers of μ.
-///
-/// Implementations must be cheap to evaluate and continuous in `mu`; the root
-/// scan evaluates them a few hundred times per solve.
-pub trait BoundaryCondition: Send + Sync + Debug {
-    /// The registered model name, e.g. `"rotational-spring"`.
-    fn name(&self) -> &'static str;
-
-    /// The two relations at wavenumber `mu` (> 0), in the outward coordinate.
-    fn relations(&self, mu: f64) -> [[f64; 4]; 2];
-
-    /// A short human-readable description with parameters, for reports.
-    fn describe(&self) -> String {
-        self.name().to_string()
-    }
-}
 
 /// Simply supported (pinned) end: X = 0, X'' = 0.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -142,97 +119,6 @@ impl BoundaryCondition for RotationalSpring {
         )
     }
 }
-
-/// What a model's builder may need besides its own parameters: the pipe's
-/// bending stiffness and length, to convert a dimensional spring stiffness.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct BuildContext {
-    /// Bending stiffness EI in N·m², if known.
-    pub ei: Option<f64>,
-    /// Pipe length L in m, if known.
-    pub length: Option<f64>,
-}
-
-/// A registered boundary model.
-///
-/// Register with `inventory::submit!` from any crate:
-///
-/// ```ignore
-/// inventory::submit! {
-///     pipedyn_eigen::BoundaryModelEntry {
-///         name: "my-end",
-///         summary: "what it is",
-///         params: &[],
-///         build: |params, ctx| { /* parse params */ Ok(Box::new(MyEnd)) },
-///     }
-/// }
-/// ```
-///
-/// `inventory` collects entries at link time, and the linker drops a crate
-/// that nothing references. A binary that uses a plugin crate must therefore
-/// name it somewhere, e.g. `use my_boundary_plugin as _;` in `main.rs`.
-pub struct BoundaryModelEntry {
-    /// Name used in case files (`model = "…"`).
-    pub name: &'static str,
-    /// One line for `--help`-style listings.
-    pub summary: &'static str,
-    /// The parameters the builder accepts, as (key, meaning with unit and
-    /// valid range), for listings such as `pipedyn plugins`. Empty for a
-    /// model without parameters.
-    pub params: &'static [(&'static str, &'static str)],
-    /// Builds the model from its parameter table (the case file's
-    /// `[boundary.top]` table without the `model` key). Unknown keys must be
-    /// rejected.
-    pub build: BuildFn,
-}
-
-/// Signature of a boundary model's builder.
-pub type BuildFn =
-    fn(&toml::Table, &BuildContext) -> Result<Box<dyn BoundaryCondition>, EigenError>;
-
-inventory::collect!(BoundaryModelEntry);
-
-/// All registered boundary models, sorted by name.
-pub fn boundary_models() -> Vec<&'static BoundaryModelEntry> {
-    let mut all: Vec<_> = inventory::iter::<BoundaryModelEntry>.into_iter().collect();
-    all.sort_by_key(|e| e.name);
-    all
-}
-
-/// Builds the boundary model registered as `name` from its parameters.
-pub fn boundary_model(
-    name: &str,
-    params: &toml::Table,
-    ctx: &BuildContext,
-) -> Result<Box<dyn BoundaryCondition>, EigenError> {
-    let models = boundary_models();
-    match models.iter().find(|e| e.name == name) {
-        Some(entry) => (entry.build)(params, ctx),
-        None => Err(EigenError::UnknownModel {
-            name: name.to_string(),
-            known: models.iter().map(|e| e.name.to_string()).collect(),
-        }),
-    }
-}
-
-/// Parses a model's parameter table into `T` (which should use
-/// `#[serde(deny_unknown_fields)]`), mapping errors to
-/// [`EigenError::InvalidParameters`].
-pub fn parse_params<T: for<'de> Deserialize<'de>>(
-    model: &str,
-    params: &toml::Table,
-) -> Result<T, EigenError> {
-    toml::Value::Table(params.clone())
-        .try_into()
-        .map_err(|e: toml::de::Error| EigenError::InvalidParameters {
-            model: model.to_string(),
-            message: e.message().trim().to_string(),
-        })
-}
-
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
-struct NoParams {}
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
