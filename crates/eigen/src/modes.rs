@@ -4,7 +4,7 @@
 use crate::boundary::BoundaryCondition;
 use crate::error::EigenError;
 use crate::numeric::{CompositeRule, brent};
-use crate::small::{KrylovMode, krylov_derivatives, small_modes};
+use crate::small::{KRYLOV_MU_MAX, KrylovMode, krylov_derivatives, small_modes};
 use std::f64::consts::PI;
 
 /// Largest truncation order [`solve`] accepts. The exponential basis stays
@@ -188,18 +188,29 @@ pub fn solve(
             expected: "an integer in [1, 200]",
         });
     }
-    let mut small = small_modes(top, bottom)?;
-    small.truncate(n);
-    let n_main = n - small.len();
+    // Rigid-body modes and every root up to KRYLOV_MU_MAX (Krylov basis).
+    let small = small_modes(top, bottom)?;
     let det = |mu: f64| characteristic_determinant(top, bottom, mu);
     let mu_max = (n as f64 + 4.0) * PI;
-    let mut roots = Vec::with_capacity(n_main);
-    if n_main > 0 {
+    // The exponential scan on its unchanged grid (so that existing results
+    // stay bit-identical); it stops once the roots above KRYLOV_MU_MAX and
+    // the Krylov ones together make n.
+    let mut roots: Vec<f64> = Vec::with_capacity(n);
+    // Two values of one root from the two scans.
+    let same = |a: f64, b: f64| (a - b).abs() <= 1e-8 * a.max(1.0);
+    // Exponential roots not already among the Krylov ones.
+    let above = |roots: &[f64]| {
+        roots
+            .iter()
+            .filter(|&&r| r > KRYLOV_MU_MAX && !small.iter().any(|m| same(m.nu.powf(0.25), r)))
+            .count()
+    };
+    if small.len() < n {
         let mut a = MU_SCAN_START;
         let mut fa = det(a)?;
         // A NaN from a plugin stops the scan cleanly instead of poisoning Brent.
         let mut failure = None;
-        while roots.len() < n_main && a < mu_max {
+        while small.len() + above(&roots) < n && a < mu_max {
             let b = a + SCAN_STEP;
             let fb = det(b)?;
             if fa == 0.0 {
@@ -217,69 +228,53 @@ pub fn solve(
             a = b;
             fa = fb;
         }
-        if roots.len() < n_main || failure.is_some() {
+        if small.len() + above(&roots) < n || failure.is_some() {
             return Err(EigenError::RootsNotFound {
                 requested: n,
-                found: small.len() + roots.len(),
+                found: small.len() + above(&roots),
                 mu_max,
             });
         }
     }
-    let mu_last = roots
-        .last()
-        .copied()
-        .unwrap_or_else(|| small.last().map_or(0.0, |m| m.nu.powf(0.25)));
-    let rule = CompositeRule::for_wavenumber(mu_last);
+    // Merge: a root both scans found keeps the exponential-basis value (so
+    // results that never needed the Krylov scan are unchanged); one only the
+    // Krylov scan found (e.g. two roots in one π/8 bracket) keeps its Krylov
+    // shape; one only the exponential scan found at or below KRYLOV_MU_MAX
+    // means the Krylov scan missed it, which is an error.
+    for &r in roots.iter().filter(|&&r| r <= KRYLOV_MU_MAX) {
+        if !small.iter().any(|m| m.nu > 0.0 && same(m.nu.powf(0.25), r)) {
+            return Err(EigenError::SmallRoots {
+                top: top.describe(),
+                bottom: bottom.describe(),
+                reason: format!(
+                    "the exponential scan found a root mu = {r} that the small-mu scan \
+                     missed (ends outside the solver's assumptions)"
+                ),
+            });
+        }
+    }
+    let kept_small: Vec<(f64, KrylovMode)> = small
+        .into_iter()
+        .map(|m| (m.nu.powf(0.25), m))
+        .filter(|(mu, m)| m.nu == 0.0 || !roots.iter().any(|&r| same(r, *mu)))
+        .collect();
+    // All modes sorted by μ; the first n.
+    let mut all: Vec<(f64, Option<KrylovMode>)> = kept_small
+        .into_iter()
+        .map(|(mu, m)| (mu, Some(m)))
+        .chain(roots.iter().map(|&r| (r, None)))
+        .collect();
+    all.sort_by(|a, b| a.0.total_cmp(&b.0));
+    all.truncate(n);
+    let rule = CompositeRule::for_wavenumber(all.last().map_or(0.0, |m| m.0));
     let mut mu_all = Vec::with_capacity(n);
     let mut shapes = Vec::with_capacity(n);
-    for mode in small {
-        let l2 = rule.integrate(|x| krylov_derivatives(&mode, x)[0].powi(2));
-        // Rigid-body modes come with their sign fixed; others get the sign
-        // of their largest coefficient.
-        let sign = if mode.nu == 0.0 {
-            1.0
-        } else {
-            let lead = mode
-                .a
-                .iter()
-                .fold(0.0_f64, |m, &c| if c.abs() > m.abs() { c } else { m });
-            if lead < 0.0 { -1.0 } else { 1.0 }
-        };
-        let scale = sign / l2.sqrt();
-        mu_all.push(mode.nu.powf(0.25));
-        shapes.push(Shape::Krylov(KrylovMode {
-            nu: mode.nu,
-            a: mode.a.map(|c| c * scale),
-        }));
-    }
-    for &mu in &roots {
-        let m = characteristic(top, bottom, mu)?;
-        let mut best = [0.0; 4];
-        let mut best_norm = -1.0;
-        for k in 0..4 {
-            let v = cofactors(&m, k);
-            let norm = v.iter().map(|x| x * x).sum::<f64>();
-            if norm > best_norm {
-                best = v;
-                best_norm = norm;
-            }
-        }
-        let l2 = rule.integrate(|x| {
-            let phi = basis(mu, x);
-            let v: f64 = (0..4).map(|j| best[j] * phi[0][j]).sum();
-            v * v
-        });
-        let mut scale = 1.0 / l2.sqrt();
-        let lead = if best[0].abs() >= best[1].abs() {
-            best[0]
-        } else {
-            best[1]
-        };
-        if lead < 0.0 {
-            scale = -scale;
-        }
+    for (mu, krylov) in all {
         mu_all.push(mu);
-        shapes.push(Shape::Exponential(best.map(|c| c * scale)));
+        shapes.push(match krylov {
+            Some(mode) => Shape::Krylov(normalized_krylov(mode, &rule)),
+            None => Shape::Exponential(exponential_shape(top, bottom, mu, &rule)?),
+        });
     }
     let set = ModeSet {
         mu: mu_all,
@@ -289,6 +284,62 @@ pub fn solve(
     };
     set.check_orthonormal(&rule)?;
     Ok(set)
+}
+
+/// A Krylov-basis mode normalized with `rule`. Rigid-body modes come with
+/// their sign fixed; others get the sign of their largest coefficient.
+fn normalized_krylov(mode: KrylovMode, rule: &CompositeRule) -> KrylovMode {
+    let l2 = rule.integrate(|x| krylov_derivatives(&mode, x)[0].powi(2));
+    let sign = if mode.nu == 0.0 {
+        1.0
+    } else {
+        let lead = mode
+            .a
+            .iter()
+            .fold(0.0_f64, |m, &c| if c.abs() > m.abs() { c } else { m });
+        if lead < 0.0 { -1.0 } else { 1.0 }
+    };
+    let scale = sign / l2.sqrt();
+    KrylovMode {
+        nu: mode.nu,
+        a: mode.a.map(|c| c * scale),
+    }
+}
+
+/// The normalized exponential-basis coefficients at a root μ: the cofactor
+/// null vector, sign such that the larger of a0, a1 is positive.
+fn exponential_shape(
+    top: &dyn BoundaryCondition,
+    bottom: &dyn BoundaryCondition,
+    mu: f64,
+    rule: &CompositeRule,
+) -> Result<[f64; 4], EigenError> {
+    let m = characteristic(top, bottom, mu)?;
+    let mut best = [0.0; 4];
+    let mut best_norm = -1.0;
+    for k in 0..4 {
+        let v = cofactors(&m, k);
+        let norm = v.iter().map(|x| x * x).sum::<f64>();
+        if norm > best_norm {
+            best = v;
+            best_norm = norm;
+        }
+    }
+    let l2 = rule.integrate(|x| {
+        let phi = basis(mu, x);
+        let v: f64 = (0..4).map(|j| best[j] * phi[0][j]).sum();
+        v * v
+    });
+    let mut scale = 1.0 / l2.sqrt();
+    let lead = if best[0].abs() >= best[1].abs() {
+        best[0]
+    } else {
+        best[1]
+    };
+    if lead < 0.0 {
+        scale = -scale;
+    }
+    Ok(best.map(|c| c * scale))
 }
 
 impl ModeSet {

@@ -1,5 +1,5 @@
-//! Beam modes below [`MU_SCAN_START`]: rigid-body modes at μ = 0 and low
-//! elastic roots (soft springs), in a basis that is analytic in ν = μ⁴
+//! Beam modes with μ ≤ [`KRYLOV_MU_MAX`]: rigid-body modes at μ = 0 and
+//! low elastic roots (soft springs), in a basis that is analytic in ν = μ⁴
 //! (docs/model.md §3 Boundary conditions).
 //!
 //! The exponential basis of [`crate::modes`] degenerates as μ → 0 (its four
@@ -25,8 +25,10 @@
 //!
 //! (W the rest of the right singular vectors; det B(ν)[W N] = ν^z E(ν)), which
 //! has no trivial zero at ν = 0. E is scanned on ν = 0 and a geometric grid of
-//! ratio √2 from 2⁻⁶⁴ R to R = MU_SCAN_START⁴, and roots are polished with
-//! Brent's method. Springs on free or guided ends give at most two such roots
+//! ratio √2 from 2⁻⁶⁴ MU_SCAN_START⁴ to KRYLOV_MU_MAX⁴, and roots are polished
+//! with Brent's method. The range overlaps the exponential scan (from
+//! [`MU_SCAN_START`], step π/8), which can miss two roots closer than π/8
+//! just above its start; `solve` cross-checks the two. Springs on free or guided ends give at most two such roots
 //! (one per rigid-body mode they restrain), which to leading order are the
 //! eigenvalues of a 2 × 2 stiffness matrix K_11 = κ_0 + κ_1,
 //! K_22 = 3(κ_0 + κ_1) + 12(λ_0 + λ_1): they are at least a factor 3 apart,
@@ -35,6 +37,11 @@
 use crate::boundary::BoundaryCondition;
 use crate::error::EigenError;
 use crate::modes::{MU_SCAN_START, cofactors, det4};
+
+/// Upper end of the Krylov-basis scan. The basis is well conditioned there
+/// (its functions grow like cosh μ ≤ 3.8), and every root that two
+/// soft springs can bring close together lies below it.
+pub const KRYLOV_MU_MAX: f64 = 2.0;
 use crate::numeric::brent;
 
 /// A singular value of the relations on the cubics below `RIGID_TOL` times
@@ -43,7 +50,7 @@ use crate::numeric::brent;
 /// reported as 0; stiffer ones are found as roots.
 pub const RIGID_TOL: f64 = 1e-12;
 
-/// Number of halvings of ν below R = MU_SCAN_START⁴ covered by the grid.
+/// Number of halvings of ν below MU_SCAN_START⁴ covered by the grid.
 const GRID_OCTAVES: i32 = 64;
 
 /// A mode in the Krylov basis: X = Σ a_j F_j(ν, x).
@@ -262,7 +269,7 @@ fn rigid_modes(null: &[[f64; 4]]) -> Vec<KrylovMode> {
     out.into_iter().map(|a| KrylovMode { nu: 0.0, a }).collect()
 }
 
-/// Rigid-body modes (ν = 0, first) and every root with 0 < ν ≤ MU_SCAN_START⁴,
+/// Rigid-body modes (ν = 0, first) and every root with 0 < μ ≤ [`KRYLOV_MU_MAX`],
 /// ascending, with unnormalized Krylov coefficients for the latter.
 pub(crate) fn small_modes(
     top: &dyn BoundaryCondition,
@@ -324,11 +331,15 @@ pub(crate) fn small_modes(
             ),
         });
     }
-    let r = MU_SCAN_START.powi(4);
+    let lowest = MU_SCAN_START.powi(4) * 2f64.powi(-GRID_OCTAVES);
+    let highest = KRYLOV_MU_MAX.powi(4);
     let mut grid = vec![0.0];
-    grid.extend(
-        (0..=2 * GRID_OCTAVES).map(|k| r * 2f64.powf(-(2 * GRID_OCTAVES - k) as f64 / 2.0)),
-    );
+    let mut nu = lowest;
+    while nu < highest {
+        grid.push(nu);
+        nu *= std::f64::consts::SQRT_2;
+    }
+    grid.push(highest);
     let mut a = grid[0];
     let mut fa = e0;
     for &b in &grid[1..] {

@@ -34,7 +34,7 @@ impl BoundaryCondition for Clamped {
 /// Pinned end held against rotation by a linear torsion spring.
 ///
 /// In the outward coordinate the spring condition is X_ss + λ X_s = 0 with
-/// λ = kL/EI (model.md §3: w''(0) = λ1 w'(0), w''(1) = −λ2 w'(1)). It is
+/// λ = kL/EI (docs/model.md §3 Boundary conditions: w''(0) = λ1 w'(0), w''(1) = −λ2 w'(1)). It is
 /// stored as the rotational stiffness factor r = λ/(λ + 3) ∈ [0, 1] and
 /// applied as (1 − r) X_ss + 3r X_s = 0, so r = 0 is exactly
 /// [`SimplySupported`] and r = 1 exactly [`Clamped`], with no infinities.

@@ -136,7 +136,18 @@ inventory::submit! {
             ("rows", "two rows of four finite numbers (coefficients of X, X_s, X_ss, X_sss, outward s), independent, with non-negative end energy X_sss X - X_ss X_s"),
         ],
         build: |params, _| {
-            let p: LinearParams = parse_params("linear", params)?;
+            // serde's shape errors ("invalid length 1") do not name the key.
+            let p: LinearParams = parse_params("linear", params).map_err(|e| match e {
+                EigenError::InvalidParameters { model, message }
+                    if !message.contains("rows") && !message.contains("unknown field") =>
+                {
+                    EigenError::InvalidParameters {
+                        model,
+                        message: format!("`rows` must be two rows of four numbers: {message}"),
+                    }
+                }
+                other => other,
+            })?;
             Ok(Box::new(Linear::new(p.rows)?))
         },
     }
