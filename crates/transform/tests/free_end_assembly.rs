@@ -87,12 +87,17 @@ fn pinned_free_operators_include_the_rigid_mode() {
     assert_eq!(ops.mu4()[0], 0.0);
 }
 
-/// Max over the test modes k of |∫X̃_k r| for the reconstructed
-/// w = Σ a_j X̃_j of one QEP eigenpair at truncation `n_w`, relative to the
-/// largest projected term of the equation
-/// w'''' + Γ²w'' + 2Γ√β iω w' − ω² w = 0, plus the residual restricted to
-/// the first `n_w` test modes (zero for a Galerkin solution).
-fn cantilever_residual(n_w: usize, test: &ModeSet) -> (f64, f64, f64) {
+/// The projected residual r_k = ∫X̃_k (w'''' + Γ²w'' + 2Γ√β iω w' − ω² w) on
+/// the test modes k of the reconstructed w = Σ a_j X̃_j of one QEP eigenpair
+/// at truncation `n_w`. Returns (max_k |r_k| / max_k |term_k|,
+/// the same in the H⁻² weighting |r_k|/μ_k⁴ natural for the fourth-order
+/// operator, max |r_k| over the kept modes k < n_w relative to the largest
+/// term, Re ω).
+///
+/// Beyond the kept modes r_k does not vanish: w'' and w' do not satisfy the
+/// clamped–free conditions (w''(0) ≠ 0), so their projections decay like
+/// 1/μ_k, and the unweighted residual falls like 1/N_W only.
+fn cantilever_residual(n_w: usize, test: &ModeSet) -> (f64, f64, f64, f64) {
     let (beta, gamma_l) = (0.2, 3.0);
     let state = TwoPhaseState::dimensionless(beta, 0.0, 0.0, 0.0).unwrap();
     let modes = solve(&Clamped, &Free, n_w).unwrap();
@@ -110,13 +115,14 @@ fn cantilever_residual(n_w: usize, test: &ModeSet) -> (f64, f64, f64) {
     let coriolis = 2.0 * gamma_l * beta.sqrt();
     let (nodes, weights) = rule();
     let mut worst = 0.0_f64;
+    let mut worst_weighted = 0.0_f64;
     let mut worst_inside = 0.0_f64;
     let mut term_scale = 0.0_f64;
+    let mut term_scale_weighted = 0.0_f64;
     for k in 0..test.len() {
         let mut r = c64::new(0.0, 0.0);
         let mut terms = [c64::new(0.0, 0.0); 4];
-        for (q, (&x, &w)) in nodes.iter().zip(&weights).enumerate() {
-            let _ = q;
+        for (&x, &w) in nodes.iter().zip(&weights) {
             let mut wd = [c64::new(0.0, 0.0); 5];
             for (j, &aj) in pair.vector.iter().enumerate() {
                 let dj = modes.derivatives(j, x);
@@ -136,13 +142,22 @@ fn cantilever_residual(n_w: usize, test: &ModeSet) -> (f64, f64, f64) {
                 r += t[m] * (w * xk);
             }
         }
-        term_scale = term_scale.max(terms.iter().fold(0.0, |s, t| s.max(t.norm())));
+        let term = terms.iter().fold(0.0_f64, |s, t| s.max(t.norm()));
+        let weight = test.mu()[k].max(1.0).powi(-4);
+        term_scale = term_scale.max(term);
+        term_scale_weighted = term_scale_weighted.max(term * weight);
         worst = worst.max(r.norm());
+        worst_weighted = worst_weighted.max(r.norm() * weight);
         if k < n_w {
             worst_inside = worst_inside.max(r.norm());
         }
     }
-    (worst / term_scale, worst_inside / term_scale, pair.omega.re)
+    (
+        worst / term_scale,
+        worst_weighted / term_scale_weighted,
+        worst_inside / term_scale,
+        pair.omega.re,
+    )
 }
 
 #[test]
@@ -150,21 +165,39 @@ fn cantilever_eigenfunction_satisfies_the_equation_of_motion() {
     // Independent of the assembly: derivatives of the reconstructed w are
     // projected by a different rule onto 60 clamped–free modes.
     let test = solve(&Clamped, &Free, 60).unwrap();
-    let mut previous = f64::INFINITY;
+    let mut previous = (f64::INFINITY, f64::INFINITY);
     let mut frequencies = Vec::new();
     for n_w in [10, 20, 40] {
-        let (rel, inside, re) = cantilever_residual(n_w, &test);
-        // Galerkin: the residual is orthogonal to the modes kept.
+        let (rel, weighted, inside, re) = cantilever_residual(n_w, &test);
+        eprintln!(
+            "N_W = {n_w}: residual {rel:e}, H^-2 {weighted:e}, on kept modes {inside:e}, Re omega {re}"
+        );
+        // Galerkin: the residual is orthogonal to the modes kept, up to the
+        // QEP's backward error (≈ 1e-14 ‖K‖, ‖K‖ ≈ μ_NW⁴ ≈ 2.5e8 at N_W = 40,
+        // against terms of O(ω²)).
         assert!(
-            inside < 1e-10,
+            inside < 1e-8,
             "N_W = {n_w}: residual on kept modes {inside:e}"
         );
-        // Truncation error beyond them falls as N_W grows.
-        assert!(rel < previous, "N_W = {n_w}: {rel:e} >= {previous:e}");
+        // The truncation residual falls as N_W grows: like 1/N_W unweighted,
+        // much faster in H⁻².
+        assert!(
+            rel < 0.7 * previous.0,
+            "N_W = {n_w}: {rel:e} vs {:e}",
+            previous.0
+        );
+        assert!(
+            weighted < 0.2 * previous.1,
+            "N_W = {n_w}: {weighted:e} vs {:e}",
+            previous.1
+        );
         if n_w == 20 {
-            assert!(rel < 1e-2, "N_W = 20: relative residual {rel:e}");
+            assert!(
+                rel < 0.1 && weighted < 1e-4,
+                "N_W = 20: {rel:e}, {weighted:e}"
+            );
         }
-        previous = rel;
+        previous = (rel, weighted);
         frequencies.push(re);
     }
     // The frequency converges too.
