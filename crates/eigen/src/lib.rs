@@ -32,8 +32,8 @@
 //! [`MU_SCAN_START`] and polished with Brent's method; the mode shape is the
 //! cofactor null vector.
 //!
-//! Below [`MU_SCAN_START`] that basis degenerates, and the solver switches
-//! to the Krylov functions F_j(μ⁴, x) (1, x, x²/2, x³/6 at μ = 0; see
+//! Below [`MU_SCAN_START`] that basis degenerates, and the solver adds a
+//! scan up to [`KRYLOV_MU_MAX`] in the Krylov functions F_j(μ⁴, x) (1, x, x²/2, x³/6 at μ = 0; see
 //! [`ModeBasis`]): rigid-body modes are the null space of the relations on
 //! the cubics (free–free: 1 and √12(x − ½); pinned–free: √3 x), and low
 //! roots of soft springs are found on a geometric grid in μ⁴ down to 0 with
@@ -48,11 +48,11 @@
 //! - At most [`MAX_MODES`] modes.
 //! - Real eigenvalues μ⁴ ≥ 0 only: ends must store non-negative energy
 //!   ([`Linear`] checks its rows).
-//! - Above [`MU_SCAN_START`], end conditions must give simple eigenvalues
+//! - Above [`KRYLOV_MU_MAX`], end conditions must give simple eigenvalues
 //!   spaced more than π/8 apart (true for all separated self-adjoint beam
-//!   conditions); below it, at most two roots, at least a factor √2 apart in
-//!   μ⁴ (true for springs on free and guided ends).
-//! - Below [`MU_SCAN_START`] the relations are evaluated at μ = 0 only.
+//!   conditions); below it, roots at least a factor 2 apart in μ⁴ (true for
+//!   springs on free and guided ends, whose low roots are ≥ 3 apart).
+//! - The small-μ scan (μ ≤ [`KRYLOV_MU_MAX`]) uses the relations at μ = 0.
 
 //! ## Plugins
 //!
@@ -87,7 +87,7 @@ pub use modes::{
     MAX_MODES, MU_SCAN_START, ModeBasis, ModeSet, ORTHONORMALITY_TOL, characteristic_determinant,
     solve,
 };
-pub use small::RIGID_TOL;
+pub use small::{KRYLOV_MU_MAX, RIGID_TOL};
 
 // Re-exported so plugin crates register with the same `inventory` version.
 pub use inventory;

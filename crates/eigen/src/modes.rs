@@ -13,8 +13,9 @@ pub const MAX_MODES: usize = 200;
 
 /// Where the exponential-basis root scan starts. μ = 0 is a trivial root of
 /// its determinant (the basis degenerates), so roots below this, including
-/// rigid-body modes at μ = 0, are found in the Krylov basis instead (see
-/// [`ModeBasis`] and docs/model.md §3 Boundary conditions).
+/// rigid-body modes at μ = 0, are found in the Krylov basis instead, whose
+/// scan runs up to [`KRYLOV_MU_MAX`] (see [`ModeBasis`] and docs/model.md §3
+/// Boundary conditions).
 pub const MU_SCAN_START: f64 = 0.25;
 
 /// Largest |∫₀¹ X̃_i X̃_j dx| (i ≠ j) that [`solve`] accepts. The integrals
@@ -31,8 +32,9 @@ const SCAN_STEP: f64 = PI / 8.0;
 /// X(x) = a0 sin(μx) + a1 cos(μx) + a2 e^(−μx) + a3 e^(−μ(1−x))
 /// (docs/model.md §5), whose entries stay O(1) for any μ; its sign makes the
 /// larger in magnitude of a0, a1 positive (for SS, X̃_i = +√2 sin(iπx)).
-/// A mode with μ < [`MU_SCAN_START`] (rigid-body modes at μ = 0 first, then
-/// low roots of soft springs) is X = Σ a_j F_j(μ⁴, x) in the Krylov basis
+/// A mode only the small-μ scan finds (rigid-body modes at μ = 0, which come
+/// first, and low roots of soft springs below [`KRYLOV_MU_MAX`] that the
+/// exponential scan misses) is X = Σ a_j F_j(μ⁴, x) in the Krylov basis
 /// F_j = Σ_k μ^(4k) x^(4k+j)/(4k+j)! (1, x, x²/2, x³/6 at μ = 0; see
 /// [`ModeBasis`]). Rigid-body modes are ordered by polynomial degree and
 /// have a positive leading coefficient; other Krylov modes have their
@@ -48,10 +50,12 @@ pub struct ModeSet {
 /// Which basis a mode's [`ModeSet::coefficients`] refer to.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum ModeBasis {
-    /// (sin μx, cos μx, e^(−μx), e^(−μ(1−x))), for μ ≥ [`MU_SCAN_START`].
+    /// (sin μx, cos μx, e^(−μx), e^(−μ(1−x))): every root the exponential
+    /// scan (from [`MU_SCAN_START`]) finds.
     Exponential,
-    /// Krylov functions F_0..F_3 of ν = μ⁴ (1, x, x²/2, x³/6 at μ = 0), for
-    /// μ < [`MU_SCAN_START`].
+    /// Krylov functions F_0..F_3 of ν = μ⁴ (1, x, x²/2, x³/6 at μ = 0): the
+    /// rigid-body modes and roots below [`KRYLOV_MU_MAX`] that only the
+    /// small-μ scan finds.
     Krylov,
 }
 
@@ -163,14 +167,17 @@ pub fn characteristic_determinant(
 /// Solves for the first `n` eigenvalues and normalized eigenfunctions with
 /// `top` at x = 0 and `bottom` at x = 1.
 ///
-/// 1. Below [`MU_SCAN_START`] (Krylov basis): rigid-body modes at μ = 0 from
+/// 1. Up to [`KRYLOV_MU_MAX`] (Krylov basis): rigid-body modes at μ = 0 from
 ///    the null space of the relations on 1, x, x², x³, then the roots of a
 ///    deflated determinant on a geometric grid in μ⁴ down to 0 (soft springs
 ///    on free or guided ends); see docs/model.md §3 Boundary conditions.
 /// 2. From [`MU_SCAN_START`] up: roots are bracketed by sign changes of
 ///    det B(μ) on a grid of step π/8, then polished with Brent's method to
 ///    rounding level. Eigenvalues of separated self-adjoint end conditions
-///    are simple and spaced ≈ π apart, so no root is missed or counted twice.
+///    are simple and spaced ≈ π apart above μ ≈ 2, so no root is missed or
+///    counted twice there; below [`KRYLOV_MU_MAX`] the two scans are merged
+///    (a root both find keeps the exponential value; one only the
+///    exponential scan finds is [`EigenError::SmallRoots`]).
 /// 3. Orthonormality check: for i ≠ j with |μ_i⁴ − μ_j⁴| ≥ 1,
 ///    ∫X̃_iX̃_j = [X_i'''X_j − X_i''X_j' + X_i'X_j'' − X_iX_j''']₀¹/(μ_i⁴ − μ_j⁴)
 ///    exactly (integrate X_i''''X_j − X_iX_j'''' by parts), which vanishes
@@ -189,7 +196,13 @@ pub fn solve(
         });
     }
     // Rigid-body modes and every root up to KRYLOV_MU_MAX (Krylov basis).
-    let small = small_modes(top, bottom)?;
+    // The scan needs relations that do not change with μ there; a plugin
+    // whose relations do gets the rigid-body modes and the exponential scan
+    // alone (the behaviour before the Krylov scan existed).
+    let constant = [0.25, 0.5, 1.0, KRYLOV_MU_MAX].iter().all(|&mu| {
+        top.relations(mu) == top.relations(0.0) && bottom.relations(mu) == bottom.relations(0.0)
+    });
+    let small = small_modes(top, bottom, constant)?;
     let det = |mu: f64| characteristic_determinant(top, bottom, mu);
     let mu_max = (n as f64 + 4.0) * PI;
     // The exponential scan on its unchanged grid (so that existing results
@@ -199,10 +212,11 @@ pub fn solve(
     // Two values of one root from the two scans.
     let same = |a: f64, b: f64| (a - b).abs() <= 1e-8 * a.max(1.0);
     // Exponential roots not already among the Krylov ones.
+    let low = if constant { KRYLOV_MU_MAX } else { 0.0 };
     let above = |roots: &[f64]| {
         roots
             .iter()
-            .filter(|&&r| r > KRYLOV_MU_MAX && !small.iter().any(|m| same(m.nu.powf(0.25), r)))
+            .filter(|&&r| r > low && !small.iter().any(|m| same(m.nu.powf(0.25), r)))
             .count()
     };
     if small.len() < n {
@@ -241,7 +255,7 @@ pub fn solve(
     // Krylov scan found (e.g. two roots in one π/8 bracket) keeps its Krylov
     // shape; one only the exponential scan found at or below KRYLOV_MU_MAX
     // means the Krylov scan missed it, which is an error.
-    for &r in roots.iter().filter(|&&r| r <= KRYLOV_MU_MAX) {
+    for &r in roots.iter().filter(|&&r| constant && r <= KRYLOV_MU_MAX) {
         if !small.iter().any(|m| m.nu > 0.0 && same(m.nu.powf(0.25), r)) {
             return Err(EigenError::SmallRoots {
                 top: top.describe(),
@@ -367,8 +381,7 @@ impl ModeSet {
         }
     }
 
-    /// The basis of mode `i` (0-based): Krylov for μ < [`MU_SCAN_START`],
-    /// exponential otherwise.
+    /// The basis of mode `i` (0-based), see [`ModeBasis`].
     pub fn basis(&self, i: usize) -> ModeBasis {
         match self.shapes[i] {
             Shape::Exponential(_) => ModeBasis::Exponential,

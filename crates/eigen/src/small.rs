@@ -25,14 +25,14 @@
 //!
 //! (W the rest of the right singular vectors; det B(ν)[W N] = ν^z E(ν)), which
 //! has no trivial zero at ν = 0. E is scanned on ν = 0 and a geometric grid of
-//! ratio √2 from 2⁻⁶⁴ MU_SCAN_START⁴ to KRYLOV_MU_MAX⁴, and roots are polished
+//! ratio 2 from 2⁻⁶⁴ MU_SCAN_START⁴ to KRYLOV_MU_MAX⁴, and roots are polished
 //! with Brent's method. The range overlaps the exponential scan (from
 //! [`MU_SCAN_START`], step π/8), which can miss two roots closer than π/8
 //! just above its start; `solve` cross-checks the two. Springs on free or guided ends give at most two such roots
 //! (one per rigid-body mode they restrain), which to leading order are the
 //! eigenvalues of a 2 × 2 stiffness matrix K_11 = κ_0 + κ_1,
 //! K_22 = 3(κ_0 + κ_1) + 12(λ_0 + λ_1): they are at least a factor 3 apart,
-//! so the √2 grid separates them.
+//! so the grid of ratio 2 separates them.
 
 use crate::boundary::BoundaryCondition;
 use crate::error::EigenError;
@@ -95,17 +95,6 @@ fn series(nu: f64, x: f64, tail: bool) -> [f64; 4] {
     out
 }
 
-/// The m-th derivative of F_j: F_(j−m) if m ≤ j, else ν F_(j−m+4). With
-/// `tail`, the same for the ν-derivative-free part Q (see the module doc).
-fn derivative(nu: f64, f: &[f64; 4], fhat: &[f64; 4], m: usize, j: usize, tail: bool) -> f64 {
-    match (m <= j, tail) {
-        (true, false) => f[j - m],
-        (true, true) => fhat[j - m],
-        (false, false) => nu * f[j + 4 - m],
-        (false, true) => f[j + 4 - m],
-    }
-}
-
 /// The four normalized relation rows: top (σ = −1) then bottom (σ = +1).
 fn normalized_rows(
     top: &dyn BoundaryCondition,
@@ -137,19 +126,33 @@ fn normalized_rows(
     Ok(out)
 }
 
-/// B(ν) (`tail = false`) or Q(ν) (`tail = true`) on the Krylov basis.
-fn matrix(rows: &[([f64; 4], f64, f64); 4], nu: f64, tail: bool) -> [[f64; 4]; 4] {
+/// B(ν) and Q(ν) = (B(ν) − B(0))/ν on the Krylov basis, from one series
+/// evaluation per end: F_j = x^j/j! + ν F̂_j, and the m-th derivative of F_j
+/// is F_(j−m) for m ≤ j, ν F_(j−m+4) once the chain wraps (its Q part drops
+/// the x^j/j! term, or the factor ν).
+fn matrices(rows: &[([f64; 4], f64, f64); 4], nu: f64) -> ([[f64; 4]; 4], [[f64; 4]; 4]) {
     let mut b = [[0.0; 4]; 4];
+    let mut q = [[0.0; 4]; 4];
+    let fact = [1.0, 1.0, 2.0, 6.0];
     for (i, (r, x, _)) in rows.iter().enumerate() {
-        let f = series(nu, *x, false);
         let fhat = series(nu, *x, true);
+        let f: [f64; 4] = std::array::from_fn(|j| x.powi(j as i32) / fact[j] + nu * fhat[j]);
         for j in 0..4 {
-            b[i][j] = (0..4)
-                .map(|m| r[m] * derivative(nu, &f, &fhat, m, j, tail))
-                .sum();
+            let (mut bij, mut qij) = (0.0, 0.0);
+            for m in 0..4 {
+                if m <= j {
+                    bij += r[m] * f[j - m];
+                    qij += r[m] * fhat[j - m];
+                } else {
+                    bij += r[m] * nu * f[j + 4 - m];
+                    qij += r[m] * f[j + 4 - m];
+                }
+            }
+            b[i][j] = bij;
+            q[i][j] = qij;
         }
     }
-    b
+    (b, q)
 }
 
 /// One-sided Jacobi SVD of a 4 × 4 matrix: right singular vectors (columns
@@ -271,12 +274,16 @@ fn rigid_modes(null: &[[f64; 4]]) -> Vec<KrylovMode> {
 
 /// Rigid-body modes (ν = 0, first) and every root with 0 < μ ≤ [`KRYLOV_MU_MAX`],
 /// ascending, with unnormalized Krylov coefficients for the latter.
+///
+/// With `scan = false` only the rigid-body modes are returned (for models
+/// whose relations change with μ, which the Krylov scan cannot follow).
 pub(crate) fn small_modes(
     top: &dyn BoundaryCondition,
     bottom: &dyn BoundaryCondition,
+    scan: bool,
 ) -> Result<Vec<KrylovMode>, EigenError> {
     let rows = normalized_rows(top, bottom)?;
-    let p = matrix(&rows, 0.0, false);
+    let (p, q0) = matrices(&rows, 0.0);
     let (v, sig) = svd4(&p);
     let z = sig.iter().filter(|&&s| s <= RIGID_TOL * sig[0]).count();
     if z > 2 || !(sig[0].is_finite() && sig[0] > 0.0) {
@@ -287,18 +294,16 @@ pub(crate) fn small_modes(
     }
     let null: Vec<[f64; 4]> = (4 - z..4).map(|j| col(&v, j)).collect();
     let mut out = rigid_modes(&null);
+    if !scan {
+        return Ok(out);
+    }
 
     // Deflated matrix M(ν): column j is B(ν) v_j = P v_j + ν Q v_j divided
     // by σ_j + ν (O(1) at every ν, accurate when σ_j is small: a soft
     // spring), or Q v_j for a rigid-body direction (P v_j = 0), where
     // det B(ν) V = ν^z Π(σ_j + ν) E(ν).
-    let q0 = matrix(&rows, 0.0, true);
     let deflated = |nu: f64| -> [[f64; 4]; 4] {
-        let q = if nu == 0.0 {
-            q0
-        } else {
-            matrix(&rows, nu, true)
-        };
+        let q = if nu == 0.0 { q0 } else { matrices(&rows, nu).1 };
         let mut m = [[0.0; 4]; 4];
         for j in 0..4 {
             let vj = col(&v, j);
@@ -337,7 +342,7 @@ pub(crate) fn small_modes(
     let mut nu = lowest;
     while nu < highest {
         grid.push(nu);
-        nu *= std::f64::consts::SQRT_2;
+        nu *= 2.0;
     }
     grid.push(highest);
     let mut a = grid[0];

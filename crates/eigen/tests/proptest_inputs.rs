@@ -60,3 +60,57 @@ proptest! {
         prop_assert_eq!(result.is_ok(), (1..=200).contains(&(n % 1000)));
     }
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(150))]
+
+    /// Hostile numbers in every key of `elastic` and in `rows` of `linear`:
+    /// an error or a model, never a panic; a model always solves or gives
+    /// a typed error.
+    #[test]
+    fn new_end_models_never_panic(
+        a in hostile(), b in hostile(), c in hostile(), d in hostile(),
+        ei in hostile(), len in hostile(), key in 0usize..6,
+    ) {
+        let ctx = BuildContext { ei: Some(ei), length: Some(len) };
+        let keys = ["t", "kappa", "translational_stiffness", "r", "lambda", "rotational_stiffness"];
+        let mut t = toml::Table::new();
+        t.insert(keys[key].into(), toml::Value::Float(a));
+        t.insert(keys[(key + 3) % 6].into(), toml::Value::Float(b));
+        if let Ok(end) = boundary_model("elastic", &t, &ctx) {
+            let _ = solve(end.as_ref(), end.as_ref(), 5);
+        }
+        let rows = toml::Value::Array(vec![
+            toml::Value::Array([a, b, c, d].map(toml::Value::Float).to_vec()),
+            toml::Value::Array([d, c, a, b].map(toml::Value::Float).to_vec()),
+        ]);
+        let mut t = toml::Table::new();
+        t.insert("rows".into(), rows);
+        if let Ok(end) = boundary_model("linear", &t, &ctx) {
+            let _ = solve(end.as_ref(), &pipedyn_eigen::Clamped, 5);
+            let _ = solve(end.as_ref(), end.as_ref(), 5);
+        }
+    }
+
+    /// Any valid elastic pair solves, with ascending μ ≥ 0, rigid-body modes
+    /// only when a corner allows them, and orthonormal modes (checked by
+    /// `solve` itself).
+    #[test]
+    fn valid_elastic_ends_always_solve(
+        t1 in 0.0..=1.0f64, r1 in 0.0..=1.0f64, t2 in 0.0..=1.0f64, r2 in 0.0..=1.0f64,
+        n in 1usize..25,
+    ) {
+        let top = pipedyn_eigen::Elastic::from_factors(t1, r1).unwrap();
+        let bottom = pipedyn_eigen::Elastic::from_factors(t2, r2).unwrap();
+        let modes = solve(&top, &bottom, n).unwrap();
+        prop_assert_eq!(modes.len(), n);
+        prop_assert!(modes.mu()[0] >= 0.0);
+        for w in modes.mu().windows(2) {
+            prop_assert!(w[1] > w[0] || (w[0] == 0.0 && w[1] == 0.0), "{:?}", modes.mu());
+        }
+        if t1 > 1e-9 && t2 > 1e-9 {
+            // Two translational springs restrain both rigid-body motions.
+            prop_assert_eq!(modes.rigid_body_count(), 0);
+        }
+    }
+}

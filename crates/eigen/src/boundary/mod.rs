@@ -28,10 +28,14 @@ pub(crate) mod linear;
 ///
 /// **`relations` is also called with `mu = 0`.** At μ = 0 the solutions of
 /// X'''' = 0 are the cubics 1, x, x², x³; the solver evaluates the relations
-/// on them to find rigid-body beam modes (free–free, pinned–free, …). Below
-/// [`MU_SCAN_START`](crate::MU_SCAN_START) the solver uses the μ = 0
-/// relations for every μ (its small-μ basis is analytic in μ⁴ and needs
-/// constant rows there); all built-in models have constant relations.
+/// on them to find rigid-body beam modes (free–free, pinned–free, …). Its
+/// small-μ scan (μ ≤ [`KRYLOV_MU_MAX`](crate::KRYLOV_MU_MAX), analytic in
+/// μ⁴) needs relations that do not change with μ; it runs only when
+/// `relations` returns the same rows at μ = 0, 0.25, 0.5, 1 and 2 (all
+/// built-in models). For other models the solver keeps the rigid-body modes
+/// and the exponential scan from
+/// [`MU_SCAN_START`](crate::MU_SCAN_START), which can miss two roots closer
+/// than π/8.
 ///
 /// The solver finds real eigenvalues μ⁴ ≥ 0 only. A model must describe an
 /// end that stores non-negative energy (X_sss X − X_ss X_s ≥ 0 on its
