@@ -440,7 +440,7 @@ impl ModeSet {
                 } else {
                     rule.integrate(|x| self.value(i, x) * self.value(j, x))
                 };
-                if !(inner.abs() <= ORTHONORMALITY_TOL) {
+                if inner.is_nan() || inner.abs() > ORTHONORMALITY_TOL {
                     return Err(EigenError::NotOrthonormal {
                         i,
                         j,

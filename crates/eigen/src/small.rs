@@ -326,7 +326,7 @@ pub(crate) fn small_modes(
     let hadamard: f64 = (0..4)
         .map(|j| col(&m0, j).iter().map(|x| x * x).sum::<f64>().sqrt())
         .product();
-    if !(e0.abs() > 1e-12 * hadamard) {
+    if e0.is_nan() || e0.abs() <= 1e-12 * hadamard {
         return Err(EigenError::SmallRoots {
             top: top.describe(),
             bottom: bottom.describe(),

@@ -5,6 +5,9 @@
 //! clamped–guided tan μ + tanh μ = 0, pinned–guided cos μ = 0), each root
 //! also re-solved in the test by bisection on the written-out equation.
 
+// Index loops mirror the subscripts of the formulas they check.
+#![allow(clippy::needless_range_loop)]
+
 use pipedyn_eigen::{
     BoundaryCondition, Clamped, Elastic, Free, Guided, ModeBasis, RotationalSpring,
     SimplySupported, solve,

@@ -2,6 +2,9 @@
 //! (free, guided, elastic, linear), rigid-body modes included; refusal of
 //! non-self-adjoint rows; bad inputs name their key.
 
+// Index loops mirror the subscripts of the formulas they check.
+#![allow(clippy::needless_range_loop)]
+
 use pipedyn_eigen::{
     BoundaryCondition, BuildContext, Clamped, EigenError, Elastic, Free, Guided, Linear,
     ORTHONORMALITY_TOL, SimplySupported, boundary_model, numeric::gauss_legendre, solve,

@@ -4,6 +4,9 @@
 //! equation of motion's residual for a reconstructed eigenfunction of the
 //! single-phase cantilever (γ = 0).
 
+// Index loops mirror the subscripts of the formulas they check.
+#![allow(clippy::needless_range_loop)]
+
 use faer::c64;
 use pipedyn_eigen::{BoundaryCondition, Clamped, Free, ModeSet, SimplySupported, numeric, solve};
 use pipedyn_flow::TwoPhaseState;
