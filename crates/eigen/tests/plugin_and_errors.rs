@@ -196,3 +196,28 @@ fn degenerate_plugins_are_errors() {
         assert!(solve(&Broken(v), &SimplySupported, 3).is_err());
     }
 }
+
+/// A plugin whose relations change (slightly) with μ: the solver skips the
+/// Krylov scan for it and still solves, matching the constant spring.
+#[derive(Debug)]
+struct DriftingSpring;
+
+impl BoundaryCondition for DriftingSpring {
+    fn name(&self) -> &'static str {
+        "drifting-spring"
+    }
+    fn relations(&self, mu: f64) -> [[f64; 4]; 2] {
+        let r = 0.5 * (1.0 + 1e-12 * mu);
+        [[1.0, 0.0, 0.0, 0.0], [0.0, 3.0 * r, 1.0 - r, 0.0]]
+    }
+}
+
+#[test]
+fn mu_dependent_plugin_still_solves() {
+    let reference = RotationalSpring::from_factor(0.5).unwrap();
+    let a = solve(&DriftingSpring, &DriftingSpring, 6).unwrap();
+    let b = solve(&reference, &reference, 6).unwrap();
+    for (x, y) in a.mu().iter().zip(b.mu()) {
+        assert!((x - y).abs() < 1e-9, "{x} vs {y}");
+    }
+}
