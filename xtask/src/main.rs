@@ -3,9 +3,11 @@
 //! ```text
 //! cargo xtask reproduce [--table 1|2|5|all] [--check]
 //! cargo xtask bench-report
+//! cargo xtask test [--rust-only | --python-only]
 //! ```
 
 mod bench_report;
+mod test_all;
 
 use pipedyn::paper::{TableId, reproduce};
 use std::process::ExitCode;
@@ -17,13 +19,17 @@ const USAGE: &str = "usage:
                Table 2 0.05 % relative, Table 5 ±0.015 and '-' means no event)
       --json   print the tables as one JSON object instead of Markdown
   cargo xtask bench-report [--skip-bench] [--skip-baseline] [--runs N]
-      Run the criterion benches and the NumPy baseline; write docs/benchmarks.md.";
+      Run the criterion benches and the NumPy baseline; write docs/benchmarks.md.
+  cargo xtask test [--rust-only | --python-only] [--venv DIR]
+      The project's test command: cargo test --workspace, then the Python package
+      (venv in target/py-venv, pip install ./crates/python, pytest, example notebook).";
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     match args.first().map(String::as_str) {
         Some("reproduce") => run_reproduce(&args[1..]),
         Some("bench-report") => bench_report::run(&args[1..]),
+        Some("test") => test_all::run(&args[1..]),
         Some("-h" | "--help") | None => {
             println!("{USAGE}");
             ExitCode::SUCCESS

@@ -121,10 +121,16 @@ impl CaseArgs {
                 Case::from_file_with_overrides(path, &overrides)?,
                 path.display().to_string(),
             ),
-            None => (
-                Case::from_toml_str_with_overrides(FU2025_CASE, &overrides)?,
-                "built-in paper case (fixtures/fu2025.toml)".to_string(),
-            ),
+            None => match crate::embed::inline_case() {
+                Some(text) => (
+                    Case::from_toml_str_with_overrides(&text, &overrides)?,
+                    "inline case (TOML text)".to_string(),
+                ),
+                None => (
+                    Case::from_toml_str_with_overrides(FU2025_CASE, &overrides)?,
+                    "built-in paper case (fixtures/fu2025.toml)".to_string(),
+                ),
+            },
         };
         Ok(Loaded { case, source })
     }
@@ -455,6 +461,9 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), CliError> {
 
 /// Prints one JSON object on stdout.
 pub fn print_json(value: &Value) {
+    if crate::embed::capture(value) {
+        return;
+    }
     let text = serde_json::to_string_pretty(value).unwrap_or_else(|_| "{}".into());
     println!("{text}");
 }

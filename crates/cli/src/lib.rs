@@ -19,6 +19,7 @@
 
 mod commands;
 mod common;
+pub mod embed;
 mod plot;
 
 use std::process::ExitCode;
@@ -121,7 +122,18 @@ pub fn main() -> ExitCode {
             _ => e.exit(),
         },
     };
-    let result: Result<u8, CliError> = match &cli.command {
+    match dispatch(&cli) {
+        Ok(code) => ExitCode::from(code),
+        Err(e) => {
+            eprintln!("error: {}", one_line(e.message()));
+            ExitCode::from(e.code())
+        }
+    }
+}
+
+/// Runs the parsed subcommand.
+fn dispatch(cli: &Cli) -> Result<u8, CliError> {
+    match &cli.command {
         Command::Modes(a) => commands::modes::run(a),
         Command::Frequencies(a) => commands::frequencies::run(a),
         Command::Critical(a) => commands::critical::run(a),
@@ -131,13 +143,6 @@ pub fn main() -> ExitCode {
         Command::Map(a) => commands::map::run(a),
         Command::Response(a) => commands::response::run(a),
         Command::Reproduce(a) => commands::reproduce::run(a),
-    };
-    match result {
-        Ok(code) => ExitCode::from(code),
-        Err(e) => {
-            eprintln!("error: {}", one_line(e.message()));
-            ExitCode::from(e.code())
-        }
     }
 }
 

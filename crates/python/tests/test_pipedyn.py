@@ -1,0 +1,154 @@
+"""The Python package against the command line's JSON, on the same cases.
+
+Source of truth: the `pipedyn` binary built from the same workspace
+(PIPEDYN_BIN, default <repo>/target/debug/pipedyn). Every method must agree
+with it to 1e-12, and errors must carry its one-line message.
+"""
+
+import json
+import math
+import os
+import pathlib
+import subprocess
+
+import numpy as np
+import pytest
+
+import pipedyn
+
+ROOT = pathlib.Path(__file__).resolve().parents[3]
+BIN = os.environ.get("PIPEDYN_BIN", str(ROOT / "target" / "debug" / "pipedyn"))
+TOL = 1e-12
+
+
+def cli(*args):
+    out = subprocess.run([BIN, *args, "--json"], capture_output=True, text=True, check=True)
+    return json.loads(out.stdout)
+
+
+def close(a, b, tol=TOL):
+    a = np.asarray(a, dtype=complex)
+    b = np.asarray(b, dtype=complex)
+    assert a.shape == b.shape, (a.shape, b.shape)
+    scale = max(1.0, float(np.max(np.abs(b))) if b.size else 1.0)
+    assert np.all(np.abs(a - b) <= tol * scale), np.max(np.abs(a - b))
+
+
+def test_readme_command_prints_the_papers_critical_velocity():
+    assert f"{pipedyn.Case.paper().critical().gamma_l:.6f}" == "6.488936"
+
+
+def test_modes_match_the_cli():
+    close(pipedyn.Case.paper().modes(), cli("modes")["mu"])
+
+
+def test_frequencies_match_the_cli():
+    d = cli("frequencies", "--gamma-l", "4")
+    got = pipedyn.Case.paper().frequencies(4.0)
+    assert got.dtype == np.complex128
+    close(got, [complex(w["re"], w["im"]) for w in d["omega"]])
+
+
+def test_critical_matches_the_cli_with_overrides():
+    case = pipedyn.Case.paper().with_(**{"fluid.eps_g": 0.9})
+    d = cli("critical", "--set", "fluid.eps_g=0.9")
+    cr = case.critical()
+    assert abs(cr.gamma_l - d["gamma_l_cr"]) <= TOL
+    assert abs(cr.u_l_m_per_s - d["u_l_cr_m_per_s"]) <= TOL
+    if "kind" in d:
+        assert cr.kind == d["kind"] and cr.order == d["order"]
+
+
+def test_events_match_the_cli():
+    d = cli("events", "--gamma-max", "15")
+    got = pipedyn.Case.paper().events(15.0)
+    assert len(got) == len(d["events"]) > 0
+    for e, ref in zip(got, d["events"]):
+        assert abs(e.gamma_l - ref["gamma_l"]) <= TOL
+        assert (e.from_, e.to, e.label) == (ref["from"], ref["to"], ref["label"])
+
+
+def test_sweep_matches_the_cli():
+    g = np.linspace(0, 15, 31)
+    d = cli("sweep", "--gamma-l", ",".join(repr(float(x)) for x in g), "--no-events")
+    got = pipedyn.Case.paper().sweep(g, orders=4)
+    assert got.shape == (31, 4)
+    ref = [[complex(o["re"], o["im"]) for o in p["orders"]] for p in d["points"]]
+    close(got, ref)
+
+
+def test_map_matches_the_cli_row_per_y():
+    xs, ys = [0.0, 0.5, 1.0], [0.0, 0.5]
+    d = cli("map", "--x", "boundary.top.r=0,0.5,1", "--y", "boundary.bottom.r=0,0.5")
+    got = pipedyn.Case.paper().map(x=("boundary.top.r", xs), y=("boundary.bottom.r", ys))
+    assert got.shape == (2, 3)
+    close(got, d["gamma_l_cr"])
+
+
+def test_response_matches_the_cli():
+    tau = [0.0, 0.5, 1.0, 2.5]
+    d = cli("response", "--gamma-l", "4", "--tau", "0,0.5,1,2.5", "--x", "0.3")
+    close(pipedyn.Case.paper().response(4.0, tau, at=0.3), d["w"])
+
+
+def test_convergence_matches_the_cli():
+    d = cli("convergence")
+    rows = pipedyn.Case.paper().convergence()
+    assert [r.n_w for r in rows] == [r["modes"] for r in d["rows"]]
+    for r, ref in zip(rows, d["rows"]):
+        close(r.omega, [complex(a, b) for a, b in zip(ref["re"], ref["im"])])
+
+
+def test_reproduce_matches_the_cli():
+    d = cli("reproduce", "--no-figures")
+    t = pipedyn.reproduce()
+    assert t.within_tolerance is True
+    assert t.table1 == d["table1"]["rows"]
+    assert t.table2 == d["table2"]["rows"]
+    assert t.table5 == d["table5"]["rows"]
+
+
+def test_toml_and_file_cases_agree(tmp_path):
+    text = (ROOT / "fixtures" / "fu2025.toml").read_text()
+    path = tmp_path / "case.toml"
+    path.write_text(text)
+    a = pipedyn.Case.from_toml(text).critical().gamma_l
+    b = pipedyn.Case.from_file(path).critical().gamma_l
+    assert a == b == pipedyn.Case.paper().critical().gamma_l
+
+
+def test_bad_input_raises_value_error_with_the_cli_message():
+    with pytest.raises(ValueError) as e:
+        pipedyn.Case.paper().with_(**{"fluid.eps_g": 1.5})
+    assert "fluid.eps_g" in str(e.value)
+    assert "\n" not in str(e.value)
+    with pytest.raises(ValueError, match="nonsense"):
+        pipedyn.Case.paper().with_(nonsense=1)
+    with pytest.raises(ValueError):
+        pipedyn.Case.from_toml("this is = not [ toml")
+    with pytest.raises(ValueError):
+        pipedyn.Case.paper().frequencies(-1.0)
+    with pytest.raises(TypeError):
+        pipedyn.Case.paper().with_(**{"fluid.eps_g": [1, 2]})
+
+
+def test_cli_exit_code_and_python_exception_agree():
+    r = subprocess.run([BIN, "critical", "--set", "solver.modes=0"], capture_output=True, text=True)
+    assert r.returncode == 2
+    with pytest.raises(ValueError) as e:
+        pipedyn.Case.paper().with_(**{"solver.modes": 0})
+    assert str(e.value) in r.stderr
+
+
+def test_a_case_is_immutable():
+    base = pipedyn.Case.paper()
+    other = base.with_(**{"fluid.eps_g": 0.9})
+    assert base.critical().gamma_l != other.critical().gamma_l
+    assert base.critical().gamma_l == pipedyn.Case.paper().critical().gamma_l
+
+
+def test_sweep_of_1500_points_has_every_point():
+    # The speed of this sweep is measured in docs/benchmarks.md
+    # (benches/python_sweep.py), not asserted here.
+    out = pipedyn.Case.paper().sweep(np.linspace(0, 15, 1500))
+    assert out.shape == (1500, 4) and np.all(np.isfinite(out))

@@ -1,0 +1,158 @@
+//! `cargo xtask test`: the project's one test command — the Rust tests, then
+//! the Python package's tests and its example notebook.
+//!
+//! The Python half builds a virtual environment (default `target/py-venv`),
+//! installs maturin, pytest, NumPy and matplotlib into it from the package
+//! registry, installs the package with `pip install ./crates/python` (the
+//! README's install command), runs `pytest crates/python/tests` against the
+//! `pipedyn` binary of the Rust half, and runs `examples/notebook.py`
+//! headless (matplotlib's Agg backend), checking that its PNGs exist and
+//! are not empty.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, ExitCode};
+
+const USAGE: &str = "usage: cargo xtask test [--rust-only | --python-only] [--venv DIR]";
+
+/// Python packages the test half needs, besides the package itself.
+const PY_TOOLS: &[&str] = &["maturin>=1.9,<2", "pytest>=7", "numpy>=1.21", "matplotlib>=3.5"];
+
+/// PNGs the example notebook must write.
+const NOTEBOOK_PNGS: &[&str] = &["fig05.png", "map-r1-r2.png"];
+
+/// Runs the task.
+pub fn run(args: &[String]) -> ExitCode {
+    let (mut rust, mut python) = (true, true);
+    let mut venv: Option<PathBuf> = None;
+    let mut it = args.iter();
+    while let Some(a) = it.next() {
+        match a.as_str() {
+            "--rust-only" => python = false,
+            "--python-only" => rust = false,
+            "--venv" => match it.next() {
+                Some(d) => venv = Some(PathBuf::from(d)),
+                None => return usage("--venv needs a directory"),
+            },
+            other => return usage(&format!("unknown argument `{other}`")),
+        }
+    }
+    if !rust && !python {
+        return usage("--rust-only and --python-only exclude each other");
+    }
+    let root = workspace_root();
+    if rust {
+        let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+        if let Err(e) = step(
+            "cargo test --workspace --locked",
+            Command::new(cargo)
+                .args(["test", "--workspace", "--locked"])
+                .current_dir(&root),
+        ) {
+            return fail(&e);
+        }
+    }
+    if python {
+        let venv = venv.unwrap_or_else(|| root.join("target").join("py-venv"));
+        if let Err(e) = python_tests(&root, &venv) {
+            return fail(&e);
+        }
+    }
+    ExitCode::SUCCESS
+}
+
+fn python_tests(root: &Path, venv: &Path) -> Result<(), String> {
+    let py = venv.join("bin").join("python");
+    if !py.exists() {
+        let system = std::env::var("PYTHON").unwrap_or_else(|_| "python3".into());
+        step(
+            "python3 -m venv",
+            Command::new(system).arg("-m").arg("venv").arg(venv),
+        )?;
+    }
+    step(
+        "pip install maturin pytest numpy matplotlib",
+        Command::new(&py)
+            .args(["-m", "pip", "install", "--quiet", "--disable-pip-version-check"])
+            .args(PY_TOOLS),
+    )?;
+    // The README's install command; without build isolation so that the
+    // maturin just installed is used (no second download).
+    step(
+        "pip install ./crates/python",
+        Command::new(&py)
+            .args(["-m", "pip", "install", "--quiet", "--disable-pip-version-check"])
+            .args(["--no-build-isolation", "--force-reinstall", "--no-deps"])
+            .arg("./crates/python")
+            .current_dir(root),
+    )?;
+    let bin = root.join("target").join("debug").join("pipedyn");
+    if !bin.exists() {
+        let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+        step(
+            "cargo build -p pipedyn-cli",
+            Command::new(cargo)
+                .args(["build", "-p", "pipedyn-cli", "--locked"])
+                .current_dir(root),
+        )?;
+    }
+    step(
+        "pytest crates/python/tests",
+        Command::new(&py)
+            .args(["-m", "pytest", "-q", "crates/python/tests"])
+            .env("PIPEDYN_BIN", &bin)
+            .current_dir(root),
+    )?;
+    let out = root.join("target").join("notebook-output");
+    for png in NOTEBOOK_PNGS {
+        let _ = std::fs::remove_file(out.join(png));
+    }
+    step(
+        "examples/notebook.py (headless)",
+        Command::new(&py)
+            .arg("examples/notebook.py")
+            .arg(&out)
+            .env("MPLBACKEND", "Agg")
+            .current_dir(root),
+    )?;
+    for png in NOTEBOOK_PNGS {
+        let path = out.join(png);
+        let len = std::fs::metadata(&path).map(|m| m.len()).unwrap_or(0);
+        if len == 0 {
+            return Err(format!(
+                "examples/notebook.py did not write {} (or it is empty)",
+                path.display()
+            ));
+        }
+        println!("ok: {} ({len} bytes)", path.display());
+    }
+    println!("python: all passed");
+    Ok(())
+}
+
+/// Runs one step with inherited output; an error names the step.
+fn step(name: &str, cmd: &mut Command) -> Result<(), String> {
+    println!("== {name}");
+    match cmd.status() {
+        Ok(s) if s.success() => Ok(()),
+        Ok(s) => Err(format!("{name} failed ({s})")),
+        Err(e) => Err(format!("{name} could not start: {e}")),
+    }
+}
+
+fn workspace_root() -> PathBuf {
+    // xtask/ sits directly under the workspace root.
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .map(Path::to_path_buf)
+        .unwrap_or_else(|| PathBuf::from("."))
+}
+
+fn usage(msg: &str) -> ExitCode {
+    eprintln!("error: {msg}; {USAGE}");
+    ExitCode::from(2)
+}
+
+fn fail(msg: &str) -> ExitCode {
+    eprintln!("error: {msg}");
+    ExitCode::from(1)
+}
