@@ -124,10 +124,16 @@ impl CaseArgs {
                 Case::from_file_with_overrides(path, &overrides)?,
                 path.display().to_string(),
             ),
-            None => (
-                Case::from_toml_str_with_overrides(FU2025_CASE, &overrides)?,
-                "built-in paper case (fixtures/fu2025.toml)".to_string(),
-            ),
+            None => match crate::embed::inline_case() {
+                Some(text) => (
+                    Case::from_toml_str_with_overrides(&text, &overrides)?,
+                    "inline case (TOML text)".to_string(),
+                ),
+                None => (
+                    Case::from_toml_str_with_overrides(FU2025_CASE, &overrides)?,
+                    "built-in paper case (fixtures/fu2025.toml)".to_string(),
+                ),
+            },
         };
         if case.gamma_max() > MAX_GAMMA_L {
             return Err(CliError::Input(format!(
@@ -358,6 +364,9 @@ pub fn order_count(s: &str) -> Result<usize, String> {
 
 /// Prints one JSON object on stdout.
 pub fn print_json(value: &Value) {
+    if crate::embed::capture(value) {
+        return;
+    }
     let text = serde_json::to_string_pretty(value).unwrap_or_else(|_| "{}".into());
     outln!("{text}");
 }

@@ -21,6 +21,7 @@
 mod stdio;
 mod commands;
 mod common;
+pub mod embed;
 mod outputs;
 mod plot;
 mod progress;
@@ -183,7 +184,13 @@ fn command() -> u8 {
         },
     };
     progress::set_quiet(cli.quiet);
-    let result: Result<u8, CliError> = match &cli.command {
+    let result = dispatch(&cli);
+    finish(result)
+}
+
+/// Runs the parsed subcommand.
+fn dispatch(cli: &Cli) -> Result<u8, CliError> {
+    match &cli.command {
         Command::Modes(a) => commands::modes::run(a),
         Command::Frequencies(a) => commands::frequencies::run(a),
         Command::Critical(a) => commands::critical::run(a),
@@ -194,8 +201,7 @@ fn command() -> u8 {
         Command::Response(a) => commands::response::run(a),
         Command::Reproduce(a) => commands::reproduce::run(a),
         Command::Plugins(a) => commands::plugins::run(a),
-    };
-    finish(result)
+    }
 }
 
 /// The exit code of a finished command, after flushing stdout: a command
