@@ -20,6 +20,7 @@
 //! | `solver.modes` | integer | no (10) | truncation order N_W in [1, [`MAX_MODES`]] |
 //! | `solver.gamma_max` | number | no (30) | upper Γ_l bound of critical/event searches, finite, > 0 |
 //! | `solver.orders` | integer | no (min(4, modes)) | mode orders reported, in [1, modes] |
+//! | `[[terms]]` | array of tables | no (none) | extra terms of the equation: `model = "…"` plus the term's parameters |
 //!
 //! "number" accepts TOML integers and floats; "integer" accepts integers
 //! only (`modes = 12.0` is rejected). NaN and infinities are rejected
@@ -29,6 +30,13 @@
 //! ([`pipedyn_eigen::boundary_model`]), which rejects keys it does not know.
 //! For `rotational-spring` give exactly one of `r` (in [0, 1]), `lambda`
 //! (= kL/EI, >= 0) or `stiffness` (k in N·m/rad, >= 0).
+//!
+//! A `[[terms]]` table's keys other than `model` go to the term's builder
+//! ([`pipedyn_transform::term_model`]); built-in terms: `elastic-foundation`
+//! (`k` in N/m² or `k_star`), `axial-tension` (`tension` in N or `t_star`),
+//! `internal-damping` (`alpha_star`), `external-damping` (`sigma_star`),
+//! `tip-mass` (`mass` in kg or `chi`). Their errors name the key as
+//! `terms[i].key` (i from 0). Overrides cannot reach into the array.
 //!
 //! # Errors
 //!
@@ -72,7 +80,9 @@ use pipedyn_eigen::{
     BoundaryCondition, BuildContext, EigenError, MAX_MODES, ModeSet, boundary_model, solve,
 };
 use pipedyn_flow::{FlowError, Fluid, Pipe, TwoPhaseState, slip_model};
-use pipedyn_transform::{GittOperators, TruncatedModel};
+use pipedyn_transform::{GittOperators, Term, TermContext, TruncatedModel};
+
+mod terms;
 use toml::{Table, Value};
 
 /// The default case: the pipe of Fu et al. (2025), Table 3, with ε_g = 0.5,
@@ -86,7 +96,7 @@ pub const DEFAULT_GAMMA_MAX: f64 = 30.0;
 /// Default of `solver.orders` (capped at `solver.modes`).
 pub const DEFAULT_ORDERS: usize = 4;
 
-const ROOT_KEYS: &[&str] = &["pipe", "fluid", "boundary", "solver"];
+const ROOT_KEYS: &[&str] = &["pipe", "fluid", "boundary", "solver", terms::TERMS_KEY];
 const PIPE_KEYS: &[&str] = &[
     "ei",
     "length",
@@ -176,6 +186,7 @@ pub struct Case {
     modes: usize,
     gamma_max: f64,
     orders: usize,
+    terms: Vec<Arc<dyn Term>>,
 }
 
 impl Case {
@@ -298,6 +309,12 @@ impl Case {
         self.orders
     }
 
+    /// The extra terms of `[[terms]]`, in order (the paper's terms are
+    /// always present and not listed here).
+    pub fn terms(&self) -> &[Arc<dyn Term>] {
+        &self.terms
+    }
+
     /// The raw TOML table after overrides, as given (defaults not filled in).
     pub fn table(&self) -> &Table {
         &self.raw
@@ -330,6 +347,7 @@ impl Case {
         solver.insert("gamma_max".into(), Value::Float(self.gamma_max));
         solver.insert("orders".into(), Value::Integer(self.orders as i64));
         write_table(&mut out, "solver", &solver, SOLVER_KEYS, &[]);
+        terms::write_terms(&mut out, &self.raw);
         out
     }
 
@@ -339,10 +357,17 @@ impl Case {
     }
 
     /// The truncated GITT model: operators assembled on [`Case::mode_set`]
-    /// and bound to the flow state.
+    /// and bound to the flow state, with the paper's terms and then
+    /// [`Case::terms`].
     pub fn model(&self) -> Result<TruncatedModel, CaseError> {
         let modes = self.mode_set()?;
-        Ok(GittOperators::assemble(&modes).bind(self.state.clone()))
+        let operators = GittOperators::assemble(&modes);
+        if self.terms.is_empty() {
+            return Ok(operators.bind(self.state.clone()));
+        }
+        operators
+            .bind_with_terms(self.state.clone(), &self.terms)
+            .map_err(|e| terms::bind_error(e, &self.terms))
     }
 }
 
@@ -417,6 +442,7 @@ fn build(raw: Table) -> Result<Case, CaseError> {
         &format!("an integer in [1, {modes}] (at most solver.modes)"),
     )?
     .unwrap_or(DEFAULT_ORDERS.min(modes));
+    let terms = terms::build_terms(&raw, &TermContext::from_state(&state))?;
 
     Ok(Case {
         raw,
@@ -427,6 +453,7 @@ fn build(raw: Table) -> Result<Case, CaseError> {
         modes,
         gamma_max,
         orders,
+        terms,
     })
 }
 

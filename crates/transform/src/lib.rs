@@ -1,39 +1,72 @@
 //! # pipedyn-transform: GITT matrix assembly
 //!
 //! Projects the dimensionless equation of motion of a pipe conveying
-//! two-phase flow (Fu et al. 2025; model.md §2, §6) onto the normalized
+//! two-phase flow (Fu et al. 2025; docs/model.md §2, §6) onto the normalized
 //! eigenfunctions X̃_1..X̃_N of its end conditions and returns the truncated
 //! system
 //!
 //! ```text
-//!     M w̄'' + C w̄' + K w̄ = 0,   M = I,
+//!     M w̄'' + C w̄' + K w̄ = 0,
+//! ```
+//!
+//! as a sum of [`Term`]s. The paper's terms ([`paper_terms`]) are always
+//! present and give
+//!
+//! ```text
+//!     M = I,
 //!     C = 2 (Σ Γ_k √β_k) G,
-//!     K = diag(μ_j⁴) + (Σ Γ_k²) A + γ (B + G),
+//!     K = diag(μ_j⁴) + γ (B + G) + (Σ Γ_k²) A,
 //!     A_ij = ∫ X̃_i X̃_j'',  B_ij = ∫ (x − 1) X̃_i X̃_j'',  G_ij = ∫ X̃_i X̃_j'.
 //! ```
+//!
+//! Extra terms (elastic foundation, axial tension, damping, tip mass, or a
+//! plugin's) add their own blocks (docs/model-terms.md).
 //!
 //! ## Principal types
 //!
 //! - [`GittOperators`]: A, B, G and μ⁴ for a [`ModeSet`], assembled once by
 //!   Gauss–Legendre quadrature; independent of the flow.
-//! - [`TruncatedModel`]: operators bound to a [`TwoPhaseState`]; the
-//!   Γ_l-independent stiffness diag(μ⁴) + γ(B + G) is formed once, so a sweep
-//!   over Γ_l only adds a scaled A and scales G.
-//! - [`TruncatedSystem`]: the mass, damping and stiffness matrices at one Γ_l.
+//! - [`Term`], [`Block`], [`TermEntry`] (the `inventory` registry,
+//!   [`term_models`], [`term_model`]): the extension point.
+//! - [`TruncatedModel`]: operators and terms bound to a [`TwoPhaseState`];
+//!   every Γ_l-independent block is summed once, so a sweep over Γ_l only
+//!   adds the flow-dependent blocks.
+//! - [`TruncatedSystem`]: the mass, damping and stiffness matrices at one
+//!   Γ_l, with its [`Structure`] record.
 //!
 //! ## Conventions and limitations
 //!
-//! Everything is dimensionless (model.md §2). Matrix index i is the test
-//! function, j the trial function. The assembly assumes nothing about
+//! Everything is dimensionless (docs/model.md §2). Matrix index i is the
+//! test function, j the trial function. The assembly assumes nothing about
 //! symmetry: A and B + G are symmetric and G skew-symmetric only because the
-//! modes vanish at both ends, which the tests check. Quadrature uses one
+//! modes vanish at both ends, which is measured when the model is bound
+//! ([`Symmetry::detect`]) and checked by the tests. Quadrature uses one
 //! 20-node panel per half-wave of the highest mode kept.
+
+mod builtin_terms;
+mod error;
+mod model;
+mod paper_terms;
+mod structure;
+mod term;
+
+pub use builtin_terms::{
+    AxialTension, ElasticFoundation, ExternalDamping, InternalDamping, TipMass,
+};
+pub use error::TransformError;
+pub use model::{SystemFamily, TruncatedModel, TruncatedSystem};
+pub use paper_terms::{Bending, Centrifugal, Coriolis, GravityTension, Inertia, paper_terms};
+pub use structure::{STRUCTURE_TOL, Structure, Symmetry};
+pub use term::{
+    Block, Coefficient, Target, Term, TermBuildFn, TermContext, TermEntry, parse_params,
+    term_model, term_models,
+};
 
 use faer::linalg::matmul::matmul;
 use faer::{Accum, Mat, Par};
 use pipedyn_eigen::ModeSet;
 use pipedyn_eigen::numeric::CompositeRule;
-use pipedyn_flow::{FlowLoading, TwoPhaseState};
+use pipedyn_flow::TwoPhaseState;
 
 /// The flow-independent GITT operators of a mode set.
 #[derive(Clone, Debug)]
@@ -43,6 +76,7 @@ pub struct GittOperators {
     b: Mat<f64>,
     g: Mat<f64>,
     rule: CompositeRule,
+    modes: ModeSet,
 }
 
 impl GittOperators {
@@ -83,6 +117,7 @@ impl GittOperators {
             b,
             g,
             rule,
+            modes: modes.clone(),
         }
     }
 
@@ -133,158 +168,58 @@ impl GittOperators {
             .collect()
     }
 
-    /// Binds the operators to a flow state.
+    /// The eigenfunctions these operators were assembled from.
+    pub fn modes(&self) -> &ModeSet {
+        &self.modes
+    }
+
+    /// X̃_i(x) for every mode i.
+    pub fn values_at(&self, x: f64) -> Vec<f64> {
+        (0..self.modes.len())
+            .map(|i| self.modes.value(i, x))
+            .collect()
+    }
+
+    /// D_ij = ∫ X̃_i' X̃_j' dx, the energy form of a uniform tension (equal to
+    /// −A when the modes vanish at both ends). Computed on demand by the
+    /// operators' rule and symmetrized, so it is exactly symmetric.
+    pub fn slope_product(&self) -> Mat<f64> {
+        let n = self.order();
+        let q = self.rule.len();
+        let mut wd1 = Mat::<f64>::zeros(n, q);
+        let mut d1 = Mat::<f64>::zeros(q, n);
+        for i in 0..n {
+            for (k, (&x, &w)) in self.rule.nodes.iter().zip(&self.rule.weights).enumerate() {
+                let d = self.modes.derivatives(i, x)[1];
+                wd1[(i, k)] = w * d;
+                d1[(k, i)] = d;
+            }
+        }
+        let mut raw = Mat::<f64>::zeros(n, n);
+        matmul(&mut raw, Accum::Replace, &wd1, &d1, 1.0, Par::Seq);
+        pipedyn_eigen::numeric::clear_upper_vector_state();
+        Mat::from_fn(n, n, |i, j| 0.5 * (raw[(i, j)] + raw[(j, i)]))
+    }
+
+    /// Binds the operators to a flow state with the paper's terms only
+    /// ([`paper_terms`]).
     pub fn bind(&self, state: TwoPhaseState) -> TruncatedModel {
-        let n = self.order();
-        let gamma = state.gamma();
-        let base_stiffness = Mat::from_fn(n, n, |i, j| {
-            let diag = if i == j { self.mu4[i] } else { 0.0 };
-            diag + gamma * (self.b[(i, j)] + self.g[(i, j)])
-        });
-        TruncatedModel {
-            operators: self.clone(),
-            state,
-            base_stiffness,
-        }
-    }
-}
-
-/// Mass, damping and stiffness of the truncated system at one Γ_l:
-/// M w̄'' + C w̄' + K w̄ = 0 (dimensionless time τ).
-#[derive(Clone, Debug)]
-pub struct TruncatedSystem {
-    /// M; the identity for orthonormal modes.
-    pub mass: Mat<f64>,
-    /// C = 2 (Σ Γ_k √β_k) G.
-    pub damping: Mat<f64>,
-    /// K = diag(μ⁴) + (Σ Γ_k²) A + γ (B + G).
-    pub stiffness: Mat<f64>,
-}
-
-impl TruncatedSystem {
-    /// An all-zero system of order `n` (identity mass), for reuse with
-    /// [`TruncatedModel::system_into`].
-    pub fn zeros(n: usize) -> Self {
-        Self {
-            mass: Mat::identity(n, n),
-            damping: Mat::zeros(n, n),
-            stiffness: Mat::zeros(n, n),
-        }
+        TruncatedModel::paper(self.clone(), state)
     }
 
-    /// Truncation order N_W.
-    pub fn order(&self) -> usize {
-        self.stiffness.nrows()
-    }
-}
-
-/// A one-parameter family of linear systems
-/// M q'' + C(Γ_l) q' + K(Γ_l) q = 0 in dimensionless time τ, indexed by the
-/// liquid velocity Γ_l.
-///
-/// This is what the stability analysis consumes. [`TruncatedModel`] (GITT)
-/// implements it; a second discretization of the same equation (e.g.
-/// spectral collocation with the boundary rows eliminated) can implement it
-/// too, and every analysis (frequencies, critical velocity, events, sweeps)
-/// then runs on it unchanged. Implementations must not assume, and the
-/// analysis does not assume, any symmetry: structure is checked numerically
-/// where a fast path needs it.
-pub trait SystemFamily: Send + Sync + std::fmt::Debug {
-    /// Order N of the systems (number of generalized coordinates).
-    fn order(&self) -> usize;
-
-    /// Writes M, C and K at Γ_l into `out` (resized if its order differs).
-    fn system_into(&self, gamma_l: f64, out: &mut TruncatedSystem);
-
-    /// Writes K(Γ_l) alone into `out` (resized to N × N if needed). The
-    /// default forms the whole system; implementations override it when K
-    /// is cheaper alone.
-    fn stiffness_into(&self, gamma_l: f64, out: &mut Mat<f64>) {
-        let mut sys = TruncatedSystem::zeros(self.order());
-        self.system_into(gamma_l, &mut sys);
-        *out = sys.stiffness;
-    }
-}
-
-impl SystemFamily for TruncatedModel {
-    fn order(&self) -> usize {
-        TruncatedModel::order(self)
-    }
-    fn system_into(&self, gamma_l: f64, out: &mut TruncatedSystem) {
-        TruncatedModel::system_into(self, gamma_l, out)
-    }
-    fn stiffness_into(&self, gamma_l: f64, out: &mut Mat<f64>) {
-        TruncatedModel::stiffness_into(self, gamma_l, out)
-    }
-}
-
-/// GITT operators bound to a two-phase flow state.
-#[derive(Clone, Debug)]
-pub struct TruncatedModel {
-    operators: GittOperators,
-    state: TwoPhaseState,
-    base_stiffness: Mat<f64>,
-}
-
-impl TruncatedModel {
-    /// The operators.
-    pub fn operators(&self) -> &GittOperators {
-        &self.operators
-    }
-
-    /// The flow state.
-    pub fn state(&self) -> &TwoPhaseState {
-        &self.state
-    }
-
-    /// Truncation order N_W.
-    pub fn order(&self) -> usize {
-        self.operators.order()
-    }
-
-    /// The equation's coefficients at Γ_l.
-    pub fn loading(&self, gamma_l: f64) -> FlowLoading {
-        self.state.loading(gamma_l)
-    }
-
-    /// The system at Γ_l (allocates; see [`Self::system_into`] for sweeps).
-    pub fn system(&self, gamma_l: f64) -> TruncatedSystem {
-        let mut out = TruncatedSystem::zeros(self.order());
-        self.system_into(gamma_l, &mut out);
-        out
-    }
-
-    /// Writes the system at Γ_l into `out` (resized if needed) without
-    /// allocating when the size matches.
-    pub fn system_into(&self, gamma_l: f64, out: &mut TruncatedSystem) {
-        let n = self.order();
-        if out.order() != n {
-            *out = TruncatedSystem::zeros(n);
-        }
-        let load = self.loading(gamma_l);
-        let c = 2.0 * load.coriolis_sum;
-        self.stiffness_into(gamma_l, &mut out.stiffness);
-        let g = &self.operators.g;
-        for j in 0..n {
-            for i in 0..n {
-                out.damping[(i, j)] = c * g[(i, j)];
-            }
-        }
-    }
-
-    /// Writes K(Γ_l) into `out` (must be N × N).
-    pub fn stiffness_into(&self, gamma_l: f64, out: &mut Mat<f64>) {
-        let n = self.order();
-        if out.nrows() != n || out.ncols() != n {
-            *out = Mat::zeros(n, n);
-        }
-        let s = self.loading(gamma_l).velocity_sq_sum;
-        let a = &self.operators.a;
-        let k0 = &self.base_stiffness;
-        for j in 0..n {
-            for i in 0..n {
-                out[(i, j)] = k0[(i, j)] + s * a[(i, j)];
-            }
-        }
+    /// Binds the operators to a flow state with the paper's terms followed
+    /// by `extra` terms (in that order).
+    ///
+    /// # Errors
+    ///
+    /// A term's own error, or [`TransformError::InvalidBlock`] when a block
+    /// has the wrong size, a non-finite factor, or a declared symmetry that
+    /// does not hold to [`STRUCTURE_TOL`].
+    pub fn bind_with_terms(
+        &self,
+        state: TwoPhaseState,
+        extra: &[std::sync::Arc<dyn Term>],
+    ) -> Result<TruncatedModel, TransformError> {
+        TruncatedModel::with_terms(self.clone(), state, extra)
     }
 }

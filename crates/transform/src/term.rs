@@ -1,0 +1,209 @@
+//! The extension point: a term of the equation of motion and its Galerkin
+//! blocks, with a plugin registry (docs/model-terms.md gives every built-in
+//! term's equation and blocks).
+
+use crate::GittOperators;
+use crate::error::TransformError;
+use crate::structure::Symmetry;
+use faer::Mat;
+use pipedyn_flow::{FlowLoading, TwoPhaseState};
+use serde::Deserialize;
+use std::fmt::Debug;
+
+/// Which matrix of M w̄'' + C w̄' + K w̄ = 0 a block goes into.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Target {
+    /// The mass matrix M.
+    Mass,
+    /// The damping (velocity) matrix C.
+    Damping,
+    /// The stiffness matrix K.
+    Stiffness,
+}
+
+/// How a block's coefficient depends on the flow at Γ_l (the coefficients
+/// of [`FlowLoading`]). The block contributes `factor × value × matrix`.
+#[derive(Clone, Copy, Debug)]
+pub enum Coefficient {
+    /// 1: the block does not depend on the flow.
+    Constant,
+    /// Σ Γ_k², the centrifugal coefficient.
+    VelocitySqSum,
+    /// Σ Γ_k √β_k, the Coriolis coefficient.
+    CoriolisSum,
+    /// The gravity parameter γ at Γ_l.
+    Gravity,
+    /// Any other function of the loading (evaluated at every Γ_l).
+    Custom(fn(&FlowLoading) -> f64),
+}
+
+impl Coefficient {
+    /// The coefficient's value for `load`.
+    pub fn value(&self, load: &FlowLoading) -> f64 {
+        match self {
+            Coefficient::Constant => 1.0,
+            Coefficient::VelocitySqSum => load.velocity_sq_sum,
+            Coefficient::CoriolisSum => load.coriolis_sum,
+            Coefficient::Gravity => load.gravity,
+            Coefficient::Custom(f) => f(load),
+        }
+    }
+
+    /// Whether the value can change with Γ_l (γ may: some slip models make
+    /// it velocity-dependent, so gravity blocks count as varying unless the
+    /// loading says otherwise).
+    pub(crate) fn is_constant(&self) -> bool {
+        matches!(self, Coefficient::Constant)
+    }
+}
+
+/// One Galerkin block of a term: `factor × coefficient(Γ_l) × matrix` added
+/// to the `target` matrix. Matrix index i is the test function X̃_i, j the
+/// trial function X̃_j.
+#[derive(Clone, Debug)]
+pub struct Block {
+    /// The matrix it is added to.
+    pub target: Target,
+    /// The flow dependence of its coefficient.
+    pub coefficient: Coefficient,
+    /// A constant multiplier (the term's parameter, e.g. k*).
+    pub factor: f64,
+    /// The N × N block.
+    pub matrix: Mat<f64>,
+    /// The declared symmetry of `matrix`; checked numerically when bound
+    /// ([`Symmetry::holds`] at [`crate::STRUCTURE_TOL`]), and a false
+    /// declaration is an error.
+    pub symmetry: Symmetry,
+}
+
+/// A term of the dimensionless equation of motion (docs/model-terms.md),
+/// e.g. a Winkler foundation k* w.
+///
+/// A term turns into Galerkin blocks on the eigenfunction basis of a
+/// [`GittOperators`]; the model sums the blocks of all its terms. Terms are
+/// built from case-file parameters through a [`TermEntry`] registered with
+/// `inventory::submit!`.
+pub trait Term: Send + Sync + Debug {
+    /// The registered name, e.g. `"elastic-foundation"`.
+    fn name(&self) -> &'static str;
+
+    /// A short description with the parameters' values, for reports.
+    fn describe(&self) -> String {
+        self.name().to_string()
+    }
+
+    /// The term's blocks on `basis` (all N × N with N = `basis.order()`).
+    ///
+    /// # Errors
+    ///
+    /// [`TransformError::InvalidBlock`] when the term cannot act on this
+    /// basis (e.g. a tip mass at an end that does not move).
+    fn blocks(&self, basis: &GittOperators) -> Result<Vec<Block>, TransformError>;
+}
+
+/// The SI data a term's builder may need to convert dimensional parameters:
+/// EI, L and the total mass per length Σ M_k + m. Each is `None` when the
+/// model was given in dimensionless form only.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct TermContext {
+    /// Bending stiffness EI, N·m².
+    pub ei: Option<f64>,
+    /// Length L, m.
+    pub length: Option<f64>,
+    /// Total mass per length Σ M_k + m (fluid plus pipe), kg/m.
+    pub total_mass_per_length: Option<f64>,
+}
+
+impl TermContext {
+    /// The context of a flow state: all three for a state built from a pipe
+    /// and a fluid, none for a dimensionless state.
+    pub fn from_state(state: &TwoPhaseState) -> Self {
+        let Some(pipe) = state.pipe() else {
+            return Self::default();
+        };
+        let fluid = state.liquid_mass_per_length().unwrap_or(0.0)
+            + state.gas_mass_per_length().unwrap_or(0.0);
+        Self {
+            ei: Some(pipe.ei),
+            length: Some(pipe.length),
+            total_mass_per_length: Some(fluid + pipe.mass_per_length),
+        }
+    }
+}
+
+/// A registered term.
+///
+/// Register with `inventory::submit!` from any crate:
+///
+/// ```ignore
+/// inventory::submit! {
+///     pipedyn_transform::TermEntry {
+///         name: "my-term",
+///         summary: "what it adds",
+///         params: &[("p", "meaning, unit, range")],
+///         build: |params, ctx| { /* parse params */ Ok(Box::new(MyTerm)) },
+///     }
+/// }
+/// ```
+///
+/// As for boundary models, a binary must reference the plugin crate
+/// (`use my_plugin as _;`) or the linker drops its entries.
+pub struct TermEntry {
+    /// Name used in case files (`[[terms]] model = "…"`).
+    pub name: &'static str,
+    /// One line for listings.
+    pub summary: &'static str,
+    /// The accepted parameters, as (key, meaning with unit and valid range).
+    pub params: &'static [(&'static str, &'static str)],
+    /// Builds the term from its parameter table (the `[[terms]]` table
+    /// without `model`). Unknown keys must be rejected.
+    pub build: TermBuildFn,
+}
+
+/// Signature of a term's builder.
+pub type TermBuildFn = fn(&toml::Table, &TermContext) -> Result<Box<dyn Term>, TransformError>;
+
+inventory::collect!(TermEntry);
+
+/// All registered terms, sorted by name.
+pub fn term_models() -> Vec<&'static TermEntry> {
+    let mut all: Vec<_> = inventory::iter::<TermEntry>.into_iter().collect();
+    all.sort_by_key(|e| e.name);
+    all
+}
+
+/// Builds the term registered as `name` from its parameters.
+///
+/// # Errors
+///
+/// [`TransformError::UnknownModel`] listing the known names, or the
+/// builder's error.
+pub fn term_model(
+    name: &str,
+    params: &toml::Table,
+    ctx: &TermContext,
+) -> Result<Box<dyn Term>, TransformError> {
+    let models = term_models();
+    match models.iter().find(|e| e.name == name) {
+        Some(entry) => (entry.build)(params, ctx),
+        None => Err(TransformError::UnknownModel {
+            name: name.to_string(),
+            known: models.iter().map(|e| e.name.to_string()).collect(),
+        }),
+    }
+}
+
+/// Parses a term's parameter table into `T` (use
+/// `#[serde(deny_unknown_fields)]`), mapping errors to
+/// [`TransformError::InvalidParameters`].
+pub fn parse_params<T: for<'de> Deserialize<'de>>(
+    model: &str,
+    params: &toml::Table,
+) -> Result<T, TransformError> {
+    toml::Value::Table(params.clone())
+        .try_into()
+        .map_err(|e: toml::de::Error| TransformError::InvalidParameters {
+            model: model.to_string(),
+            message: e.message().trim().to_string(),
+        })
+}
