@@ -42,6 +42,29 @@ pub enum FlowError {
          dimensional conversions need a state built with TwoPhaseState::new"
     )]
     NoPipe,
+    /// A velocity-dependent slip model was asked for K without the flow
+    /// conditions (mixture velocity, `pipe.inner_diameter`, inclination,
+    /// gravity), e.g. for a state without a pipe.
+    #[error(
+        "slip model `{model}` depends on the mixture velocity and on pipe.inner_diameter, \
+         the inclination and pipe.gravity; it needs a dimensional [pipe] (none is given)"
+    )]
+    NeedsFlow {
+        /// The registered name of the model.
+        model: String,
+    },
+    /// A Γ_l-independent quantity was asked of a velocity-dependent state,
+    /// whose groups (α, β_k, γ, the time scale) vary with Γ_l.
+    #[error(
+        "{what} of this flow state depends on Gamma_l (its slip model `{model}` is \
+         velocity-dependent); evaluate it at a Gamma_l (TwoPhaseState::operating_point)"
+    )]
+    VelocityDependent {
+        /// What was asked for, e.g. `the time scale`.
+        what: &'static str,
+        /// The registered name of the slip model.
+        model: String,
+    },
 }
 
 impl FlowError {
@@ -61,6 +84,11 @@ pub(crate) const POSITIVE: &str = "must be a finite number > 0";
 pub(crate) const NON_NEGATIVE: &str = "must be a finite number >= 0";
 /// The valid-range phrase for "finite".
 pub(crate) const FINITE: &str = "must be a finite number";
+
+/// Whether `value` is finite and > 0.
+pub(crate) fn is_positive(value: f64) -> bool {
+    value.is_finite() && value > 0.0
+}
 
 /// `Ok(value)` if `value` is finite and > 0.
 pub(crate) fn positive(field: &str, value: f64) -> Result<f64, FlowError> {

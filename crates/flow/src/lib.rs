@@ -75,8 +75,12 @@
 //!   subjected to two-phase internal flow", *J. Fluids Struct.* **19** (2004)
 //!   (the slip ratio K = sqrt(ε_g / (1 − ε_g))).
 
+mod correlations;
+mod drift;
 mod error;
+mod operating;
 mod pipe;
+mod rates;
 pub mod slip;
 mod state;
 
@@ -86,7 +90,12 @@ pub use inventory;
 
 pub use error::FlowError;
 pub use pipe::{Fluid, Pipe};
+pub use correlations::{ARMAND_COEFFICIENT, Armand, Chisholm, Smith, Zivi};
+pub use drift::{DriftClosure, DriftFlux, P_ATM, WoldesemayatGhajar};
+pub use operating::{OperatingPoint, SAMPLES as OPERATING_POINT_SAMPLES};
+pub use rates::{FlowSpec, eps_g_from_quality, mass_flows, quality_from_eps_g};
 pub use slip::{
-    Homogeneous, MonettePettigrew, SlipModel, SlipModelEntry, parse_params, slip_model, slip_models,
+    FlowConditions, Homogeneous, MonettePettigrew, SlipModel, SlipModelEntry, parse_params,
+    slip_model, slip_models,
 };
 pub use state::{FlowLoading, TwoPhaseState, validate_gamma_l};

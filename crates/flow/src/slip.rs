@@ -78,6 +78,59 @@ pub trait SlipModel: Send + Sync + std::fmt::Debug {
     /// uses K = 1 without asking the model), and rejects any result that is not
     /// finite and > 0.
     fn slip_ratio(&self, eps_g: f64, rho_gas: f64, rho_liquid: f64) -> Result<f64, FlowError>;
+
+    /// Whether K depends only on (ε_g, ρ_g, ρ_l). `true` by default: such a
+    /// model is evaluated once per state, and β_k, γ and Γ_g/Γ_l are fixed
+    /// (the constant-slip fast path). A model whose K depends on the flow
+    /// (mixture velocity, diameter, inclination, gravity) returns `false`
+    /// and implements [`slip_ratio_in_flow`](Self::slip_ratio_in_flow);
+    /// the state is then evaluated at every Γ_l (docs/model-slip.md).
+    fn is_constant(&self) -> bool {
+        true
+    }
+
+    /// K at the operating point `flow` (see [`FlowConditions`]). The default
+    /// ignores `flow` and calls [`slip_ratio`](Self::slip_ratio), which is
+    /// right for constant models. Velocity-dependent models override it and
+    /// make [`slip_ratio`](Self::slip_ratio) fail with
+    /// [`FlowError::NeedsFlow`].
+    ///
+    /// Called for ε_g in (0, 1), validated densities, and `flow` with a
+    /// finite j >= 0 and D, g > 0.
+    fn slip_ratio_in_flow(
+        &self,
+        eps_g: f64,
+        rho_gas: f64,
+        rho_liquid: f64,
+        flow: &FlowConditions,
+    ) -> Result<f64, FlowError> {
+        let _ = flow;
+        self.slip_ratio(eps_g, rho_gas, rho_liquid)
+    }
+}
+
+/// Where a velocity-dependent slip model is evaluated: the mixture velocity
+/// and the pipe's geometry, in SI units.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FlowConditions {
+    /// Mixture (total superficial) velocity j = U_sg + U_sl = (Q_g + Q_l) / A,
+    /// m/s, >= 0, positive in the flow direction.
+    pub mixture_velocity: f64,
+    /// Inner diameter D, m.
+    pub inner_diameter: f64,
+    /// Inclination θ of the flow direction above the horizontal, rad:
+    /// +π/2 upward, −π/2 downward. The pipe of this crate hangs from its top
+    /// and conveys its flow downward (x runs down from the top), so
+    /// [`TwoPhaseState`](crate::TwoPhaseState) always passes
+    /// [`DOWNWARD`](FlowConditions::DOWNWARD).
+    pub inclination: f64,
+    /// Gravitational acceleration g, m/s².
+    pub gravity: f64,
+}
+
+impl FlowConditions {
+    /// θ = −π/2: vertical downward flow, the pipe of Fu et al. (2025).
+    pub const DOWNWARD: f64 = -std::f64::consts::FRAC_PI_2;
 }
 
 /// A registry entry: submit one with `inventory::submit!` to make a model
@@ -147,10 +200,10 @@ pub fn parse_params<P: DeserializeOwned>(
 /// The parameter struct of models that take no parameters.
 #[derive(serde::Deserialize)]
 #[serde(deny_unknown_fields)]
-struct NoParams {}
+pub(crate) struct NoParams {}
 
 /// Checks that `eps_g` is in (0, 1), the domain of [`SlipModel::slip_ratio`].
-fn two_phase_eps_g(eps_g: f64) -> Result<f64, FlowError> {
+pub(crate) fn two_phase_eps_g(eps_g: f64) -> Result<f64, FlowError> {
     if eps_g > 0.0 && eps_g < 1.0 {
         Ok(eps_g)
     } else {
@@ -258,9 +311,21 @@ mod tests {
         assert_eq!(names, sorted);
         sorted.dedup();
         assert_eq!(names.len(), sorted.len(), "duplicate registrations");
+        // Every built-in model but drift-flux has defaults for all its
+        // parameters; drift-flux needs c0 and v_gj (or a closure).
+        let drift: toml::Table = toml::from_str("c0 = 1.0\nv_gj = 0.0").unwrap();
         for entry in slip_models() {
-            let model = (entry.build)(&toml::Table::new()).unwrap();
+            let params = if entry.name == "drift-flux" {
+                drift.clone()
+            } else {
+                toml::Table::new()
+            };
+            let model = (entry.build)(&params).unwrap();
             assert_eq!(model.name(), entry.name);
         }
+        assert!(matches!(
+            slip_model("drift-flux", &toml::Table::new()),
+            Err(FlowError::InvalidParameters { .. })
+        ));
     }
 }

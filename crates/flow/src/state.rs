@@ -2,7 +2,10 @@
 
 use std::f64::consts::TAU;
 
-use crate::error::{finite, non_negative, positive};
+use crate::error::{finite, non_negative};
+use crate::operating::{
+    OperatingPoint, area, derived, groups, groups_at_mixture_velocity, solve_mixture_velocity,
+};
 use crate::{FlowError, Fluid, Pipe};
 
 /// Checks a dimensionless liquid velocity Γ_l: finite and >= 0 (field `gamma_l`).
@@ -33,12 +36,23 @@ pub struct FlowLoading {
     pub gravity: f64,
 }
 
+impl FlowLoading {
+    /// All coefficients NaN: the loading of a Γ_l without an operating point.
+    pub const NAN: FlowLoading = FlowLoading {
+        velocity_sq_sum: f64::NAN,
+        coriolis_sum: f64::NAN,
+        gravity: f64::NAN,
+    };
+}
+
 /// The parts of a state that only exist when it was built from a pipe and a fluid.
 #[derive(Clone, Debug)]
 struct Dimensional {
     pipe: Pipe,
     fluid: Fluid,
-    /// M_l, kg/m.
+    /// Flow area A, m².
+    area: f64,
+    /// M_l, kg/m (NaN for a velocity-dependent state).
     liquid_mass: f64,
     /// M_g, kg/m.
     gas_mass: f64,
@@ -73,28 +87,9 @@ pub struct TwoPhaseState {
     beta_g: f64,
     gamma: f64,
     gas_velocity_ratio: f64,
-}
-
-/// `Ok(value)` if `ok(value)`, else an out-of-range error for a derived quantity.
-fn derived(
-    field: &str,
-    value: f64,
-    ok: impl Fn(f64) -> bool,
-    expected: &'static str,
-) -> Result<f64, FlowError> {
-    if ok(value) {
-        Ok(value)
-    } else {
-        Err(FlowError::out_of_range(field, value, expected))
-    }
-}
-
-fn is_positive(value: f64) -> bool {
-    value.is_finite() && value > 0.0
-}
-
-fn is_non_negative(value: f64) -> bool {
-    value.is_finite() && value >= 0.0
+    /// The slip model's name when it is velocity-dependent (and ε_g > 0):
+    /// then the groups above are NaN and are computed at each Γ_l.
+    velocity_dependent: Option<String>,
 }
 
 /// `Ok(result)` if the converted value is finite, else an error naming the input.
@@ -132,14 +127,29 @@ impl TwoPhaseState {
         pipe.validate()?;
         fluid.validate()?;
 
-        let area = derived(
-            "flow area A",
-            pipe.flow_area(),
-            is_positive,
-            "must be finite and > 0; A = pi D^2 / 4 from pipe.inner_diameter",
-        )?;
-
+        let area = area(&pipe)?;
         let eps_g = fluid.eps_g;
+        if eps_g > 0.0 && !fluid.slip.is_constant() {
+            let model = fluid.slip.name().to_owned();
+            return Ok(Self {
+                slip_ratio: f64::NAN,
+                void_fraction: f64::NAN,
+                beta_l: f64::NAN,
+                beta_g: f64::NAN,
+                gamma: f64::NAN,
+                gas_velocity_ratio: f64::NAN,
+                velocity_dependent: Some(model),
+                dimensional: Some(Dimensional {
+                    pipe,
+                    fluid,
+                    area,
+                    liquid_mass: f64::NAN,
+                    gas_mass: f64::NAN,
+                    gamma_l_per_u_l: f64::NAN,
+                    time_scale: f64::NAN,
+                }),
+            });
+        }
         let slip_ratio = if eps_g == 0.0 {
             1.0
         } else {
@@ -147,82 +157,24 @@ impl TwoPhaseState {
                 .slip
                 .slip_ratio(eps_g, fluid.rho_gas, fluid.rho_liquid)?
         };
-        positive("slip ratio", slip_ratio)?;
-
-        let void_fraction = eps_g / (eps_g + slip_ratio * (1.0 - eps_g));
-        if !(0.0..1.0).contains(&void_fraction) {
-            return Err(FlowError::out_of_range(
-                "slip ratio",
-                slip_ratio,
-                "must not be so small that the void fraction rounds to 1 (no liquid left)",
-            ));
-        }
-
-        let liquid_mass = derived(
-            "liquid mass per length M_l",
-            fluid.rho_liquid * area * (1.0 - void_fraction),
-            is_positive,
-            "must be finite and > 0; M_l = rho_l A (1 - alpha) from fluid.rho_liquid, \
-             pipe.inner_diameter and the void fraction",
-        )?;
-        let gas_mass = derived(
-            "gas mass per length M_g",
-            fluid.rho_gas * area * void_fraction,
-            is_non_negative,
-            "must be finite; M_g = rho_g A alpha from fluid.rho_gas, pipe.inner_diameter \
-             and the void fraction",
-        )?;
-        let total_mass = derived(
-            "total mass per length M_l + M_g + m",
-            liquid_mass + gas_mass + pipe.mass_per_length,
-            is_positive,
-            "must be finite; check pipe.mass_per_length, fluid.rho_liquid, fluid.rho_gas \
-             and pipe.inner_diameter",
-        )?;
-
-        let gamma = derived(
-            "gravity parameter gamma",
-            pipe.gravity * pipe.length.powi(3) * total_mass / pipe.ei,
-            is_non_negative,
-            "must be finite; gamma = g L^3 (M_l + M_g + m) / EI from pipe.gravity, \
-             pipe.length, pipe.ei and the masses",
-        )?;
-        let time_scale = derived(
-            "time scale t/tau",
-            pipe.length * pipe.length * (total_mass / pipe.ei).sqrt(),
-            is_positive,
-            "must be finite and > 0; t/tau = L^2 sqrt((M_l + M_g + m) / EI) from \
-             pipe.length, pipe.ei and the masses",
-        )?;
-        let gamma_l_per_u_l = derived(
-            "velocity scale Gamma_l/U_l",
-            pipe.length * (liquid_mass / pipe.ei).sqrt(),
-            is_positive,
-            "must be finite and > 0; Gamma_l/U_l = L sqrt(M_l / EI) from pipe.length, \
-             pipe.ei and the liquid mass",
-        )?;
-        let gas_velocity_ratio = derived(
-            "gas velocity ratio Gamma_g/Gamma_l",
-            slip_ratio * (gas_mass / liquid_mass).sqrt(),
-            is_non_negative,
-            "must be finite; Gamma_g/Gamma_l = K sqrt(M_g / M_l) from the slip ratio, \
-             fluid.rho_gas and fluid.rho_liquid",
-        )?;
+        let g = groups(&pipe, &fluid, area, slip_ratio)?;
 
         Ok(Self {
-            slip_ratio,
-            void_fraction,
-            beta_l: liquid_mass / total_mass,
-            beta_g: gas_mass / total_mass,
-            gamma,
-            gas_velocity_ratio,
+            slip_ratio: g.slip_ratio,
+            void_fraction: g.void_fraction,
+            beta_l: g.beta_l,
+            beta_g: g.beta_g,
+            gamma: g.gamma,
+            gas_velocity_ratio: g.gas_velocity_ratio,
+            velocity_dependent: None,
             dimensional: Some(Dimensional {
                 pipe,
                 fluid,
-                liquid_mass,
-                gas_mass,
-                gamma_l_per_u_l,
-                time_scale,
+                area,
+                liquid_mass: g.liquid_mass,
+                gas_mass: g.gas_mass,
+                gamma_l_per_u_l: g.gamma_l_per_u_l,
+                time_scale: g.time_scale,
             }),
         })
     }
@@ -293,6 +245,7 @@ impl TwoPhaseState {
         };
 
         Ok(Self {
+            velocity_dependent: None,
             dimensional: None,
             slip_ratio,
             void_fraction,
@@ -301,6 +254,102 @@ impl TwoPhaseState {
             gamma,
             gas_velocity_ratio,
         })
+    }
+
+    /// `true` when the groups (K, α, β_k, γ, Γ_g/Γ_l, the time scale) are the
+    /// same at every Γ_l: the slip model is constant
+    /// ([`SlipModel::is_constant`](crate::SlipModel::is_constant)), or
+    /// ε_g = 0, or the state is [`dimensionless`](Self::dimensionless).
+    /// `false` for a velocity-dependent model: then the Γ_l-free accessors
+    /// ([`slip_ratio`](Self::slip_ratio), [`gamma`](Self::gamma), ...) are
+    /// NaN, [`time_scale`](Self::time_scale) and the ω conversions fail, and
+    /// [`operating_point`](Self::operating_point) gives the groups at a Γ_l.
+    pub fn is_constant(&self) -> bool {
+        self.velocity_dependent.is_none()
+    }
+
+    /// The state at Γ_l = `gamma_l` (finite, >= 0): the operating point's
+    /// velocities in m/s and its groups. For a constant state the groups are
+    /// the fixed ones and U_l = Γ_l / (L sqrt(M_l / EI)); for a
+    /// velocity-dependent one the mixture velocity j solves
+    /// Γ_l = c (1 − ε_g) j / sqrt(1 − α(j)) (see docs/model-slip.md and the
+    /// `operating` module).
+    ///
+    /// # Errors
+    ///
+    /// [`FlowError::NoPipe`] for a dimensionless state; `OutOfRange` for
+    /// `gamma_l`, for a Γ_l without (or with more than one) operating point,
+    /// and the slip model's own errors at the operating point.
+    pub fn operating_point(&self, gamma_l: f64) -> Result<OperatingPoint, FlowError> {
+        let dims = self.dims()?;
+        validate_gamma_l(gamma_l)?;
+        let eps_g = dims.fluid.eps_g;
+        if self.is_constant() {
+            let g = self.constant_groups(dims);
+            return Ok(OperatingPoint::from_groups(&g, gamma_l, eps_g));
+        }
+        let at = |j: f64| groups_at_mixture_velocity(&dims.pipe, &dims.fluid, dims.area, j);
+        if gamma_l == 0.0 {
+            return Ok(OperatingPoint::from_groups(&at(0.0)?, 0.0, eps_g));
+        }
+        let c = dims.pipe.length * (dims.fluid.rho_liquid * dims.area / dims.pipe.ei).sqrt();
+        let j_hi = converted("gamma_l", gamma_l, gamma_l / (c * (1.0 - eps_g)))?;
+        let j = solve_mixture_velocity("gamma_l", gamma_l, j_hi, |j| {
+            let g = at(j)?;
+            Ok((1.0 - eps_g) * j / (1.0 - g.void_fraction) * g.gamma_l_per_u_l - gamma_l)
+        })?;
+        Ok(OperatingPoint::from_groups(&at(j)?, gamma_l, eps_g))
+    }
+
+    /// The operating point of mixture velocity `j` (m/s, finite, >= 0), e.g.
+    /// the one that mass flow rates fix ([`FlowSpec::mixture_velocity`](crate::FlowSpec::mixture_velocity)):
+    /// U_l = (1 − ε_g) j / (1 − α), Γ_l = U_l L sqrt(M_l / EI).
+    ///
+    /// # Errors
+    ///
+    /// As [`operating_point`](Self::operating_point), with `j` for the velocity.
+    pub fn operating_point_at_mixture_velocity(
+        &self,
+        j: f64,
+    ) -> Result<OperatingPoint, FlowError> {
+        let dims = self.dims()?;
+        non_negative("j", j)?;
+        let eps_g = dims.fluid.eps_g;
+        let g = if self.is_constant() {
+            self.constant_groups(dims)
+        } else {
+            groups_at_mixture_velocity(&dims.pipe, &dims.fluid, dims.area, j)?
+        };
+        let u_l = (1.0 - eps_g) * j / (1.0 - g.void_fraction);
+        let gamma_l = converted("j", j, u_l * g.gamma_l_per_u_l)?;
+        Ok(OperatingPoint::from_groups(&g, gamma_l, eps_g))
+    }
+
+    /// The fixed groups of a constant state with a pipe.
+    fn constant_groups(&self, dims: &Dimensional) -> crate::operating::Groups {
+        crate::operating::Groups {
+            slip_ratio: self.slip_ratio,
+            void_fraction: self.void_fraction,
+            liquid_mass: dims.liquid_mass,
+            gas_mass: dims.gas_mass,
+            beta_l: self.beta_l,
+            beta_g: self.beta_g,
+            gamma: self.gamma,
+            time_scale: dims.time_scale,
+            gamma_l_per_u_l: dims.gamma_l_per_u_l,
+            gas_velocity_ratio: self.gas_velocity_ratio,
+        }
+    }
+
+    /// `Err(VelocityDependent)` naming `what` for a velocity-dependent state.
+    fn fixed(&self, what: &'static str) -> Result<(), FlowError> {
+        match &self.velocity_dependent {
+            None => Ok(()),
+            Some(model) => Err(FlowError::VelocityDependent {
+                what,
+                model: model.clone(),
+            }),
+        }
     }
 
     /// The pipe, or `None` for a [`dimensionless`](Self::dimensionless) state.
@@ -320,6 +369,7 @@ impl TwoPhaseState {
 
     /// Slip ratio K = U_g / U_l (1 for ε_g = 0 by convention: single-phase
     /// liquid). See [`dimensionless`](Self::dimensionless) for states without a pipe.
+    /// NaN for a velocity-dependent state ([`is_constant`](Self::is_constant)).
     pub fn slip_ratio(&self) -> f64 {
         self.slip_ratio
     }
@@ -327,48 +377,60 @@ impl TwoPhaseState {
     /// Void fraction α = ε_g / (ε_g + K (1 − ε_g)), in [0, 1); 0 for ε_g = 0.
     ///
     /// NaN for a [`dimensionless`](Self::dimensionless) state with gas, whose
-    /// groups do not determine α.
+    /// groups do not determine α, and for a velocity-dependent state.
     pub fn void_fraction(&self) -> f64 {
         self.void_fraction
     }
 
     /// Liquid mass per length M_l = ρ_l A (1 − α), kg/m; `None` for a
-    /// [`dimensionless`](Self::dimensionless) state.
+    /// [`dimensionless`](Self::dimensionless) or velocity-dependent state.
     pub fn liquid_mass_per_length(&self) -> Option<f64> {
+        self.fixed("M_l").ok()?;
         self.dimensional.as_ref().map(|d| d.liquid_mass)
     }
 
     /// Gas mass per length M_g = ρ_g A α, kg/m; `None` for a
-    /// [`dimensionless`](Self::dimensionless) state.
+    /// [`dimensionless`](Self::dimensionless) or velocity-dependent state.
     pub fn gas_mass_per_length(&self) -> Option<f64> {
+        self.fixed("M_g").ok()?;
         self.dimensional.as_ref().map(|d| d.gas_mass)
     }
 
     /// Liquid mass ratio β_l = M_l / (M_l + M_g + m).
+    /// NaN for a velocity-dependent state (see [`operating_point`](Self::operating_point)).
     pub fn beta_l(&self) -> f64 {
         self.beta_l
     }
 
     /// Gas mass ratio β_g = M_g / (M_l + M_g + m).
+    /// NaN for a velocity-dependent state (see [`operating_point`](Self::operating_point)).
     pub fn beta_g(&self) -> f64 {
         self.beta_g
     }
 
     /// Gravity parameter γ = g L³ (M_l + M_g + m) / EI.
+    /// NaN for a velocity-dependent state (see [`operating_point`](Self::operating_point)).
     pub fn gamma(&self) -> f64 {
         self.gamma
     }
 
     /// Γ_g / Γ_l = K sqrt(M_g / M_l) = K sqrt(ρ_g α / (ρ_l (1 − α))).
+    /// NaN for a velocity-dependent state (see [`operating_point`](Self::operating_point)).
     pub fn gas_velocity_ratio(&self) -> f64 {
         self.gas_velocity_ratio
     }
 
     /// Dimensionless gas velocity Γ_g = K Γ_l sqrt(M_g / M_l) at the
     /// dimensionless liquid velocity `gamma_l`. A pure formula, like
-    /// [`loading`](Self::loading).
+    /// [`loading`](Self::loading) (and, like it, evaluated at the operating
+    /// point for a velocity-dependent state, NaN where there is none).
     pub fn gamma_g(&self, gamma_l: f64) -> f64 {
-        self.gas_velocity_ratio * gamma_l
+        if self.is_constant() {
+            self.gas_velocity_ratio * gamma_l
+        } else {
+            self.operating_point(gamma_l)
+                .map_or(f64::NAN, |p| p.gas_velocity_ratio * gamma_l)
+        }
     }
 
     /// The coefficients of the dimensionless equation at Γ_l = `gamma_l`
@@ -376,7 +438,18 @@ impl TwoPhaseState {
     ///
     /// A pure formula: `gamma_l` is not checked (NaN in gives NaN out, no
     /// panic). Validate user input with [`validate_gamma_l`].
+    ///
+    /// For a velocity-dependent state ([`is_constant`](Self::is_constant)
+    /// `false`) every coefficient, γ included, is that of the operating
+    /// point of `gamma_l` ([`operating_point`](Self::operating_point)); where
+    /// that fails, all three are NaN, which the stability analysis reports
+    /// as a non-finite system rather than using.
     pub fn loading(&self, gamma_l: f64) -> FlowLoading {
+        if !self.is_constant() {
+            return self
+                .operating_point(gamma_l)
+                .map_or(FlowLoading::NAN, |p| p.loading());
+        }
         let gamma_g = self.gamma_g(gamma_l);
         FlowLoading {
             velocity_sq_sum: gamma_l * gamma_l + gamma_g * gamma_g,
@@ -398,7 +471,20 @@ impl TwoPhaseState {
     pub fn gamma_l_from_velocity(&self, u_l: f64) -> Result<f64, FlowError> {
         let dims = self.dims()?;
         non_negative("u_l", u_l)?;
-        converted("u_l", u_l, u_l * dims.gamma_l_per_u_l)
+        if self.is_constant() {
+            return converted("u_l", u_l, u_l * dims.gamma_l_per_u_l);
+        }
+        if u_l == 0.0 {
+            return Ok(0.0);
+        }
+        // U_l(j) = (1 − ε_g) j / (1 − α(j)) >= (1 − ε_g) j brackets j.
+        let eps_g = dims.fluid.eps_g;
+        let at = |j: f64| groups_at_mixture_velocity(&dims.pipe, &dims.fluid, dims.area, j);
+        let j_hi = converted("u_l", u_l, u_l / (1.0 - eps_g))?;
+        let j = solve_mixture_velocity("u_l", u_l, j_hi, |j| {
+            Ok((1.0 - eps_g) * j / (1.0 - at(j)?.void_fraction) - u_l)
+        })?;
+        converted("u_l", u_l, u_l * at(j)?.gamma_l_per_u_l)
     }
 
     /// Liquid velocity U_l in m/s at Γ_l = `gamma_l` (finite, >= 0).
@@ -409,6 +495,9 @@ impl TwoPhaseState {
     pub fn liquid_velocity(&self, gamma_l: f64) -> Result<f64, FlowError> {
         let dims = self.dims()?;
         validate_gamma_l(gamma_l)?;
+        if !self.is_constant() {
+            return Ok(self.operating_point(gamma_l)?.liquid_velocity);
+        }
         converted("gamma_l", gamma_l, gamma_l / dims.gamma_l_per_u_l)
     }
 
@@ -418,6 +507,9 @@ impl TwoPhaseState {
     ///
     /// [`FlowError::NoPipe`] for a dimensionless state; `OutOfRange` for `gamma_l`.
     pub fn gas_velocity(&self, gamma_l: f64) -> Result<f64, FlowError> {
+        if !self.is_constant() {
+            return Ok(self.operating_point(gamma_l)?.gas_velocity);
+        }
         let u_l = self.liquid_velocity(gamma_l)?;
         converted("gamma_l", gamma_l, self.slip_ratio * u_l)
     }
@@ -428,8 +520,37 @@ impl TwoPhaseState {
     /// # Errors
     ///
     /// [`FlowError::NoPipe`] for a dimensionless state.
+    /// For a velocity-dependent state the time scale varies with Γ_l and
+    /// this fails with [`FlowError::VelocityDependent`]; use
+    /// [`time_scale_at`](Self::time_scale_at).
     pub fn time_scale(&self) -> Result<f64, FlowError> {
-        Ok(self.dims()?.time_scale)
+        let dims = self.dims()?;
+        self.fixed("the time scale")?;
+        Ok(dims.time_scale)
+    }
+
+    /// The time scale t / τ in seconds of the operating point at Γ_l =
+    /// `gamma_l`: a frequency ω computed at that Γ_l is ω / (2π
+    /// `time_scale_at(gamma_l)`) Hz. Equal to [`time_scale`](Self::time_scale)
+    /// for a constant state.
+    ///
+    /// # Errors
+    ///
+    /// As [`operating_point`](Self::operating_point).
+    pub fn time_scale_at(&self, gamma_l: f64) -> Result<f64, FlowError> {
+        Ok(self.operating_point(gamma_l)?.time_scale)
+    }
+
+    /// A dimensionless frequency ω (finite) computed at Γ_l = `gamma_l`, in
+    /// Hz: ω / (2π [`time_scale_at`](Self::time_scale_at)(Γ_l)).
+    ///
+    /// # Errors
+    ///
+    /// As [`operating_point`](Self::operating_point); `OutOfRange` for `omega`.
+    pub fn omega_to_hz_at(&self, omega: f64, gamma_l: f64) -> Result<f64, FlowError> {
+        finite("omega", omega)?;
+        let t = self.time_scale_at(gamma_l)?;
+        converted("omega", omega, omega / (TAU * t))
     }
 
     /// A dimensionless frequency ω (finite, any sign) in rad/s: ω / time scale.
@@ -439,6 +560,7 @@ impl TwoPhaseState {
     /// [`FlowError::NoPipe`] for a dimensionless state; `OutOfRange` for `omega`.
     pub fn omega_to_rad_per_s(&self, omega: f64) -> Result<f64, FlowError> {
         let dims = self.dims()?;
+        self.fixed("the time scale")?;
         finite("omega", omega)?;
         converted("omega", omega, omega / dims.time_scale)
     }
@@ -460,6 +582,7 @@ impl TwoPhaseState {
     /// [`FlowError::NoPipe`] for a dimensionless state; `OutOfRange` for `w`.
     pub fn rad_per_s_to_omega(&self, w: f64) -> Result<f64, FlowError> {
         let dims = self.dims()?;
+        self.fixed("the time scale")?;
         finite("w", w)?;
         converted("w", w, w * dims.time_scale)
     }
@@ -472,6 +595,7 @@ impl TwoPhaseState {
     /// [`FlowError::NoPipe`] for a dimensionless state; `OutOfRange` for `hz`.
     pub fn hz_to_omega(&self, hz: f64) -> Result<f64, FlowError> {
         let dims = self.dims()?;
+        self.fixed("the time scale")?;
         finite("hz", hz)?;
         converted("hz", hz, TAU * hz * dims.time_scale)
     }

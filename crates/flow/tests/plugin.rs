@@ -46,6 +46,19 @@ pipedyn_flow::inventory::submit! {
     }
 }
 
+/// The built-in models plus this file's plugin, sorted.
+const KNOWN: [&str; 9] = [
+    "armand",
+    "chisholm",
+    "constant-slip",
+    "drift-flux",
+    "homogeneous",
+    "monette-pettigrew",
+    "smith",
+    "woldesemayat-ghajar",
+    "zivi",
+];
+
 fn table(text: &str) -> toml::Table {
     toml::from_str(text).unwrap()
 }
@@ -53,7 +66,7 @@ fn table(text: &str) -> toml::Table {
 #[test]
 fn plugin_model_is_registered_and_used() {
     let names: Vec<_> = slip_models().map(|entry| entry.name).collect();
-    assert_eq!(names, ["constant-slip", "homogeneous", "monette-pettigrew"]);
+    assert_eq!(names, KNOWN);
 
     let model = slip_model("constant-slip", &table("k = 2.0")).unwrap();
     assert_eq!(model.name(), "constant-slip");
@@ -80,18 +93,18 @@ fn builtin_models_build_from_empty_tables() {
 
 #[test]
 fn unknown_model_lists_known_names() {
-    let err = slip_model("drift-flux", &toml::Table::new()).unwrap_err();
+    let err = slip_model("drift-flux-x", &toml::Table::new()).unwrap_err();
     let FlowError::UnknownModel { name, known } = &err else {
         panic!("unexpected error {err:?}");
     };
-    assert_eq!(name, "drift-flux");
-    assert_eq!(
-        known,
-        &["constant-slip", "homogeneous", "monette-pettigrew"]
-    );
+    assert_eq!(name, "drift-flux-x");
+    assert_eq!(known, &KNOWN);
     assert_eq!(
         err.to_string(),
-        "unknown slip model `drift-flux`; known models: constant-slip, homogeneous, monette-pettigrew"
+        format!(
+            "unknown slip model `drift-flux-x`; known models: {}",
+            KNOWN.join(", ")
+        )
     );
 }
 
