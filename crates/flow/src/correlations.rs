@@ -145,7 +145,11 @@ fn default_entrainment() -> f64 {
 fn build_smith(params: &toml::Table) -> Result<Box<dyn SlipModel>, FlowError> {
     let SmithParams { e } = parse_params("smith", params)?;
     if !(0.0..=1.0).contains(&e) {
-        return Err(FlowError::out_of_range("e", e, "must be a number in [0, 1]"));
+        return Err(FlowError::out_of_range(
+            "e",
+            e,
+            "must be a number in [0, 1]",
+        ));
     }
     Ok(Box::new(Smith { entrainment: e }))
 }

@@ -270,13 +270,13 @@ fn build_drift(params: &toml::Table) -> Result<Box<dyn SlipModel>, FlowError> {
             crate::error::finite("v_gj", v_gj)?;
             DriftClosure::Given { c0, v_gj }
         }
-        (Some("woldesemayat-ghajar"), None, None) => {
-            DriftClosure::WoldesemayatGhajar(WgParams {
+        (Some("woldesemayat-ghajar"), None, None) => DriftClosure::WoldesemayatGhajar(
+            WgParams {
                 surface_tension: p.surface_tension,
                 system_pressure: p.system_pressure,
             }
-            .build()?)
-        }
+            .build()?,
+        ),
         (Some(other), None, None) => {
             return Err(invalid(&format!(
                 "unknown `closure` \"{other}\"; known closures: woldesemayat-ghajar"

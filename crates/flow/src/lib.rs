@@ -88,11 +88,11 @@ mod state;
 /// [`SlipModelEntry`] without depending on a matching `inventory` version.
 pub use inventory;
 
-pub use error::FlowError;
-pub use pipe::{Fluid, Pipe};
 pub use correlations::{ARMAND_COEFFICIENT, Armand, Chisholm, Smith, Zivi};
 pub use drift::{DriftClosure, DriftFlux, P_ATM, WoldesemayatGhajar};
+pub use error::FlowError;
 pub use operating::{OperatingPoint, SAMPLES as OPERATING_POINT_SAMPLES};
+pub use pipe::{Fluid, Pipe};
 pub use rates::{FlowSpec, eps_g_from_quality, mass_flows, quality_from_eps_g};
 pub use slip::{
     FlowConditions, Homogeneous, MonettePettigrew, SlipModel, SlipModelEntry, parse_params,

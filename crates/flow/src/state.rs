@@ -308,10 +308,7 @@ impl TwoPhaseState {
     /// # Errors
     ///
     /// As [`operating_point`](Self::operating_point), with `j` for the velocity.
-    pub fn operating_point_at_mixture_velocity(
-        &self,
-        j: f64,
-    ) -> Result<OperatingPoint, FlowError> {
+    pub fn operating_point_at_mixture_velocity(&self, j: f64) -> Result<OperatingPoint, FlowError> {
         let dims = self.dims()?;
         non_negative("j", j)?;
         let eps_g = dims.fluid.eps_g;

@@ -136,7 +136,12 @@ impl GittOperators {
     /// Binds the operators to a flow state.
     pub fn bind(&self, state: TwoPhaseState) -> TruncatedModel {
         let n = self.order();
-        let gamma = state.gamma();
+        // A velocity-dependent state's γ varies with Γ_l: stiffness_into adds it.
+        let gamma = if state.is_constant() {
+            state.gamma()
+        } else {
+            0.0
+        };
         let base_stiffness = Mat::from_fn(n, n, |i, j| {
             let diag = if i == j { self.mu4[i] } else { 0.0 };
             diag + gamma * (self.b[(i, j)] + self.g[(i, j)])
@@ -278,12 +283,21 @@ impl TruncatedModel {
         if out.nrows() != n || out.ncols() != n {
             *out = Mat::zeros(n, n);
         }
-        let s = self.loading(gamma_l).velocity_sq_sum;
+        let load = self.loading(gamma_l);
+        let s = load.velocity_sq_sum;
         let a = &self.operators.a;
         let k0 = &self.base_stiffness;
         for j in 0..n {
             for i in 0..n {
                 out[(i, j)] = k0[(i, j)] + s * a[(i, j)];
+            }
+        }
+        if !self.state.is_constant() {
+            let (b, g, gamma) = (&self.operators.b, &self.operators.g, load.gravity);
+            for j in 0..n {
+                for i in 0..n {
+                    out[(i, j)] += gamma * (b[(i, j)] + g[(i, j)]);
+                }
             }
         }
     }
