@@ -12,7 +12,10 @@
 //! | `pipe.gravity` | number | yes | g, m/s² (> 0) |
 //! | `fluid.rho_gas` | number | yes | ρ_g, kg/m³ (> 0) |
 //! | `fluid.rho_liquid` | number | yes | ρ_l, kg/m³ (> 0) |
-//! | `fluid.eps_g` | number | yes | gas volume fraction ε_g in [0, 1) |
+//! | `fluid.eps_g` | number | one form | gas volume fraction ε_g = Q_g / (Q_g + Q_l) in [0, 1) |
+//! | `fluid.quality` | number | one form | quality x = ṁ_g / (ṁ_g + ṁ_l) in [0, 1) |
+//! | `fluid.mass_flow_gas` | number | one form (with `mass_flow_liquid`) | ṁ_g, kg/s (>= 0) |
+//! | `fluid.mass_flow_liquid` | number | one form (with `mass_flow_gas`) | ṁ_l, kg/s (> 0) |
 //! | `fluid.slip` | string | yes | slip model name ([`pipedyn_flow::slip_models`]) |
 //! | `fluid.slip_params` | table | no (empty) | passed to the slip model's builder |
 //! | `boundary.top` | table | yes | end at x = 0: `model = "…"` plus the model's parameters |
@@ -20,6 +23,13 @@
 //! | `solver.modes` | integer | no (10) | truncation order N_W in [1, [`MAX_MODES`]] |
 //! | `solver.gamma_max` | number | no (30) | upper Γ_l bound of critical/event searches, finite, > 0 |
 //! | `solver.orders` | integer | no (min(4, modes)) | mode orders reported, in [1, modes] |
+//!
+//! The flow is given in exactly one form: `fluid.eps_g`, or `fluid.quality`,
+//! or both mass flow rates; two forms at once are an error naming the keys.
+//! The rates define ε_g (through x) *and* an operating point, the mixture
+//! velocity j = (ṁ_g/ρ_g + ṁ_l/ρ_l)/A ([`Case::rated_operating_point`]);
+//! analyses still range over Γ_l as for the other forms, which scales both
+//! rates together at fixed ε_g (docs/model-slip.md §rates).
 //!
 //! "number" accepts TOML integers and floats; "integer" accepts integers
 //! only (`modes = 12.0` is rejected). NaN and infinities are rejected
@@ -56,6 +66,8 @@
 //! - Setting one of `r`, `lambda`, `stiffness` under `boundary.top` or
 //!   `boundary.bottom` removes the other two from that table (they are
 //!   alternatives).
+//! - Setting one form of the flow (`fluid.eps_g`, `fluid.quality`, or a
+//!   mass flow rate) removes the other forms from `[fluid]`.
 //! - Setting `boundary.top.model` (or `bottom`) to a *different* model
 //!   removes every other key of that table: parameters belong to a model.
 //!   Setting it to the model it already has changes nothing.
@@ -71,7 +83,7 @@ use std::sync::Arc;
 use pipedyn_eigen::{
     BoundaryCondition, BuildContext, EigenError, MAX_MODES, ModeSet, boundary_model, solve,
 };
-use pipedyn_flow::{FlowError, Fluid, Pipe, TwoPhaseState, slip_model};
+use pipedyn_flow::{FlowError, FlowSpec, Fluid, OperatingPoint, Pipe, TwoPhaseState, slip_model};
 use pipedyn_transform::{GittOperators, TruncatedModel};
 use toml::{Table, Value};
 
@@ -94,7 +106,22 @@ const PIPE_KEYS: &[&str] = &[
     "inner_diameter",
     "gravity",
 ];
-const FLUID_KEYS: &[&str] = &["rho_gas", "rho_liquid", "eps_g", "slip", "slip_params"];
+const FLUID_KEYS: &[&str] = &[
+    "rho_gas",
+    "rho_liquid",
+    "eps_g",
+    "quality",
+    "mass_flow_gas",
+    "mass_flow_liquid",
+    "slip",
+    "slip_params",
+];
+/// The keys of the three forms of the flow, grouped by form.
+const FLOW_FORMS: &[&[&str]] = &[
+    &["eps_g"],
+    &["quality"],
+    &["mass_flow_gas", "mass_flow_liquid"],
+];
 const BOUNDARY_KEYS: &[&str] = &["top", "bottom"];
 const SOLVER_KEYS: &[&str] = &["modes", "gamma_max", "orders"];
 const SPRING_KEYS: &[&str] = &["r", "lambda", "stiffness"];
@@ -171,6 +198,7 @@ pub struct Case {
     raw: Table,
     pipe: Pipe,
     state: TwoPhaseState,
+    flow_spec: FlowSpec,
     top: Arc<dyn BoundaryCondition>,
     bottom: Arc<dyn BoundaryCondition>,
     modes: usize,
@@ -265,6 +293,46 @@ impl Case {
     /// The pipe, in SI units.
     pub fn pipe(&self) -> &Pipe {
         &self.pipe
+    }
+
+    /// How `[fluid]` gives the flow (ε_g, quality or mass flow rates).
+    pub fn flow_spec(&self) -> FlowSpec {
+        self.flow_spec
+    }
+
+    /// The quality x = ṁ_g / (ṁ_g + ṁ_l) of the case's flow, whichever form
+    /// gave it (`None` for a state without a fluid).
+    pub fn quality(&self) -> Option<f64> {
+        let fluid = self.state.fluid()?;
+        Some(pipedyn_flow::quality_from_eps_g(
+            fluid.eps_g,
+            fluid.rho_gas,
+            fluid.rho_liquid,
+        ))
+    }
+
+    /// The operating point that mass flow rates fix (`None` for the other
+    /// forms): the state at j = (ṁ_g/ρ_g + ṁ_l/ρ_l)/A, with its Γ_l.
+    ///
+    /// # Errors
+    ///
+    /// The flow state's, e.g. a velocity-dependent model without a state at j.
+    pub fn rated_operating_point(&self) -> Result<Option<OperatingPoint>, CaseError> {
+        let Some(fluid) = self.state.fluid() else {
+            return Ok(None);
+        };
+        let area = self.pipe.flow_area();
+        match self
+            .flow_spec
+            .mixture_velocity(fluid.rho_gas, fluid.rho_liquid, area)
+        {
+            None => Ok(None),
+            Some(j) => Ok(Some(
+                self.state
+                    .operating_point_at_mixture_velocity(j)
+                    .map_err(slip_field_error)?,
+            )),
+        }
     }
 
     /// The validated flow state (its fluid is `state().fluid()`).
@@ -364,7 +432,8 @@ fn build(raw: Table) -> Result<Case, CaseError> {
     let fluid_t = required_table(&raw, "", "fluid")?;
     let rho_gas = required_number(fluid_t, "fluid", "rho_gas")?;
     let rho_liquid = required_number(fluid_t, "fluid", "rho_liquid")?;
-    let eps_g = required_number(fluid_t, "fluid", "eps_g")?;
+    let flow_spec = flow_spec(fluid_t)?;
+    let eps_g = flow_spec.eps_g(rho_gas, rho_liquid)?;
     let slip_name = required_string(fluid_t, "fluid", "slip")?;
     let slip_params = optional_table(fluid_t, "fluid", "slip_params")?
         .cloned()
@@ -422,12 +491,54 @@ fn build(raw: Table) -> Result<Case, CaseError> {
         raw,
         pipe,
         state,
+        flow_spec,
         top: Arc::from(top),
         bottom: Arc::from(bottom),
         modes,
         gamma_max,
         orders,
     })
+}
+
+/// The one form of the flow that `[fluid]` gives.
+fn flow_spec(fluid: &Table) -> Result<FlowSpec, CaseError> {
+    let given: Vec<&[&str]> = FLOW_FORMS
+        .iter()
+        .copied()
+        .filter(|form| form.iter().any(|k| fluid.contains_key(*k)))
+        .collect();
+    let keys = |form: &[&str]| {
+        form.iter()
+            .filter(|k| fluid.contains_key(**k))
+            .map(|k| format!("fluid.{k}"))
+            .collect::<Vec<_>>()
+            .join(" and ")
+    };
+    match given.as_slice() {
+        // Today's form is the one to name (the schema lists the others).
+        [] => Err(CaseError::MissingKey {
+            key: "fluid.eps_g".into(),
+        }),
+        [form] => match *form {
+            ["eps_g"] => Ok(FlowSpec::EpsG(required_number(fluid, "fluid", "eps_g")?)),
+            ["quality"] => Ok(FlowSpec::Quality(required_number(
+                fluid, "fluid", "quality",
+            )?)),
+            _ => Ok(FlowSpec::MassFlows {
+                gas: required_number(fluid, "fluid", "mass_flow_gas")?,
+                liquid: required_number(fluid, "fluid", "mass_flow_liquid")?,
+            }),
+        },
+        [first, second, ..] => Err(CaseError::Invalid {
+            key: "fluid".into(),
+            message: format!(
+                "give the flow in exactly one form (fluid.eps_g, fluid.quality, or \
+                 fluid.mass_flow_gas with fluid.mass_flow_liquid); found {} and {}",
+                keys(first),
+                keys(second)
+            ),
+        }),
+    }
 }
 
 fn build_end(
@@ -765,6 +876,14 @@ fn set_key(raw: &mut Table, key: &str, value: Value) -> Result<(), CaseError> {
                     ),
                 });
             }
+        }
+    }
+    if let ["fluid"] = parents {
+        if let Some(form) = FLOW_FORMS.iter().find(|form| form.contains(last)) {
+            table.retain(|k, _| {
+                let k: &str = k;
+                form.contains(&k) || !FLOW_FORMS.iter().any(|f| f.contains(&k))
+            });
         }
     }
     if let ["boundary", "top" | "bottom"] = parents {
