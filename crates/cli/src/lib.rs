@@ -99,6 +99,9 @@ enum Command {
     /// Free vibration w(x, τ) from w = 0, ∂w/∂τ = v0 sin(πx), solved exactly
     #[command(long_about = commands::response::LONG_ABOUT)]
     Response(commands::response::ResponseArgs),
+    /// Γ_l,cr against ε_g for every registered slip model (table, CSV, figure)
+    #[command(name = "compare-slip", long_about = commands::compare_slip::LONG_ABOUT)]
+    CompareSlip(commands::compare_slip::CompareSlipArgs),
     /// Tables 1, 2 and 5 against the paper, plus Figures 3 and 5–14 (exit 1 if out of tolerance)
     #[command(long_about = commands::reproduce::LONG_ABOUT)]
     Reproduce(commands::reproduce::ReproduceArgs),
@@ -130,6 +133,7 @@ pub fn main() -> ExitCode {
         Command::Convergence(a) => commands::convergence::run(a),
         Command::Map(a) => commands::map::run(a),
         Command::Response(a) => commands::response::run(a),
+        Command::CompareSlip(a) => commands::compare_slip::run(a),
         Command::Reproduce(a) => commands::reproduce::run(a),
     };
     match result {

@@ -1,5 +1,6 @@
 //! One module per subcommand; each exposes its clap `Args` and `run`.
 
+pub mod compare_slip;
 pub mod convergence;
 pub mod critical;
 pub mod events;
