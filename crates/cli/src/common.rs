@@ -10,6 +10,7 @@ use std::sync::atomic::{AtomicU64, Ordering};
 
 use clap::Args;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use pipedyn::flow::FlowSpec;
 use pipedyn::map::{MAX_VALUES, parse_values};
 use pipedyn::{Case, CaseError, FU2025_CASE};
 use serde_json::{Value, json};
@@ -143,6 +144,7 @@ pub fn case_json(loaded: &Loaded) -> Value {
         "beta_g": s.beta_g(),
         "gamma": s.gamma(),
         "time_scale_s": s.time_scale().ok(),
+        "flow": flow_json(c),
         "top": c.top().describe(),
         "bottom": c.bottom().describe(),
         "modes": c.modes_count(),
@@ -158,15 +160,23 @@ pub fn case_header(loaded: &Loaded) -> String {
     let mut out = String::new();
     let _ = writeln!(out, "case: {}", loaded.source);
     let eps = s.eps_g().map_or("–".to_string(), |e| format!("{e}"));
-    let _ = writeln!(
-        out,
-        "  ε_g = {eps} (slip ratio K = {:.4}, void fraction α = {:.4}), β_l = {:.4}, β_g = {:.3e}, γ = {:.4}",
-        s.slip_ratio(),
-        s.void_fraction(),
-        s.beta_l(),
-        s.beta_g(),
-        s.gamma()
-    );
+    if s.is_constant() {
+        let _ = writeln!(
+            out,
+            "  ε_g = {eps} (slip ratio K = {:.4}, void fraction α = {:.4}), β_l = {:.4}, β_g = {:.3e}, γ = {:.4}",
+            s.slip_ratio(),
+            s.void_fraction(),
+            s.beta_l(),
+            s.beta_g(),
+            s.gamma()
+        );
+    } else {
+        let _ = writeln!(
+            out,
+            "  ε_g = {eps}; velocity-dependent slip: K, α, β_k, γ and the time scale are evaluated at each Γ_l"
+        );
+    }
+    out.push_str(&flow_line(c));
     let _ = writeln!(
         out,
         "  top (x = 0): {}; bottom (x = L): {}; N_W = {}",
@@ -185,6 +195,49 @@ pub fn case_header(loaded: &Loaded) -> String {
     out
 }
 
+/// Every form of the case's flow: ε_g, the quality, and the mass flow rates
+/// with their operating point when the case gives them.
+fn flow_json(c: &Case) -> Value {
+    let (gas, liquid) = match c.flow_spec() {
+        FlowSpec::MassFlows { gas, liquid } => (Some(gas), Some(liquid)),
+        _ => (None, None),
+    };
+    let point = c.rated_operating_point().ok().flatten();
+    json!({
+        "slip": c.state().fluid().map(|f| f.slip.name()),
+        "velocity_dependent": !c.state().is_constant(),
+        "eps_g": c.state().eps_g(),
+        "quality": c.quality(),
+        "mass_flow_gas_kg_per_s": gas,
+        "mass_flow_liquid_kg_per_s": liquid,
+        "operating_gamma_l": point.map(|p| p.gamma_l),
+        "operating_u_l_m_per_s": point.map(|p| p.liquid_velocity),
+    })
+}
+
+/// The flow line of [`case_header`].
+fn flow_line(c: &Case) -> String {
+    let mut line = format!(
+        "  flow: quality x = {}",
+        c.quality().map_or("–".into(), |x| format!("{x:.6e}"))
+    );
+    if let FlowSpec::MassFlows { gas, liquid } = c.flow_spec() {
+        let _ = write!(line, ", ṁ_g = {gas} kg/s, ṁ_l = {liquid} kg/s");
+        if let Ok(Some(p)) = c.rated_operating_point() {
+            let _ = write!(
+                line,
+                " → operating point Γ_l = {:.5} (U_l = {:.5} m/s)",
+                p.gamma_l, p.liquid_velocity
+            );
+        }
+    }
+    if let Some(f) = c.state().fluid() {
+        let _ = write!(line, "; slip model {}", f.slip.name());
+    }
+    line.push('\n');
+    line
+}
+
 /// Unit conversions of a case (all `None` for a dimensionless state).
 #[derive(Clone, Copy, Debug)]
 pub struct Units {
@@ -198,6 +251,13 @@ impl Units {
     /// The conversions of `case`.
     pub fn of(case: &Case) -> Self {
         let s = case.state();
+        if !s.is_constant() {
+            // U_l and the time scale are not proportional to Γ_l and τ then.
+            return Self {
+                u_per_gamma: None,
+                time_scale: None,
+            };
+        }
         Self {
             u_per_gamma: s.liquid_velocity(1.0).ok(),
             time_scale: s.time_scale().ok(),
