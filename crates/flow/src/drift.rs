@@ -88,7 +88,7 @@ impl SlipModel for DriftFlux {
     fn slip_ratio(&self, eps_g: f64, _rho_gas: f64, _rho_liquid: f64) -> Result<f64, FlowError> {
         let eps_g = two_phase_eps_g(eps_g)?;
         match self.closure {
-            DriftClosure::Given { c0, v_gj } if v_gj == 0.0 => drift_slip(eps_g, c0, 0.0, 0.0),
+            DriftClosure::Given { c0, .. } if self.is_constant() => drift_slip(eps_g, c0, 0.0, 0.0),
             _ => Err(FlowError::NeedsFlow {
                 model: self.name().into(),
             }),

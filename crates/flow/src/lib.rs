@@ -16,9 +16,16 @@
 //! - Unit conversions on states with a pipe: U_l ↔ Γ_l
 //!   ([`TwoPhaseState::gamma_l_from_velocity`], [`TwoPhaseState::liquid_velocity`]),
 //!   ω ↔ rad/s ↔ Hz ([`TwoPhaseState::omega_to_hz`], ...).
-//! - [`SlipModel`] with the built-in [`MonettePettigrew`] and [`Homogeneous`],
-//!   looked up by name with [`slip_model`] from a registry that other crates
-//!   can extend (see the [`slip`] module for how to write a plugin).
+//! - [`SlipModel`] with the built-in [`MonettePettigrew`], [`Homogeneous`],
+//!   [`Zivi`], [`Smith`], [`Chisholm`], [`Armand`], [`DriftFlux`] and
+//!   [`WoldesemayatGhajar`], looked up by name with [`slip_model`] from a
+//!   registry that other crates can extend (see the [`slip`] module for how
+//!   to write a plugin).
+//! - Velocity-dependent slip ([`SlipModel::is_constant`] `false`): the state
+//!   is evaluated at each Γ_l ([`TwoPhaseState::operating_point`]; the
+//!   independent variable is defined in docs/model-slip.md).
+//! - The flow given as rates: [`FlowSpec`], [`quality_from_eps_g`],
+//!   [`eps_g_from_quality`], [`mass_flows`].
 //! - [`FlowError`]: every error names the offending input by its case-file key,
 //!   e.g. `pipe.ei = -1 is out of range: must be a finite number > 0`.
 //!
@@ -53,8 +60,9 @@
 //!
 //! # Limitations
 //!
-//! - The slip models are algebraic in ε_g (and the densities); the flow is
-//!   steady, uniform along the pipe and incompressible: ε_g, α, the densities
+//! - Constant slip models are algebraic in ε_g (and the densities);
+//!   velocity-dependent ones also depend on the mixture velocity j and the
+//!   pipe (D, g, the downward inclination θ = −π/2). The flow is steady, uniform along the pipe and incompressible: ε_g, α, the densities
 //!   and the velocities do not vary with x or t, and there is no friction or
 //!   pressurization term.
 //! - Validation is strict: NaN and infinities are rejected everywhere, and

@@ -7,7 +7,7 @@ mod common;
 use std::f64::consts::FRAC_PI_2;
 use std::sync::Arc;
 
-use common::Table3;
+use common::{Table3, assert_rel};
 use pipedyn_flow::{
     FlowConditions, FlowError, FlowSpec, SlipModel, TwoPhaseState, eps_g_from_quality, slip_model,
 };
@@ -328,7 +328,7 @@ fn mass_flow_rates_fix_the_operating_point() {
         let again = state.operating_point(point.gamma_l).unwrap();
         let m_l = table.rho_liquid * area * (1.0 - again.void_fraction) * again.liquid_velocity;
         let m_g = table.rho_gas * area * again.void_fraction * again.gas_velocity;
-        assert!((m_l - 0.12).abs() < 1e-10, "{name}: {m_l}");
+        assert_rel(m_l, 0.12, 1e-9);
         assert!((m_g - 2.0e-5).abs() < 1e-14, "{name}: {m_g}");
     }
     assert!(

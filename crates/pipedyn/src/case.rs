@@ -878,13 +878,13 @@ fn set_key(raw: &mut Table, key: &str, value: Value) -> Result<(), CaseError> {
             }
         }
     }
-    if let ["fluid"] = parents {
-        if let Some(form) = FLOW_FORMS.iter().find(|form| form.contains(last)) {
-            table.retain(|k, _| {
-                let k: &str = k;
-                form.contains(&k) || !FLOW_FORMS.iter().any(|f| f.contains(&k))
-            });
-        }
+    if let ["fluid"] = parents
+        && let Some(form) = FLOW_FORMS.iter().find(|form| form.contains(last))
+    {
+        table.retain(|k, _| {
+            let k: &str = k;
+            form.contains(&k) || !FLOW_FORMS.iter().any(|f| f.contains(&k))
+        });
     }
     if let ["boundary", "top" | "bottom"] = parents {
         if SPRING_KEYS.contains(last) {
