@@ -12,7 +12,10 @@
 //! | `pipe.gravity` | number | yes | g, m/s² (>= 0; 0 is a horizontal pipe) |
 //! | `fluid.rho_gas` | number | yes | ρ_g, kg/m³ (> 0) |
 //! | `fluid.rho_liquid` | number | yes | ρ_l, kg/m³ (> 0) |
-//! | `fluid.eps_g` | number | yes | gas volume fraction ε_g in [0, 1) |
+//! | `fluid.eps_g` | number | one form | gas volume fraction ε_g = Q_g / (Q_g + Q_l) in [0, 1) |
+//! | `fluid.quality` | number | one form | quality x = ṁ_g / (ṁ_g + ṁ_l) in [0, 1) |
+//! | `fluid.mass_flow_gas` | number | one form (with `mass_flow_liquid`) | ṁ_g, kg/s (>= 0) |
+//! | `fluid.mass_flow_liquid` | number | one form (with `mass_flow_gas`) | ṁ_l, kg/s (> 0) |
 //! | `fluid.slip` | string | yes | slip model name ([`pipedyn_flow::slip_models`]) |
 //! | `fluid.slip_params` | table | no (empty) | passed to the slip model's builder |
 //! | `dimensionless.beta` | number | instead of `pipe`, `fluid` | liquid mass ratio β_l in [0, 1] |
@@ -44,6 +47,13 @@
 //! The two are mutually exclusive: `[dimensionless]` together with `[pipe]`
 //! or `[fluid]` is a [`CaseError::Invalid`] naming `pipe` (or `fluid`),
 //! also when one of them comes from a `--set` override.
+//!
+//! The flow is given in exactly one form: `fluid.eps_g`, or `fluid.quality`,
+//! or both mass flow rates; two forms at once are an error naming the keys.
+//! The rates define ε_g (through x) *and* an operating point, the mixture
+//! velocity j = (ṁ_g/ρ_g + ṁ_l/ρ_l)/A ([`Case::rated_operating_point`]);
+//! analyses still range over Γ_l as for the other forms, which scales both
+//! rates together at fixed ε_g (docs/model-slip.md §rates).
 //!
 //! "number" accepts TOML integers and floats; "integer" accepts integers
 //! only (`modes = 12.0` is rejected). NaN and infinities are rejected
@@ -87,6 +97,8 @@
 //! - Setting one of `r`, `lambda`, `stiffness` under `boundary.top` or
 //!   `boundary.bottom` removes the other two from that table (they are
 //!   alternatives).
+//! - Setting one form of the flow (`fluid.eps_g`, `fluid.quality`, or a
+//!   mass flow rate) removes the other forms from `[fluid]`.
 //! - Setting `boundary.top.model` (or `bottom`) to a *different* model
 //!   removes every other key of that table: parameters belong to a model.
 //!   Setting it to the model it already has changes nothing.
@@ -102,7 +114,7 @@ use std::sync::Arc;
 use pipedyn_eigen::{
     BoundaryCondition, BuildContext, EigenError, MAX_MODES, ModeSet, boundary_model, solve,
 };
-use pipedyn_flow::{FlowError, Fluid, Pipe, TwoPhaseState, slip_model};
+use pipedyn_flow::{FlowError, FlowSpec, Fluid, OperatingPoint, Pipe, TwoPhaseState, slip_model};
 use pipedyn_transform::{GittOperators, Term, TermContext, TruncatedModel};
 
 mod terms;
@@ -134,7 +146,22 @@ const PIPE_KEYS: &[&str] = &[
     "inner_diameter",
     "gravity",
 ];
-const FLUID_KEYS: &[&str] = &["rho_gas", "rho_liquid", "eps_g", "slip", "slip_params"];
+const FLUID_KEYS: &[&str] = &[
+    "rho_gas",
+    "rho_liquid",
+    "eps_g",
+    "quality",
+    "mass_flow_gas",
+    "mass_flow_liquid",
+    "slip",
+    "slip_params",
+];
+/// The keys of the three forms of the flow, grouped by form.
+const FLOW_FORMS: &[&[&str]] = &[
+    &["eps_g"],
+    &["quality"],
+    &["mass_flow_gas", "mass_flow_liquid"],
+];
 const DIMENSIONLESS_KEYS: &[&str] = &["beta", "gamma", "beta_g", "gas_velocity_ratio"];
 const BOUNDARY_KEYS: &[&str] = &["top", "bottom"];
 const SOLVER_KEYS: &[&str] = &["modes", "gamma_max", "orders"];
@@ -211,6 +238,8 @@ pub enum CaseError {
 pub struct Case {
     raw: Table,
     state: TwoPhaseState,
+    /// How `[fluid]` gave the flow; `None` for a `[dimensionless]` case.
+    flow_spec: Option<FlowSpec>,
     top: Arc<dyn BoundaryCondition>,
     bottom: Arc<dyn BoundaryCondition>,
     modes: usize,
@@ -343,6 +372,45 @@ impl Case {
         self.state.pipe()
     }
 
+    /// How `[fluid]` gives the flow (ε_g, quality or mass flow rates);
+    /// `None` for a `[dimensionless]` case.
+    pub fn flow_spec(&self) -> Option<FlowSpec> {
+        self.flow_spec
+    }
+
+    /// The quality x = ṁ_g / (ṁ_g + ṁ_l) of the case's flow, whichever form
+    /// gave it (`None` for a state without a fluid).
+    pub fn quality(&self) -> Option<f64> {
+        let fluid = self.state.fluid()?;
+        Some(pipedyn_flow::quality_from_eps_g(
+            fluid.eps_g,
+            fluid.rho_gas,
+            fluid.rho_liquid,
+        ))
+    }
+
+    /// The operating point that mass flow rates fix (`None` for the other
+    /// forms): the state at j = (ṁ_g/ρ_g + ṁ_l/ρ_l)/A, with its Γ_l.
+    ///
+    /// # Errors
+    ///
+    /// The flow state's, e.g. a velocity-dependent model without a state at j.
+    pub fn rated_operating_point(&self) -> Result<Option<OperatingPoint>, CaseError> {
+        let (Some(fluid), Some(pipe), Some(spec)) =
+            (self.state.fluid(), self.state.pipe(), self.flow_spec)
+        else {
+            return Ok(None);
+        };
+        match spec.mixture_velocity(fluid.rho_gas, fluid.rho_liquid, pipe.flow_area()) {
+            None => Ok(None),
+            Some(j) => Ok(Some(
+                self.state
+                    .operating_point_at_mixture_velocity(j)
+                    .map_err(slip_field_error)?,
+            )),
+        }
+    }
+
     /// The validated flow state (its fluid is `state().fluid()`).
     pub fn state(&self) -> &TwoPhaseState {
         &self.state
@@ -445,9 +513,12 @@ impl Case {
 fn build(raw: Table) -> Result<Case, CaseError> {
     check_unknown_keys(&raw)?;
 
-    let state = match optional_table(&raw, "", "dimensionless")? {
-        Some(groups) => dimensionless_state(&raw, groups)?,
-        None => dimensional_state(&raw)?,
+    let (state, flow_spec) = match optional_table(&raw, "", "dimensionless")? {
+        Some(groups) => (dimensionless_state(&raw, groups)?, None),
+        None => {
+            let (state, spec) = dimensional_state(&raw)?;
+            (state, Some(spec))
+        }
     };
 
     let boundary_t = required_table(&raw, "", "boundary")?;
@@ -494,6 +565,7 @@ fn build(raw: Table) -> Result<Case, CaseError> {
     Ok(Case {
         raw,
         state,
+        flow_spec,
         top: Arc::from(top),
         bottom: Arc::from(bottom),
         modes,
@@ -504,7 +576,7 @@ fn build(raw: Table) -> Result<Case, CaseError> {
 }
 
 /// The `[pipe]` and `[fluid]` tables, in SI units.
-fn dimensional_state(raw: &Table) -> Result<TwoPhaseState, CaseError> {
+fn dimensional_state(raw: &Table) -> Result<(TwoPhaseState, FlowSpec), CaseError> {
     let pipe_t = required_table(raw, "", "pipe")?;
     let pipe = Pipe {
         ei: required_number(pipe_t, "pipe", "ei")?,
@@ -518,7 +590,8 @@ fn dimensional_state(raw: &Table) -> Result<TwoPhaseState, CaseError> {
     let fluid_t = required_table(raw, "", "fluid")?;
     let rho_gas = required_number(fluid_t, "fluid", "rho_gas")?;
     let rho_liquid = required_number(fluid_t, "fluid", "rho_liquid")?;
-    let eps_g = required_number(fluid_t, "fluid", "eps_g")?;
+    let flow_spec = flow_spec(fluid_t)?;
+    let eps_g = flow_spec.eps_g(rho_gas, rho_liquid)?;
     let slip_name = required_string(fluid_t, "fluid", "slip")?;
     let slip_params = optional_table(fluid_t, "fluid", "slip_params")?
         .cloned()
@@ -530,7 +603,8 @@ fn dimensional_state(raw: &Table) -> Result<TwoPhaseState, CaseError> {
         eps_g,
         slip: Arc::from(slip),
     };
-    TwoPhaseState::new(pipe, fluid).map_err(slip_field_error)
+    let state = TwoPhaseState::new(pipe, fluid).map_err(slip_field_error)?;
+    Ok((state, flow_spec))
 }
 
 /// The `[dimensionless]` table: the groups of the equation of motion given
@@ -566,6 +640,47 @@ fn dimensionless_state(raw: &Table, groups: &Table) -> Result<TwoPhaseState, Cas
         }),
         other => CaseError::Flow(other),
     })
+}
+
+/// The one form of the flow that `[fluid]` gives.
+fn flow_spec(fluid: &Table) -> Result<FlowSpec, CaseError> {
+    let given: Vec<&[&str]> = FLOW_FORMS
+        .iter()
+        .copied()
+        .filter(|form| form.iter().any(|k| fluid.contains_key(*k)))
+        .collect();
+    let keys = |form: &[&str]| {
+        form.iter()
+            .filter(|k| fluid.contains_key(**k))
+            .map(|k| format!("fluid.{k}"))
+            .collect::<Vec<_>>()
+            .join(" and ")
+    };
+    match given.as_slice() {
+        // Today's form is the one to name (the schema lists the others).
+        [] => Err(CaseError::MissingKey {
+            key: "fluid.eps_g".into(),
+        }),
+        [form] => match *form {
+            ["eps_g"] => Ok(FlowSpec::EpsG(required_number(fluid, "fluid", "eps_g")?)),
+            ["quality"] => Ok(FlowSpec::Quality(required_number(
+                fluid, "fluid", "quality",
+            )?)),
+            _ => Ok(FlowSpec::MassFlows {
+                gas: required_number(fluid, "fluid", "mass_flow_gas")?,
+                liquid: required_number(fluid, "fluid", "mass_flow_liquid")?,
+            }),
+        },
+        [first, second, ..] => Err(CaseError::Invalid {
+            key: "fluid".into(),
+            message: format!(
+                "give the flow in exactly one form (fluid.eps_g, fluid.quality, or \
+                 fluid.mass_flow_gas with fluid.mass_flow_liquid); found {} and {}",
+                keys(first),
+                keys(second)
+            ),
+        }),
+    }
 }
 
 fn build_end(
@@ -905,6 +1020,14 @@ fn set_key(raw: &mut Table, key: &str, value: Value) -> Result<(), CaseError> {
                 });
             }
         }
+    }
+    if let ["fluid"] = parents
+        && let Some(form) = FLOW_FORMS.iter().find(|form| form.contains(last))
+    {
+        table.retain(|k, _| {
+            let k: &str = k;
+            form.contains(&k) || !FLOW_FORMS.iter().any(|f| f.contains(&k))
+        });
     }
     if let ["boundary", "top" | "bottom"] = parents {
         if SPRING_KEYS.contains(last) {
