@@ -15,7 +15,7 @@ use toml::Value;
 
 use crate::common::{
     CaseArgs, CliError, EXIT_OK, OutFile, Table, case_header, case_json, check_distinct_outputs,
-    check_out_file, csv_field, csv_num, positive, print_json, warn, write_atomic,
+    check_out_file, csv_field, csv_num, gamma_max_value, positive, print_json, warn,
 };
 use crate::plot::{Panel, Series, Style, figure, order_color};
 
@@ -40,7 +40,8 @@ pub struct CompareSlipArgs {
 
     /// Upper end of each search in Γ_l (–), finite, > 0 [default: solver.gamma_max of the case,
     /// 30]
-    #[arg(long = "gamma-max", value_name = "G", value_parser = positive)]
+    #[arg(long = "gamma-max", value_name = "G", value_parser = gamma_max_value,
+          allow_hyphen_values = true)]
     gamma_max: Option<f64>,
 
     /// Write the results as CSV (model, eps_g, gamma_l_cr, error) to FILE (atomically)
@@ -234,12 +235,15 @@ pub fn run(args: &CompareSlipArgs) -> Result<u8, CliError> {
         .as_ref()
         .map(|_| to_svg(&rows, eps, case, gamma_max))
         .transpose()?;
+    // All or nothing: both files are staged, then renamed together.
+    let mut files = crate::outputs::Outputs::new();
     if let Some(f) = &out {
-        write_atomic(&f.0, to_csv(&rows, eps).as_bytes())?;
+        files.stage(&f.0, to_csv(&rows, eps).as_bytes())?;
     }
     if let (Some(f), Some(svg)) = (&plot, &svg) {
-        write_atomic(&f.0, svg.as_bytes())?;
+        files.stage(&f.0, svg.as_bytes())?;
     }
+    files.commit()?;
     if args.case.json {
         let models: Vec<_> = rows
             .iter()
@@ -264,8 +268,8 @@ pub fn run(args: &CompareSlipArgs) -> Result<u8, CliError> {
         }));
         return Ok(EXIT_OK);
     }
-    print!("{}", case_header(&loaded));
-    println!(
+    out!("{}", case_header(&loaded));
+    outln!(
         "\nΓ_l,cr (–) on [0, {gamma_max}] by slip model; \"none\": no divergence; \"failed\": see below; * velocity-dependent"
     );
     let shown: Vec<&ModelRow> = rows.iter().filter(|r| r.skipped.is_none()).collect();
@@ -284,20 +288,20 @@ pub fn run(args: &CompareSlipArgs) -> Result<u8, CliError> {
         }));
         t.row(row);
     }
-    print!("{}", t.render());
+    out!("{}", t.render());
     for r in &rows {
         if let Some(why) = &r.skipped {
-            println!("  skipped {}: {why}", r.name);
+            outln!("  skipped {}: {why}", r.name);
         }
         for (e, p) in eps.iter().zip(&r.points) {
             if let Err(err) = p {
-                println!("  {} failed at ε_g = {e}: {err}", r.name);
+                outln!("  {} failed at ε_g = {e}: {err}", r.name);
             }
         }
     }
     for (what, f) in [("CSV", &out), ("figure", &plot)] {
         if let Some(f) = f {
-            println!("wrote {what}: {}", f.0.display());
+            outln!("wrote {what}: {}", f.0.display());
         }
     }
     Ok(EXIT_OK)
