@@ -298,8 +298,13 @@ fn convergence_json_has_rows_per_truncation_order() {
     for (row, n) in rows.iter().zip([4.0, 6.0, 8.0]) {
         assert_eq!(num(&row["modes"]), n);
         assert_eq!(row["re"].as_array().unwrap().len(), 4);
-        assert!(row["error"].is_null());
+        // Issue 11: absolute errors against the collocation reference.
+        assert!(num(&row["error"]) > 0.0 && num(&row["gamma_l_cr_error"]) > 0.0);
+        assert!(row["failure"].is_null());
     }
+    // GITT converges: the error falls with N_W; the reference is far better.
+    assert!(num(&rows[2]["gamma_l_cr_error"]) < num(&rows[0]["gamma_l_cr_error"]));
+    assert!(num(&v["reference"]["self_error"]) < 1e-3 * num(&rows[2]["error"]));
     // Converged to well below 0.1 % (Table 2).
     for d in rows[1]["relative_change"].as_array().unwrap() {
         assert!(num(d).abs() < 1e-3);

@@ -20,6 +20,10 @@
 //! | `solver.modes` | integer | no (10) | truncation order N_W in [1, [`MAX_MODES`]] |
 //! | `solver.gamma_max` | number | no (30) | upper Γ_l bound of critical/event searches, finite, > 0 |
 //! | `solver.orders` | integer | no (min(4, modes)) | mode orders reported, in [1, modes] |
+//! | `solver.method` | string | no ("gitt") | discretization: `"gitt"` (N_W = `solver.modes` terms) or `"collocation"` (Chebyshev, `solver.points` nodes) |
+//! | `solver.points` | integer | no (32) | collocation nodes N + 1, ends included, in [16, 96] |
+//! | `solver.modes = "auto"` | string | no | GITT picks the smallest N_W whose error against a collocation reference is below `solver.tolerance` ([`crate::accuracy`]) |
+//! | `solver.tolerance` | number | no (1e-8) | target of `modes = "auto"`, in [1e-12, 1e-1] |
 //!
 //! "number" accepts TOML integers and floats; "integer" accepts integers
 //! only (`modes = 12.0` is rejected). NaN and infinities are rejected
@@ -72,6 +76,7 @@ use pipedyn_eigen::{
     BoundaryCondition, BuildContext, EigenError, MAX_MODES, ModeSet, boundary_model, solve,
 };
 use pipedyn_flow::{FlowError, Fluid, Pipe, TwoPhaseState, slip_model};
+use pipedyn_collocation::{CollocationError, CollocationModel};
 use pipedyn_transform::{GittOperators, TruncatedModel};
 use toml::{Table, Value};
 
@@ -96,7 +101,27 @@ const PIPE_KEYS: &[&str] = &[
 ];
 const FLUID_KEYS: &[&str] = &["rho_gas", "rho_liquid", "eps_g", "slip", "slip_params"];
 const BOUNDARY_KEYS: &[&str] = &["top", "bottom"];
-const SOLVER_KEYS: &[&str] = &["modes", "gamma_max", "orders"];
+const SOLVER_KEYS: &[&str] = &[
+    "modes",
+    "gamma_max",
+    "orders",
+    "method",
+    "points",
+    "tolerance",
+];
+/// Default of `solver.tolerance` (the target of `solver.modes = "auto"`).
+pub const DEFAULT_TOLERANCE: f64 = 1e-8;
+/// Largest N_W `solver.modes = "auto"` may choose.
+pub const MAX_AUTO_MODES: usize = 60;
+
+/// The discretization of the equation of motion (`solver.method`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Method {
+    /// GITT on the eigenfunctions of the end conditions, N_W terms.
+    Gitt,
+    /// Chebyshev collocation with `solver.points` nodes.
+    Collocation,
+}
 const SPRING_KEYS: &[&str] = &["r", "lambda", "stiffness"];
 
 /// Everything that can go wrong while reading, overriding or building a case.
@@ -160,6 +185,10 @@ pub enum CaseError {
     /// eigen solve.
     #[error(transparent)]
     Eigen(#[from] EigenError),
+    /// The collocation discretization refused the case (`solver.method =
+    /// "collocation"`), e.g. an end condition that depends on μ.
+    #[error("solver.method = \"collocation\": {0}")]
+    Collocation(#[from] CollocationError),
 }
 
 /// A parsed and validated case.
@@ -176,6 +205,10 @@ pub struct Case {
     modes: usize,
     gamma_max: f64,
     orders: usize,
+    method: Method,
+    points: usize,
+    auto_modes: bool,
+    tolerance: f64,
 }
 
 impl Case {
@@ -298,6 +331,38 @@ impl Case {
         self.orders
     }
 
+    /// The discretization (`solver.method`).
+    pub fn method(&self) -> Method {
+        self.method
+    }
+
+    /// Collocation nodes (`solver.points`).
+    pub fn points(&self) -> usize {
+        self.points
+    }
+
+    /// True for `solver.modes = "auto"`: [`Case::modes_count`] is then only
+    /// a default, and [`crate::accuracy::auto_truncation`] picks N_W
+    /// ([`crate::accuracy::Discretization::of`] does so).
+    pub fn auto_modes(&self) -> bool {
+        self.auto_modes
+    }
+
+    /// Target error of `solver.modes = "auto"` (`solver.tolerance`).
+    pub fn tolerance(&self) -> f64 {
+        self.tolerance
+    }
+
+    /// The collocation model of the case (whatever `solver.method` says).
+    pub fn collocation_model(&self) -> Result<CollocationModel, CaseError> {
+        Ok(CollocationModel::new(
+            self.top(),
+            self.bottom(),
+            self.points,
+            self.state.clone(),
+        )?)
+    }
+
     /// The raw TOML table after overrides, as given (defaults not filled in).
     pub fn table(&self) -> &Table {
         &self.raw
@@ -329,6 +394,16 @@ impl Case {
         solver.insert("modes".into(), Value::Integer(self.modes as i64));
         solver.insert("gamma_max".into(), Value::Float(self.gamma_max));
         solver.insert("orders".into(), Value::Integer(self.orders as i64));
+        if self.auto_modes {
+            solver.insert("modes".into(), Value::String("auto".into()));
+        }
+        let method = match self.method {
+            Method::Gitt => "gitt",
+            Method::Collocation => "collocation",
+        };
+        solver.insert("method".into(), Value::String(method.into()));
+        solver.insert("points".into(), Value::Integer(self.points as i64));
+        solver.insert("tolerance".into(), Value::Float(self.tolerance));
         write_table(&mut out, "solver", &solver, SOLVER_KEYS, &[]);
         out
     }
@@ -388,15 +463,70 @@ fn build(raw: Table) -> Result<Case, CaseError> {
 
     let empty = Table::new();
     let solver_t = optional_table(&raw, "", "solver")?.unwrap_or(&empty);
-    let modes = optional_integer(
+    let auto_modes = match solver_t.get("modes") {
+        Some(Value::String(s)) if s == "auto" => true,
+        Some(Value::String(s)) => {
+            return Err(CaseError::Invalid {
+                key: "solver.modes".into(),
+                message: format!(
+                    "must be an integer in [1, {MAX_MODES}] or \"auto\", found the string {:?}",
+                    one_line(s)
+                ),
+            });
+        }
+        _ => false,
+    };
+    let modes = if auto_modes {
+        DEFAULT_MODES
+    } else {
+        optional_integer(
+            solver_t,
+            "solver",
+            "modes",
+            1,
+            MAX_MODES as i64,
+            &format!("an integer in [1, {MAX_MODES}] or \"auto\""),
+        )?
+        .unwrap_or(DEFAULT_MODES)
+    };
+    let method = match solver_t.get("method") {
+        None => Method::Gitt,
+        Some(Value::String(s)) if s == "gitt" => Method::Gitt,
+        Some(Value::String(s)) if s == "collocation" => Method::Collocation,
+        Some(other) => {
+            return Err(CaseError::Invalid {
+                key: "solver.method".into(),
+                message: format!(
+                    "must be \"gitt\" or \"collocation\", found {}",
+                    one_line(&other.to_string())
+                ),
+            });
+        }
+    };
+    let points = optional_integer(
         solver_t,
         "solver",
-        "modes",
-        1,
-        MAX_MODES as i64,
-        &format!("an integer in [1, {MAX_MODES}]"),
+        "points",
+        pipedyn_collocation::MIN_POINTS as i64,
+        pipedyn_collocation::MAX_POINTS as i64,
+        &format!(
+            "an integer in [{}, {}]",
+            pipedyn_collocation::MIN_POINTS,
+            pipedyn_collocation::MAX_POINTS
+        ),
     )?
-    .unwrap_or(DEFAULT_MODES);
+    .unwrap_or(pipedyn_collocation::DEFAULT_POINTS);
+    let tolerance = match optional_number(solver_t, "solver", "tolerance")? {
+        None => DEFAULT_TOLERANCE,
+        Some(t) if (1e-12..=1e-1).contains(&t) => t,
+        Some(t) => {
+            return Err(CaseError::OutOfRange {
+                key: "solver.tolerance".into(),
+                value: format!("{t:?}"),
+                expected: "a number in [1e-12, 1e-1]".into(),
+            });
+        }
+    };
     let gamma_max = match optional_number(solver_t, "solver", "gamma_max")? {
         None => DEFAULT_GAMMA_MAX,
         Some(g) if g.is_finite() && g > 0.0 => g,
@@ -427,6 +557,10 @@ fn build(raw: Table) -> Result<Case, CaseError> {
         modes,
         gamma_max,
         orders,
+        method,
+        points,
+        auto_modes,
+        tolerance,
     })
 }
 

@@ -16,7 +16,10 @@
 //!   (`fixtures/fu2025.toml`); [`Case::default_case`] parses it.
 //! - The component crates: [`eigen`] (end conditions, eigenfunctions),
 //!   [`flow`] (two-phase flow state, slip models), [`transform`] (GITT
-//!   matrices), [`stability`] (quadratic eigenproblem, stability events).
+//!   matrices), [`stability`] (quadratic eigenproblem, stability events),
+//!   [`collocation`] (Chebyshev collocation, the independent reference).
+//! - [`accuracy`]: the discretization a case selects (`solver.method`),
+//!   GITT's error against the collocation reference, `solver.modes = "auto"`.
 //!
 //! The case-file schema and the override rules are documented in [`case`].
 //!
@@ -52,6 +55,7 @@
 //! inventory drops unreferenced crates at link time: a binary that uses a
 //! plugin crate must reference it, e.g. `use my_plugin as _;`.
 
+pub mod accuracy;
 pub mod case;
 pub mod map;
 pub mod paper;
@@ -59,6 +63,7 @@ pub mod response;
 
 pub use case::{Case, CaseError, FU2025_CASE};
 
+pub use pipedyn_collocation as collocation;
 pub use pipedyn_eigen as eigen;
 pub use pipedyn_flow as flow;
 pub use pipedyn_stability as stability;

@@ -66,13 +66,19 @@ impl<'a> StabilityAnalyzer<'a> {
     }
 
     /// All 2N complex frequencies at Γ_l, sorted ascending in Re ω, ties by
-    /// Im ω.
+    /// Im ω; roots above the model's [`SystemFamily::frequency_limit`] are
+    /// dropped.
     pub fn frequencies(&mut self, gamma_l: f64) -> Result<&[ComplexFrequency], StabilityError> {
         check_gamma("gamma_l", gamma_l)?;
         self.model.system_into(gamma_l, &mut self.system);
-        self.solver
-            .frequencies_into(&self.system, &mut self.freqs)
-            .map(|_| self.freqs.as_slice())
+        self.solver.frequencies_into(&self.system, &mut self.freqs)?;
+        // Roots beyond the model's resolution are spurious (collocation);
+        // they would also inflate the classification's spectral scale.
+        let limit = self.model.frequency_limit();
+        if limit.is_finite() {
+            self.freqs.retain(|w| w.abs() <= limit);
+        }
+        Ok(self.freqs.as_slice())
     }
 
     /// The mode orders at Γ_l, lowest first (model.md §8).

@@ -204,6 +204,14 @@ pub trait SystemFamily: Send + Sync + std::fmt::Debug {
         self.system_into(gamma_l, &mut sys);
         *out = sys.stiffness;
     }
+
+    /// The largest |ω| this discretization resolves: roots above it are
+    /// unresolved or spurious and analyses drop them. Infinite (the
+    /// default) keeps every root; spectral collocation states a finite
+    /// limit (docs/model-collocation.md).
+    fn frequency_limit(&self) -> f64 {
+        f64::INFINITY
+    }
 }
 
 impl SystemFamily for TruncatedModel {

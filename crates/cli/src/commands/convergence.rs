@@ -1,22 +1,30 @@
-//! `pipedyn convergence`: frequencies against the truncation order N_W
-//! (the paper's Table 2, for the case given).
+//! `pipedyn convergence`: GITT's frequencies and Γ_l,cr against the
+//! truncation order N_W, with their true errors against a converged
+//! collocation reference (the paper's Table 2, for the case given).
+
+use std::path::PathBuf;
 
 use clap::Args;
-use pipedyn::stability::{OrderFrequency, StabilityAnalyzer};
-use rayon::prelude::*;
+use pipedyn::accuracy::{Reference, SolveError, TruncationError, reference, truncation_errors};
+use pipedyn::collocation::CollocationError;
+use pipedyn::stability::{OrderFrequency, StabilityError};
 use serde_json::json;
 
 use super::frequencies::order_json;
 use crate::common::{
-    CaseArgs, CliError, EXIT_OK, ModeList, Table, Units, case_header, case_json, fmt, fmt_opt,
-    mode_list, non_negative, order_count, print_json, warn,
+    CaseArgs, CliError, EXIT_OK, ModeList, OutFile, Table, Units, case_header, case_json,
+    check_out_file, fmt, fmt_opt, mode_list, non_negative, order_count, print_json, warn,
+    write_atomic,
 };
+use crate::plot::{Panel, Series, Style, figure, order_color};
 
 /// The long help of the subcommand.
 pub const LONG_ABOUT: &str = "Convergence in the truncation order: the lowest orders' complex frequencies\n\
-ω (–, Re ω also in Hz) at one Γ_l for each N_W of --modes (the paper's Table 2 uses Γ_l = 4 and\n\
-N_W = 6, 8, 10, 12), with the relative change of Re ω against the largest N_W. The case's own\n\
-solver.modes is ignored.";
+ω (–, Re ω also in Hz) at one Γ_l and Γ_l,cr for each N_W of --modes (the paper's Table 2 uses\n\
+Γ_l = 4 and N_W = 6, 8, 10, 12), with each N_W's absolute error against a converged Chebyshev\n\
+collocation reference (solver.points nodes; its own convergence is shown against 8 more nodes)\n\
+and the relative change of Re ω against the largest N_W. The case's own solver.modes and\n\
+solver.method are ignored. --plot draws log10 of the errors against N_W.";
 
 /// Re ω of the lowest orders at one Γ_l for several N_W.
 #[derive(Args, Debug)]
@@ -34,13 +42,37 @@ pub struct ConvergenceArgs {
     #[arg(long, value_name = "K", value_parser = order_count)]
     orders: Option<usize>,
 
+    /// Write the figure of error against N_W (SVG, log10 scale) to this file
+    #[arg(long, value_name = "FILE.svg")]
+    plot: Option<PathBuf>,
+
     #[command(flatten)]
     case: CaseArgs,
+}
+
+impl From<SolveError> for CliError {
+    fn from(e: SolveError) -> Self {
+        let input = match &e {
+            SolveError::Case(_) => true,
+            SolveError::Stability(s) => matches!(s, StabilityError::OutOfRange { .. }),
+            SolveError::Collocation(c) => !matches!(
+                c,
+                CollocationError::NotFinite | CollocationError::NoConvergence
+            ),
+            _ => false,
+        };
+        if input {
+            CliError::Input(e.to_string())
+        } else {
+            CliError::Compute(e.to_string())
+        }
+    }
 }
 
 /// Runs the subcommand.
 pub fn run(args: &ConvergenceArgs) -> Result<u8, CliError> {
     let loaded = args.case.load()?;
+    let plot = check_out_file("--plot", &args.plot, Some("svg"))?;
     let list = &args.modes.0;
     let smallest = list.iter().copied().min().unwrap_or(1);
     let k = args.orders.unwrap_or(4).min(smallest);
@@ -51,21 +83,19 @@ pub fn run(args: &ConvergenceArgs) -> Result<u8, CliError> {
         )));
     }
     // Validate every N_W before computing.
-    let cases = list
-        .iter()
-        .map(|n| loaded.case.with_override("solver.modes", &n.to_string()))
-        .collect::<Result<Vec<_>, _>>()?;
+    for n in list {
+        loaded.case.with_override("solver.modes", &n.to_string())?;
+    }
     let units = Units::of(&loaded.case);
-    let rows: Vec<Result<Vec<OrderFrequency>, String>> = cases
-        .par_iter()
-        .map(|c| {
-            let model = c.model().map_err(|e| e.to_string())?;
-            let mut o = StabilityAnalyzer::new(&model)
-                .orders(args.gamma_l)
-                .map_err(|e| e.to_string())?;
-            o.truncate(k);
-            Ok(o)
-        })
+    let (reference, rows) = rayon::join(
+        || reference(&loaded.case, args.gamma_l, k),
+        || truncation_errors(&loaded.case, list, args.gamma_l, k),
+    );
+    let reference = reference?;
+    // Errors are measured against the reference, computed concurrently.
+    let rows: Vec<Result<TruncationError, String>> = rows
+        .into_iter()
+        .map(|r| r.map(|t| t.against(&reference)).map_err(|e| e.to_string()))
         .collect();
     let failed = rows.iter().filter(|r| r.is_err()).count();
     if failed > 0 {
@@ -74,37 +104,53 @@ pub fn run(args: &ConvergenceArgs) -> Result<u8, CliError> {
             rows.len()
         ));
     }
-    // Reference: the largest N_W that succeeded.
-    let reference = list
+    // Relative change against the largest N_W that succeeded.
+    let largest = list
         .iter()
         .zip(&rows)
-        .filter_map(|(n, r)| r.as_ref().ok().map(|o| (*n, o.clone())))
+        .filter_map(|(n, r)| r.as_ref().ok().map(|t| (*n, t.orders.clone())))
         .max_by_key(|(n, _)| *n);
     let rel = |o: &[OrderFrequency]| -> Vec<Option<f64>> {
         (0..k)
             .map(|i| {
-                let (_, r) = reference.as_ref()?;
+                let (_, r) = largest.as_ref()?;
                 let (a, b) = (o.get(i)?.omega.re, r.get(i)?.omega.re);
                 (b != 0.0).then(|| (a - b) / b)
             })
             .collect()
+    };
+    if let Some(f) = &plot {
+        let svg = error_figure(&rows, list, &reference, k)?;
+        write_atomic(&f.0, svg.as_bytes())?;
+    }
+    let ref_json = |p: &pipedyn::accuracy::ReferencePoint| {
+        json!({
+            "points": p.points,
+            "gamma_l_cr": p.gamma_l_cr,
+            "re": p.orders.iter().map(|x| x.omega.re).collect::<Vec<_>>(),
+            "im": p.orders.iter().map(|x| super::frequencies::clean(x).im).collect::<Vec<_>>(),
+        })
     };
     if args.case.json {
         let out: Vec<_> = list
             .iter()
             .zip(&rows)
             .map(|(n, r)| match r {
-                Ok(o) => json!({
+                Ok(t) => json!({
                     "modes": n,
-                    "orders": o.iter().enumerate().map(|(i, x)| order_json(i, x, &units)).collect::<Vec<_>>(),
-                    "re": o.iter().map(|x| x.omega.re).collect::<Vec<_>>(),
-                    "im": o.iter().map(|x| super::frequencies::clean(x).im).collect::<Vec<_>>(),
-                    "re_hz": o.iter().map(|x| units.hz(x.omega.re)).collect::<Vec<_>>(),
-                    "relative_change": rel(o),
-                    "error": null,
+                    "orders": t.orders.iter().enumerate().map(|(i, x)| order_json(i, x, &units)).collect::<Vec<_>>(),
+                    "re": t.orders.iter().map(|x| x.omega.re).collect::<Vec<_>>(),
+                    "im": t.orders.iter().map(|x| super::frequencies::clean(x).im).collect::<Vec<_>>(),
+                    "re_hz": t.orders.iter().map(|x| units.hz(x.omega.re)).collect::<Vec<_>>(),
+                    "relative_change": rel(&t.orders),
+                    "gamma_l_cr": t.gamma_l_cr,
+                    "error": finite(t.error),
+                    "gamma_l_cr_error": t.gamma_l_cr_error,
+                    "failure": null,
                 }),
                 Err(e) => json!({ "modes": n, "orders": [], "re": [], "im": [], "re_hz": [],
-                                  "relative_change": [], "error": e }),
+                                  "relative_change": [], "gamma_l_cr": null, "error": null,
+                                  "gamma_l_cr_error": null, "failure": e }),
             })
             .collect();
         print_json(&json!({
@@ -112,7 +158,14 @@ pub fn run(args: &ConvergenceArgs) -> Result<u8, CliError> {
             "case": case_json(&loaded),
             "gamma_l": args.gamma_l,
             "u_l_m_per_s": units.u_l(args.gamma_l),
-            "reference_modes": reference.as_ref().map(|(n, _)| *n),
+            "reference_modes": largest.as_ref().map(|(n, _)| *n),
+            "reference": {
+                "method": "collocation",
+                "main": ref_json(&reference.main),
+                "check": ref_json(&reference.check),
+                "self_error": finite(reference.self_error()),
+            },
+            "plot": OutFile::shown(&plot),
             "rows": out,
         }));
         return Ok(EXIT_OK);
@@ -122,9 +175,7 @@ pub fn run(args: &ConvergenceArgs) -> Result<u8, CliError> {
         "\nRe ω of the lowest {k} orders at Γ_l = {} (U_l = {} m/s) against N_W; Δ is relative to N_W = {}:",
         args.gamma_l,
         fmt_opt(units.u_l(args.gamma_l), 4),
-        reference
-            .as_ref()
-            .map_or("–".into(), |(n, _)| n.to_string())
+        largest.as_ref().map_or("–".into(), |(n, _)| n.to_string())
     );
     let mut headers = vec!["N_W".to_string()];
     for i in 1..=k {
@@ -132,22 +183,122 @@ pub fn run(args: &ConvergenceArgs) -> Result<u8, CliError> {
         headers.push("(Hz)".to_string());
         headers.push(format!("Δ{i} (%)"));
     }
+    headers.push("max |Δω| (–)".into());
+    headers.push("Γ_l,cr (–)".into());
+    headers.push("|ΔΓ_l,cr| (–)".into());
     let mut t = Table::new(&headers);
     for (n, r) in list.iter().zip(&rows) {
         let mut row = vec![n.to_string()];
         match r {
-            Ok(o) => {
-                let d = rel(o);
-                for (i, x) in o.iter().enumerate() {
-                    row.push(fmt(x.omega.re, 4));
-                    row.push(fmt_opt(units.hz(x.omega.re), 3));
+            Ok(x) => {
+                let d = rel(&x.orders);
+                for (i, o) in x.orders.iter().enumerate() {
+                    row.push(fmt(o.omega.re, 4));
+                    row.push(fmt_opt(units.hz(o.omega.re), 3));
                     row.push(fmt_opt(d[i].map(|v| 100.0 * v), 4));
                 }
+                row.push(sci(x.error));
+                row.push(x.gamma_l_cr.map_or("none".into(), |g| format!("{g:.7}")));
+                row.push(x.gamma_l_cr_error.map_or("–".into(), sci));
             }
             Err(e) => row.push(format!("failed: {e}")),
         }
         t.row(row);
     }
     print!("{}", t.render());
+    println!(
+        "\nErrors are absolute, against Chebyshev collocation ({} nodes); its own change with {} nodes: {}.",
+        reference.main.points,
+        reference.check.points,
+        sci(reference.self_error())
+    );
+    let mut r = Table::new(&["reference", "Γ_l,cr (–)", "Re ω (–) of the lowest orders"]).left(0);
+    for p in [&reference.main, &reference.check] {
+        r.row(vec![
+            format!("collocation, {} nodes", p.points),
+            p.gamma_l_cr.map_or("none".into(), |g| format!("{g:.9}")),
+            p.orders
+                .iter()
+                .map(|o| format!("{:.9}", o.omega.re))
+                .collect::<Vec<_>>()
+                .join(", "),
+        ]);
+    }
+    print!("{}", r.render());
+    if let Some(f) = &plot {
+        println!("figure: {}", f.0.display());
+    }
     Ok(EXIT_OK)
+}
+
+fn finite(v: f64) -> Option<f64> {
+    v.is_finite().then_some(v)
+}
+
+fn sci(v: f64) -> String {
+    if v.is_finite() {
+        format!("{v:.2e}")
+    } else {
+        "–".into()
+    }
+}
+
+/// log10 of each quantity's error against N_W: Γ_l,cr, every order's |Δω|
+/// and the reference's own error (dashed level as a flat line).
+fn error_figure(
+    rows: &[Result<TruncationError, String>],
+    list: &[usize],
+    reference: &Reference,
+    k: usize,
+) -> Result<String, CliError> {
+    let ok: Vec<(usize, &TruncationError)> = list
+        .iter()
+        .zip(rows)
+        .filter_map(|(n, r)| r.as_ref().ok().map(|t| (*n, t)))
+        .collect();
+    let log = |v: f64| if v > 0.0 && v.is_finite() { v.log10() } else { f64::NAN };
+    let mut series = vec![Series {
+        name: "Γ_l,cr".into(),
+        color: plotters::style::RGBColor(0, 0, 0),
+        style: Style::Line,
+        points: ok
+            .iter()
+            .map(|(n, t)| (*n as f64, t.gamma_l_cr_error.map_or(f64::NAN, log)))
+            .collect(),
+    }];
+    for i in 0..k {
+        series.push(Series {
+            name: format!("ω{} at Γ_l", i + 1),
+            color: order_color(i),
+            style: Style::Line,
+            points: ok
+                .iter()
+                .map(|(n, t)| {
+                    let e = match (t.orders.get(i), reference.main.orders.get(i)) {
+                        (Some(a), Some(b)) if a.slot == b.slot => {
+                            (a.omega.re - b.omega.re).hypot(a.omega.im - b.omega.im)
+                        }
+                        _ => f64::NAN,
+                    };
+                    (*n as f64, log(e))
+                })
+                .collect(),
+        });
+    }
+    let lo = ok.first().map_or(0.0, |p| p.0 as f64);
+    let hi = ok.last().map_or(1.0, |p| p.0 as f64);
+    series.push(Series {
+        name: format!("reference's own error ({} vs {} nodes)", reference.main.points, reference.check.points),
+        color: plotters::style::RGBColor(150, 150, 150),
+        style: Style::Points,
+        points: vec![(lo, log(reference.self_error())), (hi, log(reference.self_error()))],
+    });
+    let panel = Panel {
+        caption: "absolute error against the collocation reference".into(),
+        x_label: "N_W (GITT terms)".into(),
+        y_label: "log10 error (–)".into(),
+        series,
+        ..Default::default()
+    };
+    figure("GITT truncation error against N_W", &[panel], 900, 560).map_err(CliError::Compute)
 }

@@ -1,7 +1,7 @@
 //! `pipedyn critical`: the first divergence velocity Γ_l,cr.
 
 use clap::Args;
-use pipedyn::stability::critical_gamma;
+use pipedyn::accuracy::Discretization;
 use serde_json::json;
 
 use crate::common::{
@@ -32,9 +32,9 @@ pub struct CriticalArgs {
 pub fn run(args: &CriticalArgs) -> Result<u8, CliError> {
     let loaded = args.case.load()?;
     let gamma_max = args.gamma_max.unwrap_or(loaded.case.gamma_max());
-    let model = loaded.case.model()?;
+    let (model, auto) = Discretization::resolve(&loaded.case)?;
     let units = Units::of(&loaded.case);
-    let cr = critical_gamma(&model, gamma_max)?;
+    let cr = model.critical_gamma(gamma_max)?;
     let u = cr.and_then(|g| units.u_l(g));
     if args.case.json {
         print_json(&json!({
@@ -43,6 +43,11 @@ pub fn run(args: &CriticalArgs) -> Result<u8, CliError> {
             "gamma_max": gamma_max,
             "gamma_l_cr": cr,
             "u_l_cr_m_per_s": u,
+            "discretization": model.describe(),
+            "auto_modes": auto.as_ref().map(|a| json!({
+                "n_w": a.n_w, "estimate": a.estimate, "quantity": a.quantity,
+                "reference_error": a.reference_error,
+            })),
         }));
         return Ok(EXIT_OK);
     }
@@ -55,6 +60,13 @@ pub fn run(args: &CriticalArgs) -> Result<u8, CliError> {
     ]);
     t.row(vec!["U_l,cr (m/s)".into(), fmt_opt(u, 5)]);
     t.row(vec!["searched Γ_l (–)".into(), format!("[0, {gamma_max}]")]);
+    t.row(vec!["discretization".into(), model.describe()]);
+    if let Some(a) = &auto {
+        t.row(vec![
+            "solver.modes = \"auto\"".into(),
+            format!("N_W = {} (estimated error {:.2e} on {})", a.n_w, a.estimate, a.quantity),
+        ]);
+    }
     print!("{}", t.render());
     Ok(EXIT_OK)
 }

@@ -2,7 +2,8 @@
 
 use clap::Args;
 use pipedyn::stability::{EventOptions, StabilityAnalyzer, StabilityEvent, label_events};
-use pipedyn::transform::TruncatedModel;
+use pipedyn::accuracy::Discretization;
+use pipedyn::transform::SystemFamily;
 use serde_json::{Value, json};
 
 use crate::common::{
@@ -47,7 +48,7 @@ pub const MAX_SAMPLES: f64 = 1e6;
 
 /// Finds and labels the events of `model` on [0, gamma_max].
 pub fn find_events(
-    model: &TruncatedModel,
+    model: &dyn SystemFamily,
     gamma_max: f64,
     orders: usize,
     step: f64,
@@ -93,7 +94,7 @@ pub fn run(args: &EventsArgs) -> Result<u8, CliError> {
             args.step
         )));
     }
-    let model = loaded.case.model()?;
+    let model = Discretization::of(&loaded.case)?;
     let units = Units::of(&loaded.case);
     let events = find_events(&model, gamma_max, orders, args.step, args.resolution)?;
     if args.case.json {

@@ -87,7 +87,7 @@ pub fn order_json(k: usize, o: &OrderFrequency, units: &Units) -> Value {
 /// Runs the subcommand.
 pub fn run(args: &FrequenciesArgs) -> Result<u8, CliError> {
     let loaded = args.case.load()?;
-    let model = loaded.case.model()?;
+    let model = pipedyn::accuracy::Discretization::of(&loaded.case)?;
     let units = Units::of(&loaded.case);
     let mut analyzer = StabilityAnalyzer::new(&model);
     let all = analyzer.frequencies(args.gamma_l)?.to_vec();

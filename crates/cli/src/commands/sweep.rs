@@ -8,7 +8,8 @@ use clap::Args;
 use indicatif::ProgressBar;
 use pipedyn::Case;
 use pipedyn::stability::{OrderFrequency, StabilityAnalyzer, StabilityEvent};
-use pipedyn::transform::TruncatedModel;
+use pipedyn::accuracy::Discretization;
+use pipedyn::transform::SystemFamily;
 use rayon::prelude::*;
 use serde_json::json;
 
@@ -80,7 +81,7 @@ impl SweepData {
 
 /// Evaluates the lowest `k` orders on `grid` in parallel (one analyzer per
 /// worker), ticking `bar` per point.
-pub fn compute(model: &TruncatedModel, grid: &[f64], k: usize, bar: &ProgressBar) -> SweepData {
+pub fn compute(model: &dyn SystemFamily, grid: &[f64], k: usize, bar: &ProgressBar) -> SweepData {
     let points = grid
         .par_iter()
         .map_init(
@@ -336,7 +337,7 @@ pub fn run(args: &SweepArgs) -> Result<u8, CliError> {
             case.modes_count()
         )));
     }
-    let model = case.model()?;
+    let model = Discretization::of(case)?;
     let units = Units::of(case);
     let grid = &args.gamma_l.0;
     let bar = progress(grid.len(), args.case.json, "sweep");

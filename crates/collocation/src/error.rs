@@ -1,0 +1,43 @@
+use thiserror::Error;
+
+/// Failures of the collocation discretization.
+#[derive(Clone, Debug, Error, PartialEq)]
+pub enum CollocationError {
+    /// A numeric argument is out of range.
+    #[error("{field} = {} is out of range: must be {expected}", pipedyn_eigen::numeric::display_number(*value))]
+    OutOfRange {
+        /// Case-file key or argument name, e.g. `solver.points`.
+        field: String,
+        /// The rejected value.
+        value: f64,
+        /// Valid range.
+        expected: &'static str,
+    },
+    /// An end condition whose relations change with the auxiliary
+    /// wavenumber μ: they belong to GITT's eigenproblem, not to the
+    /// equation of motion, so collocation cannot use them.
+    #[error(
+        "the {end} end condition `{model}` depends on the wavenumber mu; collocation needs relations among X..X''' that are fixed (use solver.method = \"gitt\")"
+    )]
+    WavenumberDependent {
+        /// `top` or `bottom`.
+        end: &'static str,
+        /// The model's name.
+        model: String,
+    },
+    /// The four boundary rows do not determine the four eliminated nodal
+    /// values (dependent or degenerate relations).
+    #[error(
+        "the end conditions do not determine the boundary values (boundary block condition number {condition:.3e}); check that each end's two relations are independent"
+    )]
+    SingularBoundary {
+        /// Estimated condition number of the 4 × 4 boundary block.
+        condition: f64,
+    },
+    /// The matrices contain NaN or infinities.
+    #[error("the collocation matrices are not finite (check the inputs)")]
+    NotFinite,
+    /// An eigenvalue iteration did not converge.
+    #[error("the eigenvalue solver did not converge")]
+    NoConvergence,
+}

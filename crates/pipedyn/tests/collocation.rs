@@ -1,0 +1,216 @@
+//! Chebyshev collocation (pipedyn-collocation) against independent results:
+//! GITT at N_W = 40 (a second discretization), the issue's converged values
+//! of the paper's cases, and classical beam eigenvalues.
+
+use pipedyn::Case;
+use pipedyn::accuracy::{Discretization, auto_truncation, max_order_error};
+use pipedyn::collocation::{CollocationError, CollocationModel, DEFAULT_POINTS, critical_gamma};
+use pipedyn::eigen::{BoundaryCondition, Clamped, RotationalSpring, SimplySupported};
+use pipedyn::flow::TwoPhaseState;
+use pipedyn::paper::{paper_model, paper_state};
+use pipedyn::stability::{StabilityAnalyzer, orders};
+use std::sync::Arc;
+
+const TABLE1: &str = include_str!("../../../fixtures/table1.csv");
+
+/// The end of a Table 1 λ entry, as the paper module builds it.
+fn end(lambda: &str) -> Arc<dyn BoundaryCondition> {
+    match lambda {
+        "0" => Arc::new(SimplySupported),
+        "inf" => Arc::new(Clamped),
+        l => Arc::new(RotationalSpring::from_lambda(l.parse().unwrap()).unwrap()),
+    }
+}
+
+/// (name, top, bottom) of every Table 1 row, from fixtures/table1.csv.
+fn table1_rows() -> Vec<(String, Arc<dyn BoundaryCondition>, Arc<dyn BoundaryCondition>)> {
+    TABLE1
+        .lines()
+        .filter(|l| !l.starts_with('#') && !l.starts_with("bc,"))
+        .map(|l| {
+            let f: Vec<&str> = l.split(',').collect();
+            (f[0].to_string(), end(f[1]), end(f[2]))
+        })
+        .collect()
+}
+
+fn colloc(top: &dyn BoundaryCondition, bottom: &dyn BoundaryCondition, eps_g: f64) -> CollocationModel {
+    CollocationModel::new(top, bottom, DEFAULT_POINTS, paper_state(eps_g).unwrap()).unwrap()
+}
+
+/// Source: GITT at N_W = 40 (issue 11 acceptance: 5e-7 on every Table 1 row).
+#[test]
+fn critical_velocity_matches_gitt_at_40_terms_on_every_table1_row() {
+    let mut worst: f64 = 0.0;
+    for (name, top, bottom) in table1_rows() {
+        for eps in [0.01, 0.5, 0.9] {
+            let gitt = paper_model(top.as_ref(), bottom.as_ref(), 40, eps).unwrap();
+            let g = pipedyn::stability::critical_gamma(&gitt, 30.0).unwrap().unwrap();
+            let c = critical_gamma(&colloc(top.as_ref(), bottom.as_ref(), eps), 30.0)
+                .unwrap()
+                .unwrap();
+            worst = worst.max((g - c).abs());
+            assert!((g - c).abs() < 5e-7, "{name} eps_g={eps}: GITT {g} collocation {c}");
+        }
+    }
+    eprintln!("worst |ΔΓ_l,cr| against GITT N_W = 40: {worst:.2e}");
+}
+
+/// Source: GITT at N_W = 40, orders 1–4 at Γ_l = 4, relative 5e-7.
+#[test]
+fn frequencies_match_gitt_at_40_terms_at_gamma_4() {
+    for (name, top, bottom) in table1_rows() {
+        let gitt = paper_model(top.as_ref(), bottom.as_ref(), 40, 0.5).unwrap();
+        let g = orders(StabilityAnalyzer::new(&gitt).frequencies(4.0).unwrap());
+        let model = colloc(top.as_ref(), bottom.as_ref(), 0.5);
+        let c = orders(StabilityAnalyzer::new(&model).frequencies(4.0).unwrap());
+        for i in 0..4 {
+            assert_eq!(g[i].slot, c[i].slot, "{name} order {}", i + 1);
+            let (a, b) = (g[i].omega, c[i].omega);
+            let rel = (a.re - b.re).hypot(a.im - b.im) / a.abs();
+            assert!(rel < 5e-7, "{name} order {}: GITT {a:?} collocation {b:?} ({rel:.1e})", i + 1);
+        }
+    }
+}
+
+/// Source: issue 11, the converged Γ_l,cr of the paper's default case
+/// (r1 = r2 = 0.5, ε_g = 0.5) and of CC at ε_g = 0.5.
+#[test]
+fn paper_cases_converge_to_the_stated_limits() {
+    let case = Case::default_case()
+        .with_override("solver.method", "collocation")
+        .unwrap();
+    let d = Discretization::of(&case).unwrap();
+    let g = d.critical_gamma(30.0).unwrap().unwrap();
+    assert!((g - 6.488933).abs() < 1e-6, "default case: {g}");
+    let cc = colloc(&Clamped, &Clamped, 0.5);
+    let g = critical_gamma(&cc, 30.0).unwrap().unwrap();
+    assert!((g - 8.054634).abs() < 1e-6, "CC: {g}");
+}
+
+/// A free end, X'' = X''' = 0 (defined here; not a built-in model).
+#[derive(Debug)]
+struct Free;
+impl BoundaryCondition for Free {
+    fn name(&self) -> &'static str {
+        "free"
+    }
+    fn relations(&self, _mu: f64) -> [[f64; 4]; 2] {
+        [[0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 0.0, 1.0]]
+    }
+}
+
+fn lowest(model: &CollocationModel) -> f64 {
+    let mut an = StabilityAnalyzer::new(model);
+    orders(an.frequencies(0.0).unwrap())[0].omega.re
+}
+
+/// Source: the classical cantilever root β₁ = 1.8751040687 (Blevins),
+/// ω₁ = β₁² with no flow and no gravity.
+#[test]
+fn clamped_free_beam_has_the_classical_first_frequency() {
+    let still = TwoPhaseState::dimensionless(0.3, 0.0, 0.0, 0.0).unwrap();
+    let m = CollocationModel::new(&Clamped, &Free, DEFAULT_POINTS, still).unwrap();
+    let w = lowest(&m);
+    assert!((w - 3.5160152685).abs() < 1e-9, "{w}");
+}
+
+/// Source: pinned–pinned beam, ω₁ = π² (closed form).
+#[test]
+fn pinned_pinned_beam_has_frequency_pi_squared() {
+    let still = TwoPhaseState::dimensionless(0.3, 0.0, 0.0, 0.0).unwrap();
+    let m = CollocationModel::new(&SimplySupported, &SimplySupported, DEFAULT_POINTS, still)
+        .unwrap();
+    let w = lowest(&m);
+    let pi2 = std::f64::consts::PI.powi(2);
+    assert!((w - pi2).abs() < 1e-10, "{w} vs {pi2} ({:.1e})", w - pi2);
+}
+
+#[derive(Debug)]
+struct WavenumberSpring;
+impl BoundaryCondition for WavenumberSpring {
+    fn name(&self) -> &'static str {
+        "mu-spring"
+    }
+    fn relations(&self, mu: f64) -> [[f64; 4]; 2] {
+        [[1.0, 0.0, 0.0, 0.0], [0.0, mu, 1.0, 0.0]]
+    }
+}
+
+#[test]
+fn relations_that_depend_on_mu_are_refused() {
+    let err = CollocationModel::new(&WavenumberSpring, &Clamped, 40, paper_state(0.5).unwrap())
+        .unwrap_err();
+    assert!(matches!(err, CollocationError::WavenumberDependent { end: "top", .. }));
+    let err = CollocationModel::new(&Clamped, &Clamped, 8, paper_state(0.5).unwrap()).unwrap_err();
+    assert!(err.to_string().starts_with("solver.points = 8 is out of range"), "{err}");
+}
+
+/// The spurious-root rule, tested against GITT at N_W = 40 (whose roots are
+/// accurate far beyond the collocation limit): below the limit, every
+/// collocation root is a GITT root and every GITT root is found.
+#[test]
+fn no_root_below_the_resolution_limit_is_spurious_or_missing() {
+    for (name, top, bottom) in table1_rows() {
+        for points in [24, DEFAULT_POINTS, 48, 64] {
+            let model =
+                CollocationModel::new(top.as_ref(), bottom.as_ref(), points, paper_state(0.5).unwrap())
+                    .unwrap();
+            let limit = pipedyn::transform::SystemFamily::frequency_limit(&model);
+            let gitt = paper_model(top.as_ref(), bottom.as_ref(), 40, 0.5).unwrap();
+            let g: Vec<_> = StabilityAnalyzer::new(&gitt)
+                .frequencies(4.0)
+                .unwrap()
+                .iter()
+                .filter(|w| w.abs() <= limit)
+                .copied()
+                .collect();
+            let c = StabilityAnalyzer::new(&model).frequencies(4.0).unwrap().to_vec();
+            assert!(c.iter().all(|w| w.abs() <= limit));
+            assert_eq!(g.len(), c.len(), "{name} {points} points: limit {limit}");
+            for (a, b) in g.iter().zip(&c) {
+                let d = (a.re - b.re).hypot(a.im - b.im) / a.abs().max(1.0);
+                assert!(d < 1e-5, "{name} {points} points: GITT {a:?} collocation {b:?}");
+            }
+        }
+    }
+}
+
+/// Issue 11: tolerance 1e-6 on Γ_l,cr picks N_W <= 16 on the default case
+/// and more for CC; the estimate is within a factor 3 of the true error
+/// (against collocation with 64 points).
+#[test]
+fn auto_truncation_picks_the_smallest_adequate_order() {
+    let default = Case::default_case()
+        .with_overrides(&[("solver.modes".into(), "auto".into()), ("solver.tolerance".into(), "1e-6".into())])
+        .unwrap();
+    let cc = default
+        .with_overrides(&[
+            ("boundary.top.r".into(), "1".into()),
+            ("boundary.bottom.r".into(), "1".into()),
+        ])
+        .unwrap();
+    let mut picks = Vec::new();
+    for case in [&default, &cc] {
+        let pick = auto_truncation(case).unwrap();
+        let truth = critical_gamma(
+            &case.with_override("solver.points", "64").unwrap().collocation_model().unwrap(),
+            30.0,
+        )
+        .unwrap()
+        .unwrap();
+        let chosen = pick.case.model().unwrap();
+        let g = pipedyn::stability::critical_gamma(&chosen, 30.0).unwrap().unwrap();
+        let true_error = (g - truth).abs();
+        assert!(pick.estimate < 1e-6 && pick.quantity == "gamma_l_cr");
+        assert!(
+            pick.estimate <= 3.0 * true_error && true_error <= 3.0 * pick.estimate,
+            "estimate {} true {true_error}",
+            pick.estimate
+        );
+        picks.push(pick.n_w);
+    }
+    assert!(picks[0] <= 16, "default case picked {}", picks[0]);
+    assert!(picks[1] > picks[0], "CC picked {} (default {})", picks[1], picks[0]);
+    let _ = max_order_error;
+}
