@@ -24,9 +24,8 @@ fn bench(c: &mut Criterion) {
     g.measurement_time(Duration::from_secs(2));
     g.warm_up_time(Duration::from_millis(500));
     for p in [24, 32, 40, 48, 64] {
-        let build = || {
-            CollocationModel::new(case.top(), case.bottom(), p, case.state().clone()).unwrap()
-        };
+        let build =
+            || CollocationModel::new(case.top(), case.bottom(), p, case.state().clone()).unwrap();
         g.bench_with_input(BenchmarkId::new("build", p), &p, |b, _| {
             b.iter(|| black_box(build()))
         });

@@ -64,10 +64,19 @@ fn main() {
         let rcr = rcr.expect("divergence");
         let mut pts = Vec::new();
         for n in (4..=40).step_by(2) {
-            let c = case.with_override("solver.modes", &n.to_string()).expect("N_W");
+            let c = case
+                .with_override("solver.modes", &n.to_string())
+                .expect("N_W");
             let (cr, o, s) = run(&c);
-            let e = (cr.expect("divergence") - rcr).abs().max(max_order_error(&o, &ro));
-            pts.push(Point { method: "GITT", size: n, seconds: s, error: e });
+            let e = (cr.expect("divergence") - rcr)
+                .abs()
+                .max(max_order_error(&o, &ro));
+            pts.push(Point {
+                method: "GITT",
+                size: n,
+                seconds: s,
+                error: e,
+            });
         }
         for p in (12..=64).step_by(4) {
             let c = case
@@ -77,8 +86,15 @@ fn main() {
                 ])
                 .expect("points");
             let (cr, o, s) = run(&c);
-            let e = (cr.expect("divergence") - rcr).abs().max(max_order_error(&o, &ro));
-            pts.push(Point { method: "collocation", size: p, seconds: s, error: e });
+            let e = (cr.expect("divergence") - rcr)
+                .abs()
+                .max(max_order_error(&o, &ro));
+            pts.push(Point {
+                method: "collocation",
+                size: p,
+                seconds: s,
+                error: e,
+            });
         }
         for p in &pts {
             println!(
@@ -91,7 +107,8 @@ fn main() {
         }
         all.push((name, pts));
     }
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../docs/figures/accuracy-cost.svg");
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../docs/figures/accuracy-cost.svg");
     let root = SVGBackend::new(&path, (900, 600)).into_drawing_area();
     root.fill(&WHITE).expect("fill");
     let floor = 1e-14_f64;
@@ -104,7 +121,10 @@ fn main() {
         }
     }
     let mut chart = ChartBuilder::on(&root)
-        .caption("Error against cost: GITT (N_W = 4…40) and collocation (12…64 points)", ("sans-serif", 20))
+        .caption(
+            "Error against cost: GITT (N_W = 4…40) and collocation (12…64 points)",
+            ("sans-serif", 20),
+        )
         .margin(15)
         .x_label_area_size(45)
         .y_label_area_size(60)
@@ -125,17 +145,26 @@ fn main() {
                 .map(|p| (lg(1e3 * p.seconds), lg(p.error)))
                 .collect();
             let color = colors[ci];
-            let style = if mi == 0 { color.stroke_width(2) } else { color.mix(0.6).stroke_width(2) };
+            let style = if mi == 0 {
+                color.stroke_width(2)
+            } else {
+                color.mix(0.6).stroke_width(2)
+            };
             chart
                 .draw_series(LineSeries::new(line.clone(), style))
                 .expect("line")
                 .label(format!("{name}, {method}"))
                 .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], style));
             if mi == 0 {
-                chart.draw_series(line.iter().map(|&p| Circle::new(p, 3, color.filled()))).expect("pts");
+                chart
+                    .draw_series(line.iter().map(|&p| Circle::new(p, 3, color.filled())))
+                    .expect("pts");
             } else {
                 chart
-                    .draw_series(line.iter().map(|&p| TriangleMarker::new(p, 4, color.filled())))
+                    .draw_series(
+                        line.iter()
+                            .map(|&p| TriangleMarker::new(p, 4, color.filled())),
+                    )
                     .expect("pts");
             }
         }

@@ -88,7 +88,11 @@ mod tests {
             for i in 0..=n {
                 let v: f64 = (0..=n).map(|j| dm[(i, j)] * f[j]).sum();
                 let e = exact[m](x[i]);
-                assert!((v - e).abs() < 1e-9 * (1.0 + e.abs()), "m={} i={i}: {v} vs {e}", m + 1);
+                assert!(
+                    (v - e).abs() < 1e-9 * (1.0 + e.abs()),
+                    "m={} i={i}: {v} vs {e}",
+                    m + 1
+                );
             }
         }
     }

@@ -31,7 +31,9 @@ const MAX_BOUNDARY_CONDITION: f64 = 1e12;
 
 /// Chebyshev collocation of the dimensionless equation of motion
 /// (docs/model.md §2) bound to a flow state: a [`SystemFamily`] whose
-/// coordinates are the deflections at the interior nodes x_2 … x_{N−2}.
+/// coordinates are discrete modal amplitudes q = S⁻¹ w_i of the deflections
+/// w_i at the interior nodes x_2 … x_{N−2} (S: eigenvectors of K₀, see
+/// below).
 ///
 /// With N + 1 Chebyshev–Gauss–Lobatto nodes, the four boundary relations
 /// replace the equation at x_0, x_1 (top) and x_{N−1}, x_N (bottom) and are
@@ -44,8 +46,11 @@ const MAX_BOUNDARY_CONDITION: f64 = 1e12;
 ///     K = D̂₄ + (Σ Γ_k²) D̂₂ + γ (diag(x − 1) D̂₂ + D̂₁),   D̂ₘ = Dₘ[i, i] + Dₘ[i, b] T,
 /// ```
 ///
-/// an ordinary system with identity mass (no infinite roots). It is not
-/// symmetric, so the stability solver takes its general path. Units:
+/// an ordinary system with identity mass (no infinite roots). The model
+/// stores it in the coordinates q = S⁻¹ w_i, S the eigenvectors of
+/// K₀ = K(Γ_l = 0) (an exact similarity: the same roots, better
+/// conditioned). It is not symmetric, so the stability solver takes its
+/// general path. Units:
 /// dimensionless throughout (x = x*/L, τ of docs/model.md §2).
 #[derive(Clone, Debug)]
 pub struct CollocationModel {
@@ -150,12 +155,21 @@ impl CollocationModel {
         if !(base_stiffness.is_all_finite() && d2.is_all_finite()) {
             return Err(CollocationError::NotFinite);
         }
+        // Discrete modal coordinates q = S⁻¹ w_i (see `modal_basis`): the
+        // same roots, better conditioned.
+        let (basis, inverse) = modal_basis(&base_stiffness)?;
+        let similar = |m: &Mat<f64>| {
+            let ms = m * &basis;
+            let out = &inverse * &ms;
+            pipedyn_eigen::numeric::clear_upper_vector_state();
+            out
+        };
         Ok(Self {
             points,
             x: xi,
-            d1,
-            d2,
-            base_stiffness,
+            d1: similar(&d1),
+            d2: similar(&d2),
+            base_stiffness: similar(&base_stiffness),
             state,
         })
     }
@@ -185,17 +199,17 @@ impl CollocationModel {
         self.state.loading(gamma_l)
     }
 
-    /// K(Γ_l = 0 part): D̂₄ + γ(diag(x − 1)D̂₂ + D̂₁).
+    /// K₀ = S⁻¹(D̂₄ + γ(diag(x − 1)D̂₂ + D̂₁))S, the Γ_l-independent stiffness.
     pub fn base_stiffness(&self) -> &Mat<f64> {
         &self.base_stiffness
     }
 
-    /// D̂₂, the reduced second-derivative (centrifugal) operator.
+    /// S⁻¹D̂₂S, the reduced second-derivative (centrifugal) operator.
     pub fn centrifugal(&self) -> &Mat<f64> {
         &self.d2
     }
 
-    /// D̂₁, the reduced first-derivative (Coriolis) operator.
+    /// S⁻¹D̂₁S, the reduced first-derivative (Coriolis) operator.
     pub fn coriolis(&self) -> &Mat<f64> {
         &self.d1
     }
@@ -244,6 +258,75 @@ impl SystemFamily for CollocationModel {
             }
         }
     }
+}
+
+/// Largest accepted 1-norm condition number of the modal basis.
+const MAX_BASIS_CONDITION: f64 = 1e8;
+
+/// A real basis S of eigenvectors of K₀ (real ones as they are, a complex
+/// pair as its real and imaginary parts), columns of unit 2-norm, with S⁻¹.
+///
+/// Why: the nodal collocation matrices are far from normal, so the lowest
+/// roots of the companion matrix carry condition numbers of order 10³ and
+/// lose about three digits to rounding (ω₁ of a pinned beam off by 6e-9 at
+/// 32 points). In the coordinates q = S⁻¹ w the Γ_l-independent stiffness
+/// is (block) diagonal, the system is exactly similar (same roots), and the
+/// low roots are as well conditioned as GITT's. If S is ill-conditioned
+/// (condition number above 1e8, e.g. a defective K₀), the nodal
+/// coordinates are kept (S = I).
+fn modal_basis(k0: &Mat<f64>) -> Result<(Mat<f64>, Mat<f64>), CollocationError> {
+    let n = k0.nrows();
+    let identity = || (Mat::<f64>::identity(n, n), Mat::<f64>::identity(n, n));
+    let evd = k0.eigen();
+    pipedyn_eigen::numeric::clear_upper_vector_state();
+    let Ok(evd) = evd else {
+        return Ok(identity());
+    };
+    let (u, lambda) = (evd.U(), evd.S());
+    let mut basis = Mat::<f64>::zeros(n, n);
+    let mut col = 0;
+    let mut k = 0;
+    while k < n && col < n {
+        let l = lambda[k];
+        let v = u.col(k);
+        // The real Schur form returns real eigenvalues exactly real.
+        if l.im == 0.0 || col + 1 == n {
+            for i in 0..n {
+                basis[(i, col)] = v[i].re;
+            }
+            col += 1;
+            k += 1;
+        } else {
+            // A complex pair: faer returns both members; use the first's
+            // real and imaginary parts and skip its conjugate.
+            for i in 0..n {
+                basis[(i, col)] = v[i].re;
+                basis[(i, col + 1)] = v[i].im;
+            }
+            col += 2;
+            k += 2;
+        }
+    }
+    for j in 0..n {
+        let norm = (0..n).map(|i| basis[(i, j)].powi(2)).sum::<f64>().sqrt();
+        if !(norm.is_finite() && norm > 0.0) {
+            return Ok(identity());
+        }
+        for i in 0..n {
+            basis[(i, j)] /= norm;
+        }
+    }
+    if col != n || !(condition_estimate(&basis) <= MAX_BASIS_CONDITION) {
+        return Ok(identity());
+    }
+    let lu = basis.partial_piv_lu();
+    let id = Mat::<f64>::identity(n, n);
+    let inverse = lu.solve(&id);
+    pipedyn_eigen::numeric::clear_upper_vector_state();
+    if !inverse.is_all_finite() {
+        return Err(CollocationError::NotFinite);
+    }
+    Ok((basis, inverse))
 }
 
 /// The relations of an end, checked to be independent of μ.

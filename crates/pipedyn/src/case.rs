@@ -72,11 +72,11 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
+use pipedyn_collocation::{CollocationError, CollocationModel};
 use pipedyn_eigen::{
     BoundaryCondition, BuildContext, EigenError, MAX_MODES, ModeSet, boundary_model, solve,
 };
 use pipedyn_flow::{FlowError, Fluid, Pipe, TwoPhaseState, slip_model};
-use pipedyn_collocation::{CollocationError, CollocationModel};
 use pipedyn_transform::{GittOperators, TruncatedModel};
 use toml::{Table, Value};
 

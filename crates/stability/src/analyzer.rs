@@ -71,7 +71,8 @@ impl<'a> StabilityAnalyzer<'a> {
     pub fn frequencies(&mut self, gamma_l: f64) -> Result<&[ComplexFrequency], StabilityError> {
         check_gamma("gamma_l", gamma_l)?;
         self.model.system_into(gamma_l, &mut self.system);
-        self.solver.frequencies_into(&self.system, &mut self.freqs)?;
+        self.solver
+            .frequencies_into(&self.system, &mut self.freqs)?;
         // Roots beyond the model's resolution are spurious (collocation);
         // they would also inflate the classification's spectral scale.
         let limit = self.model.frequency_limit();

@@ -256,7 +256,13 @@ fn error_figure(
         .zip(rows)
         .filter_map(|(n, r)| r.as_ref().ok().map(|t| (*n, t)))
         .collect();
-    let log = |v: f64| if v > 0.0 && v.is_finite() { v.log10() } else { f64::NAN };
+    let log = |v: f64| {
+        if v > 0.0 && v.is_finite() {
+            v.log10()
+        } else {
+            f64::NAN
+        }
+    };
     let mut series = vec![Series {
         name: "Γ_l,cr".into(),
         color: plotters::style::RGBColor(0, 0, 0),
@@ -288,10 +294,16 @@ fn error_figure(
     let lo = ok.first().map_or(0.0, |p| p.0 as f64);
     let hi = ok.last().map_or(1.0, |p| p.0 as f64);
     series.push(Series {
-        name: format!("reference's own error ({} vs {} nodes)", reference.main.points, reference.check.points),
+        name: format!(
+            "reference's own error ({} vs {} nodes)",
+            reference.main.points, reference.check.points
+        ),
         color: plotters::style::RGBColor(150, 150, 150),
         style: Style::Points,
-        points: vec![(lo, log(reference.self_error())), (hi, log(reference.self_error()))],
+        points: vec![
+            (lo, log(reference.self_error())),
+            (hi, log(reference.self_error())),
+        ],
     });
     let panel = Panel {
         caption: "absolute error against the collocation reference".into(),

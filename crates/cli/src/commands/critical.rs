@@ -64,7 +64,10 @@ pub fn run(args: &CriticalArgs) -> Result<u8, CliError> {
     if let Some(a) = &auto {
         t.row(vec![
             "solver.modes = \"auto\"".into(),
-            format!("N_W = {} (estimated error {:.2e} on {})", a.n_w, a.estimate, a.quantity),
+            format!(
+                "N_W = {} (estimated error {:.2e} on {})",
+                a.n_w, a.estimate, a.quantity
+            ),
         ]);
     }
     print!("{}", t.render());

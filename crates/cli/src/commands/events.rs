@@ -1,8 +1,8 @@
 //! `pipedyn events`: every change of the slot pattern up to Γ_max.
 
 use clap::Args;
-use pipedyn::stability::{EventOptions, StabilityAnalyzer, StabilityEvent, label_events};
 use pipedyn::accuracy::Discretization;
+use pipedyn::stability::{EventOptions, StabilityAnalyzer, StabilityEvent, label_events};
 use pipedyn::transform::SystemFamily;
 use serde_json::{Value, json};
 
