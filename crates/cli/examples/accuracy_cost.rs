@@ -5,10 +5,10 @@
 //! `cargo run --release -p pipedyn-cli --example accuracy_cost`
 //!
 //! For each case (the default case and CC, ε_g = 0.5) and each
-//! discretization (GITT N_W = 4 … 40, collocation 12 … 64 points) it times
+//! discretization (GITT N_W = 4 … 40, collocation 16 … 64 points) it times
 //! the whole computation from the parsed case (basis or nodes, assembly,
 //! Γ_l,cr, and the lowest four orders at Γ_l = 4; best of 5 runs) and
-//! measures the error against collocation with 80 points: max of
+//! measures the error against collocation with 44 points (past ~48 points rounding grows, docs/model-collocation.md): max of
 //! |ΔΓ_l,cr| and max |Δω| over the four orders.
 
 use pipedyn::Case;
@@ -57,7 +57,7 @@ fn main() {
         let reference = case
             .with_overrides(&[
                 ("solver.method".into(), "collocation".into()),
-                ("solver.points".into(), "80".into()),
+                ("solver.points".into(), "44".into()),
             ])
             .expect("reference");
         let (rcr, ro, _) = run(&reference);
@@ -78,7 +78,7 @@ fn main() {
                 error: e,
             });
         }
-        for p in (12..=64).step_by(4) {
+        for p in (16..=64).step_by(4) {
             let c = case
                 .with_overrides(&[
                     ("solver.method".into(), "collocation".into()),
@@ -122,7 +122,7 @@ fn main() {
     }
     let mut chart = ChartBuilder::on(&root)
         .caption(
-            "Error against cost: GITT (N_W = 4…40) and collocation (12…64 points)",
+            "Error against cost: GITT (N_W = 4…40) and collocation (16…64 points)",
             ("sans-serif", 20),
         )
         .margin(15)
