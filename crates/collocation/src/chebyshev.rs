@@ -33,7 +33,7 @@ pub fn differentiation(n: usize) -> [Mat<f64>; 4] {
     };
     let c = |k: usize| {
         let w = if k == 0 || k == n { 2.0 } else { 1.0 };
-        if k % 2 == 0 { w } else { -w }
+        if k.is_multiple_of(2) { w } else { -w }
     };
     let mut prev = Mat::<f64>::identity(np, np);
     let mut out: Vec<Mat<f64>> = Vec::with_capacity(4);

@@ -316,7 +316,8 @@ fn modal_basis(k0: &Mat<f64>) -> Result<(Mat<f64>, Mat<f64>), CollocationError> 
             basis[(i, j)] /= norm;
         }
     }
-    if col != n || !(condition_estimate(&basis) <= MAX_BASIS_CONDITION) {
+    let condition = condition_estimate(&basis);
+    if col != n || condition.is_nan() || condition > MAX_BASIS_CONDITION {
         return Ok(identity());
     }
     let lu = basis.partial_piv_lu();

@@ -23,11 +23,14 @@ fn end(lambda: &str) -> Arc<dyn BoundaryCondition> {
 }
 
 /// (name, top, bottom) of every Table 1 row, from fixtures/table1.csv.
-fn table1_rows() -> Vec<(
+/// One Table 1 row: its name and end conditions.
+type Row = (
     String,
     Arc<dyn BoundaryCondition>,
     Arc<dyn BoundaryCondition>,
-)> {
+);
+
+fn table1_rows() -> Vec<Row> {
     TABLE1
         .lines()
         .filter(|l| !l.starts_with('#') && !l.starts_with("bc,"))
@@ -268,3 +271,32 @@ fn auto_truncation_picks_the_smallest_adequate_order() {
     let _ = max_order_error;
 }
 
+/// Source: GITT at N_W = 30 (a second discretization). The event search of
+/// pipedyn-stability runs unchanged on the collocation model (through
+/// `StabilityAnalyzer`, spurious roots dropped) and finds the same pattern
+/// changes of the default case on [0, 15], to within GITT's truncation
+/// error and the search resolution.
+#[test]
+fn events_agree_with_gitt() {
+    use pipedyn::stability::EventOptions;
+    let case = Case::default_case();
+    let gitt = case
+        .with_override("solver.modes", "30")
+        .unwrap()
+        .model()
+        .unwrap();
+    let colloc = case.collocation_model().unwrap();
+    let options = EventOptions::default();
+    let a = StabilityAnalyzer::new(&gitt)
+        .events(15.0, &options)
+        .unwrap();
+    let b = StabilityAnalyzer::new(&colloc)
+        .events(15.0, &options)
+        .unwrap();
+    assert_eq!(a.len(), b.len(), "{a:?}\n{b:?}");
+    assert!(a.len() >= 6);
+    for (x, y) in a.iter().zip(&b) {
+        assert_eq!((&x.from, &x.to), (&y.from, &y.to));
+        assert!((x.gamma_l - y.gamma_l).abs() < 1e-4, "{x:?} vs {y:?}");
+    }
+}
