@@ -85,14 +85,12 @@ mod tests {
             |x: f64| 120.0 * x,
         ];
         for (m, dm) in d.iter().enumerate() {
+            // Rounding: a few ulps of the row sums, which grow like N^2m.
+            let tol = 1e-13 * dm.norm_max() * (n + 1) as f64;
             for i in 0..=n {
                 let v: f64 = (0..=n).map(|j| dm[(i, j)] * f[j]).sum();
                 let e = exact[m](x[i]);
-                assert!(
-                    (v - e).abs() < 1e-9 * (1.0 + e.abs()),
-                    "m={} i={i}: {v} vs {e}",
-                    m + 1
-                );
+                assert!((v - e).abs() < tol, "m={} i={i}: {v} vs {e}", m + 1);
             }
         }
     }
@@ -106,7 +104,8 @@ mod tests {
         let f: Vec<f64> = x.iter().map(|v| (3.0 * v).sin()).collect();
         for i in 0..=n {
             let v: f64 = (0..=n).map(|j| d[3][(i, j)] * f[j]).sum();
-            assert!((v - 81.0 * (3.0 * x[i]).sin()).abs() < 1e-6, "i={i}: {v}");
+            // Rounding dominates near the ends (D⁽⁴⁾ ~ N⁸): 1e-6 of 81.
+            assert!((v - 81.0 * (3.0 * x[i]).sin()).abs() < 1e-4, "i={i}: {v}");
         }
     }
 }

@@ -478,11 +478,11 @@ fn range_messages() {
     );
     assert_eq!(
         message(with("solver.modes", "0")),
-        "solver.modes = 0 is out of range: must be an integer in [1, 200]"
+        "solver.modes = 0 is out of range: must be an integer in [1, 200] or \"auto\""
     );
     assert_eq!(
         message(with("solver.modes", "1000")),
-        "solver.modes = 1000 is out of range: must be an integer in [1, 200]"
+        "solver.modes = 1000 is out of range: must be an integer in [1, 200] or \"auto\""
     );
     assert_error(
         with("solver.modes", "-3"),
