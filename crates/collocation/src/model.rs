@@ -64,7 +64,7 @@ pub struct CollocationModel {
 
 impl CollocationModel {
     /// Discretizes with `points` Chebyshev nodes (ends included, in
-    /// [[`MIN_POINTS`], [`MAX_POINTS`]]) between the `top` (x = 0) and
+    /// between [`MIN_POINTS`] and [`MAX_POINTS`]) between the `top` (x = 0) and
     /// `bottom` (x = 1) end conditions, bound to `state`.
     ///
     /// Fails if `points` is out of range (field `solver.points`), if an end's
