@@ -63,7 +63,7 @@ pub struct CollocationModel {
 }
 
 impl CollocationModel {
-    /// Discretizes with `points` Chebyshev nodes (ends included, in
+    /// Discretizes with `points` Chebyshev nodes (ends included,
     /// between [`MIN_POINTS`] and [`MAX_POINTS`]) between the `top` (x = 0) and
     /// `bottom` (x = 1) end conditions, bound to `state`.
     ///

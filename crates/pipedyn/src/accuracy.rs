@@ -5,7 +5,7 @@
 //!   ([`CollocationModel`]); a [`SystemFamily`], so every analysis of
 //!   [`pipedyn_stability`] runs on either, plus [`Discretization::critical_gamma`]
 //!   (each method has its own divergence test) and [`Discretization::orders`].
-//! - [`reference`]: Γ_l,cr and the lowest orders by collocation at two
+//! - [`reference()`]: Γ_l,cr and the lowest orders by collocation at two
 //!   numbers of points, the second showing the first's own convergence.
 //! - [`truncation_errors`]: each N_W's absolute error against the reference.
 //! - [`auto_truncation`]: `solver.modes = "auto"`, the smallest N_W whose
