@@ -1,8 +1,9 @@
 //! `pipedyn events`: every change of the slot pattern up to Γ_max.
 
 use clap::Args;
+use pipedyn::accuracy::Discretization;
 use pipedyn::stability::{EventOptions, StabilityAnalyzer, StabilityEvent, label_events};
-use pipedyn::transform::TruncatedModel;
+use pipedyn::transform::SystemFamily;
 use serde_json::{Value, json};
 
 use crate::progress::{announce, estimate, timed};
@@ -53,7 +54,7 @@ pub const MAX_SAMPLES: f64 = 1e6;
 
 /// Finds and labels the events of `model` on [0, gamma_max].
 pub fn find_events(
-    model: &TruncatedModel,
+    model: &dyn SystemFamily,
     gamma_max: f64,
     orders: usize,
     step: f64,
@@ -100,7 +101,7 @@ pub fn run(args: &EventsArgs) -> Result<u8, CliError> {
             num(args.step)
         )));
     }
-    let model = loaded.case.model()?;
+    let model = Discretization::of(&loaded.case)?;
     let units = Units::of(&loaded.case);
     // Each coarse sample is one eigensolve: time one for the estimate.
     let samples = (gamma_max / args.step).ceil() + 1.0;

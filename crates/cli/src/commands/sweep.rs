@@ -6,8 +6,9 @@ use std::path::PathBuf;
 
 use clap::Args;
 use pipedyn::Case;
+use pipedyn::accuracy::Discretization;
 use pipedyn::stability::{OrderFrequency, StabilityAnalyzer, StabilityEvent};
-use pipedyn::transform::TruncatedModel;
+use pipedyn::transform::SystemFamily;
 use rayon::prelude::*;
 use serde_json::json;
 
@@ -82,7 +83,7 @@ impl SweepData {
 
 /// Evaluates the lowest `k` orders on `grid` in parallel (one analyzer per
 /// worker), ticking `bar` per point.
-pub fn compute(model: &TruncatedModel, grid: &[f64], k: usize, bar: &Progress) -> SweepData {
+pub fn compute(model: &dyn SystemFamily, grid: &[f64], k: usize, bar: &Progress) -> SweepData {
     let points = grid
         .par_iter()
         .map_init(
@@ -338,7 +339,7 @@ pub fn run(args: &SweepArgs) -> Result<u8, CliError> {
             case.modes_count()
         )));
     }
-    let model = case.model()?;
+    let model = Discretization::of(case)?;
     let units = Units::of(case);
     let grid = &args.gamma_l.0;
     // One point, timed, gives the estimate of the whole run.
