@@ -17,6 +17,7 @@
 //! }
 //! ```
 
+mod animate;
 mod commands;
 mod common;
 mod plot;
@@ -57,7 +58,9 @@ Examples:
   pipedyn reproduce --out results
   pipedyn critical --set fluid.eps_g=0.9
   pipedyn sweep --gamma-l 0:15:0.02 --plot fig.svg --argand argand.svg
-  pipedyn map --x boundary.top.r=0:1:0.05 --y boundary.bottom.r=0:1:0.05 --plot map.svg";
+  pipedyn map --x boundary.top.r=0:1:0.05 --y boundary.bottom.r=0:1:0.05 --plot map.svg
+  pipedyn shapes --gamma-l 7 --orders 4 --plot shapes.svg
+  pipedyn response --w0 mode:1 --v0 zero --tau 0:20:0.05 --animate pipe.svg --energy";
 
 #[derive(Parser, Debug)]
 #[command(
@@ -96,9 +99,12 @@ enum Command {
     /// Γ_l,cr over a grid of two case parameters (table, CSV, heat map)
     #[command(long_about = commands::map::LONG_ABOUT)]
     Map(commands::map::MapArgs),
-    /// Free vibration w(x, τ) from w = 0, ∂w/∂τ = v0 sin(πx), solved exactly
+    /// Free vibration w(x, τ) from any initial w and ∂w/∂τ, solved exactly (field, animation, energy)
     #[command(long_about = commands::response::LONG_ABOUT)]
     Response(commands::response::ResponseArgs),
+    /// Complex mode shapes w_k(x) of the lowest orders at one Γ_l (table, CSV, figure)
+    #[command(long_about = commands::shapes::LONG_ABOUT)]
+    Shapes(commands::shapes::ShapesArgs),
     /// Tables 1, 2 and 5 against the paper, plus Figures 3 and 5–14 (exit 1 if out of tolerance)
     #[command(long_about = commands::reproduce::LONG_ABOUT)]
     Reproduce(commands::reproduce::ReproduceArgs),
@@ -130,6 +136,7 @@ pub fn main() -> ExitCode {
         Command::Convergence(a) => commands::convergence::run(a),
         Command::Map(a) => commands::map::run(a),
         Command::Response(a) => commands::response::run(a),
+        Command::Shapes(a) => commands::shapes::run(a),
         Command::Reproduce(a) => commands::reproduce::run(a),
     };
     match result {

@@ -56,6 +56,7 @@ pub mod case;
 pub mod map;
 pub mod paper;
 pub mod response;
+pub mod shapes;
 
 pub use case::{Case, CaseError, FU2025_CASE};
 

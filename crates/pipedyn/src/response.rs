@@ -1,5 +1,6 @@
-//! Free vibration in time: w(x, τ) from w = 0, ∂w/∂τ = v0 sin(πx)
-//! (model.md §6; the paper's Figure 3).
+//! Free vibration in time: w(x, τ) from any initial displacement and
+//! velocity (docs/model.md §time response; the paper's Figure 3 starts from
+//! w = 0, ∂w/∂τ = v0 sin(πx)).
 //!
 //! The truncated system w̄'' + C w̄' + K w̄ = 0 (M = I) is linear with
 //! constant coefficients, so it is solved **exactly** from the
@@ -12,10 +13,12 @@
 //! ```
 //!
 //! where the modal coordinates c_k solve the 2N × 2N complex system given by
-//! the initial state w̄(0) = 0, w̄_i'(0) = v0 ∫ X̃_i sin(πx) dx, and
+//! the initial state w̄_i(0) = ∫ X̃_i w(x, 0) dx, w̄_i'(0) = ∫ X̃_i ∂w/∂τ(x, 0) dx
+//! (projections, [`initial::project`], with their truncation error), and
 //! s = max |λ_k| balances the two halves. Then w(x, τ) = Σ_i X̃_i(x) w̄_i(τ).
 //! No time stepping: any τ costs O(N²) and is as accurate at τ = 300 as at
-//! τ = 1.
+//! τ = 1. [`FreeResponse::energies`] gives the kinetic, strain and gravity
+//! energies and the work the flow does on the pipe ([`energy`]).
 //!
 //! Near a collision of eigenvalues (the onset of divergence or flutter) the
 //! state matrix is nearly defective and its eigenvectors nearly parallel;
@@ -38,12 +41,16 @@
 //! # Ok::<(), pipedyn::response::ResponseError>(())
 //! ```
 
-use std::f64::consts::PI;
+pub mod energy;
+pub mod initial;
+
+pub use energy::Energy;
+pub use initial::{InitialShape, Projection, Samples};
 
 use crate::case::{Case, CaseError};
 use crate::eigen::ModeSet;
 use crate::stability::{QepSolver, StabilityError};
-use crate::transform::TruncatedModel;
+use crate::transform::{TruncatedModel, TruncatedSystem};
 use faer::linalg::solvers::Solve;
 use faer::{Mat, c64};
 
@@ -65,6 +72,17 @@ pub enum ResponseError {
         /// The rejected value.
         value: f64,
         /// Valid range.
+        expected: &'static str,
+    },
+    /// A malformed argument (e.g. an initial shape that is neither `zero`,
+    /// `sin:K` nor `mode:K`).
+    #[error("{field} = '{value}' is invalid: must be {expected}")]
+    Invalid {
+        /// Argument name (`w0`, `v0`).
+        field: &'static str,
+        /// The rejected text.
+        value: String,
+        /// The accepted forms.
         expected: &'static str,
     },
     /// Building the model failed.
@@ -108,15 +126,22 @@ fn exp_times(l: c64, tau: f64) -> c64 {
 #[derive(Clone, Debug)]
 pub struct FreeResponse {
     gamma_l: f64,
-    v0: f64,
     modes: ModeSet,
     /// State eigenvalues λ_k (w̄ ∝ e^(λτ)).
     lambda: Vec<c64>,
     /// c_k a_k: the contribution of eigenpair k to w̄ (N entries each).
     weighted: Vec<Vec<c64>>,
-    initial_velocity: Vec<f64>,
+    shapes: (InitialShape, InitialShape),
+    initial_displacement: Projection,
+    initial_velocity: Projection,
     residual: f64,
     cancellation: f64,
+    /// M, C, K at Γ_l (for the energies).
+    system: TruncatedSystem,
+    /// μ_i⁴: the strain-energy stiffness.
+    mu4: Vec<f64>,
+    /// γ · sym(B + G): the gravity-potential stiffness.
+    gravity: Mat<f64>,
 }
 
 /// The response of `case` at Γ_l = `gamma_l` to the initial velocity
@@ -126,6 +151,20 @@ pub fn free_response(case: &Case, gamma_l: f64, v0: f64) -> Result<FreeResponse,
     let modes = case.mode_set()?;
     let model = case.model()?;
     free_response_of(&model, &modes, gamma_l, v0)
+}
+
+/// The response of `case` at Γ_l = `gamma_l` from the initial displacement
+/// `w0` and velocity `v0` (shapes of x = position/L, dimensionless).
+pub fn free_response_from(
+    case: &Case,
+    gamma_l: f64,
+    w0: &InitialShape,
+    v0: &InitialShape,
+) -> Result<FreeResponse, ResponseError> {
+    check_args(gamma_l, 0.0)?;
+    let modes = case.mode_set()?;
+    let model = case.model()?;
+    free_response_from_of(&model, &modes, gamma_l, w0, v0)
 }
 
 fn check_args(gamma_l: f64, v0: f64) -> Result<(), ResponseError> {
@@ -155,10 +194,46 @@ pub fn free_response_of(
     v0: f64,
 ) -> Result<FreeResponse, ResponseError> {
     check_args(gamma_l, v0)?;
+    let velocity = InitialShape::Sine { k: 1, amplitude: v0 };
+    free_response_from_of(model, modes, gamma_l, &InitialShape::Zero, &velocity)
+}
+
+/// [`free_response_from`] for an already built model; `modes` must be the
+/// mode set the model was assembled from (as [`Case::mode_set`] returns it).
+pub fn free_response_from_of(
+    model: &TruncatedModel,
+    modes: &ModeSet,
+    gamma_l: f64,
+    w0: &InitialShape,
+    v0: &InitialShape,
+) -> Result<FreeResponse, ResponseError> {
+    check_args(gamma_l, 0.0)?;
+    if modes.len() != model.order() {
+        return Err(ResponseError::OutOfRange {
+            field: "modes",
+            value: modes.len() as f64,
+            expected: "the mode set the model was assembled from (same N_W)",
+        });
+    }
     let n = model.order();
     let system = model.system(gamma_l);
     let eig = QepSolver::new(n).modes(&system)?;
-    let initial_velocity = model.operators().project(modes, |x| v0 * (PI * x).sin());
+    // Range errors of a shape name the argument it came from.
+    let named = |field: &'static str| {
+        move |e: ResponseError| match e {
+            ResponseError::OutOfRange {
+                value, expected, ..
+            } => ResponseError::OutOfRange {
+                field,
+                value,
+                expected,
+            },
+            other => other,
+        }
+    };
+    let initial_displacement =
+        initial::project(w0, modes, model.operators()).map_err(named("w0"))?;
+    let initial_velocity = initial::project(v0, modes, model.operators()).map_err(named("v0"))?;
 
     // λ = iω; eigenvector v_k = (a_k, λ_k a_k / s).
     let lambda: Vec<c64> = eig
@@ -182,9 +257,9 @@ pub fn free_response_of(
     });
     let y0 = Mat::<c64>::from_fn(m, 1, |r, _| {
         if r < n {
-            c64::new(0.0, 0.0)
+            c64::new(initial_displacement.coefficients[r], 0.0)
         } else {
-            c64::new(initial_velocity[r - n] / scale, 0.0)
+            c64::new(initial_velocity.coefficients[r - n] / scale, 0.0)
         }
     });
     let y0_norm = y0.norm_l2();
@@ -217,15 +292,25 @@ pub fn free_response_of(
     let weighted = (0..m)
         .map(|k| (0..n).map(|i| v[(i, k)] * coeffs[k]).collect())
         .collect();
+    let ops = model.operators();
+    let gamma = model.state().gamma();
+    let (b, g) = (ops.b(), ops.g());
+    let gravity = Mat::from_fn(n, n, |i, j| {
+        0.5 * gamma * (b[(i, j)] + g[(i, j)] + b[(j, i)] + g[(j, i)])
+    });
     Ok(FreeResponse {
         gamma_l,
-        v0,
         modes: modes.clone(),
         lambda,
         weighted,
+        shapes: (w0.clone(), v0.clone()),
+        initial_displacement,
         initial_velocity,
         residual,
         cancellation,
+        system,
+        mu4: ops.mu4().to_vec(),
+        gravity,
     })
 }
 
@@ -235,9 +320,9 @@ impl FreeResponse {
         self.gamma_l
     }
 
-    /// The initial velocity amplitude v0.
-    pub fn v0(&self) -> f64 {
-        self.v0
+    /// The initial displacement and velocity shapes.
+    pub fn initial_shapes(&self) -> (&InitialShape, &InitialShape) {
+        (&self.shapes.0, &self.shapes.1)
     }
 
     /// Truncation order N_W.
@@ -250,9 +335,25 @@ impl FreeResponse {
         &self.modes
     }
 
-    /// w̄'(0): v0 ∫ X̃_i sin(πx) dx.
+    /// w̄'(0) = ∫ X̃_i ∂w/∂τ(x, 0) dx (v0 ∫ X̃_i sin(πx) dx by default).
     pub fn initial_velocity(&self) -> &[f64] {
-        &self.initial_velocity
+        &self.initial_velocity.coefficients
+    }
+
+    /// w̄(0) = ∫ X̃_i w(x, 0) dx.
+    pub fn initial_displacement(&self) -> &[f64] {
+        &self.initial_displacement.coefficients
+    }
+
+    /// Relative L² projection errors ‖f − Σ c_i X̃_i‖ / ‖f‖ of the initial
+    /// displacement and velocity: what the truncated basis cannot represent.
+    pub fn projection_errors(&self) -> (f64, f64) {
+        (self.initial_displacement.error, self.initial_velocity.error)
+    }
+
+    /// The matrices M, C, K of the system at Γ_l.
+    pub fn system(&self) -> &TruncatedSystem {
+        &self.system
     }
 
     /// Reconstruction residual ‖V c − y(0)‖ / ‖y(0)‖ of the modal solve.
@@ -307,26 +408,32 @@ impl FreeResponse {
             .sum()
     }
 
+    /// w(x_j, τ) for each x_j of `xs` at one τ (the whole pipe); checks
+    /// x ∈ [0, 1], τ finite and no overflow.
+    pub fn profile(&self, xs: &[f64], tau: f64) -> Result<Vec<f64>, ResponseError> {
+        check_tau(tau)?;
+        let (w, _) = self.modal_state(tau);
+        xs.iter()
+            .map(|&x| {
+                check_x(x)?;
+                let v: f64 = (0..self.order()).map(|i| self.modes.value(i, x) * w[i]).sum();
+                if v.is_finite() {
+                    Ok(v)
+                } else {
+                    Err(ResponseError::Overflow { tau })
+                }
+            })
+            .collect()
+    }
+
     /// w(x, τ) at each τ of `taus`; checks x ∈ [0, 1], τ finite, and that
     /// the values do not overflow.
     pub fn trace(&self, x: f64, taus: &[f64]) -> Result<Vec<f64>, ResponseError> {
-        if !(x.is_finite() && (0.0..=1.0).contains(&x)) {
-            return Err(ResponseError::OutOfRange {
-                field: "x",
-                value: x,
-                expected: "a finite number in [0, 1] (x/L)",
-            });
-        }
+        check_x(x)?;
         let phi: Vec<f64> = (0..self.order()).map(|i| self.modes.value(i, x)).collect();
         taus.iter()
             .map(|&tau| {
-                if !tau.is_finite() {
-                    return Err(ResponseError::OutOfRange {
-                        field: "tau",
-                        value: tau,
-                        expected: "a finite number",
-                    });
-                }
+                check_tau(tau)?;
                 let w = self.deflection_with(&phi, tau);
                 if w.is_finite() {
                     Ok(w)
@@ -335,6 +442,30 @@ impl FreeResponse {
                 }
             })
             .collect()
+    }
+}
+
+fn check_x(x: f64) -> Result<(), ResponseError> {
+    if x.is_finite() && (0.0..=1.0).contains(&x) {
+        Ok(())
+    } else {
+        Err(ResponseError::OutOfRange {
+            field: "x",
+            value: x,
+            expected: "a finite number in [0, 1] (x/L)",
+        })
+    }
+}
+
+fn check_tau(tau: f64) -> Result<(), ResponseError> {
+    if tau.is_finite() {
+        Ok(())
+    } else {
+        Err(ResponseError::OutOfRange {
+            field: "tau",
+            value: tau,
+            expected: "a finite number",
+        })
     }
 }
 

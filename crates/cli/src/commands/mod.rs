@@ -8,4 +8,5 @@ pub mod map;
 pub mod modes;
 pub mod reproduce;
 pub mod response;
+pub mod shapes;
 pub mod sweep;

@@ -5,14 +5,15 @@ use std::path::PathBuf;
 
 use clap::Args;
 use pipedyn::Case;
-use pipedyn::response::{ResponseError, free_response};
+use pipedyn::response::{Energy, InitialShape, ResponseError, Samples, free_response_from};
 use serde_json::json;
 
 use crate::common::{
     CaseArgs, CliError, EXIT_OK, OutFile, Table, Units, Values, case_header, case_json,
-    check_distinct_outputs, check_out_file, csv_num, finite, fmt_opt, non_negative,
+    check_distinct_outputs, check_out_file, csv_num, fmt_opt, non_negative,
     non_negative_values, print_json, unit_interval, write_atomic,
 };
+use crate::animate::{Animation, animated_svg};
 use crate::plot::{Panel, Secondary, Series, Style, figure, order_color};
 
 /// The long help of the subcommand.
@@ -22,7 +23,16 @@ v0 sin(πx): the deflection w(X, τ) (–, w = deflection/L; also in m) at x/L =
 stepping), so τ = 300 is as accurate as τ = 1. Near a collision of eigenvalues (the onset of\n\
 divergence or flutter) the eigenvector basis is nearly defective; the command then fails with\n\
 exit code 3 instead of printing inaccurate numbers. The paper's Figure 3: Γ_l = 4, ε_g = 0.5,\n\
-X = 1/2, τ ∈ [290, 300] (the defaults).";
+X = 1/2, τ ∈ [290, 300] (the defaults).\n\n\
+Any initial condition: --w0 and --v0 each take a number A (A sin(πx)), zero, sin:K (sin(Kπx)),\n\
+mode:K (the beam eigenfunction X̃_K of the case's ends) or a CSV file of (x/L, value) rows from\n\
+x = 0 to x = 1 (linear between samples; a header line is allowed). The shape is projected on\n\
+the N_W beam modes and the relative L² projection error (what the truncation cannot represent)\n\
+is reported. The whole pipe: --field writes w(x, τ) on --points x values; --animate writes an\n\
+animated SVG (SMIL, no script) of the pipe hanging from its top over the τ range. --energy adds\n\
+the kinetic T = ½ w̄'ᵀw̄', strain V_s = ½ Σ μ_i⁴ w̄_i², gravity V_g = ½ γ w̄ᵀ sym(B + G) w̄ energies,\n\
+their sum E and the work W the flow has done on the pipe since τ = 0 (E(τ) = E(0) + W(τ); W = 0\n\
+with no flow, where E is constant).";
 
 /// w(X, τ) from w = 0, ∂w/∂τ = v0 sin(πx).
 #[derive(Args, Debug)]
@@ -42,9 +52,32 @@ pub struct ResponseArgs {
     #[arg(long, value_name = "X", default_value = "0.5", value_parser = unit_interval)]
     at: f64,
 
-    /// Initial velocity amplitude v0 (–): ∂w/∂τ(x, 0) = v0 sin(πx)
-    #[arg(long, value_name = "V0", default_value = "1", value_parser = finite)]
-    v0: f64,
+    /// Initial velocity ∂w/∂τ(x, 0) (–): a number v0 (v0 sin(πx)), zero, sin:K, mode:K or a CSV
+    /// file of (x, value)
+    #[arg(long, value_name = "V0|SHAPE|FILE", default_value = "1")]
+    v0: String,
+
+    /// Initial displacement w(x, 0) (–): a number A (A sin(πx)), zero, sin:K, mode:K or a CSV
+    /// file of (x, value)
+    #[arg(long, value_name = "SHAPE|FILE", default_value = "zero")]
+    w0: String,
+
+    /// Write w(x, τ) on --points x values and every τ as CSV (tau,t_s,x,w) to FILE
+    #[arg(long, value_name = "FILE.csv")]
+    field: Option<PathBuf>,
+
+    /// Write an animated SVG of the deflected pipe over the τ range (at most 300 frames)
+    #[arg(long, value_name = "FILE.svg")]
+    animate: Option<PathBuf>,
+
+    /// Number of points x/L in [0, 1] for --field and --animate, 2..=100000
+    #[arg(long, value_name = "N", default_value = "51", value_parser = super::shapes::points)]
+    points: usize,
+
+    /// Add the kinetic, strain and gravity energies, their sum and the flow's work to the
+    /// table, CSV and JSON
+    #[arg(long)]
+    energy: bool,
 
     /// Write τ, t, w as CSV to FILE (atomically)
     #[arg(long, value_name = "FILE")]
@@ -58,7 +91,7 @@ pub struct ResponseArgs {
     case: CaseArgs,
 }
 
-/// w(X, τ) on `taus` for `case`.
+/// w(X, τ) on `taus` for `case`, from w = 0, ∂w/∂τ = v0 sin(πx).
 pub fn trace(
     case: &Case,
     gamma_l: f64,
@@ -66,8 +99,73 @@ pub fn trace(
     at: f64,
     taus: &[f64],
 ) -> Result<Vec<f64>, CliError> {
-    let r = free_response(case, gamma_l, v0).map_err(response_error)?;
+    let r = pipedyn::response::free_response(case, gamma_l, v0).map_err(response_error)?;
     r.trace(at, taus).map_err(response_error)
+}
+
+/// An initial shape from the command line: a number A (A sin(πx)), a named
+/// shape, or a CSV file of (x, value) rows.
+fn initial_shape(flag: &'static str, field: &'static str, spec: &str) -> Result<InitialShape, CliError> {
+    if let Ok(a) = spec.trim().parse::<f64>() {
+        if !a.is_finite() {
+            return Err(CliError::Input(format!(
+                "{flag} = {spec} is out of range: must be a finite number"
+            )));
+        }
+        return Ok(InitialShape::Sine { k: 1, amplitude: a });
+    }
+    let named =
+        spec.trim() == "zero" || (spec.contains(':') && !std::path::Path::new(spec).exists());
+    if named {
+        return InitialShape::from_name(field, spec)
+            .map_err(|e| CliError::Input(format!("--{e}")));
+    }
+    let text = std::fs::read_to_string(spec).map_err(|e| {
+        CliError::Input(format!(
+            "{flag} = '{spec}': cannot read the file ({e}); must be a number, zero, sin:K, \
+mode:K or a CSV file of (x, value)"
+        ))
+    })?;
+    let (mut x, mut v) = (Vec::new(), Vec::new());
+    let mut header = false;
+    for (i, line) in text.lines().enumerate() {
+        let line = line.trim();
+        if line.is_empty() || line.starts_with('#') {
+            continue;
+        }
+        let cells: Vec<&str> = line.split(',').map(str::trim).collect();
+        let parsed = match cells.as_slice() {
+            [a, b] => a.parse::<f64>().ok().zip(b.parse::<f64>().ok()),
+            _ => None,
+        };
+        match parsed {
+            Some((a, b)) => {
+                x.push(a);
+                v.push(b);
+            }
+            // One header line before the data.
+            None if x.is_empty() && !header => header = true,
+            None => {
+                return Err(CliError::Input(format!(
+                    "{flag}: {spec} line {}: expected two numbers 'x,value'",
+                    i + 1
+                )));
+            }
+        }
+    }
+    Samples::new(x, v)
+        .map(InitialShape::Samples)
+        .map_err(|e| CliError::Input(format!("{flag}: {spec}: {e}")))
+}
+
+/// At most `max` frames, evenly picked from `taus` (first and last kept).
+fn frame_taus(taus: &[f64], max: usize) -> Vec<f64> {
+    if taus.len() <= max {
+        return taus.to_vec();
+    }
+    (0..max)
+        .map(|k| taus[k * (taus.len() - 1) / (max - 1)])
+        .collect()
 }
 
 /// Input errors stay input errors; numerical trouble is a computation error.
@@ -106,24 +204,120 @@ pub fn trace_panel(
 /// Runs the subcommand.
 pub fn run(args: &ResponseArgs) -> Result<u8, CliError> {
     let loaded = args.case.load()?;
-    check_distinct_outputs(&[("--out", &args.out), ("--plot", &args.plot)])?;
+    check_distinct_outputs(&[
+        ("--out", &args.out),
+        ("--plot", &args.plot),
+        ("--field", &args.field),
+        ("--animate", &args.animate),
+    ])?;
     let out = check_out_file("--out", &args.out, None)?;
     let plot = check_out_file("--plot", &args.plot, Some("svg"))?;
+    let field = check_out_file("--field", &args.field, None)?;
+    let animate = check_out_file("--animate", &args.animate, Some("svg"))?;
+    let w0 = initial_shape("--w0", "w0", &args.w0)?;
+    let v0 = initial_shape("--v0", "v0", &args.v0)?;
+    // Today's default: w = 0, ∂w/∂τ = v0 sin(πx), and its unchanged report.
+    let legacy_v0 = match (&w0, &v0) {
+        (InitialShape::Zero, InitialShape::Sine { k: 1, amplitude }) => Some(*amplitude),
+        _ => None,
+    };
     let case = &loaded.case;
     let taus = &args.tau.0;
     let units = Units::of(case);
     let length = case.pipe().length;
-    let response = free_response(case, args.gamma_l, args.v0).map_err(response_error)?;
+    let response = free_response_from(case, args.gamma_l, &w0, &v0).map_err(response_error)?;
     let w = response.trace(args.at, taus).map_err(response_error)?;
+    let energy: Option<Vec<Energy>> = if args.energy {
+        Some(response.energies(taus).map_err(response_error)?)
+    } else {
+        None
+    };
+    let xs: Vec<f64> = (0..args.points)
+        .map(|j| j as f64 / (args.points - 1) as f64)
+        .collect();
+    let initial_text = match legacy_v0 {
+        Some(a) => format!("from w = 0, ∂w/∂τ = {a} sin(πx)"),
+        None => format!("from w = {}, ∂w/∂τ = {}", w0.describe(), v0.describe()),
+    };
+    let (err_w0, err_v0) = response.projection_errors();
     let t_s: Vec<Option<f64>> = taus.iter().map(|t| units.seconds(*t)).collect();
     // Build every output before writing any, so a failure leaves no file.
     let csv = out.as_ref().map(|f| {
-        let mut s = String::from("tau,t_s,w,w_m\n");
-        for ((tau, t), wi) in taus.iter().zip(&t_s).zip(&w) {
-            let _ = writeln!(s, "{tau},{},{wi},{}", csv_num(*t), wi * length);
+        let mut s = String::from("tau,t_s,w,w_m");
+        if energy.is_some() {
+            s.push_str(",kinetic,strain,gravity,total,flow_work");
+        }
+        s.push('\n');
+        for (i, ((tau, t), wi)) in taus.iter().zip(&t_s).zip(&w).enumerate() {
+            let _ = write!(s, "{tau},{},{wi},{}", csv_num(*t), wi * length);
+            if let Some(e) = &energy {
+                let e = &e[i];
+                let _ = write!(
+                    s,
+                    ",{},{},{},{},{}",
+                    e.kinetic, e.strain, e.gravity, e.total, e.flow_work
+                );
+            }
+            s.push('\n');
         }
         (f, s)
     });
+    let needs_profiles = field.is_some() || animate.is_some();
+    let field_taus = if field.is_some() {
+        taus.clone()
+    } else {
+        frame_taus(taus, 300)
+    };
+    let profiles: Vec<(f64, Vec<f64>)> = if needs_profiles {
+        field_taus
+            .iter()
+            .map(|&tau| Ok((tau, response.profile(&xs, tau).map_err(response_error)?)))
+            .collect::<Result<_, CliError>>()?
+    } else {
+        Vec::new()
+    };
+    let field_csv = field.as_ref().map(|f| {
+        let mut s = String::from("tau,t_s,x,w\n");
+        for (tau, ws) in &profiles {
+            let t = csv_num(units.seconds(*tau));
+            for (x, wj) in xs.iter().zip(ws) {
+                let _ = writeln!(s, "{tau},{t},{x},{wj}");
+            }
+        }
+        (f, s)
+    });
+    let mut anim_out = None;
+    if let Some(f) = &animate {
+        let frames: Vec<(f64, Vec<f64>)> = if field.is_some() {
+            let keep = frame_taus(taus, 300);
+            profiles
+                .iter()
+                .filter(|(t, _)| keep.contains(t))
+                .cloned()
+                .collect()
+        } else {
+            profiles.clone()
+        };
+        let title = format!(
+            "w(x, τ) at Γ_l = {} ({})",
+            args.gamma_l,
+            super::sweep::case_label(case)
+        );
+        let subtitle = format!(
+            "U_l = {} m/s; {initial_text}",
+            fmt_opt(units.u_l(args.gamma_l), 4)
+        );
+        let svg = animated_svg(&Animation {
+            title: &title,
+            subtitle: &subtitle,
+            x: &xs,
+            frames: &frames,
+            time_scale: units.time_scale,
+            frame_seconds: 0.05,
+        })
+        .map_err(CliError::Compute)?;
+        anim_out = Some((f, svg));
+    }
     let mut svg_out = None;
     if let Some(f) = &plot {
         let series = vec![Series {
@@ -132,15 +326,24 @@ pub fn run(args: &ResponseArgs) -> Result<u8, CliError> {
             style: Style::Line,
             points: taus.iter().copied().zip(w.iter().copied()).collect(),
         }];
+        let (what, caption) = match legacy_v0 {
+            Some(a) => (
+                format!("v0 = {a}"),
+                "from w = 0, ∂w/∂τ = v0 sin(πx) at τ = 0".to_string(),
+            ),
+            None => (
+                format!("w0 = {}, v0 = {}", w0.describe(), v0.describe()),
+                format!("{initial_text} at τ = 0"),
+            ),
+        };
         let title = format!(
-            "Free response w(X, τ) at X = {}, Γ_l = {}, v0 = {} ({})",
+            "Free response w(X, τ) at X = {}, Γ_l = {}, {what} ({})",
             args.at,
             args.gamma_l,
-            args.v0,
             super::sweep::case_label(case)
         );
         let panel = trace_panel(
-            "from w = 0, ∂w/∂τ = v0 sin(πx) at τ = 0".into(),
+            caption,
             series,
             &units,
             Some(length),
@@ -155,14 +358,20 @@ pub fn run(args: &ResponseArgs) -> Result<u8, CliError> {
     if let Some((f, svg)) = &svg_out {
         write_atomic(&f.0, svg.as_bytes())?;
     }
+    if let Some((f, s)) = &field_csv {
+        write_atomic(&f.0, s.as_bytes())?;
+    }
+    if let Some((f, svg)) = &anim_out {
+        write_atomic(&f.0, svg.as_bytes())?;
+    }
     if args.case.json {
-        print_json(&json!({
+        let mut value = json!({
             "command": "response",
             "case": case_json(&loaded),
             "gamma_l": args.gamma_l,
             "u_l_m_per_s": units.u_l(args.gamma_l),
             "at": args.at,
-            "v0": args.v0,
+            "v0": legacy_v0.map_or_else(|| json!(args.v0), |a| json!(a)),
             "tau": taus,
             "t_s": t_s,
             "w": w,
@@ -173,31 +382,73 @@ pub fn run(args: &ResponseArgs) -> Result<u8, CliError> {
                 "csv": OutFile::shown(&out),
                 "plot": OutFile::shown(&plot),
             },
-        }));
+        });
+        // Keys of the newer options appear only when they are used, so the
+        // default report stays as it was.
+        let obj = value.as_object_mut().expect("a JSON object");
+        if legacy_v0.is_none() {
+            obj.insert(
+                "initial".into(),
+                json!({
+                    "w0": args.w0, "w0_shape": w0.describe(), "w0_projection_error": err_w0,
+                    "v0": args.v0, "v0_shape": v0.describe(), "v0_projection_error": err_v0,
+                }),
+            );
+        }
+        if let Some(e) = &energy {
+            obj.insert("energy".into(), json!(e));
+        }
+        if field.is_some() || animate.is_some() {
+            let files = obj["files"].as_object_mut().expect("a JSON object");
+            files.insert("field".into(), json!(OutFile::shown(&field)));
+            files.insert("animation".into(), json!(OutFile::shown(&animate)));
+        }
+        print_json(&value);
         return Ok(EXIT_OK);
     }
     print!("{}", case_header(&loaded));
     println!(
-        "\nw(X = {}, τ) at Γ_l = {} (U_l = {} m/s), from w = 0, ∂w/∂τ = {} sin(πx); \
+        "\nw(X = {}, τ) at Γ_l = {} (U_l = {} m/s), {initial_text}; \
 modal solve residual {:.1e}, cancellation factor {:.1e}\n",
         args.at,
         args.gamma_l,
         fmt_opt(units.u_l(args.gamma_l), 4),
-        args.v0,
         response.residual(),
         response.cancellation()
     );
-    let mut t = Table::new(&["τ (–)", "t (s)", "w (–)", "w·L (m)"]);
-    for ((tau, ts), wi) in taus.iter().zip(&t_s).zip(&w) {
-        t.row(vec![
+    if legacy_v0.is_none() {
+        println!(
+            "projection on the {} beam modes: relative L² error {err_w0:.1e} (w0), {err_v0:.1e} (v0)\n",
+            response.order()
+        );
+    }
+    let mut headers = vec!["τ (–)", "t (s)", "w (–)", "w·L (m)"];
+    if energy.is_some() {
+        headers.extend(["T (–)", "V_s (–)", "V_g (–)", "E (–)", "W flow (–)"]);
+    }
+    let mut t = Table::new(headers.as_slice());
+    for (i, ((tau, ts), wi)) in taus.iter().zip(&t_s).zip(&w).enumerate() {
+        let mut row = vec![
             format!("{tau}"),
             fmt_opt(*ts, 5),
             format!("{wi:.9e}"),
             format!("{:.6e}", wi * length),
-        ]);
+        ];
+        if let Some(e) = &energy {
+            let e = &e[i];
+            for v in [e.kinetic, e.strain, e.gravity, e.total, e.flow_work] {
+                row.push(format!("{v:.9e}"));
+            }
+        }
+        t.row(row);
     }
     print!("{}", t.render());
-    for (what, f) in [("CSV", &out), ("figure", &plot)] {
+    for (what, f) in [
+        ("CSV", &out),
+        ("figure", &plot),
+        ("field CSV", &field),
+        ("animation", &animate),
+    ] {
         if let Some(f) = f {
             println!("wrote {what}: {}", f.0.display());
         }

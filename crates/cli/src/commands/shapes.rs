@@ -1,0 +1,265 @@
+//! `pipedyn shapes`: complex mode shapes w_k(x) at one Γ_l.
+
+use std::fmt::Write as _;
+use std::path::PathBuf;
+
+use clap::Args;
+use pipedyn::shapes::{ModeShape, ModeShapes, mode_shapes};
+use plotters::style::RGBColor;
+use serde_json::json;
+
+use crate::commands::response::response_error;
+use crate::common::{
+    CaseArgs, CliError, EXIT_OK, OutFile, Table, Units, case_header, case_json,
+    check_distinct_outputs, check_out_file, fmt, fmt_opt, non_negative, order_count, print_json,
+    write_atomic,
+};
+use crate::plot::{Panel, Series, Style, figure};
+
+/// The long help of the subcommand.
+pub const LONG_ABOUT: &str = "Complex mode shapes w_k(x) = Σ_i a_i X̃_i(x) of the lowest orders at one liquid\n\
+velocity Γ_l: a is the eigenvector of the quadratic eigenproblem (−ω² + iωC + K) a = 0 and X̃_i\n\
+the beam eigenfunctions of the case's end conditions (any ends). The motion is\n\
+w(x, τ) = Re[w_k(x) e^(iωτ)]. Each shape is normalized to max |w_k| = 1, real and positive where\n\
+|w_k| is largest. Orders are numbered as the slots of `frequencies` (S stable, D divergent, F f\n\
+flutter). A real shape is a standing wave; a phase arg w_k(x) that varies along the pipe is a\n\
+travelling wave (cantilever flutter). The figure draws Re w and Im w of each order and, for a\n\
+complex (flutter or damped) mode, the envelope ±|w| and snapshots Re[w e^(iθ)] over one period.\n\
+x is x/L (–), w is dimensionless.";
+
+/// Complex mode shapes w_k(x) of the lowest orders at one Γ_l.
+#[derive(Args, Debug)]
+#[command(allow_negative_numbers = true)]
+pub struct ShapesArgs {
+    /// Dimensionless liquid velocity Γ_l (–), finite, >= 0
+    #[arg(long = "gamma-l", value_name = "G", default_value = "4", value_parser = non_negative)]
+    gamma_l: f64,
+
+    /// Number of lowest mode orders K, 1..=200 (at most about solver.modes; default:
+    /// solver.orders)
+    #[arg(long, value_name = "K", value_parser = order_count)]
+    orders: Option<usize>,
+
+    /// Number of equally spaced points x/L in [0, 1], 2..=100000
+    #[arg(long, value_name = "N", default_value = "51", value_parser = points)]
+    points: usize,
+
+    /// Write x and Re, Im of each shape as CSV to FILE (atomically)
+    #[arg(long, value_name = "FILE")]
+    out: Option<PathBuf>,
+
+    /// Write the figure (Re, Im, envelope of each order) to FILE.svg
+    #[arg(long, value_name = "FILE.svg")]
+    plot: Option<PathBuf>,
+
+    #[command(flatten)]
+    case: CaseArgs,
+}
+
+/// A point count in [2, 100000].
+pub fn points(s: &str) -> Result<usize, String> {
+    match s.trim().parse::<usize>() {
+        Ok(v) if (2..=100_000).contains(&v) => Ok(v),
+        _ => Err("must be an integer in [2, 100000]".into()),
+    }
+}
+
+const RE_COLOR: RGBColor = RGBColor(0, 0, 0);
+const IM_COLOR: RGBColor = RGBColor(214, 39, 40);
+const ENVELOPE_COLOR: RGBColor = RGBColor(140, 140, 140);
+const SNAPSHOT_COLOR: RGBColor = RGBColor(160, 190, 225);
+
+/// True if the shape is complex beyond rounding (not a standing wave).
+fn is_complex(s: &ModeShape) -> bool {
+    s.values.iter().any(|w| w.im.abs() > 1e-6)
+}
+
+/// One panel per order.
+fn panels(shapes: &ModeShapes) -> Vec<Panel> {
+    shapes
+        .shapes
+        .iter()
+        .map(|s| {
+            let mut series = Vec::new();
+            if is_complex(s) {
+                for k in 0..8 {
+                    let theta = k as f64 * std::f64::consts::PI / 4.0;
+                    let (sn, cs) = theta.sin_cos();
+                    series.push(Series {
+                        name: "Re[w e^(iθ)], θ = 0, π/4, …".into(),
+                        color: SNAPSHOT_COLOR,
+                        style: Style::Line,
+                        points: shapes
+                            .x
+                            .iter()
+                            .zip(&s.values)
+                            .map(|(x, w)| (*x, w.re * cs - w.im * sn))
+                            .collect(),
+                    });
+                }
+                for sign in [1.0, -1.0] {
+                    series.push(Series {
+                        name: "envelope ±|w| over one period".into(),
+                        color: ENVELOPE_COLOR,
+                        style: Style::Line,
+                        points: shapes
+                            .x
+                            .iter()
+                            .zip(&s.values)
+                            .map(|(x, w)| (*x, sign * w.norm()))
+                            .collect(),
+                    });
+                }
+            }
+            series.push(Series {
+                name: "Re w".into(),
+                color: RE_COLOR,
+                style: Style::Line,
+                points: shapes.x.iter().zip(&s.values).map(|(x, w)| (*x, w.re)).collect(),
+            });
+            series.push(Series {
+                name: "Im w".into(),
+                color: IM_COLOR,
+                style: Style::Line,
+                points: shapes.x.iter().zip(&s.values).map(|(x, w)| (*x, w.im)).collect(),
+            });
+            Panel {
+                caption: format!(
+                    "order {} ({}): ω = {} {} {}i",
+                    s.order,
+                    s.slot.code(),
+                    fmt(s.omega.re, 5),
+                    if s.omega.im < 0.0 { '−' } else { '+' },
+                    fmt(s.omega.im.abs(), 5)
+                ),
+                x_label: "x/L, from the top (–)".into(),
+                y_label: "w_k(x) (–)".into(),
+                series,
+                x_range: Some((0.0, 1.0)),
+                y_range: Some((-1.1, 1.1)),
+                ..Default::default()
+            }
+        })
+        .collect()
+}
+
+/// Runs the subcommand.
+pub fn run(args: &ShapesArgs) -> Result<u8, CliError> {
+    let loaded = args.case.load()?;
+    check_distinct_outputs(&[("--out", &args.out), ("--plot", &args.plot)])?;
+    let out = check_out_file("--out", &args.out, None)?;
+    let plot = check_out_file("--plot", &args.plot, Some("svg"))?;
+    let case = &loaded.case;
+    let units = Units::of(case);
+    let count = args.orders.unwrap_or(case.orders());
+    if count > case.modes_count() {
+        return Err(CliError::Input(format!(
+            "--orders = {count} is out of range: must be an integer in [1, solver.modes = {}]",
+            case.modes_count()
+        )));
+    }
+    let shapes = mode_shapes(case, args.gamma_l, count, args.points).map_err(response_error)?;
+    // Build every output before writing any, so a failure leaves no file.
+    let csv = out.as_ref().map(|f| {
+        let mut s = String::from("x");
+        for sh in &shapes.shapes {
+            let _ = write!(s, ",re_{0},im_{0}", sh.order);
+        }
+        s.push('\n');
+        for (j, x) in shapes.x.iter().enumerate() {
+            let _ = write!(s, "{x}");
+            for sh in &shapes.shapes {
+                let _ = write!(s, ",{},{}", sh.values[j].re, sh.values[j].im);
+            }
+            s.push('\n');
+        }
+        (f, s)
+    });
+    let mut svg_out = None;
+    if let Some(f) = &plot {
+        let title = format!(
+            "Mode shapes at Γ_l = {} ({})",
+            args.gamma_l,
+            super::sweep::case_label(case)
+        );
+        let svg = figure(&title, &panels(&shapes), 900, 300).map_err(CliError::Compute)?;
+        svg_out = Some((f, svg));
+    }
+    if let Some((f, s)) = &csv {
+        write_atomic(&f.0, s.as_bytes())?;
+    }
+    if let Some((f, svg)) = &svg_out {
+        write_atomic(&f.0, svg.as_bytes())?;
+    }
+    if args.case.json {
+        let list: Vec<_> = shapes
+            .shapes
+            .iter()
+            .map(|s| {
+                json!({
+                    "order": s.order,
+                    "slot": s.slot.code().to_string(),
+                    "omega": {"re": s.omega.re, "im": s.omega.im},
+                    "hz": units.hz(s.omega.re),
+                    "x_max": s.x_max,
+                    "re": s.values.iter().map(|w| w.re).collect::<Vec<_>>(),
+                    "im": s.values.iter().map(|w| w.im).collect::<Vec<_>>(),
+                })
+            })
+            .collect();
+        print_json(&json!({
+            "command": "shapes",
+            "case": case_json(&loaded),
+            "gamma_l": args.gamma_l,
+            "u_l_m_per_s": units.u_l(args.gamma_l),
+            "x": shapes.x,
+            "shapes": list,
+            "files": {
+                "csv": OutFile::shown(&out),
+                "plot": OutFile::shown(&plot),
+            },
+        }));
+        return Ok(EXIT_OK);
+    }
+    print!("{}", case_header(&loaded));
+    println!(
+        "\nMode shapes w_k(x) at Γ_l = {} (U_l = {} m/s), normalized to max |w| = 1, real at the \
+maximum\n",
+        args.gamma_l,
+        fmt_opt(units.u_l(args.gamma_l), 4)
+    );
+    let mut t = Table::new(&["order", "slot", "Re ω (–)", "Im ω (–)", "Re ω (Hz)", "x_max (–)"]);
+    for s in &shapes.shapes {
+        t.row(vec![
+            s.order.to_string(),
+            s.slot.code().to_string(),
+            fmt(s.omega.re, 6),
+            fmt(s.omega.im, 6),
+            fmt_opt(units.hz(s.omega.re), 4),
+            fmt(s.x_max, 4),
+        ]);
+    }
+    print!("{}", t.render());
+    println!();
+    let mut headers = vec!["x (–)".to_string()];
+    for s in &shapes.shapes {
+        headers.push(format!("Re w_{}", s.order));
+        headers.push(format!("Im w_{}", s.order));
+    }
+    let mut t = Table::new(headers.as_slice());
+    for (j, x) in shapes.x.iter().enumerate() {
+        let mut row = vec![fmt(*x, 4)];
+        for s in &shapes.shapes {
+            row.push(format!("{:.6}", s.values[j].re));
+            row.push(format!("{:.6}", s.values[j].im));
+        }
+        t.row(row);
+    }
+    print!("{}", t.render());
+    for (what, f) in [("CSV", &out), ("figure", &plot)] {
+        if let Some(f) = f {
+            println!("wrote {what}: {}", f.0.display());
+        }
+    }
+    Ok(EXIT_OK)
+}
