@@ -10,7 +10,7 @@ use serde_json::json;
 
 use crate::common::{
     CaseArgs, CliError, EXIT_OK, OutFile, Table, Units, Values, case_header, case_json,
-    check_distinct_outputs, check_out_file, csv_num, fmt_opt, non_negative,
+    check_distinct_outputs, check_out_file, csv_num, finite, fmt_opt, non_negative,
     non_negative_values, print_json, unit_interval, write_atomic,
 };
 use crate::animate::{Animation, animated_svg};
@@ -106,12 +106,8 @@ pub fn trace(
 /// An initial shape from the command line: a number A (A sin(πx)), a named
 /// shape, or a CSV file of (x, value) rows.
 fn initial_shape(flag: &'static str, field: &'static str, spec: &str) -> Result<InitialShape, CliError> {
-    if let Ok(a) = spec.trim().parse::<f64>() {
-        if !a.is_finite() {
-            return Err(CliError::Input(format!(
-                "{flag} = {spec} is out of range: must be a finite number"
-            )));
-        }
+    if spec.trim().parse::<f64>().is_ok() {
+        let a = finite(spec).map_err(|e| CliError::Input(format!("{flag} = {spec}: {e}")))?;
         return Ok(InitialShape::Sine { k: 1, amplitude: a });
     }
     let named =
