@@ -99,7 +99,7 @@ stroke-dasharray=\"6 4\"/>"
     let _ = writeln!(
         s,
         "<text x=\"{}\" y=\"{}\" font-size=\"12\" fill=\"#555\" text-anchor=\"end\">\
-deflection drawn ×{:.3e} (max |w| = {:.3e})</text>",
+deflection drawn at {:.3} × the length scale (max |w| = {:.3e})</text>",
         WIDTH - 12.0,
         HEIGHT - 12.0,
         scale / (BOTTOM - TOP),

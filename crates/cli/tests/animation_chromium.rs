@@ -82,13 +82,23 @@ fn animated_svg_plays_in_headless_chromium() {
         ])
         .output()
         .unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let svg = fs::read_to_string(&svg_path).unwrap();
     assert!(svg.contains("<animate") && !svg.contains("<script"));
     assert!(svg.contains("τ = 0.000") && svg.contains("U_l = "));
     let a = screenshot(&browser, dir.path(), &svg, 0.1, "a");
     let a2 = screenshot(&browser, dir.path(), &svg, 0.1, "a2");
     let b = screenshot(&browser, dir.path(), &svg, 1.05, "b");
-    assert_eq!(a, a2, "two renderings at the same time differ: not deterministic");
-    assert_ne!(a, b, "the frames at 0.1 s and 1.05 s render identically: no animation");
+    assert_eq!(
+        a, a2,
+        "two renderings at the same time differ: not deterministic"
+    );
+    assert_ne!(
+        a, b,
+        "the frames at 0.1 s and 1.05 s render identically: no animation"
+    );
 }

@@ -45,17 +45,33 @@ fn nums(v: &Value) -> Vec<f64> {
 
 fn assert_bad(args: &[&str], needle: &str) {
     let r = run(args);
-    assert_eq!(r.code, 2, "{args:?}: stdout {} stderr {}", r.stdout, r.stderr);
+    assert_eq!(
+        r.code, 2,
+        "{args:?}: stdout {} stderr {}",
+        r.stdout, r.stderr
+    );
     let lines: Vec<&str> = r.stderr.lines().collect();
     assert_eq!(lines.len(), 1, "{args:?}: {:?}", r.stderr);
-    assert!(lines[0].contains(needle), "{args:?}: `{}` lacks `{needle}`", lines[0]);
+    assert!(
+        lines[0].contains(needle),
+        "{args:?}: `{}` lacks `{needle}`",
+        lines[0]
+    );
 }
 
 /// The shapes' ω are the orders of `frequencies` (same classification), and
 /// each shape is normalized: max |w| = 1, w = 1 at x_max.
 #[test]
 fn shapes_json_matches_frequencies_and_is_normalized() {
-    let v = json(&["shapes", "--gamma-l", "4", "--orders", "3", "--points", "21"]);
+    let v = json(&[
+        "shapes",
+        "--gamma-l",
+        "4",
+        "--orders",
+        "3",
+        "--points",
+        "21",
+    ]);
     let f = json(&["frequencies", "--gamma-l", "4"]);
     let x = nums(&v["x"]);
     assert_eq!(x.len(), 21);
@@ -68,7 +84,10 @@ fn shapes_json_matches_frequencies_and_is_normalized() {
         let re = s["omega"]["re"].as_f64().unwrap();
         assert!((re - order["re"].as_f64().unwrap()).abs() < 1e-8 * re.abs().max(1.0));
         let (wr, wi) = (nums(&s["re"]), nums(&s["im"]));
-        let peak = wr.iter().zip(&wi).fold(0.0_f64, |m, (a, b)| m.max(a.hypot(*b)));
+        let peak = wr
+            .iter()
+            .zip(&wi)
+            .fold(0.0_f64, |m, (a, b)| m.max(a.hypot(*b)));
         assert!(peak <= 1.0 + 1e-12 && peak > 0.9, "order {}: {peak}", k + 1);
         // Both ends hold w = 0 in the paper's pipe.
         assert!(wr[0].abs() < 1e-10 && wr[20].abs() < 1e-10);
@@ -110,7 +129,12 @@ fn shapes_writes_csv_and_figure() {
 fn response_energy_balance() {
     for (gamma_l, conserved) in [("0", true), ("4", false)] {
         let v = json(&[
-            "response", "--gamma-l", gamma_l, "--tau", "0:100:0.5", "--energy",
+            "response",
+            "--gamma-l",
+            gamma_l,
+            "--tau",
+            "0:100:0.5",
+            "--energy",
         ]);
         let e = v["energy"].as_array().unwrap();
         assert_eq!(e.len(), 201);
@@ -142,7 +166,15 @@ fn response_initial_condition_from_a_csv_file() {
         text.push_str(&format!("{x},{}\n", 0.01 * (PI * x).sin()));
     }
     fs::write(&path, text).unwrap();
-    let base = ["response", "--gamma-l", "2", "--tau", "0:5:0.5", "--v0", "zero"];
+    let base = [
+        "response",
+        "--gamma-l",
+        "2",
+        "--tau",
+        "0:5:0.5",
+        "--v0",
+        "zero",
+    ];
     let mut from_file = base.to_vec();
     from_file.extend(["--w0", path.to_str().unwrap()]);
     let a = json(&from_file);
@@ -197,9 +229,15 @@ fn response_reports_the_initial_condition() {
     assert_eq!(r.code, 0);
     assert!(r.stdout.contains("from w = 0, ∂w/∂τ = 1 sin(πx);"));
     assert!(!r.stdout.contains("projection"));
-    let r = run(&["response", "--tau", "0,1", "--w0", "mode:2", "--v0", "sin:3"]);
+    let r = run(&[
+        "response", "--tau", "0,1", "--w0", "mode:2", "--v0", "sin:3",
+    ]);
     assert_eq!(r.code, 0, "{}", r.stderr);
-    assert!(r.stdout.contains("from w = X̃_2(x), ∂w/∂τ = sin(3πx)"), "{}", r.stdout);
+    assert!(
+        r.stdout.contains("from w = X̃_2(x), ∂w/∂τ = sin(3πx)"),
+        "{}",
+        r.stdout
+    );
     assert!(r.stdout.contains("projection on the 10 beam modes"));
 }
 
@@ -216,9 +254,15 @@ fn bad_shapes_and_initial_conditions_exit_2() {
     let dir = tempfile::tempdir().unwrap();
     let bad = dir.path().join("bad.csv");
     fs::write(&bad, "x,w\n0,0\n0.5,1\n").unwrap();
-    assert_bad(&["response", "--w0", bad.to_str().unwrap()], "must cover [0, 1]");
+    assert_bad(
+        &["response", "--w0", bad.to_str().unwrap()],
+        "must cover [0, 1]",
+    );
     let anim = dir.path().join("a.txt");
-    assert_bad(&["response", "--animate", anim.to_str().unwrap()], "--animate");
+    assert_bad(
+        &["response", "--animate", anim.to_str().unwrap()],
+        "--animate",
+    );
     assert!(!anim.exists());
 }
 
@@ -227,11 +271,27 @@ fn help_documents_the_new_options() {
     let r = run(&["--help"]);
     assert!(r.stdout.contains("  shapes "));
     let r = run(&["shapes", "--help"]);
-    for flag in ["--gamma-l", "--orders", "--points", "--out", "--plot", "--json", "travelling"] {
+    for flag in [
+        "--gamma-l",
+        "--orders",
+        "--points",
+        "--out",
+        "--plot",
+        "--json",
+        "travelling",
+    ] {
         assert!(r.stdout.contains(flag), "{flag}");
     }
     let r = run(&["response", "--help"]);
-    for flag in ["--w0", "--v0", "--field", "--animate", "--energy", "mode:K", "sin:K"] {
+    for flag in [
+        "--w0",
+        "--v0",
+        "--field",
+        "--animate",
+        "--energy",
+        "mode:K",
+        "sin:K",
+    ] {
         assert!(r.stdout.contains(flag), "{flag}");
     }
 }

@@ -194,7 +194,10 @@ pub fn free_response_of(
     v0: f64,
 ) -> Result<FreeResponse, ResponseError> {
     check_args(gamma_l, v0)?;
-    let velocity = InitialShape::Sine { k: 1, amplitude: v0 };
+    let velocity = InitialShape::Sine {
+        k: 1,
+        amplitude: v0,
+    };
     free_response_from_of(model, modes, gamma_l, &InitialShape::Zero, &velocity)
 }
 
@@ -416,7 +419,9 @@ impl FreeResponse {
         xs.iter()
             .map(|&x| {
                 check_x(x)?;
-                let v: f64 = (0..self.order()).map(|i| self.modes.value(i, x) * w[i]).sum();
+                let v: f64 = (0..self.order())
+                    .map(|i| self.modes.value(i, x) * w[i])
+                    .sum();
                 if v.is_finite() {
                     Ok(v)
                 } else {

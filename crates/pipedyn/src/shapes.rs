@@ -18,7 +18,8 @@
 //!
 //! A real w_k (up to rounding) is a standing wave; a w_k whose phase
 //! arg w_k(x) varies along the pipe is a travelling wave, the look of
-//! cantilever flutter.
+//! cantilever flutter. With flow the Coriolis term makes even stable
+//! modes complex; with no flow and a conservative system they are real.
 //!
 //! ```
 //! use pipedyn::Case;

@@ -7,7 +7,9 @@
 use std::f64::consts::PI;
 
 use pipedyn::Case;
-use pipedyn::eigen::{BoundaryCondition, Clamped, ModeSet, RotationalSpring, SimplySupported, solve};
+use pipedyn::eigen::{
+    BoundaryCondition, Clamped, ModeSet, RotationalSpring, SimplySupported, solve,
+};
 use pipedyn::flow::TwoPhaseState;
 use pipedyn::response::{
     InitialShape, ResponseError, Samples, free_response, free_response_from, free_response_from_of,
@@ -115,7 +117,10 @@ fn cantilever_flutter_mode_is_a_travelling_wave() {
     let still = mode_shapes_of(&model2, &m2, 0.0, 1, &x).unwrap();
     let p = still.shapes[0].phase();
     let spread = p[1..].iter().fold(0.0_f64, |m, v| m.max(v.abs()));
-    assert!(spread < 1e-8, "the no-flow cantilever mode is real: {spread}");
+    assert!(
+        spread < 1e-8,
+        "the no-flow cantilever mode is real: {spread}"
+    );
 }
 
 /// With Γ_l = 0 and γ = 0, K = diag(μ⁴) and C = 0, so w(x, 0) = X̃_1(x)
@@ -295,8 +300,12 @@ fn default_initial_condition_is_unchanged() {
 fn projections_and_their_errors() {
     let (modes, model) = built(&SimplySupported, &SimplySupported, 6, 0.3, 0.0);
     let ops = model.operators();
-    let p = initial::project(&InitialShape::from_name("v0", "sin:1").unwrap(), &modes, ops)
-        .unwrap();
+    let p = initial::project(
+        &InitialShape::from_name("v0", "sin:1").unwrap(),
+        &modes,
+        ops,
+    )
+    .unwrap();
     assert!((p.coefficients[0] - 0.5_f64.sqrt()).abs() < 1e-14);
     assert!(p.error < 1e-12, "{}", p.error);
     let x = grid(201);
@@ -309,8 +318,12 @@ fn projections_and_their_errors() {
     // sin(πx) has w'' = 0 at the ends but not the spring relation.
     let case = Case::default_case();
     let (m, o) = (case.mode_set().unwrap(), case.model().unwrap());
-    let p = initial::project(&InitialShape::from_name("w0", "sin:1").unwrap(), &m, o.operators())
-        .unwrap();
+    let p = initial::project(
+        &InitialShape::from_name("w0", "sin:1").unwrap(),
+        &m,
+        o.operators(),
+    )
+    .unwrap();
     assert!(p.error > 1e-6 && p.error < 0.1, "{}", p.error);
     // A sine beyond the basis (k π > μ_N) is mostly lost, and says so.
     let p = initial::project(

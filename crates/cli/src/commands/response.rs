@@ -8,12 +8,12 @@ use pipedyn::Case;
 use pipedyn::response::{Energy, InitialShape, ResponseError, Samples, free_response_from};
 use serde_json::json;
 
+use crate::animate::{Animation, animated_svg};
 use crate::common::{
     CaseArgs, CliError, EXIT_OK, OutFile, Table, Units, Values, case_header, case_json,
     check_distinct_outputs, check_out_file, csv_num, finite, fmt_opt, non_negative,
     non_negative_values, print_json, unit_interval, write_atomic,
 };
-use crate::animate::{Animation, animated_svg};
 use crate::plot::{Panel, Secondary, Series, Style, figure, order_color};
 
 /// The long help of the subcommand.
@@ -105,7 +105,11 @@ pub fn trace(
 
 /// An initial shape from the command line: a number A (A sin(πx)), a named
 /// shape, or a CSV file of (x, value) rows.
-fn initial_shape(flag: &'static str, field: &'static str, spec: &str) -> Result<InitialShape, CliError> {
+fn initial_shape(
+    flag: &'static str,
+    field: &'static str,
+    spec: &str,
+) -> Result<InitialShape, CliError> {
     if spec.trim().parse::<f64>().is_ok() {
         let a = finite(spec).map_err(|e| CliError::Input(format!("{flag} = {spec}: {e}")))?;
         return Ok(InitialShape::Sine { k: 1, amplitude: a });
@@ -113,8 +117,7 @@ fn initial_shape(flag: &'static str, field: &'static str, spec: &str) -> Result<
     let named =
         spec.trim() == "zero" || (spec.contains(':') && !std::path::Path::new(spec).exists());
     if named {
-        return InitialShape::from_name(field, spec)
-            .map_err(|e| CliError::Input(format!("--{e}")));
+        return InitialShape::from_name(field, spec).map_err(|e| CliError::Input(format!("--{e}")));
     }
     let text = std::fs::read_to_string(spec).map_err(|e| {
         CliError::Input(format!(
@@ -338,13 +341,7 @@ pub fn run(args: &ResponseArgs) -> Result<u8, CliError> {
             args.gamma_l,
             super::sweep::case_label(case)
         );
-        let panel = trace_panel(
-            caption,
-            series,
-            &units,
-            Some(length),
-            args.at,
-        );
+        let panel = trace_panel(caption, series, &units, Some(length), args.at);
         let svg = figure(&title, &[panel], 1000, 520).map_err(CliError::Compute)?;
         svg_out = Some((f, svg));
     }

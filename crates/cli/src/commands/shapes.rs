@@ -115,13 +115,23 @@ fn panels(shapes: &ModeShapes) -> Vec<Panel> {
                 name: "Re w".into(),
                 color: RE_COLOR,
                 style: Style::Line,
-                points: shapes.x.iter().zip(&s.values).map(|(x, w)| (*x, w.re)).collect(),
+                points: shapes
+                    .x
+                    .iter()
+                    .zip(&s.values)
+                    .map(|(x, w)| (*x, w.re))
+                    .collect(),
             });
             series.push(Series {
                 name: "Im w".into(),
                 color: IM_COLOR,
                 style: Style::Line,
-                points: shapes.x.iter().zip(&s.values).map(|(x, w)| (*x, w.im)).collect(),
+                points: shapes
+                    .x
+                    .iter()
+                    .zip(&s.values)
+                    .map(|(x, w)| (*x, w.im))
+                    .collect(),
             });
             Panel {
                 caption: format!(
@@ -228,7 +238,14 @@ maximum\n",
         args.gamma_l,
         fmt_opt(units.u_l(args.gamma_l), 4)
     );
-    let mut t = Table::new(&["order", "slot", "Re ω (–)", "Im ω (–)", "Re ω (Hz)", "x_max (–)"]);
+    let mut t = Table::new(&[
+        "order",
+        "slot",
+        "Re ω (–)",
+        "Im ω (–)",
+        "Re ω (Hz)",
+        "x_max (–)",
+    ]);
     for s in &shapes.shapes {
         t.row(vec![
             s.order.to_string(),

@@ -72,13 +72,7 @@ impl FreeResponse {
     fn energy_parts(&self, tau: f64) -> (f64, f64, f64) {
         let (w, dw) = self.modal_state(tau);
         let kinetic = Self::form(&self.system.mass, &dw, &dw);
-        let strain = 0.5
-            * self
-                .mu4
-                .iter()
-                .zip(&w)
-                .map(|(m, q)| m * q * q)
-                .sum::<f64>();
+        let strain = 0.5 * self.mu4.iter().zip(&w).map(|(m, q)| m * q * q).sum::<f64>();
         let gravity = Self::form(&self.gravity, &w, &w);
         (kinetic, strain, gravity)
     }
@@ -105,7 +99,11 @@ impl FreeResponse {
                 .map(|i| (0..n).fold(c64::new(0.0, 0.0), |acc, j| acc + u[j] * a[(i, j)]))
                 .collect()
         };
-        let dot = |x: &[c64], y: &[c64]| x.iter().zip(y).fold(c64::new(0.0, 0.0), |a, (p, q)| a + *p * *q);
+        let dot = |x: &[c64], y: &[c64]| {
+            x.iter()
+                .zip(y)
+                .fold(c64::new(0.0, 0.0), |a, (p, q)| a + *p * *q)
+        };
         let cu: Vec<Vec<c64>> = self.weighted.iter().map(|u| mul(c, u)).collect();
         let ru: Vec<Vec<c64>> = self.weighted.iter().map(|u| mul(&r, u)).collect();
         // P(τ) = Σ_jk p_jk e^((λ_j + λ_k)τ) with q = Σ_k u_k e^(λ_k τ).

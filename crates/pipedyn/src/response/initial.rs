@@ -53,7 +53,10 @@ impl Samples {
             return Err(bad_x(*v, "a finite number in [0, 1] (x/L)"));
         }
         if x[0] != 0.0 {
-            return Err(bad_x(x[0], "0 for the first sample (the samples must cover [0, 1])"));
+            return Err(bad_x(
+                x[0],
+                "0 for the first sample (the samples must cover [0, 1])",
+            ));
         }
         if x[x.len() - 1] != 1.0 {
             return Err(bad_x(
@@ -79,7 +82,10 @@ impl Samples {
 
     /// The piecewise-linear interpolant at x ∈ [0, 1].
     pub fn eval(&self, x: f64) -> f64 {
-        let j = self.x.partition_point(|&v| v <= x).clamp(1, self.x.len() - 1);
+        let j = self
+            .x
+            .partition_point(|&v| v <= x)
+            .clamp(1, self.x.len() - 1);
         let (x0, x1) = (self.x[j - 1], self.x[j]);
         let t = (x - x0) / (x1 - x0);
         self.value[j - 1] + t * (self.value[j] - self.value[j - 1])
