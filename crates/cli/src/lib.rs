@@ -19,6 +19,7 @@
 
 #[macro_use]
 mod stdio;
+mod animate;
 mod commands;
 mod common;
 pub mod embed;
@@ -67,7 +68,9 @@ Examples:
   pipedyn critical --set fluid.eps_g=0.9
   pipedyn sweep --gamma-l 0:15:0.02 --plot fig.svg --argand argand.svg
   pipedyn map --x boundary.top.r=0:1:0.05 --y boundary.bottom.r=0:1:0.05 --plot map.svg
-  pipedyn plugins              # the boundary and slip models this binary knows";
+  pipedyn plugins              # the boundary and slip models this binary knows
+  pipedyn shapes --gamma-l 7 --orders 4 --plot shapes.svg
+  pipedyn response --w0 mode:1 --v0 zero --tau 0:20:0.05 --animate pipe.svg --energy";
 
 #[derive(Parser, Debug)]
 #[command(
@@ -110,12 +113,15 @@ enum Command {
     /// Γ_l,cr over a grid of two case parameters (table, CSV, heat map)
     #[command(long_about = commands::map::LONG_ABOUT)]
     Map(commands::map::MapArgs),
-    /// Free vibration w(x, τ) from w = 0, ∂w/∂τ = v0 sin(πx), solved exactly
+    /// Free vibration w(x, τ) from any initial w and ∂w/∂τ, solved exactly (field, animation, energy)
     #[command(long_about = commands::response::LONG_ABOUT)]
     Response(commands::response::ResponseArgs),
     /// Γ_l,cr against ε_g for every registered slip model (table, CSV, figure)
     #[command(name = "compare-slip", long_about = commands::compare_slip::LONG_ABOUT)]
     CompareSlip(commands::compare_slip::CompareSlipArgs),
+    /// Complex mode shapes w_k(x) of the lowest orders at one Γ_l (table, CSV, figure)
+    #[command(long_about = commands::shapes::LONG_ABOUT)]
+    Shapes(commands::shapes::ShapesArgs),
     /// Tables 1, 2 and 5 against the paper, plus Figures 3 and 5–14 (exit 1 if out of tolerance)
     #[command(long_about = commands::reproduce::LONG_ABOUT)]
     Reproduce(commands::reproduce::ReproduceArgs),
@@ -203,6 +209,7 @@ fn dispatch(cli: &Cli) -> Result<u8, CliError> {
         Command::Map(a) => commands::map::run(a),
         Command::Response(a) => commands::response::run(a),
         Command::CompareSlip(a) => commands::compare_slip::run(a),
+        Command::Shapes(a) => commands::shapes::run(a),
         Command::Reproduce(a) => commands::reproduce::run(a),
         Command::Plugins(a) => commands::plugins::run(a),
     }

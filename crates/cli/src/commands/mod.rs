@@ -10,4 +10,5 @@ pub mod modes;
 pub mod plugins;
 pub mod reproduce;
 pub mod response;
+pub mod shapes;
 pub mod sweep;
