@@ -40,7 +40,7 @@ fn quality_and_mass_flows_give_the_same_state_as_eps_g() {
     let x = base.quality().unwrap();
     let by_quality = with_fluid(&format!("quality = {x:?}\nslip = \"monette-pettigrew\"")).unwrap();
     assert!((by_quality.state().eps_g().unwrap() - 0.5).abs() < 1e-15);
-    assert_eq!(by_quality.flow_spec(), FlowSpec::Quality(x));
+    assert_eq!(by_quality.flow_spec(), Some(FlowSpec::Quality(x)));
     // ṁ_g/ṁ_l = (ρ_g/ρ_l) ε_g/(1 − ε_g) = 1.2e-3 at ε_g = 0.5.
     let rates =
         with_fluid("mass_flow_gas = 1.2e-4\nmass_flow_liquid = 0.1\nslip = \"monette-pettigrew\"")
@@ -48,7 +48,7 @@ fn quality_and_mass_flows_give_the_same_state_as_eps_g() {
     assert!((rates.state().eps_g().unwrap() - 0.5).abs() < 1e-14);
     // The rates fix the operating point: U_l gives back ṁ_l.
     let point = rates.rated_operating_point().unwrap().unwrap();
-    let area = rates.pipe().flow_area();
+    let area = rates.pipe().expect("an SI case").flow_area();
     let m_l = 1000.0 * area * (1.0 - point.void_fraction) * point.liquid_velocity;
     assert!((m_l - 0.1).abs() < 1e-14, "{m_l}");
     assert!(
@@ -63,7 +63,7 @@ fn quality_and_mass_flows_give_the_same_state_as_eps_g() {
     assert!(base.rated_operating_point().unwrap().is_none());
     // An override of one form replaces the others.
     let swept = rates.with_override("fluid.eps_g", "0.9").unwrap();
-    assert_eq!(swept.flow_spec(), FlowSpec::EpsG(0.9));
+    assert_eq!(swept.flow_spec(), Some(FlowSpec::EpsG(0.9)));
 }
 
 #[test]
@@ -155,7 +155,7 @@ fn wg_alpha(eps_g: f64, j: f64, rho_g: f64, rho_l: f64, d: f64) -> f64 {
 fn check_against_fixed_point(case: &Case, alpha_of_j: impl Fn(f64) -> f64) -> f64 {
     assert!(!case.state().is_constant());
     let gamma_cr = critical(case);
-    let pipe = case.pipe().clone();
+    let pipe = case.pipe().expect("an SI case").clone();
     let (eps_g, rho_g, rho_l): (f64, f64, f64) = (0.5, 1.2, 1000.0);
     let area = std::f64::consts::PI * pipe.inner_diameter.powi(2) / 4.0;
     let c = pipe.length * (rho_l * area / pipe.ei).sqrt();

@@ -15,7 +15,7 @@ use toml::Value;
 
 use crate::common::{
     CaseArgs, CliError, EXIT_OK, OutFile, Table, case_header, case_json, check_distinct_outputs,
-    check_out_file, csv_field, csv_num, gamma_max_value, positive, print_json, warn,
+    check_out_file, csv_field, csv_num, gamma_max_value, print_json, warn,
 };
 use crate::plot::{Panel, Series, Style, figure, order_color};
 

@@ -11,7 +11,7 @@ use serde_json::json;
 use crate::commands::response::response_error;
 use crate::common::{
     CaseArgs, CliError, EXIT_OK, OutFile, Table, Units, case_header, case_json,
-    check_distinct_outputs, check_out_file, fmt, fmt_opt, non_negative, order_count, print_json,
+    check_distinct_outputs, check_out_file, fmt, fmt_opt, gamma_l_value, order_count, print_json,
 };
 use crate::plot::{Panel, Series, Style, figure};
 
@@ -31,7 +31,8 @@ x is x/L (–), w is dimensionless.";
 #[command(allow_negative_numbers = true)]
 pub struct ShapesArgs {
     /// Dimensionless liquid velocity Γ_l (–), finite, >= 0
-    #[arg(long = "gamma-l", value_name = "G", default_value = "4", value_parser = non_negative)]
+    #[arg(long = "gamma-l", value_name = "G", default_value = "4", value_parser = gamma_l_value,
+          allow_hyphen_values = true)]
     gamma_l: f64,
 
     /// Number of lowest mode orders K, 1..=200 (at most about solver.modes; default:
