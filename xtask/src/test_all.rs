@@ -15,7 +15,12 @@ use std::process::{Command, ExitCode};
 const USAGE: &str = "usage: cargo xtask test [--rust-only | --python-only] [--venv DIR]";
 
 /// Python packages the test half needs, besides the package itself.
-const PY_TOOLS: &[&str] = &["maturin>=1.9,<2", "pytest>=7", "numpy>=1.21", "matplotlib>=3.5"];
+const PY_TOOLS: &[&str] = &[
+    "maturin>=1.9,<2",
+    "pytest>=7",
+    "numpy>=1.21",
+    "matplotlib>=3.5",
+];
 
 /// PNGs the example notebook must write.
 const NOTEBOOK_PNGS: &[&str] = &["fig05.png", "map-r1-r2.png"];
@@ -72,7 +77,13 @@ fn python_tests(root: &Path, venv: &Path) -> Result<(), String> {
     step(
         "pip install maturin pytest numpy matplotlib",
         Command::new(&py)
-            .args(["-m", "pip", "install", "--quiet", "--disable-pip-version-check"])
+            .args([
+                "-m",
+                "pip",
+                "install",
+                "--quiet",
+                "--disable-pip-version-check",
+            ])
             .args(PY_TOOLS),
     )?;
     // The README's install command; without build isolation so that the
@@ -80,7 +91,13 @@ fn python_tests(root: &Path, venv: &Path) -> Result<(), String> {
     step(
         "pip install ./crates/python",
         Command::new(&py)
-            .args(["-m", "pip", "install", "--quiet", "--disable-pip-version-check"])
+            .args([
+                "-m",
+                "pip",
+                "install",
+                "--quiet",
+                "--disable-pip-version-check",
+            ])
             .args(["--no-build-isolation", "--force-reinstall", "--no-deps"])
             .arg("./crates/python")
             .current_dir(root),

@@ -1,21 +1,27 @@
-//! `pipedyn critical`: the first divergence velocity Γ_l,cr.
+//! `pipedyn critical`: the first loss of stability Γ_l,cr, with its kind,
+//! mode order and ω at onset.
 
 use clap::Args;
 use pipedyn::accuracy::Discretization;
+use pipedyn::stability::{InstabilityKind, StabilityError, first_instability};
 use serde_json::json;
 
 use crate::common::{
     CaseArgs, CliError, EXIT_OK, Table, Units, case_header, case_json, fmt_opt, gamma_max_value,
-    print_json,
+    print_json, warn,
 };
 
 /// The long help of the subcommand.
-pub const LONG_ABOUT: &str = "First divergence (buckling) velocity Γ_l,cr (–): the smallest Γ_l at which the\n\
-stiffness matrix K stops being positive definite (Table 1 of the paper), located to 1e-12 by\n\
-Brent's method, with the liquid velocity U_l,cr in m/s. `null` / \"none\" if K stays positive\n\
-definite up to --gamma-max.";
+pub const LONG_ABOUT: &str = "First loss of stability Γ_l,cr (–): the smallest Γ_l at which any root ω of\n\
+the system grows (Im ω < 0; docs/model.md §10), with its kind (divergence: Re ω = 0, e.g.\n\
+buckling when K stops being positive definite, Table 1 of the paper; flutter: Re ω ≠ 0, e.g.\n\
+the hanging cantilever), its mode order and ω at onset, and U_l,cr in m/s. For the paper's\n\
+gyroscopic conservative pipe this is the first divergence. The first divergence alone (det K = 0)\n\
+is also reported. `null` / \"none\" if the system stays stable up to --gamma-max. The growth\n\
+scan samples every 0.05 in Γ_l before refining: an unstable window narrower than that can be\n\
+missed. A system whose neutral roots cannot be classified is refused (exit 3), never guessed.";
 
-/// First divergence velocity Γ_l,cr.
+/// First loss of stability Γ_l,cr.
 #[derive(Args, Debug)]
 #[command(allow_negative_numbers = true)]
 pub struct CriticalArgs {
@@ -35,8 +41,27 @@ pub fn run(args: &CriticalArgs) -> Result<u8, CliError> {
     let gamma_max = args.gamma_max.unwrap_or(loaded.case.gamma_max());
     let (model, auto) = Discretization::resolve(&loaded.case)?;
     let units = Units::of(&loaded.case);
-    let cr = model.critical_gamma(gamma_max)?;
+    let (first, decided) = match first_instability(&model, gamma_max) {
+        Ok(first) => (first, true),
+        // Neutral roots whose sign of Im ω cannot be decided (e.g. a
+        // discretization without the gyroscopic structure): say so, report
+        // the first divergence alone, and never guess the first instability.
+        Err(e @ StabilityError::Undecided { .. }) => {
+            warn(&format!(
+                "the first loss of stability cannot be decided for this system ({e}); \
+                 only the first divergence (det K = 0) is reported"
+            ));
+            (None, false)
+        }
+        Err(e) => return Err(e.into()),
+    };
+    let divergence = model.critical_gamma(gamma_max)?;
+    let cr = first.as_ref().map(|i| i.gamma_l);
     let u = cr.and_then(|g| units.u_l(g));
+    let kind = first.as_ref().map(|i| match i.kind {
+        InstabilityKind::Divergence => "divergence",
+        InstabilityKind::Flutter => "flutter",
+    });
     if args.case.json {
         print_json(&json!({
             "command": "critical",
@@ -44,6 +69,11 @@ pub fn run(args: &CriticalArgs) -> Result<u8, CliError> {
             "gamma_max": gamma_max,
             "gamma_l_cr": cr,
             "u_l_cr_m_per_s": u,
+            "kind": kind,
+            "decided": decided,
+            "order": first.as_ref().map(|i| i.order),
+            "omega": first.as_ref().map(|i| json!({"re": i.omega.re, "im": i.omega.im})),
+            "gamma_l_divergence": divergence,
             "discretization": model.describe(),
             "auto_modes": auto.as_ref().map(|a| json!({
                 "n_w": a.n_w, "estimate": a.estimate, "quantity": a.quantity,
@@ -57,9 +87,27 @@ pub fn run(args: &CriticalArgs) -> Result<u8, CliError> {
     let mut t = Table::new(&["quantity", "value"]).left(0);
     t.row(vec![
         "Γ_l,cr (–)".into(),
-        cr.map_or(format!("none up to {gamma_max}"), |g| format!("{g:.6}")),
+        match (cr, decided) {
+            (Some(g), _) => format!("{g:.6}"),
+            (None, true) => format!("none up to {gamma_max}"),
+            (None, false) => "undecided (see the warning)".into(),
+        },
     ]);
     t.row(vec!["U_l,cr (m/s)".into(), fmt_opt(u, 5)]);
+    if let Some(i) = &first {
+        t.row(vec![
+            "kind at onset".into(),
+            format!("{}, order {}", kind.unwrap_or("–"), i.order),
+        ]);
+        t.row(vec![
+            "ω at onset (–)".into(),
+            format!("{:.6} {:+.3e}i", i.omega.re, i.omega.im),
+        ]);
+    }
+    t.row(vec![
+        "first divergence Γ_l (–)".into(),
+        divergence.map_or(format!("none up to {gamma_max}"), |g| format!("{g:.6}")),
+    ]);
     t.row(vec!["searched Γ_l (–)".into(), format!("[0, {gamma_max}]")]);
     t.row(vec!["discretization".into(), model.describe()]);
     if let Some(a) = &auto {

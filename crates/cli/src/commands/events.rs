@@ -2,7 +2,10 @@
 
 use clap::Args;
 use pipedyn::accuracy::Discretization;
-use pipedyn::stability::{EventOptions, StabilityAnalyzer, StabilityEvent, label_events};
+use pipedyn::stability::{
+    EventOptions, InstabilityEvent, StabilityAnalyzer, StabilityEvent, instability_events,
+    label_events,
+};
 use pipedyn::transform::SystemFamily;
 use serde_json::{Value, json};
 
@@ -10,7 +13,7 @@ use crate::progress::{announce, estimate, timed};
 
 use crate::common::{
     CaseArgs, CliError, EXIT_OK, Table, Units, case_header, case_json, fmt, fmt_opt,
-    gamma_max_value, num, order_count, positive, print_json,
+    gamma_max_value, num, order_count, positive, print_json, to_json,
 };
 
 /// The long help of the subcommand.
@@ -115,6 +118,10 @@ pub fn run(args: &EventsArgs) -> Result<u8, CliError> {
         args.case.json,
     );
     let events = find_events(&model, gamma_max, orders, args.step, args.resolution)?;
+    // Onsets and restabilizations of each order, for any system (the paper's
+    // labels above need its gyroscopic F f pairs; these do not).
+    let changes: Vec<_> = events.iter().map(|e| e.change.clone()).collect();
+    let generic: Vec<InstabilityEvent> = instability_events(&changes);
     if args.case.json {
         print_json(&json!({
             "command": "events",
@@ -122,6 +129,14 @@ pub fn run(args: &EventsArgs) -> Result<u8, CliError> {
             "gamma_max": gamma_max,
             "orders": orders,
             "events": events.iter().map(|e| event_json(e, &units)).collect::<Vec<_>>(),
+            "instabilities": generic.iter().map(|g| json!({
+                "gamma_l": g.gamma_l,
+                "u_l_m_per_s": units.u_l(g.gamma_l),
+                "order": g.order,
+                "transition": to_json(&g.transition),
+                "kind": to_json(&g.kind),
+                "label": g.label,
+            })).collect::<Vec<_>>(),
         }));
         return Ok(EXIT_OK);
     }
@@ -138,10 +153,19 @@ pub fn run(args: &EventsArgs) -> Result<u8, CliError> {
             fmt_opt(units.u_l(e.change.gamma_l), 4),
             e.change.from.to_string(),
             e.change.to.to_string(),
-            if labels.is_empty() {
-                "–".into()
-            } else {
+            if !labels.is_empty() {
                 labels.join(", ")
+            } else {
+                let here: Vec<&str> = generic
+                    .iter()
+                    .filter(|g| g.gamma_l == e.change.gamma_l)
+                    .map(|g| g.label.as_str())
+                    .collect();
+                if here.is_empty() {
+                    "–".into()
+                } else {
+                    here.join("; ")
+                }
             },
         ]);
     }

@@ -58,14 +58,22 @@ pub struct ResponseArgs {
 
     /// Initial velocity ∂w/∂τ(x, 0) (–): a number v0 (v0 sin(πx)), zero, sin:K, mode:K or a CSV
     /// file of (x, value)
-    #[arg(long, value_name = "V0|SHAPE|FILE", default_value = "1",
-          allow_hyphen_values = true)]
+    #[arg(
+        long,
+        value_name = "V0|SHAPE|FILE",
+        default_value = "1",
+        allow_hyphen_values = true
+    )]
     v0: String,
 
     /// Initial displacement w(x, 0) (–): a number A (A sin(πx)), zero, sin:K, mode:K or a CSV
     /// file of (x, value)
-    #[arg(long, value_name = "SHAPE|FILE", default_value = "zero",
-          allow_hyphen_values = true)]
+    #[arg(
+        long,
+        value_name = "SHAPE|FILE",
+        default_value = "zero",
+        allow_hyphen_values = true
+    )]
     w0: String,
 
     /// Write w(x, τ) on --points x values and every τ as CSV (tau,t_s,x,w) to FILE
