@@ -8,7 +8,7 @@
 //! discretization (GITT N_W = 4 … 40, collocation 16 … 64 points) it times
 //! the whole computation from the parsed case (basis or nodes, assembly,
 //! Γ_l,cr, and the lowest four orders at Γ_l = 4; best of 5 runs) and
-//! measures the error against collocation with 44 points (past ~48 points rounding grows, docs/model-collocation.md): max of
+//! measures the error against collocation with 44 points (past ~48 points rounding grows, docs/model.md §15): max of
 //! |ΔΓ_l,cr| and max |Δω| over the four orders.
 
 use pipedyn::Case;

@@ -103,7 +103,7 @@ fn modes_json() {
     let v = json(&["modes"]);
     let mu = v["mu"].as_array().unwrap();
     assert_eq!(mu.len(), 10);
-    // model.md §5: r1 = r2 = 0.5 gives μ₁ ≈ 3.70969.
+    // docs/model.md §5: r1 = r2 = 0.5 gives μ₁ ≈ 3.70969.
     assert!((num(&mu[0]) - 3.70969).abs() < 1e-5);
     let v = json(&[
         "modes",

@@ -82,12 +82,39 @@ fn json_lists_every_registered_model_with_its_parameters() {
 
     // The built-ins, sorted by name, with the spring's three alternatives.
     let names: Vec<&str> = boundary.iter().map(|e| e.0.as_str()).collect();
-    assert_eq!(names, ["clamped", "rotational-spring", "simply-supported"]);
-    let spring: Vec<&str> = boundary[1].2.iter().map(|p| p.0.as_str()).collect();
+    assert_eq!(
+        names,
+        [
+            "clamped",
+            "elastic",
+            "free",
+            "guided",
+            "linear",
+            "rotational-spring",
+            "simply-supported"
+        ]
+    );
+    let spring = boundary
+        .iter()
+        .find(|e| e.0 == "rotational-spring")
+        .expect("the spring is listed");
+    let spring: Vec<&str> = spring.2.iter().map(|p| p.0.as_str()).collect();
     assert_eq!(spring, ["r", "lambda", "stiffness"]);
     assert!(boundary[0].2.is_empty());
     let names: Vec<&str> = slip.iter().map(|e| e.0.as_str()).collect();
-    assert_eq!(names, ["homogeneous", "monette-pettigrew"]);
+    for built_in in [
+        "homogeneous",
+        "monette-pettigrew",
+        "zivi",
+        "smith",
+        "chisholm",
+        "armand",
+    ] {
+        assert!(
+            names.contains(&built_in),
+            "{built_in} missing from {names:?}"
+        );
+    }
 }
 
 #[test]

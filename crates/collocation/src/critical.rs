@@ -81,7 +81,7 @@ pub fn critical_gamma(
 
 /// The spurious-root rule: the largest |ω| resolved with `points`
 /// collocation points, Ω = (π (P − 8) / 4)², the beam frequency (nπ)² of
-/// n = (P − 8)/4 half-waves (docs/model-collocation.md).
+/// n = (P − 8)/4 half-waves (docs/model.md §15).
 ///
 /// Roots above Ω are dropped; none below it is, whatever it is. Measured
 /// against GITT at N_W = 60 on SS and CC, roots stay within 1e-6 relative

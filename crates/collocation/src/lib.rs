@@ -26,7 +26,7 @@
 //!
 //! ## Method and limitations
 //!
-//! See docs/model-collocation.md: Chebyshev–Gauss–Lobatto nodes, boundary
+//! See docs/model.md §15: Chebyshev–Gauss–Lobatto nodes, boundary
 //! rows replacing the equation at the two nodes nearest each end and
 //! eliminated, spurious roots dropped above a stated |ω|. End conditions
 //! whose relations depend on GITT's wavenumber μ are refused.

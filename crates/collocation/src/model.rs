@@ -1,5 +1,5 @@
 //! The collocation system M q'' + C q' + K q = 0 with the boundary values
-//! eliminated (docs/model-collocation.md).
+//! eliminated (docs/model.md §15).
 
 use crate::chebyshev::{differentiation, nodes};
 use crate::error::CollocationError;

@@ -54,7 +54,7 @@ fn rotational_springs_lambda_ten() {
 
 #[test]
 fn half_factor_springs_first_root() {
-    // model.md §5: r1 = r2 = 0.5 gives μ₁ ≈ 3.70969.
+    // docs/model.md §5: r1 = r2 = 0.5 gives μ₁ ≈ 3.70969.
     let s = RotationalSpring::from_factor(0.5).unwrap();
     let modes = solve(&s, &s, 1).unwrap();
     assert!((modes.mu()[0] - 3.70969).abs() < 5e-6, "{}", modes.mu()[0]);

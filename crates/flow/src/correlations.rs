@@ -7,7 +7,7 @@
 //! x = ρ_g ε_g / (ρ_g ε_g + ρ_l (1 − ε_g)) ([`quality_from_eps_g`]): it does
 //! not depend on K, because ṁ_k = ρ_k Q_k whatever the phases' velocities.
 //! Correlations written in x (Smith, Chisholm) are therefore explicit in ε_g;
-//! no fixed point is needed (docs/model-slip.md §quality).
+//! no fixed point is needed (docs/model.md §14 §quality).
 
 use crate::rates::quality_from_eps_g;
 use crate::slip::{NoParams, two_phase_eps_g};

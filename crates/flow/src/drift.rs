@@ -1,6 +1,6 @@
 //! Drift-flux slip models (Zuber & Findlay 1965): U_g = C0 j + V_gj, with j
 //! the mixture velocity. They depend on the flow, so their state is
-//! evaluated at every Γ_l (docs/model-slip.md).
+//! evaluated at every Γ_l (docs/model.md §14).
 //!
 //! # Sign convention
 //!

@@ -1,7 +1,7 @@
 //! Gas–liquid two-phase flow in a pipe: slip models, the validated flow state
 //! and the dimensionless groups of the equation of motion of a vertical pipe
 //! conveying two-phase flow (Fu et al. 2025; the model is restated, with signs
-//! and conventions, in the workspace's `model.md`, sections 2 and 4).
+//! and conventions, in docs/model.md §2 and §4).
 //!
 //! # Principal types and functions
 //!
@@ -23,7 +23,7 @@
 //!   to write a plugin).
 //! - Velocity-dependent slip ([`SlipModel::is_constant`] `false`): the state
 //!   is evaluated at each Γ_l ([`TwoPhaseState::operating_point`]; the
-//!   independent variable is defined in docs/model-slip.md).
+//!   independent variable is defined in docs/model.md §14).
 //! - The flow given as rates: [`FlowSpec`], [`quality_from_eps_g`],
 //!   [`eps_g_from_quality`], [`mass_flows`].
 //! - [`FlowError`]: every error names the offending input by its case-file key,

@@ -1,5 +1,5 @@
 //! The flow state at one operating point, and how a velocity-dependent
-//! state finds the operating point of a given Γ_l (docs/model-slip.md).
+//! state finds the operating point of a given Γ_l (docs/model.md §14).
 //!
 //! # The independent variable
 //!
@@ -72,7 +72,7 @@ pub(crate) fn area(pipe: &Pipe) -> Result<f64, FlowError> {
     )
 }
 
-/// The groups of slip ratio `slip_ratio` (model.md §4). The expressions are
+/// The groups of slip ratio `slip_ratio` (docs/model.md §4). The expressions are
 /// those of the original constructor, in the same order, so constant
 /// models keep their values bit for bit.
 pub(crate) fn groups(

@@ -1,5 +1,5 @@
 //! The flow given as rates: conversions among the gas volume fraction ε_g,
-//! the quality x and the mass flow rates ṁ_g, ṁ_l (docs/model-slip.md §rates).
+//! the quality x and the mass flow rates ṁ_g, ṁ_l (docs/model.md §14 §rates).
 //!
 //! With Q_k the volume flow rates, ε_g = Q_g / (Q_g + Q_l) and ṁ_k = ρ_k Q_k,
 //! so x = ṁ_g / (ṁ_g + ṁ_l) = ρ_g ε_g / (ρ_g ε_g + ρ_l (1 − ε_g)) and back

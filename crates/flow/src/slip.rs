@@ -84,7 +84,7 @@ pub trait SlipModel: Send + Sync + std::fmt::Debug {
     /// (the constant-slip fast path). A model whose K depends on the flow
     /// (mixture velocity, diameter, inclination, gravity) returns `false`
     /// and implements [`slip_ratio_in_flow`](Self::slip_ratio_in_flow);
-    /// the state is then evaluated at every Γ_l (docs/model-slip.md).
+    /// the state is then evaluated at every Γ_l (docs/model.md §14).
     fn is_constant(&self) -> bool {
         true
     }

@@ -17,7 +17,7 @@ pub fn validate_gamma_l(gamma_l: f64) -> Result<f64, FlowError> {
 }
 
 /// The flow coefficients of the dimensionless equation of motion at one Γ_l
-/// (model.md §2 and §6):
+/// (docs/model.md §2 and §6):
 ///
 /// ```text
 /// w'''' + velocity_sq_sum w'' + 2 coriolis_sum ∂²w/∂x∂τ + ∂²w/∂τ² + gravity [(x − 1) w'' + w'] = 0
@@ -63,7 +63,7 @@ struct Dimensional {
 }
 
 /// A validated gas–liquid flow state: the dimensionless groups of the
-/// equation of motion (model.md §2, §4), all computed once by the constructor.
+/// equation of motion (docs/model.md §2, §4), all computed once by the constructor.
 ///
 /// Two constructors:
 ///
@@ -106,7 +106,7 @@ fn converted(field: &str, input: f64, result: f64) -> Result<f64, FlowError> {
 }
 
 impl TwoPhaseState {
-    /// Validates `pipe` and `fluid` and computes the flow state (model.md §4):
+    /// Validates `pipe` and `fluid` and computes the flow state (docs/model.md §4):
     ///
     /// - slip ratio K from the fluid's slip model (K = 1 for ε_g = 0 without
     ///   asking the model);
@@ -272,7 +272,7 @@ impl TwoPhaseState {
     /// velocities in m/s and its groups. For a constant state the groups are
     /// the fixed ones and U_l = Γ_l / (L sqrt(M_l / EI)); for a
     /// velocity-dependent one the mixture velocity j solves
-    /// Γ_l = c (1 − ε_g) j / sqrt(1 − α(j)) (see docs/model-slip.md and the
+    /// Γ_l = c (1 − ε_g) j / sqrt(1 − α(j)) (see docs/model.md §14 and the
     /// `operating` module).
     ///
     /// # Errors
@@ -431,7 +431,7 @@ impl TwoPhaseState {
     }
 
     /// The coefficients of the dimensionless equation at Γ_l = `gamma_l`
-    /// (model.md §2, §6).
+    /// (docs/model.md §2, §6).
     ///
     /// A pure formula: `gamma_l` is not checked (NaN in gives NaN out, no
     /// panic). Validate user input with [`validate_gamma_l`].

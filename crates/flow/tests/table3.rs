@@ -11,7 +11,7 @@ fn state(eps_g: f64) -> TwoPhaseState {
     TwoPhaseState::new(table.pipe.clone(), table.fluid(eps_g, MonettePettigrew)).unwrap()
 }
 
-// Reference values from issue #2 and model.md §4 (Table 3 parameters with
+// Reference values from issue #2 and docs/model.md §4 (Table 3 parameters with
 // D = 0.00925 m, g = 9.81 m/s², Monette–Pettigrew slip).
 #[test]
 fn table3_eps_half_matches_reference_groups() {
@@ -45,7 +45,7 @@ fn masses_and_gas_velocity_follow_their_definitions() {
     let total = m_l + m_g + table.pipe.mass_per_length;
     assert_rel(s.beta_l(), m_l / total, 1e-14);
     assert_rel(s.beta_g(), m_g / total, 1e-14);
-    // Γ_g = K Γ_l sqrt(ρ_g α / (ρ_l (1 − α))), model.md §4.
+    // Γ_g = K Γ_l sqrt(ρ_g α / (ρ_l (1 − α))), docs/model.md §4.
     let expected = 3.0 * 4.0 * (table.rho_gas * alpha / (table.rho_liquid * (1.0 - alpha))).sqrt();
     assert_rel(s.gamma_g(4.0), expected, 1e-12);
 

@@ -57,7 +57,7 @@
 //! The rates define ε_g (through x) *and* an operating point, the mixture
 //! velocity j = (ṁ_g/ρ_g + ṁ_l/ρ_l)/A ([`Case::rated_operating_point`]);
 //! analyses still range over Γ_l as for the other forms, which scales both
-//! rates together at fixed ε_g (docs/model-slip.md §rates).
+//! rates together at fixed ε_g (docs/model.md §14 §rates).
 //!
 //! "number" accepts TOML integers and floats; "integer" accepts integers
 //! only (`modes = 12.0` is rejected). NaN and infinities are rejected

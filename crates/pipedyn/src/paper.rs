@@ -3,7 +3,7 @@
 //! Every number here is computed by the library; the paper's values are
 //! read from the transcriptions in `fixtures/` (embedded at compile time,
 //! so the binary needs no files) and only ever used for comparison.
-//! model.md §9 states the settings of each table:
+//! docs/model.md §9 states the settings of each table:
 //!
 //! - Table 1: Γ_l,cr (first divergence) at N_W = 10 for seven end-condition
 //!   rows given by λ1, λ2 (SS and CC as exact limits) and ε_g = 0.01, 0.5,
@@ -13,7 +13,7 @@
 //! - Table 5: Γ_l of the stability events for ε_g = 0.5, r1, r2 ∈ {0.01,
 //!   0.3, 0.5, 0.7, 0.99}, N_W = 10, Γ_l ≤ 15; tolerance ±0.015, and a "-"
 //!   must have no such event. For r2 ≥ 0.3 the paper's V_23 row repeats
-//!   V_34 (model.md §8); the reproduction compares it with the computed V_34.
+//!   V_34 (docs/model.md §8); the reproduction compares it with the computed V_34.
 
 use crate::case::{Case, CaseError};
 use pipedyn_eigen::{BoundaryCondition, Clamped, EigenError, RotationalSpring, SimplySupported};
@@ -39,7 +39,7 @@ pub const TABLE5_CSV: &str = include_str!("../../../fixtures/table5.csv");
 /// `fixtures/table5_errata.csv`: Table 5 entries the paper's text contradicts.
 pub const TABLE5_ERRATA_CSV: &str = include_str!("../../../fixtures/table5_errata.csv");
 
-/// g in m/s²: Table 3 has no gravity column; model.md §4 gives 9.81.
+/// g in m/s²: Table 3 has no gravity column; docs/model.md §4 gives 9.81.
 pub const PAPER_GRAVITY: f64 = 9.81;
 /// Truncation order of Tables 1 and 5.
 pub const PAPER_MODES: usize = 10;
@@ -744,7 +744,7 @@ pub struct Table5Row {
 }
 
 /// The computed event that the paper's row `label` holds at bottom
-/// factor `r2` (model.md §8).
+/// factor `r2` (docs/model.md §8).
 pub fn table5_mapping(label: EventLabel, r2: f64) -> EventLabel {
     if label == EventLabel::V23 && r2 >= 0.3 {
         EventLabel::V34
@@ -882,7 +882,7 @@ impl Table5 {
             }
             s.push('\n');
         }
-        s.push_str("\n† the paper lists V_34 under V_23 for r2 ≥ 0.3 (model.md §8); compared with the computed V_34.\n");
+        s.push_str("\n† the paper lists V_34 under V_23 for r2 ≥ 0.3 (docs/model.md §8); compared with the computed V_34.\n");
         s.push_str("‡ the paper's table says the first value, its text the second (fixtures/table5_errata.csv); Δ is against the text.\n");
         for (r2, event, r1, c) in self.text_comparisons() {
             let _ = writeln!(

@@ -78,7 +78,7 @@ fn default_case_parses_and_matches_table_3() {
     assert_eq!(case.modes_count(), 10);
     assert_eq!(case.gamma_max(), 30.0);
     assert_eq!(case.orders(), 4);
-    // model.md §4: K = 1, α = 0.5, β_l ≈ 0.3382, β_g ≈ 4.06e-4, γ ≈ 53.17.
+    // docs/model.md §4: K = 1, α = 0.5, β_l ≈ 0.3382, β_g ≈ 4.06e-4, γ ≈ 53.17.
     let state = case.state();
     assert!((state.slip_ratio() - 1.0).abs() < 1e-15);
     assert!((state.void_fraction() - 0.5).abs() < 1e-15);

@@ -131,7 +131,7 @@ fn lowest(model: &CollocationModel) -> f64 {
 /// With a free end the rounding error grows fast with the number of points
 /// (ω₁ off by 1.7e-9 at 20 points, 3e-8 at 32, 2e-6 at 64; the free end's
 /// X''' row is the worst conditioned), so this limit holds to 1e-9 only at
-/// 16 points, where ω₁ is already converged (docs/model-collocation.md).
+/// 16 points, where ω₁ is already converged (docs/model.md §15).
 #[test]
 fn clamped_free_beam_has_the_classical_first_frequency() {
     let still = TwoPhaseState::dimensionless(0.3, 0.0, 0.0, 0.0).unwrap();

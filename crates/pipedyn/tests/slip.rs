@@ -24,8 +24,9 @@ fn critical(case: &Case) -> f64 {
 
 /// The paper's case with `[fluid]` replaced by `fluid` (TOML lines).
 fn with_fluid(fluid: &str) -> Result<Case, CaseError> {
-    let start = FU2025_CASE.find("[fluid]").unwrap();
-    let end = FU2025_CASE.find("[boundary.top]").unwrap();
+    // The table headers at the start of a line (comments mention them too).
+    let start = FU2025_CASE.find("\n[fluid]").unwrap() + 1;
+    let end = FU2025_CASE.find("\n[boundary.top]").unwrap() + 1;
     let text = format!(
         "{}[fluid]\nrho_gas = 1.2\nrho_liquid = 1000.0\n{fluid}\n\n{}",
         &FU2025_CASE[..start],

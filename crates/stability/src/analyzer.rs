@@ -102,7 +102,7 @@ impl<'a> StabilityAnalyzer<'a> {
         Ok((self.freqs.as_slice(), self.solver.structure()))
     }
 
-    /// The mode orders at Γ_l, lowest first (docs/model.md §Stability):
+    /// The mode orders at Γ_l, lowest first (docs/model.md §12):
     /// the paper's S / D / F f slots if the system is gyroscopic, the
     /// general per-order kinds otherwise (see [`crate::orders_with`]).
     pub fn orders(&mut self, gamma_l: f64) -> Result<Vec<OrderFrequency>, StabilityError> {

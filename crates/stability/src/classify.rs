@@ -1,5 +1,5 @@
 //! Classification of single roots and of mode orders for any system
-//! (docs/model.md §Stability).
+//! (docs/model.md §12).
 //!
 //! A root ω of w̄ ∝ e^(iωτ) is stable if Im ω ≥ 0 (neutral, damped or
 //! overdamped), divergent if it grows on the imaginary axis (Re ω = 0,

@@ -1,5 +1,5 @@
 //! Onsets and restabilizations of divergence and flutter, per mode order,
-//! for any system (docs/model.md §Stability).
+//! for any system (docs/model.md §12).
 
 use crate::analyzer::PatternChange;
 use crate::instability::InstabilityKind;

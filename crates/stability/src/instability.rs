@@ -1,5 +1,5 @@
 //! The first instability of any system: the smallest Γ_l at which a root
-//! grows (docs/model.md §Stability).
+//! grows (docs/model.md §12).
 
 use crate::analyzer::StabilityAnalyzer;
 use crate::classify::{OrderKind, RootKind, RootTolerance, general_orders, max_growth};
@@ -55,7 +55,7 @@ pub struct Instability {
 
 /// The first instability on [0, `gamma_max`]: the smallest Γ_l at which
 /// any root of the system becomes unstable, or `None` if every root stays
-/// stable (docs/model.md §Stability).
+/// stable (docs/model.md §12).
 ///
 /// Algorithm:
 /// 1. Divergence: [`critical_gamma`], the first Γ_l with det K = 0 (an

@@ -1,4 +1,4 @@
-//! The paper's names for pattern changes (docs/model.md §Stability, Table 5).
+//! The paper's names for pattern changes (docs/model.md §12, Table 5).
 
 use crate::analyzer::PatternChange;
 use crate::pattern::Slot;
@@ -86,7 +86,7 @@ pub struct StabilityEvent {
     pub labels: Vec<EventLabel>,
 }
 
-/// Names each change of an ascending list (docs/model.md §Stability):
+/// Names each change of an ascending list (docs/model.md §12):
 ///
 /// - V_cr1: the first change that makes order 1 divergent;
 /// - V_cr1s: after it, the first change that leaves order 1 non-divergent;
@@ -95,7 +95,7 @@ pub struct StabilityEvent {
 /// - V_23: after (or at) V_12d, the first change that makes orders 2–3 a
 ///   flutter pair;
 /// - V_12a: after V_12d, orders 1–2 flutter again: the last such change
-///   into F f F f (docs/model.md §Stability), or the first restart if none reaches it;
+///   into F f F f (docs/model.md §12), or the first restart if none reaches it;
 /// - V_34: the first change that makes orders 3–4 a flutter pair.
 ///
 /// Each label is given at most once. Table 5's V_23 entries for r2 ≥ 0.3
@@ -133,7 +133,7 @@ pub fn label_events(changes: &[PatternChange]) -> Vec<StabilityEvent> {
             labels,
         });
     }
-    // V_12a: orders 1–2 flutter again after V_12d; docs/model.md §Stability names the
+    // V_12a: orders 1–2 flutter again after V_12d; docs/model.md §12 names the
     // last such change into F f F f, else the first restart.
     if let Some(d) = out
         .iter()

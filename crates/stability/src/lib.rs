@@ -5,7 +5,7 @@
 //! stability events: the paper's slot patterns and labels for its
 //! gyroscopic conservative pipe (Fu et al. 2025, Tables 1 and 5), and
 //! onsets and restabilizations of divergence and flutter for any system
-//! (a free end, damping, a follower load; docs/model.md §Stability).
+//! (a free end, damping, a follower load; docs/model.md §12).
 //!
 //! ## Conventions
 //!

@@ -1,5 +1,5 @@
 //! Slot patterns: which mode orders are stable, divergent or fluttering
-//! (docs/model.md §Stability).
+//! (docs/model.md §12).
 
 use crate::qep::ComplexFrequency;
 use serde::Serialize;

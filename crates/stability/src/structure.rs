@@ -1,5 +1,5 @@
 //! Numerical detection of the gyroscopic conservative structure
-//! (docs/model.md §Stability).
+//! (docs/model.md §12).
 //!
 //! The paper's system has M = I, K = Kᵀ and C = −Cᵀ: its spectrum is
 //! Hamiltonian (roots in sets ω, −ω, ω̄, −ω̄), a stable root is exactly real

@@ -1,5 +1,5 @@
 //! Root classification and generic events on hand-made spectra and
-//! patterns. Source: the classification rules of docs/model.md §Stability
+//! patterns. Source: the classification rules of docs/model.md §12
 //! (a root ω of e^(iωτ) grows iff Im ω < 0; on the imaginary axis that is
 //! divergence, off it flutter), applied to values constructed by hand.
 

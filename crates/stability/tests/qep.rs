@@ -15,7 +15,7 @@ fn model(r1: f64, r2: f64, n: usize, state: TwoPhaseState) -> TruncatedModel {
     GittOperators::assemble(&solve(&top, &bottom, n).unwrap()).bind(state)
 }
 
-/// The paper's ε_g = 0.5 groups (model.md §4), as a dimensionless state.
+/// The paper's ε_g = 0.5 groups (docs/model.md §4), as a dimensionless state.
 fn paper_like() -> TwoPhaseState {
     TwoPhaseState::dimensionless(0.338233, 4.0588e-4, 53.1663, 0.0346).unwrap()
 }

@@ -1,4 +1,4 @@
-//! Built-in extra terms (docs/model-terms.md): elastic foundation, axial
+//! Built-in extra terms (docs/model.md §13): elastic foundation, axial
 //! tension, internal and external damping, tip mass. Each is registered
 //! under its case-file name.
 

@@ -20,7 +20,7 @@
 //! ```
 //!
 //! Extra terms (elastic foundation, axial tension, damping, tip mass, or a
-//! plugin's) add their own blocks (docs/model-terms.md).
+//! plugin's) add their own blocks (docs/model.md §13).
 //!
 //! ## Principal types
 //!

@@ -1,5 +1,5 @@
 //! The extension point: a term of the equation of motion and its Galerkin
-//! blocks, with a plugin registry (docs/model-terms.md gives every built-in
+//! blocks, with a plugin registry (docs/model.md §13 gives every built-in
 //! term's equation and blocks).
 
 use crate::GittOperators;
@@ -76,7 +76,7 @@ pub struct Block {
     pub symmetry: Symmetry,
 }
 
-/// A term of the dimensionless equation of motion (docs/model-terms.md),
+/// A term of the dimensionless equation of motion (docs/model.md §13),
 /// e.g. a Winkler foundation k* w.
 ///
 /// A term turns into Galerkin blocks on the eigenfunction basis of a

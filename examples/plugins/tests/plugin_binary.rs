@@ -239,7 +239,13 @@ fn constant_slip_one_is_homogeneous_bit_for_bit() {
     ]);
     assert_eq!(constant.code, 0, "{}", constant.stderr);
     assert_eq!(homogeneous.code, 0, "{}", homogeneous.stderr);
-    assert_eq!(constant.stdout, homogeneous.stdout);
+    // Identical apart from the slip model's name in the case summary.
+    assert_eq!(
+        constant
+            .stdout
+            .replace("\"slip\": \"constant-slip\"", "\"slip\": \"homogeneous\""),
+        homogeneous.stdout
+    );
     // And K = 2 is a different flow: the comparison can fail.
     let two = run(&[
         "frequencies",

@@ -18,7 +18,7 @@ use crate::common::{
 
 /// The long help of the subcommand.
 pub const LONG_ABOUT: &str = "Every change of the slot pattern of the lowest orders on [0, --gamma-max]\n\
-(model.md §8: S stable, D divergence, F f coupled-mode flutter), e.g. SSSS → DSSS, located to\n\
+(docs/model.md §8: S stable, D divergence, F f coupled-mode flutter), e.g. SSSS → DSSS, located to\n\
 --resolution, with the paper's labels (Table 5: V_cr1, V_cr1s, V_12, V_12d, V_23, V_12a, V_34;\n\
 none where the paper has no name) and U_l in m/s. A change and its reversal inside one\n\
 --step are not seen. At most 1e6 coarse samples (--gamma-max / --step).";

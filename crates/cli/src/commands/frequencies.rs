@@ -16,7 +16,7 @@ use crate::common::{
 pub const LONG_ABOUT: &str = "Complex frequencies ω (–) of w̄ ∝ e^(iωτ) at one dimensionless liquid velocity\n\
 Γ_l: the eigenvalues with Re ω >= 0, ascending in Re ω, ties by Im ω (Im ω < 0 means growth).\n\
 Parts below the classification tolerance (1e-6 of the largest |ω|) are shown as 0. Also the\n\
-mode orders (slots S = stable, D = divergence, F f = coupled-mode flutter) of model.md §8, with\n\
+mode orders (slots S = stable, D = divergence, F f = coupled-mode flutter) of docs/model.md §8, with\n\
 Re ω in Hz and Im ω in 1/s.";
 
 /// Complex frequencies ω at one Γ_l.

@@ -24,7 +24,7 @@ use crate::plot::{Panel, Secondary, Series, Style, VLine, figure, order_color};
 use crate::progress::{Progress, announce, estimate, progress, threads, timed};
 
 /// The long help of the subcommand.
-pub const LONG_ABOUT: &str = "Re ω and Im ω (–) of the lowest orders (model.md §8) at each Γ_l of a range,\n\
+pub const LONG_ABOUT: &str = "Re ω and Im ω (–) of the lowest orders (docs/model.md §8) at each Γ_l of a range,\n\
 computed in parallel; Re ω also in Hz, Im ω in 1/s, Γ_l also as U_l in m/s. A point whose solve\n\
 fails is reported (error column / field) and does not stop the others. The stability events in\n\
 the range are listed and drawn as dashed lines. Figures are SVG (no bitmap backend in this build).";

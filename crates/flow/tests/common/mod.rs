@@ -5,7 +5,7 @@ use std::sync::Arc;
 
 use pipedyn_flow::{Fluid, Pipe, SlipModel};
 
-/// g of the paper's Table 3 (model.md §4); the CSV fixture does not carry it.
+/// g of the paper's Table 3 (docs/model.md §4); the CSV fixture does not carry it.
 pub const GRAVITY: f64 = 9.81;
 
 /// Table 3 of Fu et al. (2025): the pipe and the two phase densities.

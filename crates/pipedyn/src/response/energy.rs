@@ -1,5 +1,5 @@
 //! Energies of the free response and the work the flow does on the pipe
-//! (docs/model.md §energy; derived in docs/model-shapes.md).
+//! (docs/model.md §energy; derived in docs/model.md §16).
 //!
 //! Multiplying M w̄'' + C w̄' + K w̄ = 0 by w̄'ᵀ and splitting
 //! K = diag(μ⁴) + γ·sym(B + G) + R gives the balance
