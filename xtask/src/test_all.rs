@@ -67,6 +67,16 @@ pub fn run(args: &[String]) -> ExitCode {
 
 fn python_tests(root: &Path, venv: &Path) -> Result<(), String> {
     let py = venv.join("bin").join("python");
+    // The venv's tools (maturin, called by pip's build backend) come first
+    // on PATH, as after `activate`.
+    let path = match std::env::var_os("PATH") {
+        Some(p) => {
+            let mut dirs = vec![venv.join("bin")];
+            dirs.extend(std::env::split_paths(&p));
+            std::env::join_paths(dirs).map_err(|e| format!("PATH: {e}"))?
+        }
+        None => venv.join("bin").into_os_string(),
+    };
     if !py.exists() {
         let system = std::env::var("PYTHON").unwrap_or_else(|_| "python3".into());
         step(
@@ -91,6 +101,8 @@ fn python_tests(root: &Path, venv: &Path) -> Result<(), String> {
     step(
         "pip install ./crates/python",
         Command::new(&py)
+            .env("PATH", &path)
+            .env("VIRTUAL_ENV", venv)
             .args([
                 "-m",
                 "pip",

@@ -63,6 +63,9 @@ pub enum SolveError {
 
 /// The system family a case selects (`solver.method`).
 #[derive(Clone, Debug)]
+// One value per command, never stored in bulk: the size difference of
+// the variants costs nothing, and boxing would only add an indirection.
+#[allow(clippy::large_enum_variant)]
 pub enum Discretization {
     /// GITT with N_W terms.
     Gitt(TruncatedModel),

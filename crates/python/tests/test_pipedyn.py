@@ -87,7 +87,7 @@ def test_map_matches_the_cli_row_per_y():
 
 def test_response_matches_the_cli():
     tau = [0.0, 0.5, 1.0, 2.5]
-    d = cli("response", "--gamma-l", "4", "--tau", "0,0.5,1,2.5", "--x", "0.3")
+    d = cli("response", "--gamma-l", "4", "--tau", "0,0.5,1,2.5", "--at", "0.3")
     close(pipedyn.Case.paper().response(4.0, tau, at=0.3), d["w"])
 
 

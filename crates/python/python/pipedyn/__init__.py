@@ -290,7 +290,7 @@ class Case:
                  v0: Optional[float] = None) -> np.ndarray:
         """Free response w(x = at, τ) from w = 0, ∂w/∂τ = v0 sin(πx), exact (float array)."""
         args = ["response", "--gamma-l", _number(gamma_l), "--tau", _values(tau, "tau"),
-                "--x", _number(at)]
+                "--at", _number(at)]
         if v0 is not None:
             args += ["--v0", _number(v0)]
         return np.asarray(self._call(args)["w"], dtype=float)
