@@ -4,9 +4,11 @@
 //! cargo xtask reproduce [--table 1|2|5|all] [--check]
 //! cargo xtask bench-report
 //! cargo xtask test [--rust-only | --python-only]
+//! cargo xtask same-output --base REV
 //! ```
 
 mod bench_report;
+mod same_output;
 mod test_all;
 
 use pipedyn::paper::{TableId, reproduce};
@@ -22,7 +24,10 @@ const USAGE: &str = "usage:
       Run the criterion benches and the NumPy baseline; write docs/benchmarks.md.
   cargo xtask test [--rust-only | --python-only] [--venv DIR]
       The project's test command: cargo test --workspace, then the Python package
-      (venv in target/py-venv, pip install ./crates/python, pytest, example notebook).";
+      (venv in target/py-venv, pip install ./crates/python, pytest, example notebook).
+  cargo xtask same-output --base REV
+      Build this tree's and REV's pipedyn and compare every subcommand's output on
+      the default case (JSON and text) and reproduce's table files byte for byte.";
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -30,6 +35,7 @@ fn main() -> ExitCode {
         Some("reproduce") => run_reproduce(&args[1..]),
         Some("bench-report") => bench_report::run(&args[1..]),
         Some("test") => test_all::run(&args[1..]),
+        Some("same-output") => same_output::run(&args[1..]),
         Some("-h" | "--help") | None => {
             println!("{USAGE}");
             ExitCode::SUCCESS
