@@ -26,9 +26,9 @@
 //! run several times slower until something clears it. The ratio
 //! `eigen / eigen_clean` measures that penalty; the plain figures are what
 //! the library costs in a process that has run a matmul before. The library
-//! now clears the state after each of its faer calls
-//! (`pipedyn::eigen::numeric::clear_upper_vector_state`), so the ratio should
-//! stay ≈ 1; the diagnostic guards against a regression.
+//! makes every faer call inside `pipedyn::numeric::faer_call`, which clears
+//! the state when it returns, so the ratio should stay ≈ 1; the diagnostic
+//! guards against a regression (docs/notes/avx-upper-state.md).
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use pipedyn::Case;
@@ -43,11 +43,11 @@ const ORDERS: [usize; 9] = [4, 6, 8, 10, 12, 16, 20, 30, 40];
 /// Γ_l of the single-point evaluations.
 const GAMMA_L: f64 = 4.0;
 
-/// Clears the upper halves of the vector registers (see the module docs):
-/// the library's own helper, which it also calls after every faer kernel.
+/// Clears the upper halves of the vector registers (see the module docs)
+/// with the library's own faer scope, here empty: it clears when it ends.
 #[inline(always)]
 fn clear_upper_state() {
-    pipedyn::eigen::numeric::clear_upper_vector_state();
+    pipedyn::numeric::faer_call(|| ());
 }
 
 fn case(n: usize) -> Case {

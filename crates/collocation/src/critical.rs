@@ -3,7 +3,7 @@
 use crate::error::CollocationError;
 use crate::model::CollocationModel;
 use faer::linalg::solvers::Solve;
-use pipedyn_eigen::numeric::{brent, clear_upper_vector_state};
+use pipedyn_numeric::{brent, faer_call};
 use pipedyn_stability::{ComplexFrequency, MAX_GAMMA_L};
 
 /// Relative size of Im ν below which an eigenvalue ν of −K₀⁻¹D̂₂ counts as
@@ -34,8 +34,7 @@ pub fn critical_gamma(
     }
     let k0 = model.base_stiffness();
     let n = k0.nrows();
-    let k0_eig = k0.eigenvalues();
-    clear_upper_vector_state();
+    let k0_eig = faer_call(|| k0.eigenvalues());
     let k0_eig = k0_eig.map_err(|_| CollocationError::NoConvergence)?;
     let scale = k0_eig.iter().fold(0.0_f64, |m, z| m.max(z.norm()));
     if k0_eig
@@ -44,9 +43,7 @@ pub fn critical_gamma(
     {
         return Ok(Some(0.0));
     }
-    let lu = k0.partial_piv_lu();
-    let mut p = lu.solve(model.centrifugal());
-    clear_upper_vector_state();
+    let mut p = faer_call(|| k0.partial_piv_lu().solve(model.centrifugal()));
     for j in 0..n {
         for i in 0..n {
             p[(i, j)] = -p[(i, j)];
@@ -55,8 +52,7 @@ pub fn critical_gamma(
     if !p.is_all_finite() {
         return Err(CollocationError::NotFinite);
     }
-    let nu = p.eigenvalues();
-    clear_upper_vector_state();
+    let nu = faer_call(|| p.eigenvalues());
     let nu = nu.map_err(|_| CollocationError::NoConvergence)?;
     let nu_scale = nu.iter().fold(0.0_f64, |m, z| m.max(z.norm()));
     let nu_max = nu

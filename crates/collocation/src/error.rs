@@ -4,7 +4,7 @@ use thiserror::Error;
 #[derive(Clone, Debug, Error, PartialEq)]
 pub enum CollocationError {
     /// A numeric argument is out of range.
-    #[error("{field} = {} is out of range: must be {expected}", pipedyn_eigen::numeric::display_number(*value))]
+    #[error("{field} = {} is out of range: must be {expected}", pipedyn_numeric::display_number(*value))]
     OutOfRange {
         /// Case-file key or argument name, e.g. `solver.points`.
         field: String,

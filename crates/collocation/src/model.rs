@@ -7,6 +7,7 @@ use faer::Mat;
 use faer::linalg::solvers::Solve;
 use pipedyn_eigen::BoundaryCondition;
 use pipedyn_flow::{FlowLoading, TwoPhaseState};
+use pipedyn_numeric::faer_call;
 use pipedyn_transform::{SystemFamily, TruncatedSystem};
 
 /// Fewest collocation points accepted (N + 1 nodes, ends included).
@@ -129,9 +130,7 @@ impl CollocationModel {
         if !(condition.is_finite() && condition <= MAX_BOUNDARY_CONDITION) {
             return Err(CollocationError::SingularBoundary { condition });
         }
-        let lu = rb.partial_piv_lu();
-        let t = lu.solve(&ri);
-        pipedyn_eigen::numeric::clear_upper_vector_state();
+        let t = faer_call(|| rb.partial_piv_lu().solve(&ri));
         let t = Mat::from_fn(4, ni, |r, c| -t[(r, c)]);
         // D̂ = D[i, i] + D[i, b] T.
         let reduce = |dm: &Mat<f64>| {
@@ -158,12 +157,7 @@ impl CollocationModel {
         // Discrete modal coordinates q = S⁻¹ w_i (see `modal_basis`): the
         // same roots, better conditioned.
         let (basis, inverse) = modal_basis(&base_stiffness)?;
-        let similar = |m: &Mat<f64>| {
-            let ms = m * &basis;
-            let out = &inverse * &ms;
-            pipedyn_eigen::numeric::clear_upper_vector_state();
-            out
-        };
+        let similar = |m: &Mat<f64>| faer_call(|| &inverse * &(m * &basis));
         Ok(Self {
             points,
             x: xi,
@@ -277,8 +271,7 @@ const MAX_BASIS_CONDITION: f64 = 1e8;
 fn modal_basis(k0: &Mat<f64>) -> Result<(Mat<f64>, Mat<f64>), CollocationError> {
     let n = k0.nrows();
     let identity = || (Mat::<f64>::identity(n, n), Mat::<f64>::identity(n, n));
-    let evd = k0.eigen();
-    pipedyn_eigen::numeric::clear_upper_vector_state();
+    let evd = faer_call(|| k0.eigen());
     let Ok(evd) = evd else {
         return Ok(identity());
     };
@@ -320,10 +313,8 @@ fn modal_basis(k0: &Mat<f64>) -> Result<(Mat<f64>, Mat<f64>), CollocationError> 
     if col != n || condition.is_nan() || condition > MAX_BASIS_CONDITION {
         return Ok(identity());
     }
-    let lu = basis.partial_piv_lu();
     let id = Mat::<f64>::identity(n, n);
-    let inverse = lu.solve(&id);
-    pipedyn_eigen::numeric::clear_upper_vector_state();
+    let inverse = faer_call(|| basis.partial_piv_lu().solve(&id));
     if !inverse.is_all_finite() {
         return Err(CollocationError::NotFinite);
     }

@@ -6,7 +6,7 @@ use thiserror::Error;
 #[derive(Clone, Debug, Error, PartialEq)]
 pub enum EigenError {
     /// A numeric input is NaN, infinite or outside its valid range.
-    #[error("{field} = {} is out of range: must be {expected}", crate::numeric::display_number(*value))]
+    #[error("{field} = {} is out of range: must be {expected}", pipedyn_numeric::display_number(*value))]
     OutOfRange {
         /// Case-file key or parameter name, e.g. `r` or `boundary.top.r`.
         field: String,
@@ -55,7 +55,7 @@ pub enum EigenError {
     /// assumes ∫ X̃_i X̃_j = δ_ij) would be wrong.
     #[error(
         "beam modes {i} and {j} (mu = {mu_i}, {mu_j}) are not orthogonal: |integral X_i X_j| = {} > {tolerance:e}; the end conditions top = {top}, bottom = {bottom} are not self-adjoint, and the GITT needs an orthonormal basis",
-        crate::numeric::display_number(*inner)
+        pipedyn_numeric::display_number(*inner)
     )]
     NotOrthonormal {
         /// First mode (0-based).

@@ -20,8 +20,8 @@
 //!   the basis is checked orthonormal ([`ORTHONORMALITY_TOL`]).
 //! - Registry: [`BoundaryModelEntry`] (via `inventory`), [`boundary_model`]
 //!   builds a model by name from a TOML table, [`boundary_models`] lists them.
-//! - [`numeric`]: Gauss–Legendre quadrature and Brent's root finder, shared
-//!   with the downstream crates.
+//! - Quadrature and root finding come from `pipedyn-numeric` (re-exported
+//!   as [`numeric`]).
 //!
 //! ## Method
 //!
@@ -72,7 +72,9 @@
 mod boundary;
 mod error;
 mod modes;
-pub mod numeric;
+/// The numerical kernels, now the crate `pipedyn-numeric`; re-exported here
+/// so that code written against `pipedyn_eigen::numeric` keeps compiling.
+pub use pipedyn_numeric as numeric;
 mod small;
 
 pub use boundary::classic::{Clamped, RotationalSpring, SimplySupported};

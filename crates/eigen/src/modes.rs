@@ -3,8 +3,8 @@
 
 use crate::boundary::BoundaryCondition;
 use crate::error::EigenError;
-use crate::numeric::{CompositeRule, brent};
 use crate::small::{KRYLOV_MU_MAX, KrylovMode, krylov_derivatives, small_modes};
+use pipedyn_numeric::{CompositeRule, brent};
 use std::f64::consts::PI;
 
 /// Largest truncation order [`solve`] accepts. The exponential basis stays

@@ -42,7 +42,7 @@ use crate::modes::{MU_SCAN_START, cofactors, det4};
 /// (its functions grow like cosh μ ≤ 3.8), and every root that two
 /// soft springs can bring close together lies below it.
 pub const KRYLOV_MU_MAX: f64 = 2.0;
-use crate::numeric::brent;
+use pipedyn_numeric::brent;
 
 /// A singular value of the relations on the cubics below `RIGID_TOL` times
 /// the largest is a rigid-body mode (μ = 0). Only a spring that soft

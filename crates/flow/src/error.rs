@@ -1,5 +1,7 @@
 //! The error type of the crate.
 
+use pipedyn_numeric::display_number;
+
 /// Everything that can go wrong while building or converting a flow state.
 ///
 /// Every message names the offending input by its case-file key (`pipe.ei`,
@@ -114,17 +116,6 @@ pub(crate) fn finite(field: &str, value: f64) -> Result<f64, FlowError> {
         Ok(value)
     } else {
         Err(FlowError::out_of_range(field, value, FINITE))
-    }
-}
-
-/// A number for an error message: plain for ordinary magnitudes,
-/// scientific beyond them (so 1e300 does not print 300 digits).
-pub fn display_number(v: f64) -> String {
-    let a = v.abs();
-    if a == 0.0 || !a.is_finite() || (1e-4..1e7).contains(&a) {
-        format!("{v}")
-    } else {
-        format!("{v:e}")
     }
 }
 

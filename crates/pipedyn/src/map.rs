@@ -250,7 +250,7 @@ pub enum MapError {
         max: usize,
     },
     /// `gamma_max` is not a finite number > 0.
-    #[error("gamma_max = {} is out of range: must be a finite number > 0", crate::eigen::numeric::display_number(*.0))]
+    #[error("gamma_max = {} is out of range: must be a finite number > 0", pipedyn_numeric::display_number(*.0))]
     GammaMax(f64),
 }
 

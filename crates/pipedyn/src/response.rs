@@ -53,6 +53,7 @@ use crate::stability::{QepSolver, StabilityError};
 use crate::transform::{TruncatedModel, TruncatedSystem};
 use faer::linalg::solvers::Solve;
 use faer::{Mat, c64};
+use pipedyn_numeric::faer_call;
 
 /// Largest accepted reconstruction residual ‖V c − y(0)‖ / ‖y(0)‖.
 pub const MAX_RESIDUAL: f64 = 1e-10;
@@ -65,7 +66,7 @@ pub const MAX_CANCELLATION: f64 = 1e6;
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum ResponseError {
     /// An argument outside its range.
-    #[error("{field} = {} is out of range: must be {expected}", crate::eigen::numeric::display_number(*value))]
+    #[error("{field} = {} is out of range: must be {expected}", pipedyn_numeric::display_number(*value))]
     OutOfRange {
         /// Argument name (`gamma_l`, `v0`, `x`, `tau`).
         field: &'static str,
@@ -269,9 +270,11 @@ pub fn free_response_from_of(
     let (coeffs, residual, cancellation) = if y0_norm == 0.0 {
         (vec![c64::new(0.0, 0.0); m], 0.0, 0.0)
     } else {
-        let c = v.partial_piv_lu().solve(&y0);
-        let residual = (&v * &c - &y0).norm_l2() / y0_norm;
-        crate::eigen::numeric::clear_upper_vector_state();
+        let (c, residual) = faer_call(|| {
+            let c = v.partial_piv_lu().solve(&y0);
+            let residual = (&v * &c - &y0).norm_l2() / y0_norm;
+            (c, residual)
+        });
         let cancellation = (0..m)
             .map(|k| c[(k, 0)].norm() * v.col(k).norm_l2())
             .sum::<f64>()

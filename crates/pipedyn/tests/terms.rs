@@ -1,9 +1,9 @@
 //! Acceptance tests of issue 10's built-in terms, each against an
 //! independent result named in the test.
 
-use pipedyn::eigen::numeric::brent;
 use pipedyn::eigen::{BoundaryCondition, Clamped, RotationalSpring, SimplySupported, solve};
 use pipedyn::flow::TwoPhaseState;
+use pipedyn::numeric::brent;
 use pipedyn::stability::{QepSolver, critical_gamma};
 use pipedyn::transform::{
     AxialTension, ElasticFoundation, ExternalDamping, GittOperators, InternalDamping, Term,

@@ -4,7 +4,7 @@
 use crate::error::StabilityError;
 use crate::structure::{STRUCTURE_RTOL, is_symmetric};
 use faer::{Mat, Side};
-use pipedyn_eigen::numeric::brent;
+use pipedyn_numeric::{brent, faer_call};
 use pipedyn_transform::SystemFamily;
 
 /// Smallest eigenvalue of the symmetric part of K(Γ_l).
@@ -19,8 +19,7 @@ pub fn min_stiffness_eigenvalue(
     if !sym.is_all_finite() {
         return Err(StabilityError::NotFinite);
     }
-    let eig = sym.self_adjoint_eigenvalues(Side::Lower);
-    pipedyn_eigen::numeric::clear_upper_vector_state();
+    let eig = faer_call(|| sym.self_adjoint_eigenvalues(Side::Lower));
     let eig = eig.map_err(|_| StabilityError::NoConvergence)?;
     Ok(eig[0])
 }

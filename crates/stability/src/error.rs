@@ -43,7 +43,7 @@ pub enum StabilityError {
         what: &'static str,
     },
     /// A numeric argument is out of range.
-    #[error("{field} = {} is out of range: must be {expected}", pipedyn_eigen::numeric::display_number(*value))]
+    #[error("{field} = {} is out of range: must be {expected}", pipedyn_numeric::display_number(*value))]
     OutOfRange {
         /// Argument name, e.g. `gamma_max`.
         field: String,

@@ -9,7 +9,7 @@ use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::evd::{self, ComputeEigenvectors};
 use faer::linalg::solvers::Solve;
 use faer::{Mat, Par, c64};
-use pipedyn_eigen::numeric::clear_upper_vector_state;
+use pipedyn_numeric::{FaerScope, faer_call};
 use pipedyn_transform::TruncatedSystem;
 use serde::Serialize;
 
@@ -151,10 +151,9 @@ impl QepSolver {
         let (k, c) = if identity_mass {
             (None, None)
         } else {
+            let _faer = FaerScope::new();
             let lu = sys.mass.partial_piv_lu();
-            let solved = (Some(lu.solve(&sys.stiffness)), Some(lu.solve(&sys.damping)));
-            clear_upper_vector_state();
-            solved
+            (Some(lu.solve(&sys.stiffness)), Some(lu.solve(&sys.damping)))
         };
         let k = k.as_ref().unwrap_or(&sys.stiffness);
         let c = c.as_ref().unwrap_or(&sys.damping);
@@ -235,6 +234,7 @@ impl QepSolver {
                     .map(|k| ComplexFrequency::from_lambda(alpha * self.wr[k], alpha * self.wi[k])),
             );
         } else {
+            let faer = FaerScope::new();
             let stack = MemStack::new(&mut self.buffer);
             let result = evd::evd_real(
                 self.companion.as_ref(),
@@ -247,7 +247,7 @@ impl QepSolver {
                 Default::default(),
             )
             .map_err(|_| StabilityError::NoConvergence);
-            clear_upper_vector_state();
+            drop(faer);
             result?;
             let (re, im) = (self.s_re.column_vector(), self.s_im.column_vector());
             out.extend((0..m).map(|k| ComplexFrequency::from_lambda(alpha * re[k], alpha * im[k])));
@@ -273,8 +273,7 @@ impl QepSolver {
         if self.structure.is_gyroscopic() {
             self.fill_companion_from_scaled();
         }
-        let eig = self.companion.eigen();
-        clear_upper_vector_state();
+        let eig = faer_call(|| self.companion.eigen());
         let eig = eig.map_err(|_| StabilityError::NoConvergence)?;
         let n = self.n;
         let modes: Vec<QepMode> = (0..2 * n)

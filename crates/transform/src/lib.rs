@@ -65,8 +65,8 @@ pub use term::{
 use faer::linalg::matmul::matmul;
 use faer::{Accum, Mat, Par};
 use pipedyn_eigen::ModeSet;
-use pipedyn_eigen::numeric::CompositeRule;
 use pipedyn_flow::TwoPhaseState;
+use pipedyn_numeric::{CompositeRule, faer_call};
 
 /// The flow-independent GITT operators of a mode set.
 #[derive(Clone, Debug)]
@@ -107,10 +107,11 @@ impl GittOperators {
         let mut a = Mat::<f64>::zeros(n, n);
         let mut b = Mat::<f64>::zeros(n, n);
         let mut g = Mat::<f64>::zeros(n, n);
-        matmul(&mut a, Accum::Replace, &xw, &d2, 1.0, Par::Seq);
-        matmul(&mut b, Accum::Replace, &xw_arm, &d2, 1.0, Par::Seq);
-        matmul(&mut g, Accum::Replace, &xw, &d1, 1.0, Par::Seq);
-        pipedyn_eigen::numeric::clear_upper_vector_state();
+        faer_call(|| {
+            matmul(&mut a, Accum::Replace, &xw, &d2, 1.0, Par::Seq);
+            matmul(&mut b, Accum::Replace, &xw_arm, &d2, 1.0, Par::Seq);
+            matmul(&mut g, Accum::Replace, &xw, &d1, 1.0, Par::Seq);
+        });
         Self {
             mu4: modes.mu().iter().map(|m| m.powi(4)).collect(),
             a,
@@ -196,8 +197,7 @@ impl GittOperators {
             }
         }
         let mut raw = Mat::<f64>::zeros(n, n);
-        matmul(&mut raw, Accum::Replace, &wd1, &d1, 1.0, Par::Seq);
-        pipedyn_eigen::numeric::clear_upper_vector_state();
+        faer_call(|| matmul(&mut raw, Accum::Replace, &wd1, &d1, 1.0, Par::Seq));
         Mat::from_fn(n, n, |i, j| 0.5 * (raw[(i, j)] + raw[(j, i)]))
     }
 

@@ -11,8 +11,8 @@
 use std::f64::consts::PI;
 
 use crate::eigen::ModeSet;
-use crate::eigen::numeric::{CompositeRule, gauss_legendre};
 use crate::transform::GittOperators;
+use pipedyn_numeric::{CompositeRule, gauss_legendre};
 
 use super::ResponseError;
 
