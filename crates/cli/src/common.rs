@@ -558,12 +558,7 @@ pub fn fmt(v: f64, d: usize) -> String {
 /// form between 1e-4 and 1e12, scientific notation outside (no 300-digit
 /// numbers).
 pub fn num(v: f64) -> String {
-    let a = v.abs();
-    if a == 0.0 || !a.is_finite() || (1e-4..SCIENTIFIC_FROM).contains(&a) {
-        format!("{v}")
-    } else {
-        format!("{v:e}")
-    }
+    pipedyn::numeric::display_number_below(v, SCIENTIFIC_FROM)
 }
 
 /// A CSV field: quoted if it contains a comma, quote or line break.
