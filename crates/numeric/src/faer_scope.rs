@@ -96,26 +96,102 @@ fn clear_upper_vector_state() {
 mod tests {
     use super::*;
 
-    // The closure's value passes through unchanged, and the clearing
-    // instruction keeps live values: computing around a scope gives the
-    // same bits as computing without one (vzeroupper preserves bits 0–127).
+    // The closure's value passes through unchanged: a sum computed inside
+    // a scope has the bits of the same sum computed outside one.
     #[test]
     fn scope_passes_values_through_bit_for_bit() {
         let xs: Vec<f64> = (1..200).map(|k| (k as f64).sqrt().sin()).collect();
         let plain: f64 = xs.iter().map(|x| x * x).sum();
         let scoped = faer_call(|| xs.iter().map(|x| x * x).sum::<f64>());
         assert_eq!(plain.to_bits(), scoped.to_bits());
-        let carried = 0.1_f64 + 0.2;
+    }
+
+    /// The processor's own record of a dirty upper state: bit 2 (AVX,
+    /// upper halves of ymm0–15) of XINUSE, read by `xgetbv` with ecx = 1
+    /// (Intel SDM vol. 1 §13.6), or None where the CPU cannot report it.
+    #[cfg(target_arch = "x86_64")]
+    fn upper_state_in_use() -> Option<bool> {
+        use std::arch::x86_64::__cpuid_count;
+        if !std::arch::is_x86_feature_detected!("avx") {
+            return None;
+        }
+        // CPUID.(EAX=0DH, ECX=1):EAX bit 2: XGETBV with ECX = 1 supported.
+        // SAFETY: leaf 0xD exists on every CPU with AVX (it needs XSAVE).
+        if unsafe { __cpuid_count(0xD, 1) }.eax & (1 << 2) == 0 {
+            return None;
+        }
+        let (lo, _hi): (u32, u32);
+        // SAFETY: xgetbv with ecx = 1 is supported (checked above); it
+        // reads XINUSE into edx:eax and has no other effect.
+        unsafe {
+            std::arch::asm!("xgetbv", in("ecx") 1u32, out("eax") lo, out("edx") _hi,
+                options(nomem, nostack, preserves_flags));
+        }
+        Some(lo & (1 << 2) != 0)
+    }
+
+    // Independent check of the clearing, by the hardware's own report
+    // (XINUSE): a 256-bit instruction marks the upper state in use, and the
+    // end of a scope returns it to its initial (clean) state.
+    #[cfg(target_arch = "x86_64")]
+    #[test]
+    fn scope_end_leaves_the_upper_state_clean() {
+        let Some(_) = upper_state_in_use() else {
+            eprintln!("skipped: the CPU has no AVX or cannot report XINUSE");
+            return;
+        };
+        // SAFETY: AVX is present (upper_state_in_use returned Some); ymm0
+        // is declared clobbered.
+        unsafe {
+            std::arch::asm!("vpcmpeqd ymm0, ymm0, ymm0", out("ymm0") _,
+                options(nomem, nostack, preserves_flags));
+        }
+        assert_eq!(
+            upper_state_in_use(),
+            Some(true),
+            "a ymm write did not dirty the state"
+        );
+        faer_call(|| ());
+        assert_eq!(
+            upper_state_in_use(),
+            Some(false),
+            "the scope left the state dirty"
+        );
+        // SAFETY: as above.
+        unsafe {
+            std::arch::asm!("vpcmpeqd ymm1, ymm1, ymm1", out("ymm1") _,
+                options(nomem, nostack, preserves_flags));
+        }
         {
             let _scope = FaerScope::new();
         }
-        assert_eq!(carried.to_bits(), (0.1_f64 + 0.2).to_bits());
+        assert_eq!(
+            upper_state_in_use(),
+            Some(false),
+            "the guard left the state dirty"
+        );
     }
 
     #[test]
     fn scope_clears_while_unwinding() {
         // Drop runs during unwinding; the panic still reaches the caller.
-        let r = std::panic::catch_unwind(|| faer_call(|| panic!("inside")));
+        let r = std::panic::catch_unwind(|| {
+            faer_call(|| {
+                #[cfg(target_arch = "x86_64")]
+                if std::arch::is_x86_feature_detected!("avx") {
+                    // SAFETY: AVX is present; ymm2 is declared clobbered.
+                    unsafe {
+                        std::arch::asm!("vpcmpeqd ymm2, ymm2, ymm2", out("ymm2") _,
+                            options(nomem, nostack, preserves_flags));
+                    }
+                }
+                panic!("inside")
+            })
+        });
         assert!(r.is_err());
+        #[cfg(target_arch = "x86_64")]
+        if let Some(dirty) = upper_state_in_use() {
+            assert!(!dirty, "the scope left the state dirty after a panic");
+        }
     }
 }
