@@ -115,9 +115,9 @@ mod tests {
         if !std::arch::is_x86_feature_detected!("avx") {
             return None;
         }
-        // CPUID.(EAX=0DH, ECX=1):EAX bit 2: XGETBV with ECX = 1 supported.
-        // SAFETY: leaf 0xD exists on every CPU with AVX (it needs XSAVE).
-        if unsafe { __cpuid_count(0xD, 1) }.eax & (1 << 2) == 0 {
+        // CPUID.(EAX=0DH, ECX=1):EAX bit 2: XGETBV with ECX = 1 supported
+        // (leaf 0xD exists on every CPU with AVX, which needs XSAVE).
+        if __cpuid_count(0xD, 1).eax & (1 << 2) == 0 {
             return None;
         }
         let (lo, _hi): (u32, u32);
