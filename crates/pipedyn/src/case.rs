@@ -127,7 +127,7 @@ use toml::{Table, Value};
 
 /// The default case: the pipe of Fu et al. (2025), Table 3, with ε_g = 0.5,
 /// r1 = r2 = 0.5 and N_W = 10 (the text of `fixtures/fu2025.toml`).
-pub const FU2025_CASE: &str = include_str!("../../../fixtures/fu2025.toml");
+pub const FU2025_CASE: &str = include_str!("../fixtures/fu2025.toml");
 
 /// Default of `solver.modes` (N_W, the paper's value).
 pub const DEFAULT_MODES: usize = 10;

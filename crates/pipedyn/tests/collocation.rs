@@ -11,7 +11,7 @@ use pipedyn::paper::{paper_model, paper_state};
 use pipedyn::stability::{StabilityAnalyzer, orders};
 use std::sync::Arc;
 
-const TABLE1: &str = include_str!("../../../fixtures/table1.csv");
+const TABLE1: &str = include_str!("../fixtures/table1.csv");
 
 /// The end of a Table 1 λ entry, as the paper module builds it.
 fn end(lambda: &str) -> Arc<dyn BoundaryCondition> {

@@ -2,10 +2,12 @@
 //!
 //! Solves the quadratic eigenvalue problem of the truncated GITT system
 //! (docs/model.md) and classifies its spectrum into
-//! stability events: the paper's slot patterns and labels for its
-//! gyroscopic conservative pipe (Fu et al. 2025, Tables 1 and 5), and
-//! onsets and restabilizations of divergence and flutter for any system
-//! (a free end, damping, a follower load; docs/model.md §12).
+//! stability events: slot patterns (S / D / F f) for gyroscopic
+//! conservative systems, and onsets and restabilizations of divergence and
+//! flutter for any system (a free end, damping, a follower load;
+//! docs/model.md §12). It knows no paper: the names one paper gives to
+//! particular pattern changes (Fu et al. 2025, Table 5) live in
+//! `pipedyn::paper`.
 //!
 //! ## Conventions
 //!
@@ -42,8 +44,7 @@
 //!   [`InstabilityKind`], order and ω ([`Instability`]).
 //! - [`StabilityAnalyzer`]: one model at many Γ_l; [`StabilityAnalyzer::events`]
 //!   finds every pattern change on [0, Γ_max] by sampling and recursive
-//!   bisection; [`label_events`] names the paper's (V_cr1, V_cr1s, V_12, …),
-//!   [`instability_events`] gives generic per-order onsets and
+//!   bisection; [`instability_events`] gives generic per-order onsets and
 //!   restabilizations ([`InstabilityEvent`]).
 //! - [`sweep`]: the lowest orders over a grid of Γ_l, in parallel.
 //!
@@ -69,7 +70,6 @@ mod error;
 mod events;
 mod hamiltonian;
 mod instability;
-mod labels;
 mod pattern;
 mod qep;
 mod small_eig;
@@ -90,7 +90,6 @@ pub use error::StabilityError;
 pub use events::{InstabilityEvent, Transition, instability_events};
 pub use hamiltonian::GyroscopicEigen;
 pub use instability::{Instability, InstabilityKind, first_instability};
-pub use labels::{EventLabel, StabilityEvent, find_label, label_events};
 pub use pattern::{CLASSIFY_RTOL, OrderFrequency, Slot, SlotPattern, orders, pattern};
 pub use qep::{ComplexFrequency, QepMode, QepSolver, scaled_residual, sort_frequencies};
 pub use small_eig::{SMALL_EIG_MAX, SmallEigen};

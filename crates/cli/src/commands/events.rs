@@ -2,10 +2,8 @@
 
 use clap::Args;
 use pipedyn::accuracy::Discretization;
-use pipedyn::stability::{
-    EventOptions, InstabilityEvent, StabilityAnalyzer, StabilityEvent, instability_events,
-    label_events,
-};
+use pipedyn::paper::{StabilityEvent, label_events};
+use pipedyn::stability::{EventOptions, InstabilityEvent, StabilityAnalyzer, instability_events};
 use pipedyn::transform::SystemFamily;
 use serde_json::{Value, json};
 

@@ -4,9 +4,10 @@
 use std::path::{Path, PathBuf};
 
 use clap::Args;
-use pipedyn::Case;
 use pipedyn::map::Axis;
-use pipedyn::paper::{FIGURES, FigureSpec, Reproduction, TableId, reproduce};
+use pipedyn::paper::{
+    FIGURES, FigureSpec, Reproduction, TableId, figure3, figure10, paper_case, reproduce,
+};
 use pipedyn::stability::{StabilityAnalyzer, linspace};
 use rayon::prelude::*;
 use serde_json::json;
@@ -126,33 +127,23 @@ fn frequency_figure(
     Ok(files)
 }
 
-fn paper_case(eps_g: f64, r1: f64, r2: f64) -> Result<Case, CliError> {
-    Ok(FigureSpec {
-        id: "",
-        title: "",
-        eps_g,
-        r1,
-        r2,
-    }
-    .case()?)
-}
-
 /// Figure 10: Re ω of the first four orders against ε_g at Γ_l = 4.
-fn figure10(dir: &Path, bar: &Progress, outs: &mut Outputs) -> Result<Vec<PathBuf>, CliError> {
-    let eps: Vec<f64> = (0..=99).map(|i| i as f64 / 100.0).collect();
+fn figure10_svg(dir: &Path, bar: &Progress, outs: &mut Outputs) -> Result<Vec<PathBuf>, CliError> {
+    let spec = figure10();
+    let eps = &spec.eps_g;
     let mut panels = Vec::new();
-    for (tag, r) in [("(a)", 0.3), ("(b)", 0.5)] {
+    for panel in &spec.panels {
         let rows: Vec<Result<Vec<f64>, CliError>> = eps
             .par_iter()
             .map(|&e| {
-                let case = paper_case(e, r, r)?;
+                let case = spec.case(panel, e)?;
                 let model = case.model()?;
-                let o = StabilityAnalyzer::new(&model).orders(4.0)?;
-                Ok(o.iter().take(4).map(|x| x.omega.re).collect())
+                let o = StabilityAnalyzer::new(&model).orders(spec.gamma_l)?;
+                Ok(o.iter().take(spec.orders).map(|x| x.omega.re).collect())
             })
             .collect();
         let rows = rows.into_iter().collect::<Result<Vec<_>, _>>()?;
-        let series = (0..4)
+        let series = (0..spec.orders)
             .map(|k| Series {
                 name: match k {
                     0 => "1st order".into(),
@@ -170,7 +161,7 @@ fn figure10(dir: &Path, bar: &Progress, outs: &mut Outputs) -> Result<Vec<PathBu
             })
             .collect();
         panels.push(Panel {
-            caption: format!("{tag} r1 = r2 = {r}"),
+            caption: panel.caption.clone(),
             x_label: "ε_g, gas volume fraction (–)".into(),
             y_label: "Re ω (–)".into(),
             series,
@@ -178,35 +169,23 @@ fn figure10(dir: &Path, bar: &Progress, outs: &mut Outputs) -> Result<Vec<PathBu
             ..Default::default()
         });
     }
-    let svg = figure(
-        "Figure 10: Re ω of the first four orders against ε_g (Γ_l = 4, N_W = 10)",
-        &panels,
-        1000,
-        440,
-    )
-    .map_err(CliError::Compute)?;
-    let p = dir.join("fig10.svg");
+    let svg = figure(spec.title, &panels, 1000, 440).map_err(CliError::Compute)?;
+    let p = dir.join(format!("{}.svg", spec.id));
     outs.stage(&p, svg.as_bytes())?;
     bar.inc(1);
     Ok(vec![p])
 }
 
 /// Figure 3: w(1/2, τ) on [290, 300] at Γ_l = 4, ε_g = 0.5.
-fn figure3(dir: &Path, bar: &Progress, outs: &mut Outputs) -> Result<Vec<PathBuf>, CliError> {
-    let taus = linspace(290.0, 300.0, 1001);
-    let lambda100 = 100.0 / 103.0;
+fn figure3_svg(dir: &Path, bar: &Progress, outs: &mut Outputs) -> Result<Vec<PathBuf>, CliError> {
+    let spec = figure3();
+    let (t0, t1, n) = spec.tau;
+    let taus = linspace(t0, t1, n);
     let mut panels = Vec::new();
-    for (caption, r) in [
-        ("(a) SS: r1 = r2 = 0".to_string(), 0.0),
-        ("(b) CC: r1 = r2 = 1".to_string(), 1.0),
-        (
-            format!("(c) r1 = r2 = {lambda100:.4} (λ1 = λ2 = 100)"),
-            lambda100,
-        ),
-    ] {
-        let case = paper_case(0.5, r, r)?;
+    for panel in &spec.panels {
+        let case = panel.case()?;
         let units = Units::of(&case);
-        let w = response::trace(&case, 4.0, 1.0, 0.5, &taus)?;
+        let w = response::trace(&case, spec.gamma_l, spec.v0, spec.x, &taus)?;
         let series = vec![Series {
             name: String::new(),
             color: order_color(0),
@@ -214,21 +193,15 @@ fn figure3(dir: &Path, bar: &Progress, outs: &mut Outputs) -> Result<Vec<PathBuf
             points: taus.iter().copied().zip(w).collect(),
         }];
         panels.push(response::trace_panel(
-            caption,
+            panel.caption.clone(),
             series,
             &units,
             case.pipe().map(|p| p.length),
-            0.5,
+            spec.x,
         ));
     }
-    let svg = figure(
-        "Figure 3: midpoint deflection w(1/2, τ), Γ_l = 4, ε_g = 0.5, v0 = 1 (N_W = 10)",
-        &panels,
-        1000,
-        330,
-    )
-    .map_err(CliError::Compute)?;
-    let p = dir.join("fig03.svg");
+    let svg = figure(spec.title, &panels, 1000, 330).map_err(CliError::Compute)?;
+    let p = dir.join(format!("{}.svg", spec.id));
     outs.stage(&p, svg.as_bytes())?;
     bar.inc(1);
     Ok(vec![p])
@@ -340,8 +313,8 @@ fn write_all(
         for spec in &FIGURES {
             files.extend(frequency_figure(spec, dir, &bar, &mut outs)?);
         }
-        files.extend(figure10(dir, &bar, &mut outs)?);
-        files.extend(figure3(dir, &bar, &mut outs)?);
+        files.extend(figure10_svg(dir, &bar, &mut outs)?);
+        files.extend(figure3_svg(dir, &bar, &mut outs)?);
         files.extend(critical_map(dir, &bar, &mut outs)?);
         bar.finish_and_clear();
     }

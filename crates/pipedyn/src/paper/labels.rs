@@ -1,7 +1,10 @@
 //! The paper's names for pattern changes (docs/model.md §12, Table 5).
+//!
+//! These names belong to Fu et al. 2025 and to its gyroscopic pipe; the
+//! generic onsets and restabilizations of any system are
+//! `pipedyn_stability::instability_events`.
 
-use crate::analyzer::PatternChange;
-use crate::pattern::Slot;
+use pipedyn_stability::{PatternChange, Slot, SlotPattern};
 use serde::Serialize;
 use std::fmt;
 
@@ -105,7 +108,7 @@ pub fn label_events(changes: &[PatternChange]) -> Vec<StabilityEvent> {
     let mut out = Vec::with_capacity(changes.len());
     for c in changes {
         let (from, to) = (&c.from, &c.to);
-        let divergent = |p: &crate::SlotPattern| p.get(0) == Some(Slot::Divergent);
+        let divergent = |p: &SlotPattern| p.get(0) == Some(Slot::Divergent);
         let starts = |k: usize| !from.flutter_at(k) && to.flutter_at(k);
         let had = |l: EventLabel| seen.contains(&l);
         let ends_12 = had(EventLabel::V12) && from.flutter_at(0) && !to.flutter_at(0);

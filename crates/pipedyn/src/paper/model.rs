@@ -1,0 +1,143 @@
+//! The paper's pipe as a model: Table 3's parameters, the end conditions of
+//! Tables 1 and 2, and the case a figure of the paper uses.
+
+use super::fixtures::{Fixture, TABLE1_CSV, TABLE3_CSV};
+use super::{PAPER_GRAVITY, PAPER_MODES, PaperError};
+use crate::case::{Case, CaseError};
+use pipedyn_eigen::{BoundaryCondition, Clamped, RotationalSpring, SimplySupported};
+use pipedyn_flow::{Fluid, Pipe, TwoPhaseState};
+use pipedyn_transform::{GittOperators, TruncatedModel};
+use serde::Serialize;
+use std::sync::Arc;
+
+/// Table 3's pipe with the paper's fluid at gas volume fraction `eps_g`
+/// (Monette–Pettigrew slip).
+pub fn paper_state(eps_g: f64) -> Result<TwoPhaseState, PaperError> {
+    let csv = Fixture::parse("table3.csv", TABLE3_CSV)?;
+    let row = csv
+        .records()
+        .first()
+        .ok_or_else(|| csv.error("no data row".into()))?;
+    let col = |name: &str| -> Result<f64, PaperError> { csv.number(row, csv.column(name)?) };
+    let pipe = Pipe {
+        ei: col("ei_n_m2")?,
+        length: col("length_m")?,
+        mass_per_length: col("mass_per_length_kg_m")?,
+        inner_diameter: col("inner_diameter_m")?,
+        gravity: PAPER_GRAVITY,
+    };
+    let slip = pipedyn_flow::slip_model("monette-pettigrew", &toml::Table::new())?;
+    let fluid = Fluid {
+        rho_gas: col("rho_gas_kg_m3")?,
+        rho_liquid: col("rho_liquid_kg_m3")?,
+        eps_g,
+        slip: Arc::from(slip),
+    };
+    Ok(TwoPhaseState::new(pipe, fluid)?)
+}
+
+/// The truncated model of the paper's pipe.
+pub fn paper_model(
+    top: &dyn BoundaryCondition,
+    bottom: &dyn BoundaryCondition,
+    modes: usize,
+    eps_g: f64,
+) -> Result<TruncatedModel, PaperError> {
+    let set = pipedyn_eigen::solve(top, bottom, modes)?;
+    Ok(GittOperators::assemble(&set).bind(paper_state(eps_g)?))
+}
+
+/// The paper's case (the default case: Table 3's pipe, N_W = 10) with gas
+/// volume fraction `eps_g` and rotational springs of stiffness factors `r1`
+/// (top) and `r2` (bottom), as the paper's figures use it.
+pub fn paper_case(eps_g: f64, r1: f64, r2: f64) -> Result<Case, CaseError> {
+    Case::default_case().with_overrides(&[
+        ("fluid.eps_g".to_string(), eps_g.to_string()),
+        (
+            "boundary.top.model".to_string(),
+            "\"rotational-spring\"".to_string(),
+        ),
+        ("boundary.top.r".to_string(), r1.to_string()),
+        (
+            "boundary.bottom.model".to_string(),
+            "\"rotational-spring\"".to_string(),
+        ),
+        ("boundary.bottom.r".to_string(), r2.to_string()),
+        ("solver.modes".to_string(), PAPER_MODES.to_string()),
+    ])
+}
+
+/// A boundary row of Tables 1 and 2.
+#[derive(Clone, Debug, Serialize)]
+pub struct BoundaryRow {
+    /// The paper's name (SS, R-SS, SR, RR, CR, R-CC, CC).
+    pub bc: String,
+    /// λ1 as in the fixture ("0", "1e-7", …, "inf").
+    pub lambda1: String,
+    /// λ2 likewise.
+    pub lambda2: String,
+    #[serde(skip)]
+    pub(crate) top: Arc<dyn BoundaryCondition>,
+    #[serde(skip)]
+    pub(crate) bottom: Arc<dyn BoundaryCondition>,
+}
+
+/// An end condition from a Table 1 λ entry: "0" is exactly simply
+/// supported, "inf" exactly clamped, anything else a spring of that λ.
+fn end_from_lambda(csv: &Fixture, s: &str) -> Result<Arc<dyn BoundaryCondition>, PaperError> {
+    Ok(match s {
+        "0" => Arc::new(SimplySupported),
+        "inf" => Arc::new(Clamped),
+        other => Arc::new(RotationalSpring::from_lambda(csv.parse_number(other)?)?),
+    })
+}
+
+/// Table 1's fixture and its boundary rows, in the paper's order.
+pub(crate) fn boundary_rows() -> Result<(Fixture, Vec<BoundaryRow>), PaperError> {
+    let csv = Fixture::parse("table1.csv", TABLE1_CSV)?;
+    let (bc, l1, l2) = (
+        csv.column("bc")?,
+        csv.column("lambda1")?,
+        csv.column("lambda2")?,
+    );
+    let rows = csv
+        .records()
+        .iter()
+        .map(|r| {
+            Ok(BoundaryRow {
+                bc: csv.text(r, bc).to_string(),
+                lambda1: csv.text(r, l1).to_string(),
+                lambda2: csv.text(r, l2).to_string(),
+                top: end_from_lambda(&csv, csv.text(r, l1))?,
+                bottom: end_from_lambda(&csv, csv.text(r, l2))?,
+            })
+        })
+        .collect::<Result<Vec<_>, PaperError>>()?;
+    Ok((csv, rows))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// One source for the pipe: the default case `fixtures/fu2025.toml`
+    /// repeats Table 3 (`fixtures/table3.csv`, the source) and must agree
+    /// with it exactly, gravity included (docs/model.md §4: 9.81).
+    #[test]
+    fn default_case_repeats_table3_exactly() {
+        let table3 = paper_state(0.5).unwrap();
+        let case = Case::default_case();
+        let state = case.state();
+        let (p, q) = (table3.pipe().unwrap(), state.pipe().unwrap());
+        assert_eq!(p.ei, q.ei, "pipe.ei");
+        assert_eq!(p.length, q.length, "pipe.length");
+        assert_eq!(p.mass_per_length, q.mass_per_length, "pipe.mass_per_length");
+        assert_eq!(p.inner_diameter, q.inner_diameter, "pipe.inner_diameter");
+        assert_eq!(p.gravity, q.gravity, "pipe.gravity");
+        let (f, g) = (table3.fluid().unwrap(), state.fluid().unwrap());
+        assert_eq!(f.rho_gas, g.rho_gas, "fluid.rho_gas");
+        assert_eq!(f.rho_liquid, g.rho_liquid, "fluid.rho_liquid");
+        assert_eq!(f.eps_g, g.eps_g, "fluid.eps_g");
+        assert_eq!(f.slip.name(), g.slip.name(), "fluid.slip");
+    }
+}
