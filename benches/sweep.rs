@@ -10,8 +10,8 @@
 //!   rayon pool of T = 1 and T = 2 threads. The ratio of the two is the
 //!   map's parallel speed-up.
 //! - `sweep/spin/T`: calibration, run just before the maps: 2500 tasks of
-//!   pure floating-point arithmetic (no allocation, no library code; about the
-//!   map's total work) in the same pools. Its 1-thread / 2-thread ratio is the
+//!   pure floating-point arithmetic (`benches/calibration.rs`, shared with
+//!   the xtask; no allocation, no library code; about the map's total work) in the same pools. Its 1-thread / 2-thread ratio is the
 //!   speed-up the machine itself gave at that moment (≈ 2 on an idle 2-core
 //!   machine, less when other processes compete for the cores).
 
@@ -25,20 +25,9 @@ use std::time::Duration;
 
 /// Points of the Γ_l sweep on [0, 15].
 const SWEEP_POINTS: usize = 1500;
-/// Points per axis of the r1 × r2 map.
-const MAP_SIDE: usize = 50;
 
-/// Iterations of the calibration loop per task (about 0.2 ms).
-const SPIN_STEPS: u32 = 100_000;
-
-/// One calibration task: a dependent chain of multiply-adds.
-fn spin(seed: usize) -> f64 {
-    let mut x = 1.0 + seed as f64 * 1e-9;
-    for _ in 0..SPIN_STEPS {
-        x = black_box(x) * 0.999_999_9 + 1e-7;
-    }
-    x
-}
+mod calibration;
+use calibration::{MAP_SIDE, TASKS, spin};
 
 fn sweeps(c: &mut Criterion) {
     let case = Case::default_case();
@@ -72,14 +61,7 @@ fn sweeps(c: &mut Criterion) {
     for pool in &pools {
         let threads = pool.current_num_threads();
         g.bench_function(BenchmarkId::new("spin", threads), |b| {
-            b.iter(|| {
-                pool.install(|| {
-                    (0..MAP_SIDE * MAP_SIDE)
-                        .into_par_iter()
-                        .map(spin)
-                        .sum::<f64>()
-                })
-            })
+            b.iter(|| pool.install(|| (0..TASKS).into_par_iter().map(spin).sum::<f64>()))
         });
     }
     for pool in &pools {
