@@ -20,7 +20,11 @@ fn top_level_fixtures_are_byte_identical_copies_of_the_crates() {
         v
     };
     let files = names(&source);
-    assert_eq!(files, names(&copy), "the two fixture folders list the same files");
+    assert_eq!(
+        files,
+        names(&copy),
+        "the two fixture folders list the same files"
+    );
     assert!(files.len() >= 6, "{files:?}");
     for f in &files {
         assert_eq!(
