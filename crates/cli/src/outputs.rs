@@ -30,7 +30,8 @@ use std::time::{Duration, SystemTime};
 
 use tempfile::NamedTempFile;
 
-use crate::common::{CliError, one_line};
+use crate::common::CliError;
+use crate::stdio::join_lines;
 
 /// Temporary files of this process not yet renamed or removed, for the
 /// signal watcher. Held for the whole of [`Outputs::commit`] so that a
@@ -133,7 +134,7 @@ fn temp_for(target: &Path) -> std::io::Result<NamedTempFile> {
 fn io_message(e: &std::io::Error) -> String {
     let text = e.to_string();
     let reason = text.split(" at path \"").next().unwrap_or(&text);
-    one_line(reason)
+    join_lines(reason)
 }
 
 /// Checks before any work that `target` can be written: its name fits the
@@ -405,7 +406,7 @@ pub fn prepare_out_dir(flag: &str, dir: &Path) -> Result<bool, CliError> {
         CliError::Input(format!(
             "{flag} `{}`: cannot create the directory: {}",
             dir.display(),
-            one_line(&e.to_string())
+            join_lines(&e.to_string())
         ))
     })?;
     Ok(true)

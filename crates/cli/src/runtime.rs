@@ -71,7 +71,7 @@ fn build_pool(threads: usize) -> Result<ThreadPool, (ThreadPool, String)> {
     {
         Ok(pool) => Ok(pool),
         Err(e) => {
-            let why = crate::common::one_line(&e.to_string());
+            let why = crate::stdio::join_lines(&e.to_string());
             match ThreadPoolBuilder::new()
                 .num_threads(1)
                 .use_current_thread()
@@ -82,7 +82,7 @@ fn build_pool(threads: usize) -> Result<ThreadPool, (ThreadPool, String)> {
                 Err(e2) => {
                     stderr_line(&format!(
                         "error: cannot set up even a one-thread pool: {}",
-                        crate::common::one_line(&e2.to_string())
+                        crate::stdio::join_lines(&e2.to_string())
                     ));
                     std::process::exit(i32::from(crate::common::EXIT_COMPUTE));
                 }

@@ -13,8 +13,6 @@ use std::fmt;
 use std::io::{self, Write};
 use std::sync::Mutex;
 
-use crate::common::one_line;
-
 /// The first stdout write error, if any.
 static STDOUT_ERROR: Mutex<Option<io::ErrorKind>> = Mutex::new(None);
 static STDOUT_MESSAGE: Mutex<String> = Mutex::new(String::new());
@@ -97,6 +95,23 @@ pub fn stderr_line(line: &str) {
 /// name is not repeated whole).
 pub const ECHO_MAX_CHARS: usize = 80;
 
+/// Joins the lines of a message with `; ` (each line trimmed, empty lines
+/// dropped), so that a multi-line error text (an I/O error, a clap message)
+/// stays on one stderr line. Unlike the case parser's escaping of control
+/// characters in echoed user input, this keeps a message readable.
+pub fn join_lines(s: &str) -> String {
+    s.split(['\n', '\r'])
+        .map(str::trim)
+        .filter(|p| !p.is_empty())
+        .collect::<Vec<_>>()
+        .join("; ")
+}
+
+/// Prints a warning line on stderr.
+pub fn warn(msg: &str) {
+    stderr_line(&format!("warning: {}", bounded(msg)));
+}
+
 /// A whole message longer than this many characters is cut.
 pub const MESSAGE_MAX_CHARS: usize = 480;
 
@@ -115,7 +130,7 @@ pub fn elide(s: &str, max: usize) -> String {
 /// space) cut to [`ECHO_MAX_CHARS`], any other run without spaces cut
 /// likewise, and the whole cut to [`MESSAGE_MAX_CHARS`].
 pub fn bounded(msg: &str) -> String {
-    let msg = one_line(msg);
+    let msg = join_lines(msg);
     let mut out = String::new();
     let mut rest = msg.as_str();
     let mut prev = ' ';

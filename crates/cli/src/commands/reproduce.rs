@@ -14,8 +14,8 @@ use serde_json::json;
 use super::events::find_events;
 use super::{map, response, sweep};
 use crate::common::{
-    CliError, EXIT_OK, EXIT_TOLERANCE, Units, check_out_dir, one_line, prepare_out_dir, print_json,
-    to_json,
+    CliError, EXIT_OK, EXIT_TOLERANCE, Units, check_out_dir, join_lines, prepare_out_dir,
+    print_json, to_json,
 };
 use crate::outputs::Outputs;
 use crate::plot::{Panel, Series, Style, figure, order_color};
@@ -87,7 +87,7 @@ fn table_name(id: TableId) -> &'static str {
 const FIGURE_GAMMA: (f64, f64, usize) = (0.0, 15.0, 1501);
 
 fn paper_error(e: impl std::fmt::Display) -> CliError {
-    CliError::Compute(one_line(&e.to_string()))
+    CliError::Compute(join_lines(&e.to_string()))
 }
 
 /// Writes one Figure 5–14 (and its CSV); returns the files written.

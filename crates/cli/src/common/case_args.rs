@@ -1,0 +1,198 @@
+//! The options every analysis subcommand takes (`--case`, `--set`,
+//! `--json`), loading the case they name, and the case summary printed at
+//! the top of every output (text and JSON).
+
+use std::fmt::Write as _;
+use std::path::PathBuf;
+
+use clap::Args;
+use pipedyn::flow::FlowSpec;
+use pipedyn::stability::MAX_GAMMA_L;
+use pipedyn::{Case, FU2025_CASE};
+use serde_json::{Value, json};
+
+use super::error::CliError;
+use super::format::num;
+use crate::stdio::warn;
+
+/// The options every subcommand takes.
+#[derive(Args, Debug, Clone)]
+pub struct CaseArgs {
+    /// Case file (TOML, SI units). Default: the paper's pipe, Table 3
+    /// (fixtures/fu2025.toml, built into the binary: ε_g = 0.5,
+    /// r1 = r2 = 0.5, N_W = 10).
+    #[arg(long, value_name = "FILE")]
+    pub case: Option<PathBuf>,
+
+    /// Override one case key, e.g. `--set fluid.eps_g=0.9`,
+    /// `--set boundary.top.r=0.3`, `--set solver.modes=12`,
+    /// `--set fluid.slip=homogeneous`. VALUE is a TOML value; a bare word
+    /// that is not a number or boolean is a string. Repeatable. Unknown
+    /// keys are errors.
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    pub set: Vec<String>,
+
+    /// Print exactly one JSON object on stdout (nothing else) instead of
+    /// the table.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// A validated case and where it came from.
+pub struct Loaded {
+    /// The case.
+    pub case: Case,
+    /// `built-in paper case` or the file name.
+    pub source: String,
+}
+
+impl CaseArgs {
+    /// Reads the case file (or the built-in one) and applies `--set`.
+    pub fn load(&self) -> Result<Loaded, CliError> {
+        let overrides = self
+            .set
+            .iter()
+            .map(|s| Case::parse_override(s))
+            .collect::<Result<Vec<_>, _>>()?;
+        let (case, source) = match &self.case {
+            Some(path) => (
+                Case::from_file_with_overrides(path, &overrides)?,
+                path.display().to_string(),
+            ),
+            None => match crate::embed::inline_case() {
+                Some(text) => (
+                    Case::from_toml_str_with_overrides(&text, &overrides)?,
+                    "inline case (TOML text)".to_string(),
+                ),
+                None => (
+                    Case::from_toml_str_with_overrides(FU2025_CASE, &overrides)?,
+                    "built-in paper case (fixtures/fu2025.toml)".to_string(),
+                ),
+            },
+        };
+        if case.gamma_max() > MAX_GAMMA_L {
+            return Err(CliError::Input(format!(
+                "solver.gamma_max = {} is out of range: must be a finite number in (0, {MAX_GAMMA_L:e}]",
+                num(case.gamma_max())
+            )));
+        }
+        if let Some(f) = case.state().fluid()
+            && f.rho_gas > f.rho_liquid
+        {
+            warn(&format!(
+                "fluid.rho_gas = {} kg/m³ is larger than fluid.rho_liquid = {} kg/m³: \
+                 a gas denser than its liquid is unusual; check the case",
+                num(f.rho_gas),
+                num(f.rho_liquid)
+            ));
+        }
+        Ok(Loaded { case, source })
+    }
+}
+
+/// The case's main parameters, as JSON.
+pub fn case_json(loaded: &Loaded) -> Value {
+    let c = &loaded.case;
+    let s = c.state();
+    json!({
+        "source": loaded.source,
+        "eps_g": s.eps_g(),
+        "slip_ratio": s.slip_ratio(),
+        "void_fraction": s.void_fraction(),
+        "beta_l": s.beta_l(),
+        "beta_g": s.beta_g(),
+        "gamma": s.gamma(),
+        "time_scale_s": s.time_scale().ok(),
+        "flow": flow_json(c),
+        "top": c.top().describe(),
+        "bottom": c.bottom().describe(),
+        "modes": c.modes_count(),
+        "orders": c.orders(),
+        "gamma_max": c.gamma_max(),
+    })
+}
+
+/// The case's main parameters, as lines for the human-readable output.
+pub fn case_header(loaded: &Loaded) -> String {
+    let c = &loaded.case;
+    let s = c.state();
+    let mut out = String::new();
+    let _ = writeln!(out, "case: {}", loaded.source);
+    let eps = s.eps_g().map_or("–".to_string(), |e| format!("{e}"));
+    if s.is_constant() {
+        let _ = writeln!(
+            out,
+            "  ε_g = {eps} (slip ratio K = {:.4}, void fraction α = {:.4}), β_l = {:.4}, β_g = {:.3e}, γ = {:.4}",
+            s.slip_ratio(),
+            s.void_fraction(),
+            s.beta_l(),
+            s.beta_g(),
+            s.gamma()
+        );
+    } else {
+        let _ = writeln!(
+            out,
+            "  ε_g = {eps}; velocity-dependent slip: K, α, β_k, γ and the time scale are evaluated at each Γ_l"
+        );
+    }
+    out.push_str(&flow_line(c));
+    let _ = writeln!(
+        out,
+        "  top (x = 0): {}; bottom (x = L): {}; N_W = {}",
+        c.top().describe(),
+        c.bottom().describe(),
+        c.modes_count()
+    );
+    if let Ok(ts) = s.time_scale() {
+        let per = s.liquid_velocity(1.0).ok();
+        let _ = writeln!(
+            out,
+            "  units: τ = t / {ts:.5} s; Γ_l = 1 ↔ U_l = {} m/s",
+            per.map_or("–".into(), |u| format!("{u:.5}"))
+        );
+    }
+    out
+}
+
+/// Every form of the case's flow: ε_g, the quality, and the mass flow rates
+/// with their operating point when the case gives them.
+fn flow_json(c: &Case) -> Value {
+    let (gas, liquid) = match c.flow_spec() {
+        Some(FlowSpec::MassFlows { gas, liquid }) => (Some(gas), Some(liquid)),
+        _ => (None, None),
+    };
+    let point = c.rated_operating_point().ok().flatten();
+    json!({
+        "slip": c.state().fluid().map(|f| f.slip.name()),
+        "velocity_dependent": !c.state().is_constant(),
+        "eps_g": c.state().eps_g(),
+        "quality": c.quality(),
+        "mass_flow_gas_kg_per_s": gas,
+        "mass_flow_liquid_kg_per_s": liquid,
+        "operating_gamma_l": point.map(|p| p.gamma_l),
+        "operating_u_l_m_per_s": point.map(|p| p.liquid_velocity),
+    })
+}
+
+/// The flow line of [`case_header`].
+fn flow_line(c: &Case) -> String {
+    let mut line = format!(
+        "  flow: quality x = {}",
+        c.quality().map_or("–".into(), |x| format!("{x:.6e}"))
+    );
+    if let Some(FlowSpec::MassFlows { gas, liquid }) = c.flow_spec() {
+        let _ = write!(line, ", ṁ_g = {gas} kg/s, ṁ_l = {liquid} kg/s");
+        if let Ok(Some(p)) = c.rated_operating_point() {
+            let _ = write!(
+                line,
+                " → operating point Γ_l = {:.5} (U_l = {:.5} m/s)",
+                p.gamma_l, p.liquid_velocity
+            );
+        }
+    }
+    if let Some(f) = c.state().fluid() {
+        let _ = write!(line, "; slip model {}", f.slip.name());
+    }
+    line.push('\n');
+    line
+}
