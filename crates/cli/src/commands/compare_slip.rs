@@ -1,7 +1,6 @@
 //! `pipedyn compare-slip`: Γ_l,cr against ε_g for every registered slip model.
 
 use std::fmt::Write as _;
-use std::path::PathBuf;
 
 use clap::Args;
 use pipedyn::Case;
@@ -14,9 +13,10 @@ use serde_json::json;
 use toml::Value;
 
 use crate::common::{
-    CaseArgs, CliError, EXIT_OK, OutFile, Table, case_header, case_json, check_distinct_outputs,
-    check_out_file, csv_field, csv_num, gamma_max_value, print_json, warn,
+    CaseArgs, CliError, EXIT_OK, Table, case_header, case_json, csv_field, csv_num, print_json,
+    warn,
 };
+use crate::common::{GammaMaxArg, OutputArgs, OutputFiles, files_json, report_written};
 use crate::plot::{Panel, Series, Style, figure, order_color};
 
 /// The long help of the subcommand.
@@ -32,25 +32,21 @@ points below it (a sign change there is reported as a failure, not hidden).";
 /// Γ_l,cr against ε_g for every slip model.
 #[derive(Args, Debug)]
 #[command(allow_negative_numbers = true)]
+#[command(mut_arg("gamma_max", |a| a.help(
+    "Upper end of each search in Γ_l (–), in (0, 1e6] [default: solver.gamma_max of the case, 30]")))]
+#[command(mut_arg("out", |a| a.help("Write the results as CSV (model, eps_g, gamma_l_cr, error) to FILE (atomically)")))]
+#[command(mut_arg("plot", |a| a.help("Write the figure Γ_l,cr against ε_g to FILE.svg")))]
 pub struct CompareSlipArgs {
     /// ε_g values: START:END:STEP or a comma list, each in (0, 1)
     #[arg(long = "eps-g", value_name = "A:B:STEP", default_value = "0.05:0.95:0.05",
           value_parser = eps_values)]
     eps_g: EpsValues,
 
-    /// Upper end of each search in Γ_l (–), finite, > 0 [default: solver.gamma_max of the case,
-    /// 30]
-    #[arg(long = "gamma-max", value_name = "G", value_parser = gamma_max_value,
-          allow_hyphen_values = true)]
-    gamma_max: Option<f64>,
+    #[command(flatten)]
+    search: GammaMaxArg,
 
-    /// Write the results as CSV (model, eps_g, gamma_l_cr, error) to FILE (atomically)
-    #[arg(long, value_name = "FILE")]
-    out: Option<PathBuf>,
-
-    /// Write the figure Γ_l,cr against ε_g to FILE.svg
-    #[arg(long, value_name = "FILE.svg")]
-    plot: Option<PathBuf>,
+    #[command(flatten)]
+    output: OutputArgs,
 
     #[command(flatten)]
     case: CaseArgs,
@@ -217,11 +213,9 @@ fn to_svg(rows: &[ModelRow], eps: &[f64], case: &Case, gamma_max: f64) -> Result
 /// Runs the subcommand.
 pub fn run(args: &CompareSlipArgs) -> Result<u8, CliError> {
     let loaded = args.case.load()?;
-    check_distinct_outputs(&[("--out", &args.out), ("--plot", &args.plot)])?;
-    let out = check_out_file("--out", &args.out, None)?;
-    let plot = check_out_file("--plot", &args.plot, Some("svg"))?;
+    let OutputFiles { csv: out, plot } = args.output.check(&[])?;
     let case = &loaded.case;
-    let gamma_max = args.gamma_max.unwrap_or(case.gamma_max());
+    let gamma_max = args.search.gamma_max.unwrap_or(case.gamma_max());
     let eps = &args.eps_g.0;
     let rows = compute(case, eps, gamma_max)?;
     let failed: usize = rows
@@ -264,7 +258,7 @@ pub fn run(args: &CompareSlipArgs) -> Result<u8, CliError> {
             "eps_g": eps,
             "models": models,
             "failed": failed,
-            "files": { "csv": OutFile::shown(&out), "plot": OutFile::shown(&plot) },
+            "files": files_json(&[("csv", &out), ("plot", &plot)]),
         }));
         return Ok(EXIT_OK);
     }
@@ -299,10 +293,6 @@ pub fn run(args: &CompareSlipArgs) -> Result<u8, CliError> {
             }
         }
     }
-    for (what, f) in [("CSV", &out), ("figure", &plot)] {
-        if let Some(f) = f {
-            outln!("wrote {what}: {}", f.0.display());
-        }
-    }
+    report_written(&[("CSV", &out), ("figure", &plot)]);
     Ok(EXIT_OK)
 }

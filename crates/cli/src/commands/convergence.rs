@@ -11,9 +11,10 @@ use pipedyn::stability::{OrderFrequency, StabilityError};
 use serde_json::json;
 
 use super::frequencies::order_json;
+use crate::common::GammaLArg;
 use crate::common::{
     CaseArgs, CliError, EXIT_OK, ModeList, OutFile, Table, Units, case_header, case_json,
-    check_out_file, fmt, fmt_opt, gamma_l_value, mode_list, order_count, print_json, warn,
+    check_out_file, fmt, fmt_opt, mode_list, order_count, print_json, warn,
 };
 use crate::plot::{Panel, Series, Style, figure, order_color};
 
@@ -29,10 +30,8 @@ solver.method are ignored. --plot draws log10 of the errors against N_W.";
 #[derive(Args, Debug)]
 #[command(allow_negative_numbers = true)]
 pub struct ConvergenceArgs {
-    /// Dimensionless liquid velocity Γ_l (–), finite, in [0, 1e6]
-    #[arg(long = "gamma-l", value_name = "G", default_value = "4", value_parser = gamma_l_value,
-          allow_hyphen_values = true)]
-    gamma_l: f64,
+    #[command(flatten)]
+    velocity: GammaLArg,
 
     /// Truncation orders N_W: a comma list or START:END:STEP, integers in [1, 200]
     #[arg(long, value_name = "LIST", default_value = "6,8,10,12", value_parser = mode_list,
@@ -90,8 +89,8 @@ pub fn run(args: &ConvergenceArgs) -> Result<u8, CliError> {
     }
     let units = Units::of(&loaded.case);
     let (reference, rows) = rayon::join(
-        || reference(&loaded.case, args.gamma_l, k),
-        || truncation_errors(&loaded.case, list, args.gamma_l, k),
+        || reference(&loaded.case, args.velocity.gamma_l, k),
+        || truncation_errors(&loaded.case, list, args.velocity.gamma_l, k),
     );
     let reference = reference?;
     // Errors are measured against the reference, computed concurrently.
@@ -160,8 +159,8 @@ pub fn run(args: &ConvergenceArgs) -> Result<u8, CliError> {
         print_json(&json!({
             "command": "convergence",
             "case": case_json(&loaded),
-            "gamma_l": args.gamma_l,
-            "u_l_m_per_s": units.u_l(args.gamma_l),
+            "gamma_l": args.velocity.gamma_l,
+            "u_l_m_per_s": units.u_l(args.velocity.gamma_l),
             "reference_modes": largest.as_ref().map(|(n, _)| *n),
             "reference": {
                 "method": "collocation",
@@ -177,8 +176,8 @@ pub fn run(args: &ConvergenceArgs) -> Result<u8, CliError> {
     out!("{}", case_header(&loaded));
     outln!(
         "\nRe ω of the lowest {k} orders at Γ_l = {} (U_l = {} m/s) against N_W; Δ is relative to N_W = {}:",
-        args.gamma_l,
-        fmt_opt(units.u_l(args.gamma_l), 4),
+        args.velocity.gamma_l,
+        fmt_opt(units.u_l(args.velocity.gamma_l), 4),
         largest.as_ref().map_or("–".into(), |(n, _)| n.to_string())
     );
     let mut headers = vec!["N_W".to_string()];

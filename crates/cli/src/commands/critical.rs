@@ -6,9 +6,9 @@ use pipedyn::accuracy::Discretization;
 use pipedyn::stability::{InstabilityKind, StabilityError, first_instability};
 use serde_json::json;
 
+use crate::common::GammaMaxArg;
 use crate::common::{
-    CaseArgs, CliError, EXIT_OK, Table, Units, case_header, case_json, fmt_opt, gamma_max_value,
-    print_json, warn,
+    CaseArgs, CliError, EXIT_OK, Table, Units, case_header, case_json, fmt_opt, print_json, warn,
 };
 
 /// The long help of the subcommand.
@@ -25,11 +25,8 @@ missed. A system whose neutral roots cannot be classified is refused (exit 3), n
 #[derive(Args, Debug)]
 #[command(allow_negative_numbers = true)]
 pub struct CriticalArgs {
-    /// Upper end of the search in Γ_l (–), in (0, 1e6] [default: solver.gamma_max of the case,
-    /// 30]
-    #[arg(long = "gamma-max", value_name = "G", value_parser = gamma_max_value,
-          allow_hyphen_values = true)]
-    gamma_max: Option<f64>,
+    #[command(flatten)]
+    search: GammaMaxArg,
 
     #[command(flatten)]
     case: CaseArgs,
@@ -38,7 +35,7 @@ pub struct CriticalArgs {
 /// Runs the subcommand.
 pub fn run(args: &CriticalArgs) -> Result<u8, CliError> {
     let loaded = args.case.load()?;
-    let gamma_max = args.gamma_max.unwrap_or(loaded.case.gamma_max());
+    let gamma_max = args.search.gamma_max.unwrap_or(loaded.case.gamma_max());
     let (model, auto) = Discretization::resolve(&loaded.case)?;
     let units = Units::of(&loaded.case);
     let (first, decided) = match first_instability(&model, gamma_max) {

@@ -11,9 +11,10 @@ use serde_json::{Value, json};
 
 use crate::progress::{announce, estimate, timed};
 
+use crate::common::GammaMaxArg;
 use crate::common::{
-    CaseArgs, CliError, EXIT_OK, Table, Units, case_header, case_json, fmt, fmt_opt,
-    gamma_max_value, num, order_count, positive, print_json, to_json,
+    CaseArgs, CliError, EXIT_OK, Table, Units, case_header, case_json, fmt, fmt_opt, num,
+    order_count, positive, print_json, to_json,
 };
 
 /// The long help of the subcommand.
@@ -26,12 +27,11 @@ none where the paper has no name) and U_l in m/s. A change and its reversal insi
 /// Every slot-pattern change of the lowest orders on [0, Γ_max].
 #[derive(Args, Debug)]
 #[command(allow_negative_numbers = true)]
+#[command(mut_arg("gamma_max", |a| a.help(
+    "Upper end of the search in Γ_l (–), in (0, 1e6] [default: solver.gamma_max of the case, 30; the paper's Table 5 uses 15]")))]
 pub struct EventsArgs {
-    /// Upper end of the search in Γ_l (–), in (0, 1e6] [default: solver.gamma_max of the case,
-    /// 30; the paper's Table 5 uses 15]
-    #[arg(long = "gamma-max", value_name = "G", value_parser = gamma_max_value,
-          allow_hyphen_values = true)]
-    gamma_max: Option<f64>,
+    #[command(flatten)]
+    search: GammaMaxArg,
 
     /// Number of lowest orders whose pattern is tracked [default: solver.orders, 4]
     #[arg(long, value_name = "K", value_parser = order_count,
@@ -88,7 +88,7 @@ pub fn event_json(e: &StabilityEvent, units: &Units) -> Value {
 /// Runs the subcommand.
 pub fn run(args: &EventsArgs) -> Result<u8, CliError> {
     let loaded = args.case.load()?;
-    let gamma_max = args.gamma_max.unwrap_or(loaded.case.gamma_max());
+    let gamma_max = args.search.gamma_max.unwrap_or(loaded.case.gamma_max());
     let orders = args.orders.unwrap_or(loaded.case.orders());
     if orders > loaded.case.modes_count() {
         return Err(CliError::Input(format!(

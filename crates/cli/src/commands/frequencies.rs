@@ -7,9 +7,9 @@ use pipedyn::stability::{
 };
 use serde_json::{Value, json};
 
+use crate::common::GammaLArg;
 use crate::common::{
-    CaseArgs, CliError, EXIT_OK, Table, Units, case_header, case_json, fmt, fmt_opt, gamma_l_value,
-    print_json,
+    CaseArgs, CliError, EXIT_OK, Table, Units, case_header, case_json, fmt, fmt_opt, print_json,
 };
 
 /// The long help of the subcommand.
@@ -22,12 +22,11 @@ Re ω in Hz and Im ω in 1/s.";
 /// Complex frequencies ω at one Γ_l.
 #[derive(Args, Debug)]
 #[command(allow_negative_numbers = true)]
+#[command(mut_arg("gamma_l", |a| a.help(
+    "Dimensionless liquid velocity Γ_l (–), finite, in [0, 1e6] [default: 4, the paper's working velocity]")))]
 pub struct FrequenciesArgs {
-    /// Dimensionless liquid velocity Γ_l (–), finite, in [0, 1e6] [default: 4, the paper's working
-    /// velocity]
-    #[arg(long = "gamma-l", value_name = "G", default_value = "4", value_parser = gamma_l_value,
-          allow_hyphen_values = true)]
-    gamma_l: f64,
+    #[command(flatten)]
+    velocity: GammaLArg,
 
     #[command(flatten)]
     case: CaseArgs,
@@ -91,7 +90,7 @@ pub fn run(args: &FrequenciesArgs) -> Result<u8, CliError> {
     let model = pipedyn::accuracy::Discretization::of(&loaded.case)?;
     let units = Units::of(&loaded.case);
     let mut analyzer = StabilityAnalyzer::new(&model);
-    let all = analyzer.frequencies(args.gamma_l)?.to_vec();
+    let all = analyzer.frequencies(args.velocity.gamma_l)?.to_vec();
     let half = non_negative_half(&all);
     let ords = orders(&all);
     let k = loaded.case.orders().min(ords.len());
@@ -100,8 +99,8 @@ pub fn run(args: &FrequenciesArgs) -> Result<u8, CliError> {
         print_json(&json!({
             "command": "frequencies",
             "case": case_json(&loaded),
-            "gamma_l": args.gamma_l,
-            "u_l_m_per_s": units.u_l(args.gamma_l),
+            "gamma_l": args.velocity.gamma_l,
+            "u_l_m_per_s": units.u_l(args.velocity.gamma_l),
             "omega": half.iter().map(|w| omega_json(w, &units)).collect::<Vec<_>>(),
             "orders": ords.iter().enumerate().map(|(i, o)| order_json(i, o, &units)).collect::<Vec<_>>(),
             "pattern": pattern,
@@ -111,8 +110,8 @@ pub fn run(args: &FrequenciesArgs) -> Result<u8, CliError> {
     out!("{}", case_header(&loaded));
     outln!(
         "\nΓ_l = {} (U_l = {} m/s); pattern of the lowest {k} orders: {pattern}\n",
-        args.gamma_l,
-        fmt_opt(units.u_l(args.gamma_l), 4)
+        args.velocity.gamma_l,
+        fmt_opt(units.u_l(args.velocity.gamma_l), 4)
     );
     outln!("Mode orders (S stable, D divergence, F f flutter pair):");
     let mut t = Table::new(&[

@@ -1,7 +1,6 @@
 //! `pipedyn map`: Γ_l,cr over a grid of two case parameters.
 
 use std::fmt::Write as _;
-use std::path::PathBuf;
 
 use clap::Args;
 use pipedyn::Case;
@@ -9,10 +8,10 @@ use pipedyn::map::{Axis, CriticalMap, MAX_MAP_POINTS, critical_map_with, overrid
 use serde_json::json;
 
 use crate::common::{
-    CaseArgs, CliError, EXIT_OK, OutFile, Table, Units, case_header, case_json,
-    check_distinct_outputs, check_out_file, csv_field, csv_num, gamma_max_value, num, print_json,
-    warn,
+    CaseArgs, CliError, EXIT_OK, Table, Units, case_header, case_json, csv_field, csv_num, num,
+    print_json, warn,
 };
+use crate::common::{GammaMaxArg, OutputArgs, OutputFiles, files_json, report_written};
 use crate::outputs::Outputs;
 use crate::plot::{Cell, HeatMap, heat_map};
 use crate::progress::{announce, estimate, progress, threads, timed};
@@ -29,6 +28,10 @@ does not stop the others. \"none\": no divergence up to --gamma-max. The heat ma
 /// Γ_l,cr over a two-parameter grid.
 #[derive(Args, Debug)]
 #[command(allow_negative_numbers = true)]
+#[command(mut_arg("gamma_max", |a| a.help(
+    "Upper end of each search in Γ_l (–), in (0, 1e6] [default: solver.gamma_max of the case, 30]")))]
+#[command(mut_arg("out", |a| a.help("Write the grid as CSV (one row per point) to FILE (atomically)")))]
+#[command(mut_arg("plot", |a| a.help("Write the heat map to FILE.svg")))]
 pub struct MapArgs {
     /// x axis: KEY=VALUES, e.g. boundary.top.r=0:1:0.05
     #[arg(long, value_name = "KEY=A:B:STEP", default_value = "boundary.top.r=0:1:0.1",
@@ -42,19 +45,11 @@ pub struct MapArgs {
           allow_hyphen_values = true)]
     y: Axis,
 
-    /// Upper end of each search in Γ_l (–), in (0, 1e6] [default: solver.gamma_max of the case,
-    /// 30]
-    #[arg(long = "gamma-max", value_name = "G", value_parser = gamma_max_value,
-          allow_hyphen_values = true)]
-    gamma_max: Option<f64>,
+    #[command(flatten)]
+    search: GammaMaxArg,
 
-    /// Write the grid as CSV (one row per point) to FILE (atomically)
-    #[arg(long, value_name = "FILE")]
-    out: Option<PathBuf>,
-
-    /// Write the heat map to FILE.svg
-    #[arg(long, value_name = "FILE.svg")]
-    plot: Option<PathBuf>,
+    #[command(flatten)]
+    output: OutputArgs,
 
     #[command(flatten)]
     case: CaseArgs,
@@ -231,11 +226,9 @@ pub fn to_csv(case: &Case, map: &CriticalMap) -> String {
 /// Runs the subcommand.
 pub fn run(args: &MapArgs) -> Result<u8, CliError> {
     let loaded = args.case.load()?;
-    check_distinct_outputs(&[("--out", &args.out), ("--plot", &args.plot)])?;
-    let out = check_out_file("--out", &args.out, None)?;
-    let plot = check_out_file("--plot", &args.plot, Some("svg"))?;
+    let OutputFiles { csv: out, plot } = args.output.check(&[])?;
     let case = &loaded.case;
-    let gamma_max = args.gamma_max.unwrap_or(case.gamma_max());
+    let gamma_max = args.search.gamma_max.unwrap_or(case.gamma_max());
     let map = compute(case, &args.x, &args.y, gamma_max, args.case.json)?;
     if map.failures() > 0 {
         warn(&format!(
@@ -291,10 +284,7 @@ pub fn run(args: &MapArgs) -> Result<u8, CliError> {
             "gamma_l_cr": grid,
             "points": points,
             "failed": map.failures(),
-            "files": {
-                "csv": OutFile::shown(&out),
-                "plot": OutFile::shown(&plot),
-            },
+            "files": files_json(&[("csv", &out), ("plot", &plot)]),
         }));
         return Ok(EXIT_OK);
     }
@@ -325,10 +315,6 @@ pub fn run(args: &MapArgs) -> Result<u8, CliError> {
             outln!("  failed at x = {}, y = {}: {e}", p.x, p.y);
         }
     }
-    for (what, f) in [("CSV", &out), ("heat map", &plot)] {
-        if let Some(f) = f {
-            outln!("wrote {what}: {}", f.0.display());
-        }
-    }
+    report_written(&[("CSV", &out), ("heat map", &plot)]);
     Ok(EXIT_OK)
 }

@@ -12,9 +12,9 @@ use serde_json::json;
 use crate::animate::{Animation, animated_svg};
 use crate::common::{
     CaseArgs, CliError, EXIT_OK, OutFile, Table, Units, Values, case_header, case_json,
-    check_distinct_outputs, check_out_file, csv_num, finite, fmt_opt, gamma_l_value,
-    non_negative_values, num, print_json, unit_interval,
+    check_out_file, csv_num, finite, fmt_opt, non_negative_values, num, print_json, unit_interval,
 };
+use crate::common::{GammaLArg, OutputArgs, OutputFiles, files_json, report_written};
 use crate::outputs::Outputs;
 use crate::plot::{Panel, Secondary, Series, Style, figure, order_color};
 
@@ -39,11 +39,11 @@ with no flow, where E is constant).";
 /// w(X, τ) from w = 0, ∂w/∂τ = v0 sin(πx).
 #[derive(Args, Debug)]
 #[command(allow_negative_numbers = true)]
+#[command(mut_arg("out", |a| a.help("Write τ, t, w as CSV to FILE (atomically)")))]
+#[command(mut_arg("plot", |a| a.help("Write the time trace (like the paper's Figure 3) to FILE.svg")))]
 pub struct ResponseArgs {
-    /// Dimensionless liquid velocity Γ_l (–), finite, in [0, 1e6]
-    #[arg(long = "gamma-l", value_name = "G", default_value = "4", value_parser = gamma_l_value,
-          allow_hyphen_values = true)]
-    gamma_l: f64,
+    #[command(flatten)]
+    velocity: GammaLArg,
 
     /// Dimensionless times τ (–): START:END:STEP (END included when on the grid), a single
     /// value, or a comma list; values >= 0, at most 100000
@@ -93,13 +93,8 @@ pub struct ResponseArgs {
     #[arg(long)]
     energy: bool,
 
-    /// Write τ, t, w as CSV to FILE (atomically)
-    #[arg(long, value_name = "FILE")]
-    out: Option<PathBuf>,
-
-    /// Write the time trace (like the paper's Figure 3) to FILE.svg
-    #[arg(long, value_name = "FILE.svg")]
-    plot: Option<PathBuf>,
+    #[command(flatten)]
+    output: OutputArgs,
 
     #[command(flatten)]
     case: CaseArgs,
@@ -270,14 +265,9 @@ fn csv_m(w: f64, length: Option<f64>) -> String {
 /// Runs the subcommand.
 pub fn run(args: &ResponseArgs) -> Result<u8, CliError> {
     let loaded = args.case.load()?;
-    check_distinct_outputs(&[
-        ("--out", &args.out),
-        ("--plot", &args.plot),
-        ("--field", &args.field),
-        ("--animate", &args.animate),
-    ])?;
-    let out = check_out_file("--out", &args.out, None)?;
-    let plot = check_out_file("--plot", &args.plot, Some("svg"))?;
+    let OutputFiles { csv: out, plot } = args
+        .output
+        .check(&[("--field", &args.field), ("--animate", &args.animate)])?;
     let field = check_out_file("--field", &args.field, None)?;
     let animate = check_out_file("--animate", &args.animate, Some("svg"))?;
     let w0 = initial_shape("--w0", "w0", &args.w0)?;
@@ -292,11 +282,12 @@ pub fn run(args: &ResponseArgs) -> Result<u8, CliError> {
     let units = Units::of(case);
     // L in m; None for a [dimensionless] case, whose w·L columns are then empty.
     let length = case.pipe().map(|p| p.length);
-    check_precision(case, args.gamma_l, taus)?;
-    let response = free_response_from(case, args.gamma_l, &w0, &v0).map_err(response_error)?;
+    check_precision(case, args.velocity.gamma_l, taus)?;
+    let response =
+        free_response_from(case, args.velocity.gamma_l, &w0, &v0).map_err(response_error)?;
     let w = response.trace(args.at, taus).map_err(|e| match e {
         // Overflow at a stable Γ_l is lost precision, not growth.
-        ResponseError::Overflow { tau } if is_stable(case, args.gamma_l) => {
+        ResponseError::Overflow { tau } if is_stable(case, args.velocity.gamma_l) => {
             CliError::Compute(format!(
                 "--tau {} loses all precision: at a stable Γ_l the response cannot overflow, \
              but rounding in exp(iωτ) at τ this large does; use smaller τ",
@@ -378,12 +369,12 @@ pub fn run(args: &ResponseArgs) -> Result<u8, CliError> {
         };
         let title = format!(
             "w(x, τ) at Γ_l = {} ({})",
-            args.gamma_l,
+            args.velocity.gamma_l,
             super::sweep::case_label(case)
         );
         let subtitle = format!(
             "U_l = {} m/s; {initial_text}",
-            fmt_opt(units.u_l(args.gamma_l), 4)
+            fmt_opt(units.u_l(args.velocity.gamma_l), 4)
         );
         let svg = animated_svg(&Animation {
             title: &title,
@@ -417,7 +408,7 @@ pub fn run(args: &ResponseArgs) -> Result<u8, CliError> {
         let title = format!(
             "Free response w(X, τ) at X = {}, Γ_l = {}, {what} ({})",
             args.at,
-            args.gamma_l,
+            args.velocity.gamma_l,
             super::sweep::case_label(case)
         );
         let panel = trace_panel(caption, series, &units, length, args.at);
@@ -442,8 +433,8 @@ pub fn run(args: &ResponseArgs) -> Result<u8, CliError> {
         let mut value = json!({
             "command": "response",
             "case": case_json(&loaded),
-            "gamma_l": args.gamma_l,
-            "u_l_m_per_s": units.u_l(args.gamma_l),
+            "gamma_l": args.velocity.gamma_l,
+            "u_l_m_per_s": units.u_l(args.velocity.gamma_l),
             "at": args.at,
             "v0": legacy_v0.map_or_else(|| json!(args.v0), |a| json!(a)),
             "tau": taus,
@@ -452,10 +443,7 @@ pub fn run(args: &ResponseArgs) -> Result<u8, CliError> {
             "w_m": w.iter().map(|x| length.map(|l| x * l)).collect::<Vec<_>>(),
             "residual": response.residual(),
             "cancellation": response.cancellation(),
-            "files": {
-                "csv": OutFile::shown(&out),
-                "plot": OutFile::shown(&plot),
-            },
+            "files": files_json(&[("csv", &out), ("plot", &plot)]),
         });
         // Keys of the newer options appear only when they are used, so the
         // default report stays as it was.
@@ -485,8 +473,8 @@ pub fn run(args: &ResponseArgs) -> Result<u8, CliError> {
         "\nw(X = {}, τ) at Γ_l = {} (U_l = {} m/s), {initial_text}; \
 modal solve residual {:.1e}, cancellation factor {:.1e}\n",
         args.at,
-        args.gamma_l,
-        fmt_opt(units.u_l(args.gamma_l), 4),
+        args.velocity.gamma_l,
+        fmt_opt(units.u_l(args.velocity.gamma_l), 4),
         response.residual(),
         response.cancellation()
     );
@@ -517,15 +505,11 @@ modal solve residual {:.1e}, cancellation factor {:.1e}\n",
         t.row(row);
     }
     out!("{}", t.render());
-    for (what, f) in [
+    report_written(&[
         ("CSV", &out),
         ("figure", &plot),
         ("field CSV", &field),
         ("animation", &animate),
-    ] {
-        if let Some(f) = f {
-            outln!("wrote {what}: {}", f.0.display());
-        }
-    }
+    ]);
     Ok(EXIT_OK)
 }

@@ -1,7 +1,6 @@
 //! `pipedyn shapes`: complex mode shapes w_k(x) at one Γ_l.
 
 use std::fmt::Write as _;
-use std::path::PathBuf;
 
 use clap::Args;
 use pipedyn::shapes::{ModeShape, ModeShapes, mode_shapes};
@@ -10,9 +9,10 @@ use serde_json::json;
 
 use crate::commands::response::response_error;
 use crate::common::{
-    CaseArgs, CliError, EXIT_OK, OutFile, Table, Units, case_header, case_json,
-    check_distinct_outputs, check_out_file, fmt, fmt_opt, gamma_l_value, order_count, print_json,
+    CaseArgs, CliError, EXIT_OK, Table, Units, case_header, case_json, fmt, fmt_opt, order_count,
+    print_json,
 };
+use crate::common::{GammaLArg, OutputArgs, OutputFiles, files_json, report_written};
 use crate::plot::{Panel, Series, Style, figure};
 
 /// The long help of the subcommand.
@@ -29,11 +29,11 @@ x is x/L (–), w is dimensionless.";
 /// Complex mode shapes w_k(x) of the lowest orders at one Γ_l.
 #[derive(Args, Debug)]
 #[command(allow_negative_numbers = true)]
+#[command(mut_arg("out", |a| a.help("Write x and Re, Im of each shape as CSV to FILE (atomically)")))]
+#[command(mut_arg("plot", |a| a.help("Write the figure (Re, Im, envelope of each order) to FILE.svg")))]
 pub struct ShapesArgs {
-    /// Dimensionless liquid velocity Γ_l (–), finite, >= 0
-    #[arg(long = "gamma-l", value_name = "G", default_value = "4", value_parser = gamma_l_value,
-          allow_hyphen_values = true)]
-    gamma_l: f64,
+    #[command(flatten)]
+    velocity: GammaLArg,
 
     /// Number of lowest mode orders K, 1..=200 (at most about solver.modes; default:
     /// solver.orders)
@@ -44,13 +44,8 @@ pub struct ShapesArgs {
     #[arg(long, value_name = "N", default_value = "51", value_parser = points)]
     points: usize,
 
-    /// Write x and Re, Im of each shape as CSV to FILE (atomically)
-    #[arg(long, value_name = "FILE")]
-    out: Option<PathBuf>,
-
-    /// Write the figure (Re, Im, envelope of each order) to FILE.svg
-    #[arg(long, value_name = "FILE.svg")]
-    plot: Option<PathBuf>,
+    #[command(flatten)]
+    output: OutputArgs,
 
     #[command(flatten)]
     case: CaseArgs,
@@ -156,9 +151,7 @@ fn panels(shapes: &ModeShapes) -> Vec<Panel> {
 /// Runs the subcommand.
 pub fn run(args: &ShapesArgs) -> Result<u8, CliError> {
     let loaded = args.case.load()?;
-    check_distinct_outputs(&[("--out", &args.out), ("--plot", &args.plot)])?;
-    let out = check_out_file("--out", &args.out, None)?;
-    let plot = check_out_file("--plot", &args.plot, Some("svg"))?;
+    let OutputFiles { csv: out, plot } = args.output.check(&[])?;
     let case = &loaded.case;
     let units = Units::of(case);
     let count = args.orders.unwrap_or(case.orders());
@@ -168,7 +161,8 @@ pub fn run(args: &ShapesArgs) -> Result<u8, CliError> {
             case.modes_count()
         )));
     }
-    let shapes = mode_shapes(case, args.gamma_l, count, args.points).map_err(response_error)?;
+    let shapes =
+        mode_shapes(case, args.velocity.gamma_l, count, args.points).map_err(response_error)?;
     // Build every output before writing any, so a failure leaves no file.
     let csv = out.as_ref().map(|f| {
         let mut s = String::from("x");
@@ -189,7 +183,7 @@ pub fn run(args: &ShapesArgs) -> Result<u8, CliError> {
     if let Some(f) = &plot {
         let title = format!(
             "Mode shapes at Γ_l = {} ({})",
-            args.gamma_l,
+            args.velocity.gamma_l,
             super::sweep::case_label(case)
         );
         let svg = figure(&title, &panels(&shapes), 900, 300).map_err(CliError::Compute)?;
@@ -223,14 +217,11 @@ pub fn run(args: &ShapesArgs) -> Result<u8, CliError> {
         print_json(&json!({
             "command": "shapes",
             "case": case_json(&loaded),
-            "gamma_l": args.gamma_l,
-            "u_l_m_per_s": units.u_l(args.gamma_l),
+            "gamma_l": args.velocity.gamma_l,
+            "u_l_m_per_s": units.u_l(args.velocity.gamma_l),
             "x": shapes.x,
             "shapes": list,
-            "files": {
-                "csv": OutFile::shown(&out),
-                "plot": OutFile::shown(&plot),
-            },
+            "files": files_json(&[("csv", &out), ("plot", &plot)]),
         }));
         return Ok(EXIT_OK);
     }
@@ -238,8 +229,8 @@ pub fn run(args: &ShapesArgs) -> Result<u8, CliError> {
     outln!(
         "\nMode shapes w_k(x) at Γ_l = {} (U_l = {} m/s), normalized to max |w| = 1, real at the \
 maximum\n",
-        args.gamma_l,
-        fmt_opt(units.u_l(args.gamma_l), 4)
+        args.velocity.gamma_l,
+        fmt_opt(units.u_l(args.velocity.gamma_l), 4)
     );
     let mut t = Table::new(&[
         "order",
@@ -276,10 +267,6 @@ maximum\n",
         t.row(row);
     }
     out!("{}", t.render());
-    for (what, f) in [("CSV", &out), ("figure", &plot)] {
-        if let Some(f) = f {
-            outln!("wrote {what}: {}", f.0.display());
-        }
-    }
+    report_written(&[("CSV", &out), ("figure", &plot)]);
     Ok(EXIT_OK)
 }

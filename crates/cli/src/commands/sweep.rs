@@ -15,10 +15,10 @@ use serde_json::json;
 use super::events::{event_json, find_events};
 use super::frequencies::{clean, order_json};
 use crate::common::{
-    CaseArgs, CliError, EXIT_OK, OutFile, Table, Units, Values, case_header, case_json,
-    check_distinct_outputs, check_out_file, csv_field, csv_num, fmt, fmt_opt, gamma_values,
-    order_count, print_json, warn,
+    CaseArgs, CliError, EXIT_OK, Table, Units, Values, case_header, case_json, check_out_file,
+    csv_field, csv_num, fmt, fmt_opt, gamma_values, order_count, print_json, warn,
 };
+use crate::common::{OutputArgs, OutputFiles, files_json, report_written};
 use crate::outputs::Outputs;
 use crate::plot::{Panel, Secondary, Series, Style, VLine, figure, order_color};
 use crate::progress::{Progress, announce, estimate, progress, threads, timed};
@@ -32,6 +32,9 @@ the range are listed and drawn as dashed lines. Figures are SVG (no bitmap backe
 /// Re ω and Im ω of the lowest orders along Γ_l.
 #[derive(Args, Debug)]
 #[command(allow_negative_numbers = true)]
+#[command(mut_arg("out", |a| a.help("Write the sweep as CSV to FILE (atomically)")))]
+#[command(mut_arg("plot", |a| a.help(
+    "Write the figure (a) Re ω, (b) Im ω against Γ_l, with event markers, to FILE.svg")))]
 pub struct SweepArgs {
     /// Range of Γ_l (–): START:END:STEP (END included when on the grid), a single value, or a
     /// comma list; values in [0, 1e6], at most 100000 points
@@ -44,13 +47,8 @@ pub struct SweepArgs {
           allow_hyphen_values = true)]
     orders: Option<usize>,
 
-    /// Write the sweep as CSV to FILE (atomically)
-    #[arg(long, value_name = "FILE")]
-    out: Option<PathBuf>,
-
-    /// Write the figure (a) Re ω, (b) Im ω against Γ_l, with event markers, to FILE.svg
-    #[arg(long, value_name = "FILE.svg")]
-    plot: Option<PathBuf>,
+    #[command(flatten)]
+    output: OutputArgs,
 
     /// Write the Argand diagram (Im ω against Re ω along the sweep) to FILE.svg
     #[arg(long, value_name = "FILE.svg")]
@@ -323,13 +321,7 @@ pub fn to_csv(data: &SweepData, units: &Units) -> String {
 /// Runs the subcommand.
 pub fn run(args: &SweepArgs) -> Result<u8, CliError> {
     let loaded = args.case.load()?;
-    check_distinct_outputs(&[
-        ("--out", &args.out),
-        ("--plot", &args.plot),
-        ("--argand", &args.argand),
-    ])?;
-    let out = check_out_file("--out", &args.out, None)?;
-    let plot = check_out_file("--plot", &args.plot, Some("svg"))?;
+    let OutputFiles { csv: out, plot } = args.output.check(&[("--argand", &args.argand)])?;
     let argand = check_out_file("--argand", &args.argand, Some("svg"))?;
     let case = &loaded.case;
     let k = args.orders.unwrap_or(case.orders());
@@ -435,11 +427,7 @@ pub fn run(args: &SweepArgs) -> Result<u8, CliError> {
             "points": points,
             "failed": data.failures(),
             "events": events.iter().map(|e| event_json(e, &units)).collect::<Vec<_>>(),
-            "files": {
-                "csv": OutFile::shown(&out),
-                "plot": OutFile::shown(&plot),
-                "argand": OutFile::shown(&argand),
-            },
+            "files": files_json(&[("csv", &out), ("plot", &plot), ("argand", &argand)]),
         }));
         return Ok(EXIT_OK);
     }
@@ -483,15 +471,11 @@ pub fn run(args: &SweepArgs) -> Result<u8, CliError> {
             );
         }
     }
-    for (flag, f) in [
+    report_written(&[
         ("CSV", &out),
         ("figure", &plot),
         ("Argand diagram", &argand),
-    ] {
-        if let Some(f) = f {
-            outln!("wrote {flag}: {}", f.0.display());
-        }
-    }
+    ]);
     Ok(EXIT_OK)
 }
 

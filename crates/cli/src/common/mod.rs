@@ -1,6 +1,7 @@
 //! What the subcommands share, one topic a module: exit codes and errors
 //! ([`error`]), the case options and the case summary ([`case_args`]),
-//! display unit conversions ([`units`]), flag value parsers ([`parse`]),
+//! shared flags and the output files they name ([`flags`]), display unit
+//! conversions ([`units`]), flag value parsers ([`parse`]),
 //! JSON on stdout ([`json`]), aligned tables ([`table`]) and number formats
 //! ([`format`]). Output files are written by [`crate::outputs`], progress by
 //! [`crate::progress`], stderr lines by [`crate::stdio`].
@@ -10,6 +11,7 @@
 
 pub mod case_args;
 pub mod error;
+pub mod flags;
 pub mod format;
 pub mod json;
 pub mod parse;
@@ -18,18 +20,17 @@ pub mod units;
 
 pub use case_args::{CaseArgs, case_header, case_json};
 pub use error::{CliError, EXIT_COMPUTE, EXIT_INPUT, EXIT_OK, EXIT_TOLERANCE};
+pub use flags::{GammaLArg, GammaMaxArg, OutputArgs, OutputFiles, files_json, report_written};
 pub use format::{csv_field, csv_num, fmt, fmt_opt, num};
 pub use json::{print_json, to_json};
 pub use parse::{
-    ModeList, Values, finite, gamma_l_value, gamma_max_value, gamma_values, mode_list,
-    non_negative_values, order_count, positive, unit_interval,
+    ModeList, Values, finite, gamma_values, mode_list, non_negative_values, order_count, positive,
+    unit_interval,
 };
 pub use table::Table;
 pub use units::Units;
 
-pub use crate::outputs::{
-    OutFile, check_distinct_outputs, check_out_dir, check_out_file, prepare_out_dir,
-};
+pub use crate::outputs::{OutFile, check_out_dir, check_out_file, prepare_out_dir};
 pub use crate::stdio::join_lines;
 /// The old name of [`join_lines`], still imported by `embed.rs` (which
 /// another change edits at the same time); rename there once it lands.
