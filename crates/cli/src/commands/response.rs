@@ -245,7 +245,7 @@ pub fn trace_panel(
         x_label: "τ, dimensionless time (–)".into(),
         y_label: format!("w({at}, τ) (–)"),
         series,
-        top: units.time_scale.map(|t| Secondary {
+        top: units.time_scale().map(|t| Secondary {
             label: "t (s)".into(),
             factor: t,
         }),
@@ -381,7 +381,7 @@ pub fn run(args: &ResponseArgs) -> Result<u8, CliError> {
             subtitle: &subtitle,
             x: &xs,
             frames: &frames,
-            time_scale: units.time_scale,
+            time_scale: units.time_scale(),
             frame_seconds: 0.05,
         })
         .map_err(CliError::Compute)?;

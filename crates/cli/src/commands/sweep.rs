@@ -186,7 +186,7 @@ pub fn frequency_panels(data: &SweepData, events: &[StabilityEvent], units: &Uni
                 .join(", "),
         })
         .collect();
-    let top = units.u_per_gamma.map(|f| Secondary {
+    let top = units.u_per_gamma().map(|f| Secondary {
         label: "U_l (m/s)".into(),
         factor: f,
     });
@@ -498,10 +498,10 @@ mod tests {
 
     #[test]
     fn failed_points_are_rows_marked_with_their_error() {
-        let units = Units {
-            u_per_gamma: Some(0.5),
-            time_scale: Some(2.0),
-        };
+        // The paper's pipe: U_l(Γ_l) by the flow crate's conversion.
+        let case = Case::default_case();
+        let units = Units::of(&case);
+        let u1 = units.u_l(1.0).expect("a pipe case has U_l");
         let d = data();
         assert_eq!(d.failures(), 1);
         let csv = to_csv(&d, &units);
@@ -510,7 +510,7 @@ mod tests {
         let cols = lines[0].split(',').count();
         assert!(lines.iter().all(|l| l.split(',').count() == cols), "{csv}");
         assert!(lines[1].starts_with("0,0,SS,S,1,0,"));
-        assert!(lines[2].starts_with("1,0.5,,") && lines[2].ends_with(",did not converge"));
+        assert!(lines[2].starts_with(&format!("1,{u1},,")) && lines[2].ends_with(",did not converge"));
         // The figure leaves a gap at the failed point.
         let svg = frequency_figure("t", &d, &[], &units).unwrap();
         assert!(svg.starts_with("<svg"));
