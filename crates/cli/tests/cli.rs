@@ -3,57 +3,11 @@
 //! atomic outputs and figures.
 
 use std::fs;
-use std::path::Path;
 
-use assert_cmd::Command;
 use serde_json::Value;
 
-fn pipedyn() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_pipedyn"))
-}
-
-struct Run {
-    code: i32,
-    stdout: String,
-    stderr: String,
-}
-
-fn run(args: &[&str]) -> Run {
-    let out = pipedyn().args(args).output().expect("the binary runs");
-    Run {
-        code: out.status.code().unwrap_or(-1),
-        stdout: String::from_utf8(out.stdout).expect("UTF-8 stdout"),
-        stderr: String::from_utf8(out.stderr).expect("UTF-8 stderr"),
-    }
-}
-
-/// Runs with `--json`, checks exit 0, an empty stderr and that stdout is
-/// exactly one JSON object.
-fn json(args: &[&str]) -> Value {
-    let mut all = args.to_vec();
-    all.push("--json");
-    let r = run(&all);
-    assert_eq!(r.code, 0, "{args:?}: stderr {}", r.stderr);
-    assert!(r.stderr.is_empty(), "{args:?}: stderr {}", r.stderr);
-    let v: Value = serde_json::from_str(&r.stdout)
-        .unwrap_or_else(|e| panic!("{args:?}: stdout is not one JSON value ({e}): {}", r.stdout));
-    assert!(v.is_object(), "{args:?}: not an object");
-    v
-}
-
-fn num(v: &Value) -> f64 {
-    v.as_f64().unwrap_or_else(|| panic!("not a number: {v}"))
-}
-
-/// Files in `dir`, sorted.
-fn listing(dir: &Path) -> Vec<String> {
-    let mut names: Vec<String> = fs::read_dir(dir)
-        .unwrap()
-        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-        .collect();
-    names.sort();
-    names
-}
+mod common;
+use common::{json, listing, num, run};
 
 // ------------------------------------------------------------- help
 

@@ -13,23 +13,17 @@ use std::process::{Child, Command, Stdio};
 use std::thread::sleep;
 use std::time::{Duration, Instant};
 
+mod common;
+use common::{Run, listing};
+
 const BIN: &str = env!("CARGO_BIN_EXE_pipedyn");
 
-struct Run {
-    code: Option<i32>,
-    stdout: String,
-    stderr: String,
-}
-
+/// Runs `c`, its output read lossily (these tests feed hostile bytes).
 fn run_cmd(mut c: Command) -> Run {
-    let out = c.output().expect("the binary runs");
-    Run {
-        code: out.status.code(),
-        stdout: String::from_utf8_lossy(&out.stdout).into_owned(),
-        stderr: String::from_utf8_lossy(&out.stderr).into_owned(),
-    }
+    Run::lossy(c.output().expect("the binary runs"))
 }
 
+/// Runs `pipedyn ARGS`.
 fn run(args: &[&str]) -> Run {
     let mut c = Command::new(BIN);
     c.args(args);
@@ -46,19 +40,10 @@ fn run_sh(setup: &str, args: &[&str], dir: &Path) -> Run {
     run_cmd(c)
 }
 
-fn listing(dir: &Path) -> Vec<String> {
-    let mut v: Vec<String> = fs::read_dir(dir)
-        .unwrap()
-        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-        .collect();
-    v.sort();
-    v
-}
-
 /// Exit `code`, exactly one stderr line starting with `error: ` and
 /// containing `needle`, nothing on stdout.
 fn assert_one_error(r: &Run, code: i32, needle: &str, what: &str) {
-    assert_eq!(r.code, Some(code), "{what}: stderr {:?}", r.stderr);
+    assert_eq!(r.code, code, "{what}: stderr {:?}", r.stderr);
     assert!(r.stdout.is_empty(), "{what}: stdout {:?}", r.stdout);
     let lines: Vec<&str> = r.stderr.lines().collect();
     assert_eq!(lines.len(), 1, "{what}: stderr {:?}", r.stderr);
@@ -206,7 +191,7 @@ fn names_up_to_255_bytes_work_and_longer_ones_are_bad_input() {
         "--out",
         ok.to_str().unwrap(),
     ]);
-    assert_eq!(r.code, Some(0), "{}", r.stderr);
+    assert_eq!(r.code, 0, "{}", r.stderr);
     assert!(r.stderr.is_empty(), "{}", r.stderr);
     assert_eq!(fs::read_to_string(&ok).unwrap().lines().count(), 4);
     fs::remove_file(&ok).unwrap();
@@ -262,7 +247,7 @@ fn an_existing_output_survives_a_failed_run() {
         ],
         dir.path(),
     );
-    assert_eq!(r.code, Some(3), "{}", r.stderr);
+    assert_eq!(r.code, 3, "{}", r.stderr);
     assert_eq!(
         fs::read_to_string(dir.path().join("a.csv")).unwrap(),
         "old\n"
@@ -373,7 +358,7 @@ fn sigterm_is_handled_like_sigint_and_sigkill_leftovers_are_swept() {
     let mut c = Command::new(BIN);
     c.current_dir(dir.path()).args(args);
     let r = run_cmd(c);
-    assert_eq!(r.code, Some(0), "{}", r.stderr);
+    assert_eq!(r.code, 0, "{}", r.stderr);
     assert_eq!(listing(dir.path()), vec!["w.csv"]);
 }
 
@@ -453,7 +438,7 @@ fn negative_numbers_parse_and_are_then_range_checked() {
         "--set",
         "solver.modes=4",
     ]);
-    assert_eq!(r.code, Some(0), "{}", r.stderr);
+    assert_eq!(r.code, 0, "{}", r.stderr);
     assert!(r.stderr.is_empty());
 }
 
@@ -474,7 +459,7 @@ fn echoed_values_are_cut_to_about_80_characters() {
     assert!(r.stderr.len() < 600, "{} bytes", r.stderr.len());
     let long = format!("{}:1:0.1", "9".repeat(100_000));
     let r = run(&["sweep", "--gamma-l", &long]);
-    assert_eq!(r.code, Some(2));
+    assert_eq!(r.code, 2);
     assert!(r.stderr.len() < 600, "{} bytes", r.stderr.len());
 }
 
@@ -487,7 +472,7 @@ fn a_gas_denser_than_its_liquid_is_a_warning() {
         "--set",
         "solver.modes=4",
     ]);
-    assert_eq!(r.code, Some(0), "{}", r.stderr);
+    assert_eq!(r.code, 0, "{}", r.stderr);
     let lines: Vec<&str> = r.stderr.lines().collect();
     assert_eq!(lines.len(), 1, "{}", r.stderr);
     assert!(lines[0].starts_with("warning: ") && lines[0].contains("fluid.rho_gas"));
@@ -504,14 +489,14 @@ fn thread_and_stack_limits_do_not_abort() {
         &["critical", "--set", "solver.modes=12"],
         dir.path(),
     );
-    assert_eq!(r.code, Some(0), "{}", r.stderr);
+    assert_eq!(r.code, 0, "{}", r.stderr);
     assert!(r.stderr.is_empty(), "{}", r.stderr);
     // An absurd RAYON_NUM_THREADS is bounded, with one notice.
     let mut c = Command::new(BIN);
     c.env("RAYON_NUM_THREADS", "100000")
         .args(["critical", "--set", "solver.modes=4"]);
     let r = run_cmd(c);
-    assert_eq!(r.code, Some(0), "{}", r.stderr);
+    assert_eq!(r.code, 0, "{}", r.stderr);
     let lines: Vec<&str> = r.stderr.lines().collect();
     assert_eq!(lines.len(), 1, "{}", r.stderr);
     assert!(lines[0].contains("RAYON_NUM_THREADS"), "{}", lines[0]);
@@ -548,7 +533,7 @@ fn soak_concurrent_writers_with_kills_leave_old_or_complete_output() {
     let reference = tempfile::tempdir().unwrap();
     let mut c = Command::new(BIN);
     c.current_dir(reference.path()).args(args);
-    assert_eq!(run_cmd(c).code, Some(0));
+    assert_eq!(run_cmd(c).code, 0);
     let complete = fs::read(reference.path().join("w.csv")).unwrap();
     let old = b"old contents\n".to_vec();
     fs::write(dir.path().join("w.csv"), &old).unwrap();
@@ -619,7 +604,7 @@ fn soak_concurrent_writers_with_kills_leave_old_or_complete_output() {
     // One more writer sweeps what SIGKILL left behind.
     let mut c = Command::new(BIN);
     c.current_dir(dir.path()).args(args);
-    assert_eq!(run_cmd(c).code, Some(0));
+    assert_eq!(run_cmd(c).code, 0);
     assert_eq!(listing(dir.path()), vec!["w.csv"], "seed {seed}");
     assert_eq!(fs::read(dir.path().join("w.csv")).unwrap(), complete);
     assert!(
@@ -659,7 +644,7 @@ fn outputs_get_the_usual_permissions() {
         ],
         dir.path(),
     );
-    assert_eq!(r.code, Some(0), "{}", r.stderr);
+    assert_eq!(r.code, 0, "{}", r.stderr);
     let mode = fs::metadata(dir.path().join("w.csv"))
         .unwrap()
         .permissions()

@@ -2,19 +2,14 @@
 //! `{"boundary": [...], "slip": [...]}` and the terminal table, checked
 //! against the registries of the library itself.
 
-use assert_cmd::Command;
 use serde_json::Value;
 
+mod common;
+
+/// The exit code, stdout and stderr of `pipedyn ARGS`.
 fn pipedyn(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_pipedyn"))
-        .args(args)
-        .output()
-        .expect("the binary runs");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8(out.stdout).unwrap(),
-        String::from_utf8(out.stderr).unwrap(),
-    )
+    let r = common::run(args);
+    (r.code, r.stdout, r.stderr)
 }
 
 fn keys(v: &Value) -> Vec<&str> {

@@ -5,35 +5,10 @@
 use std::f64::consts::PI;
 use std::fs;
 
-use assert_cmd::Command;
 use serde_json::Value;
 
-struct Run {
-    code: i32,
-    stdout: String,
-    stderr: String,
-}
-
-fn run(args: &[&str]) -> Run {
-    let out = Command::new(env!("CARGO_BIN_EXE_pipedyn"))
-        .args(args)
-        .output()
-        .expect("the binary runs");
-    Run {
-        code: out.status.code().unwrap_or(-1),
-        stdout: String::from_utf8(out.stdout).expect("UTF-8 stdout"),
-        stderr: String::from_utf8(out.stderr).expect("UTF-8 stderr"),
-    }
-}
-
-fn json(args: &[&str]) -> Value {
-    let mut all = args.to_vec();
-    all.push("--json");
-    let r = run(&all);
-    assert_eq!(r.code, 0, "{args:?}: stderr {}", r.stderr);
-    assert!(r.stderr.is_empty(), "{args:?}: stderr {}", r.stderr);
-    serde_json::from_str(&r.stdout).unwrap_or_else(|e| panic!("{args:?}: {e}: {}", r.stdout))
-}
+mod common;
+use common::{json, run};
 
 fn nums(v: &Value) -> Vec<f64> {
     v.as_array()

@@ -4,40 +4,11 @@
 
 use std::f64::consts::PI;
 
-use assert_cmd::Command;
 use serde_json::Value;
 
-fn with_plugins() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_pipedyn-with-plugins"))
-}
-
-struct Run {
-    code: i32,
-    stdout: String,
-    stderr: String,
-}
-
-fn run(args: &[&str]) -> Run {
-    let out = with_plugins().args(args).output().expect("the binary runs");
-    Run {
-        code: out.status.code().unwrap_or(-1),
-        stdout: String::from_utf8(out.stdout).expect("UTF-8 stdout"),
-        stderr: String::from_utf8(out.stderr).expect("UTF-8 stderr"),
-    }
-}
-
-fn json(args: &[&str]) -> Value {
-    let mut all = args.to_vec();
-    all.push("--json");
-    let r = run(&all);
-    assert_eq!(r.code, 0, "{args:?}: stderr {}", r.stderr);
-    assert!(r.stderr.is_empty(), "{args:?}: stderr {}", r.stderr);
-    serde_json::from_str(&r.stdout).unwrap_or_else(|e| panic!("{args:?}: {e}: {}", r.stdout))
-}
-
-fn num(v: &Value) -> f64 {
-    v.as_f64().unwrap_or_else(|| panic!("not a number: {v}"))
-}
+#[path = "../../../crates/cli/tests/common/mod.rs"]
+mod common;
+use common::{json, num, run};
 
 /// The paper's pipe (Table 3) made horizontal (g = 0), pinned at the top,
 /// held by a torsion spring of compliance c = 0.5 (λ = 2) at the bottom,

@@ -510,7 +510,9 @@ mod tests {
         let cols = lines[0].split(',').count();
         assert!(lines.iter().all(|l| l.split(',').count() == cols), "{csv}");
         assert!(lines[1].starts_with("0,0,SS,S,1,0,"));
-        assert!(lines[2].starts_with(&format!("1,{u1},,")) && lines[2].ends_with(",did not converge"));
+        assert!(
+            lines[2].starts_with(&format!("1,{u1},,")) && lines[2].ends_with(",did not converge")
+        );
         // The figure leaves a gap at the failed point.
         let svg = frequency_figure("t", &d, &[], &units).unwrap();
         assert!(svg.starts_with("<svg"));
