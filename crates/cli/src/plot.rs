@@ -2,11 +2,19 @@
 //! there is no PNG output). Every function returns the SVG text; callers
 //! write it atomically.
 //!
+//! Figures are laid out in "logical" pixels (the sizes callers pass) and
+//! drawn at [`S`] times that resolution: plotters' SVG backend rounds every
+//! coordinate to a whole pixel, which shows as steps on slowly varying
+//! curves at 1×. The SVG declares the size plotters drew at (width, height
+//! and viewBox alike, as plotters writes them); an SVG scales without loss.
+//! The heat map's colours are plotters' own `ViridisRGB`.
+//!
 //! Conventions follow the paper: orders 1–4 in black, red, green and blue;
 //! dimensionless axes say "(–)"; dimensional counterparts (U_l in m/s, Hz,
 //! 1/s, seconds) are secondary axes on top and on the right.
 
 use plotters::coord::Shift;
+use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
@@ -29,10 +37,7 @@ pub fn order_color(k: usize) -> RGBColor {
 
 const FONT: &str = "sans-serif";
 
-/// Internal resolution: plotters' SVG backend rounds coordinates to whole
-/// pixels, which shows as steps on slowly varying curves. Figures are drawn
-/// at this multiple and the SVG's width and height are scaled back (the
-/// viewBox keeps the fine coordinates).
+/// Drawing resolution per logical pixel (see the module docs).
 const S: i32 = 2;
 
 /// A size in output pixels, at the internal resolution.
@@ -45,15 +50,10 @@ fn pt(v: i32) -> f64 {
     (v * S) as f64
 }
 
-/// Sets the SVG's displayed size back to the output pixels.
-fn finish(svg: String, width: u32, height: u32) -> String {
-    let full = format!(
-        "<svg width=\"{}\" height=\"{}\"",
-        width * S as u32,
-        height * S as u32
-    );
-    let shown = format!("<svg width=\"{width}\" height=\"{height}\"");
-    svg.replacen(&full, &shown, 1)
+/// The SVG size, in drawn pixels, of a figure `width` × `height` logical
+/// pixels.
+fn drawn(width: u32, height: u32) -> (u32, u32) {
+    (width * S as u32, height * S as u32)
 }
 
 /// How a series is drawn.
@@ -175,8 +175,7 @@ pub fn figure(
     let height = title_h + legend_h + panel_height * panels.len() as u32;
     let mut svg = String::new();
     {
-        let root = SVGBackend::with_string(&mut svg, (width * S as u32, height * S as u32))
-            .into_drawing_area();
+        let root = SVGBackend::with_string(&mut svg, drawn(width, height)).into_drawing_area();
         root.fill(&WHITE).map_err(err)?;
         let (head, body) = root.split_vertically(px((title_h + legend_h) as i32));
         draw_title(&head, title, width)?;
@@ -189,7 +188,7 @@ pub fn figure(
         }
         root.present().map_err(err)?;
     }
-    Ok(finish(svg, width, height))
+    Ok(svg)
 }
 
 fn draw_legend(
@@ -248,43 +247,57 @@ fn draw_title(
     .map_err(err)
 }
 
+/// The primary axes' cartesian chart of a panel.
+type Chart<'a, 'b> = ChartContext<'a, SVGBackend<'b>, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+
+/// A panel's axis ranges in data units.
+#[derive(Clone, Copy, Debug)]
+struct Ranges {
+    x0: f64,
+    x1: f64,
+    y0: f64,
+    y1: f64,
+}
+
+impl Ranges {
+    /// The panel's given ranges, or the data's (y padded by 5 %), never
+    /// empty; with a band at the top for event labels when they are shown.
+    fn of(panel: &Panel, labelled: bool) -> Self {
+        let (x0, x1) = panel
+            .x_range
+            .unwrap_or_else(|| padded(data_range(panel, |p| p.0), 0.0));
+        let (x0, x1) = if x1 > x0 {
+            (x0, x1)
+        } else {
+            (x0 - 0.5, x0 + 0.5)
+        };
+        let (mut y0, mut y1) = panel
+            .y_range
+            .unwrap_or_else(|| padded(data_range(panel, |p| p.1), 0.05));
+        if labelled {
+            // A band at the top for the event labels, above every curve.
+            y1 += 0.32 * (y1 - y0);
+        }
+        if y1 <= y0 {
+            y0 -= 0.5;
+            y1 += 0.5;
+        }
+        Self { x0, x1, y0, y1 }
+    }
+
+    fn contains_x(&self, x: f64) -> bool {
+        (self.x0..=self.x1).contains(&x)
+    }
+}
+
+/// One panel: caption strip, axes (with the secondary axes it has), event
+/// markers, curves, and the markers' labels.
 fn draw_panel(area: &DrawingArea<SVGBackend<'_>, Shift>, panel: &Panel) -> Result<(), String> {
-    let (x0, x1) = panel
-        .x_range
-        .unwrap_or_else(|| padded(data_range(panel, |p| p.0), 0.0));
-    let (x0, x1) = if x1 > x0 {
-        (x0, x1)
-    } else {
-        (x0 - 0.5, x0 + 0.5)
-    };
-    let (mut y0, mut y1) = panel
-        .y_range
-        .unwrap_or_else(|| padded(data_range(panel, |p| p.1), 0.05));
     let labelled = panel.label_vlines && panel.vlines.iter().any(|v| !v.label.is_empty());
-    if labelled {
-        // A band at the top for the event labels, above every curve.
-        y1 += 0.32 * (y1 - y0);
-    }
-    if y1 <= y0 {
-        y0 -= 0.5;
-        y1 += 0.5;
-    }
+    let r = Ranges::of(panel, labelled);
+    let area = draw_caption(area, &panel.caption)?;
     let fx = panel.top.as_ref().map_or(1.0, |s| s.factor);
     let fy = panel.right.as_ref().map_or(1.0, |s| s.factor);
-    // The caption gets its own strip, clear of the top axis title.
-    let (cap, area) = area.split_vertically(px(if panel.caption.is_empty() { 4 } else { 34 }));
-    if !panel.caption.is_empty() {
-        let w = cap.dim_in_pixel().0 as i32;
-        cap.draw(&Text::new(
-            panel.caption.clone(),
-            (w / 2, px(8)),
-            (FONT, pt(16))
-                .into_font()
-                .color(&BLACK)
-                .pos(Pos::new(HPos::Center, VPos::Top)),
-        ))
-        .map_err(err)?;
-    }
     let mut chart = ChartBuilder::on(&area)
         .margin_left(px(12))
         .margin_right(px(if panel.right.is_some() { 12 } else { 30 }))
@@ -294,9 +307,9 @@ fn draw_panel(area: &DrawingArea<SVGBackend<'_>, Shift>, panel: &Panel) -> Resul
         .y_label_area_size(px(78))
         .top_x_label_area_size(px(if panel.top.is_some() { 48 } else { 0 }))
         .right_y_label_area_size(px(if panel.right.is_some() { 78 } else { 0 }))
-        .build_cartesian_2d(x0..x1, y0..y1)
+        .build_cartesian_2d(r.x0..r.x1, r.y0..r.y1)
         .map_err(err)?
-        .set_secondary_coord(x0 * fx..x1 * fx, y0 * fy..y1 * fy);
+        .set_secondary_coord(r.x0 * fx..r.x1 * fx, r.y0 * fy..r.y1 * fy);
     chart
         .configure_mesh()
         .x_desc(panel.x_label.clone())
@@ -324,12 +337,41 @@ fn draw_panel(area: &DrawingArea<SVGBackend<'_>, Shift>, panel: &Panel) -> Resul
             .draw()
             .map_err(err)?;
     }
-    // Event markers under the curves.
+    // Event markers under the curves, their labels above.
+    draw_markers(&mut chart, panel, &r)?;
+    draw_curves(&mut chart, panel)?;
+    if labelled {
+        draw_marker_labels(&mut chart, panel, &r)?;
+    }
+    Ok(())
+}
+
+/// The caption in its own strip, clear of the top axis title; returns the
+/// area below it.
+fn draw_caption<'b>(
+    area: &DrawingArea<SVGBackend<'b>, Shift>,
+    caption: &str,
+) -> Result<DrawingArea<SVGBackend<'b>, Shift>, String> {
+    let (cap, rest) = area.split_vertically(px(if caption.is_empty() { 4 } else { 34 }));
+    if !caption.is_empty() {
+        let w = cap.dim_in_pixel().0 as i32;
+        cap.draw(&Text::new(
+            caption.to_string(),
+            (w / 2, px(8)),
+            (FONT, pt(16))
+                .into_font()
+                .color(&BLACK)
+                .pos(Pos::new(HPos::Center, VPos::Top)),
+        ))
+        .map_err(err)?;
+    }
+    Ok(rest)
+}
+
+/// The event markers: dashed vertical lines, grey when labelled.
+fn draw_markers(chart: &mut Chart<'_, '_>, panel: &Panel, r: &Ranges) -> Result<(), String> {
     let grey = RGBColor(120, 120, 120);
-    for v in &panel.vlines {
-        if v.x < x0 || v.x > x1 {
-            continue;
-        }
+    for v in panel.vlines.iter().filter(|v| r.contains_x(v.x)) {
         let style = if v.label.is_empty() {
             RGBColor(190, 190, 190).stroke_width(px(1) as u32)
         } else {
@@ -337,13 +379,18 @@ fn draw_panel(area: &DrawingArea<SVGBackend<'_>, Shift>, panel: &Panel) -> Resul
         };
         chart
             .draw_series(DashedLineSeries::new(
-                vec![(v.x, y0), (v.x, y1)],
+                vec![(v.x, r.y0), (v.x, r.y1)],
                 px(5) as u32,
                 px(4) as u32,
                 style,
             ))
             .map_err(err)?;
     }
+    Ok(())
+}
+
+/// Every series: lines broken at non-finite points, or dots.
+fn draw_curves(chart: &mut Chart<'_, '_>, panel: &Panel) -> Result<(), String> {
     for s in &panel.series {
         match s.style {
             Style::Line => {
@@ -369,37 +416,41 @@ fn draw_panel(area: &DrawingArea<SVGBackend<'_>, Shift>, panel: &Panel) -> Resul
             }
         }
     }
-    if labelled {
-        // Group markers closer than ~16 px so labels never overlap.
-        let plot_w = chart.plotting_area().dim_in_pixel().0.max(1) as f64;
-        let min_dx = f64::from(px(16)) * (x1 - x0) / plot_w;
-        let mut groups: Vec<(f64, Vec<String>)> = Vec::new();
-        for v in panel.vlines.iter().filter(|v| !v.label.is_empty()) {
-            if v.x < x0 || v.x > x1 {
-                continue;
-            }
-            match groups.last_mut() {
-                Some((gx, labels)) if v.x - *gx < min_dx => labels.push(v.label.clone()),
-                _ => groups.push((v.x, vec![v.label.clone()])),
-            }
+    Ok(())
+}
+
+/// The markers' labels, rotated in the band at the top; markers closer
+/// than ~16 px share one label so that labels never overlap.
+fn draw_marker_labels(chart: &mut Chart<'_, '_>, panel: &Panel, r: &Ranges) -> Result<(), String> {
+    let plot_w = chart.plotting_area().dim_in_pixel().0.max(1) as f64;
+    let min_dx = f64::from(px(16)) * (r.x1 - r.x0) / plot_w;
+    let mut groups: Vec<(f64, Vec<String>)> = Vec::new();
+    for v in panel
+        .vlines
+        .iter()
+        .filter(|v| !v.label.is_empty() && r.contains_x(v.x))
+    {
+        match groups.last_mut() {
+            Some((gx, labels)) if v.x - *gx < min_dx => labels.push(v.label.clone()),
+            _ => groups.push((v.x, vec![v.label.clone()])),
         }
-        let y_text = y1 - 0.02 * (y1 - y0);
-        for (gx, labels) in groups {
-            let text = labels.join(", ");
-            // Right of the line, or left of it at the right edge.
-            let dx = if x1 - gx < min_dx { -px(19) } else { px(4) };
-            let label = EmptyElement::at((gx, y_text))
-                + Text::new(
-                    text,
-                    (dx, 0),
-                    (FONT, pt(13))
-                        .into_font()
-                        .transform(FontTransform::Rotate90)
-                        .color(&RGBColor(60, 60, 60))
-                        .pos(Pos::new(HPos::Left, VPos::Bottom)),
-                );
-            chart.draw_series(std::iter::once(label)).map_err(err)?;
-        }
+    }
+    let y_text = r.y1 - 0.02 * (r.y1 - r.y0);
+    for (gx, labels) in groups {
+        let text = labels.join(", ");
+        // Right of the line, or left of it at the right edge.
+        let dx = if r.x1 - gx < min_dx { -px(19) } else { px(4) };
+        let label = EmptyElement::at((gx, y_text))
+            + Text::new(
+                text,
+                (dx, 0),
+                (FONT, pt(13))
+                    .into_font()
+                    .transform(FontTransform::Rotate90)
+                    .color(&RGBColor(60, 60, 60))
+                    .pos(Pos::new(HPos::Left, VPos::Bottom)),
+            );
+        chart.draw_series(std::iter::once(label)).map_err(err)?;
     }
     Ok(())
 }
@@ -453,31 +504,11 @@ pub struct HeatMap<'a> {
     pub cells: &'a [Cell],
 }
 
-/// The viridis colour map at t ∈ [0, 1] (piecewise linear through nine
-/// samples of the original).
+/// plotters' viridis colour map at t ∈ [0, 1] (clamped). A NaN takes the
+/// low end: plotters' interpolation would panic on it (its index cast is
+/// unwrapped).
 pub fn viridis(t: f64) -> RGBColor {
-    const STOPS: [(u8, u8, u8); 9] = [
-        (68, 1, 84),
-        (71, 44, 122),
-        (59, 81, 139),
-        (44, 113, 142),
-        (33, 144, 141),
-        (39, 173, 129),
-        (92, 200, 99),
-        (170, 220, 50),
-        (253, 231, 37),
-    ];
-    let t = if t.is_finite() {
-        t.clamp(0.0, 1.0)
-    } else {
-        0.0
-    };
-    let s = t * (STOPS.len() - 1) as f64;
-    let i = (s.floor() as usize).min(STOPS.len() - 2);
-    let f = s - i as f64;
-    let lerp = |a: u8, b: u8| (a as f64 + f * (b as f64 - a as f64)).round() as u8;
-    let (a, b) = (STOPS[i], STOPS[i + 1]);
-    RGBColor(lerp(a.0, b.0), lerp(a.1, b.1), lerp(a.2, b.2))
+    ViridisRGB.get_color(if t.is_nan() { 0.0 } else { t })
 }
 
 /// Cell edges: midpoints between neighbours, extended at the ends.
@@ -525,8 +556,7 @@ pub fn heat_map(map: &HeatMap<'_>) -> Result<String, String> {
     let any_failed = map.cells.contains(&Cell::Failed);
     let mut svg = String::new();
     {
-        let root = SVGBackend::with_string(&mut svg, (width * S as u32, height * S as u32))
-            .into_drawing_area();
+        let root = SVGBackend::with_string(&mut svg, drawn(width, height)).into_drawing_area();
         root.fill(&WHITE).map_err(err)?;
         let (head, body) = root.split_vertically(px(if any_empty || any_failed { 74 } else { 48 }));
         draw_title(&head, map.title, width)?;
@@ -632,7 +662,7 @@ pub fn heat_map(map: &HeatMap<'_>) -> Result<String, String> {
         .map_err(err)?;
         root.present().map_err(err)?;
     }
-    Ok(finish(svg, width, height))
+    Ok(svg)
 }
 
 #[cfg(test)]
@@ -676,7 +706,8 @@ mod tests {
             ..Default::default()
         };
         let svg = figure("t", &[panel], 600, 300).unwrap();
-        assert!(svg.starts_with("<svg width=\"600\" height=\"374\" viewBox=\"0 0 1200 748\""));
+        // plotters writes the drawn size: width and height as the viewBox.
+        assert!(svg.starts_with("<svg width=\"1200\" height=\"748\" viewBox=\"0 0 1200 748\""));
         assert!(svg.contains("V_cr1"));
     }
 
@@ -705,7 +736,9 @@ mod tests {
     #[test]
     fn viridis_ends() {
         assert_eq!(viridis(0.0), RGBColor(68, 1, 84));
-        assert_eq!(viridis(1.0), RGBColor(253, 231, 37));
+        // matplotlib's viridis ends (plotters' eight samples of it).
+        assert_eq!(viridis(1.0), RGBColor(254, 232, 37));
+        assert_eq!(viridis(2.0), viridis(1.0));
         assert_eq!(viridis(f64::NAN), RGBColor(68, 1, 84));
     }
 }
