@@ -7,9 +7,8 @@ use std::path::PathBuf;
 use clap::Args;
 use pipedyn::Case;
 use pipedyn::accuracy::Discretization;
-use pipedyn::stability::{OrderFrequency, StabilityAnalyzer, StabilityEvent};
+use pipedyn::stability::{OrderFrequency, StabilityAnalyzer, StabilityEvent, sweep};
 use pipedyn::transform::SystemFamily;
-use rayon::prelude::*;
 use serde_json::json;
 
 use super::events::{event_json, find_events};
@@ -79,26 +78,22 @@ impl SweepData {
     }
 }
 
-/// Evaluates the lowest `k` orders on `grid` in parallel (one analyzer per
-/// worker), ticking `bar` per point.
+/// Points per call of [`sweep`]: the progress bar moves between calls, and
+/// each call still has enough points to keep every worker busy.
+const CHUNK: usize = 64;
+
+/// Evaluates the lowest `k` orders on `grid` with the library's parallel
+/// [`sweep`], ticking `bar` after each chunk of points.
 pub fn compute(model: &dyn SystemFamily, grid: &[f64], k: usize, bar: &Progress) -> SweepData {
-    let points = grid
-        .par_iter()
-        .map_init(
-            || StabilityAnalyzer::new(model),
-            |an, &g| {
-                let r = an
-                    .orders(g)
-                    .map(|mut o| {
-                        o.truncate(k);
-                        o
-                    })
-                    .map_err(|e| e.to_string());
-                bar.inc(1);
-                r
-            },
-        )
-        .collect();
+    let mut points = Vec::with_capacity(grid.len());
+    for part in grid.chunks(CHUNK) {
+        points.extend(
+            sweep(model, part, k)
+                .into_iter()
+                .map(|p| p.map(|p| p.orders).map_err(|e| e.to_string())),
+        );
+        bar.inc(part.len() as u64);
+    }
     SweepData {
         gamma: grid.to_vec(),
         points,
