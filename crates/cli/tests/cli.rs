@@ -7,7 +7,7 @@ use std::fs;
 use serde_json::Value;
 
 mod common;
-use common::{json, listing, num, run};
+use common::{assert_bad, json, listing, num, run};
 
 // ------------------------------------------------------------- help
 
@@ -409,25 +409,6 @@ fn reproduce_json_and_table_selection() {
 }
 
 // ------------------------------------------------------------- bad input
-
-/// Exit 2, nothing on stdout, one line on stderr containing `needle`.
-fn assert_bad(args: &[&str], needle: &str) {
-    let r = run(args);
-    assert_eq!(
-        r.code, 2,
-        "{args:?}: stdout {} stderr {}",
-        r.stdout, r.stderr
-    );
-    assert!(r.stdout.is_empty(), "{args:?}: stdout {}", r.stdout);
-    let lines: Vec<&str> = r.stderr.lines().collect();
-    assert_eq!(lines.len(), 1, "{args:?}: stderr {:?}", r.stderr);
-    assert!(lines[0].starts_with("error: "), "{}", lines[0]);
-    assert!(
-        lines[0].contains(needle),
-        "{args:?}: `{}` lacks `{needle}`",
-        lines[0]
-    );
-}
 
 #[test]
 fn bad_input_exits_2_with_one_line_and_no_file() {

@@ -14,7 +14,7 @@ use std::thread::sleep;
 use std::time::{Duration, Instant};
 
 mod common;
-use common::{Run, listing};
+use common::{Run, assert_one_error, listing};
 
 const BIN: &str = env!("CARGO_BIN_EXE_pipedyn");
 
@@ -38,21 +38,6 @@ fn run_sh(setup: &str, args: &[&str], dir: &Path) -> Run {
         .arg("-c")
         .arg(format!("{setup}; exec '{BIN}' {}", quoted.join(" ")));
     run_cmd(c)
-}
-
-/// Exit `code`, exactly one stderr line starting with `error: ` and
-/// containing `needle`, nothing on stdout.
-fn assert_one_error(r: &Run, code: i32, needle: &str, what: &str) {
-    assert_eq!(r.code, code, "{what}: stderr {:?}", r.stderr);
-    assert!(r.stdout.is_empty(), "{what}: stdout {:?}", r.stdout);
-    let lines: Vec<&str> = r.stderr.lines().collect();
-    assert_eq!(lines.len(), 1, "{what}: stderr {:?}", r.stderr);
-    assert!(lines[0].starts_with("error: "), "{what}: {}", lines[0]);
-    assert!(
-        lines[0].contains(needle),
-        "{what}: `{}` lacks `{needle}`",
-        lines[0]
-    );
 }
 
 // ------------------------------------------------------- stdout / stderr

@@ -8,7 +8,7 @@ use std::fs;
 use serde_json::Value;
 
 mod common;
-use common::{json, run};
+use common::{assert_bad, json, run};
 
 fn nums(v: &Value) -> Vec<f64> {
     v.as_array()
@@ -16,22 +16,6 @@ fn nums(v: &Value) -> Vec<f64> {
         .iter()
         .map(|x| x.as_f64().unwrap())
         .collect()
-}
-
-fn assert_bad(args: &[&str], needle: &str) {
-    let r = run(args);
-    assert_eq!(
-        r.code, 2,
-        "{args:?}: stdout {} stderr {}",
-        r.stdout, r.stderr
-    );
-    let lines: Vec<&str> = r.stderr.lines().collect();
-    assert_eq!(lines.len(), 1, "{args:?}: {:?}", r.stderr);
-    assert!(
-        lines[0].contains(needle),
-        "{args:?}: `{}` lacks `{needle}`",
-        lines[0]
-    );
 }
 
 /// The shapes' ω are the orders of `frequencies` (same classification), and

@@ -99,3 +99,28 @@ pub fn listing(dir: &Path) -> Vec<String> {
     names.sort();
     names
 }
+
+/// Exit `code`, nothing on stdout, and exactly one stderr line, starting
+/// with `error: ` and containing `needle`; `what` names the run in a
+/// failure.
+pub fn assert_one_error(r: &Run, code: i32, needle: &str, what: &str) {
+    assert_eq!(
+        r.code, code,
+        "{what}: stdout {:?} stderr {:?}",
+        r.stdout, r.stderr
+    );
+    assert!(r.stdout.is_empty(), "{what}: stdout {:?}", r.stdout);
+    let lines: Vec<&str> = r.stderr.lines().collect();
+    assert_eq!(lines.len(), 1, "{what}: stderr {:?}", r.stderr);
+    assert!(lines[0].starts_with("error: "), "{what}: {}", lines[0]);
+    assert!(
+        lines[0].contains(needle),
+        "{what}: `{}` lacks `{needle}`",
+        lines[0]
+    );
+}
+
+/// `ARGS` are bad input: exit 2 and one error line containing `needle`.
+pub fn assert_bad(args: &[&str], needle: &str) {
+    assert_one_error(&run(args), 2, needle, &format!("{args:?}"));
+}
