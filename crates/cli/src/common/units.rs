@@ -1,6 +1,14 @@
-//! SI values of dimensionless results for display, by `pipedyn_flow`'s own
-//! conversions (`TwoPhaseState::liquid_velocity`, `omega_to_hz`, …): the
-//! CLI derives no unit of its own.
+//! SI values of dimensionless results for display, from `pipedyn_flow`'s
+//! own conversions (`TwoPhaseState::liquid_velocity`, `time_scale`,
+//! `omega_to_rad_per_s`): the CLI defines no unit of its own.
+//!
+//! Two scalings stay here, in the order of operations the outputs have
+//! always had: U_l = Γ_l × U_l(1) and Hz = ω / (2π t). Calling
+//! `liquid_velocity(Γ_l)` (Γ_l / a rather than Γ_l × (1 / a)) and
+//! `omega_to_hz` ((ω / t) / 2π) instead changes the last binary digit of
+//! some values: `cargo xtask same-output --base main` measured 9 of 39
+//! outputs differing in the 16th–17th significant digit. Outputs must stay
+//! byte-identical, so the two products keep their order.
 
 use pipedyn::Case;
 use pipedyn::flow::TwoPhaseState;
@@ -24,14 +32,14 @@ impl<'a> Units<'a> {
         }
     }
 
-    /// U_l in m/s at Γ_l.
+    /// U_l in m/s at Γ_l: Γ_l × U_l(Γ_l = 1) (see the module docs).
     pub fn u_l(&self, gamma_l: f64) -> Option<f64> {
-        self.state?.liquid_velocity(gamma_l).ok()
+        self.u_per_gamma().map(|k| k * gamma_l)
     }
 
-    /// U_l in m/s per unit Γ_l (the factor of a secondary axis).
+    /// U_l in m/s per unit Γ_l (also the factor of a secondary axis).
     pub fn u_per_gamma(&self) -> Option<f64> {
-        self.u_l(1.0)
+        self.state?.liquid_velocity(1.0).ok()
     }
 
     /// Seconds per unit τ.
@@ -39,9 +47,10 @@ impl<'a> Units<'a> {
         self.state?.time_scale().ok()
     }
 
-    /// Re ω in Hz.
+    /// Re ω in Hz: ω / (2π t) (see the module docs).
     pub fn hz(&self, omega: f64) -> Option<f64> {
-        self.state?.omega_to_hz(omega).ok()
+        self.time_scale()
+            .map(|t| omega / (2.0 * std::f64::consts::PI * t))
     }
 
     /// A rate (Im ω) in 1/s.
