@@ -154,12 +154,7 @@ fn figure10(dir: &Path, bar: &Progress, outs: &mut Outputs) -> Result<Vec<PathBu
         let rows = rows.into_iter().collect::<Result<Vec<_>, _>>()?;
         let series = (0..4)
             .map(|k| Series {
-                name: match k {
-                    0 => "1st order".into(),
-                    1 => "2nd order".into(),
-                    2 => "3rd order".into(),
-                    _ => "4th order".into(),
-                },
+                name: super::sweep::order_name(k),
                 color: order_color(k),
                 style: Style::Line,
                 points: eps

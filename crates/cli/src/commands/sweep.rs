@@ -128,13 +128,18 @@ pub fn case_label(case: &Case) -> String {
     format!("{eps}{}, N_W = {}", ends_label(case), case.modes_count())
 }
 
-fn order_name(k: usize) -> String {
-    match k {
-        0 => "1st order".into(),
-        1 => "2nd order".into(),
-        2 => "3rd order".into(),
-        n => format!("{}th order", n + 1),
-    }
+/// The legend name of order `k` (0-based): `1st order`, `2nd order`, …,
+/// `11th order`, `21st order`.
+pub fn order_name(k: usize) -> String {
+    let n = k + 1;
+    let suffix = match (n % 10, n % 100) {
+        (_, 11..=13) => "th",
+        (1, _) => "st",
+        (2, _) => "nd",
+        (3, _) => "rd",
+        _ => "th",
+    };
+    format!("{n}{suffix} order")
 }
 
 /// The two panels of a Figure 5–14-like plot.
@@ -511,6 +516,30 @@ mod tests {
         // The figure leaves a gap at the failed point.
         let svg = frequency_figure("t", &d, &[], &units).unwrap();
         assert!(svg.starts_with("<svg"));
+    }
+
+    #[test]
+    fn orders_are_named_in_english_ordinals() {
+        let names: Vec<String> = [0, 1, 2, 3, 10, 11, 12, 20, 21, 101, 111]
+            .into_iter()
+            .map(order_name)
+            .collect();
+        assert_eq!(
+            names,
+            [
+                "1st order",
+                "2nd order",
+                "3rd order",
+                "4th order",
+                "11th order",
+                "12th order",
+                "13th order",
+                "21st order",
+                "22nd order",
+                "102nd order",
+                "112th order"
+            ]
+        );
     }
 
     #[test]
