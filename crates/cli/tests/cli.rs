@@ -3,57 +3,11 @@
 //! atomic outputs and figures.
 
 use std::fs;
-use std::path::Path;
 
-use assert_cmd::Command;
 use serde_json::Value;
 
-fn pipedyn() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_pipedyn"))
-}
-
-struct Run {
-    code: i32,
-    stdout: String,
-    stderr: String,
-}
-
-fn run(args: &[&str]) -> Run {
-    let out = pipedyn().args(args).output().expect("the binary runs");
-    Run {
-        code: out.status.code().unwrap_or(-1),
-        stdout: String::from_utf8(out.stdout).expect("UTF-8 stdout"),
-        stderr: String::from_utf8(out.stderr).expect("UTF-8 stderr"),
-    }
-}
-
-/// Runs with `--json`, checks exit 0, an empty stderr and that stdout is
-/// exactly one JSON object.
-fn json(args: &[&str]) -> Value {
-    let mut all = args.to_vec();
-    all.push("--json");
-    let r = run(&all);
-    assert_eq!(r.code, 0, "{args:?}: stderr {}", r.stderr);
-    assert!(r.stderr.is_empty(), "{args:?}: stderr {}", r.stderr);
-    let v: Value = serde_json::from_str(&r.stdout)
-        .unwrap_or_else(|e| panic!("{args:?}: stdout is not one JSON value ({e}): {}", r.stdout));
-    assert!(v.is_object(), "{args:?}: not an object");
-    v
-}
-
-fn num(v: &Value) -> f64 {
-    v.as_f64().unwrap_or_else(|| panic!("not a number: {v}"))
-}
-
-/// Files in `dir`, sorted.
-fn listing(dir: &Path) -> Vec<String> {
-    let mut names: Vec<String> = fs::read_dir(dir)
-        .unwrap()
-        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-        .collect();
-    names.sort();
-    names
-}
+mod common;
+use common::{assert_bad, json, listing, num, run};
 
 // ------------------------------------------------------------- help
 
@@ -455,25 +409,6 @@ fn reproduce_json_and_table_selection() {
 }
 
 // ------------------------------------------------------------- bad input
-
-/// Exit 2, nothing on stdout, one line on stderr containing `needle`.
-fn assert_bad(args: &[&str], needle: &str) {
-    let r = run(args);
-    assert_eq!(
-        r.code, 2,
-        "{args:?}: stdout {} stderr {}",
-        r.stdout, r.stderr
-    );
-    assert!(r.stdout.is_empty(), "{args:?}: stdout {}", r.stdout);
-    let lines: Vec<&str> = r.stderr.lines().collect();
-    assert_eq!(lines.len(), 1, "{args:?}: stderr {:?}", r.stderr);
-    assert!(lines[0].starts_with("error: "), "{}", lines[0]);
-    assert!(
-        lines[0].contains(needle),
-        "{args:?}: `{}` lacks `{needle}`",
-        lines[0]
-    );
-}
 
 #[test]
 fn bad_input_exits_2_with_one_line_and_no_file() {

@@ -15,8 +15,8 @@ use serde_json::json;
 use super::events::find_events;
 use super::{map, response, sweep};
 use crate::common::{
-    CliError, EXIT_OK, EXIT_TOLERANCE, Units, check_out_dir, one_line, prepare_out_dir, print_json,
-    to_json,
+    CliError, EXIT_OK, EXIT_TOLERANCE, Units, check_out_dir, join_lines, prepare_out_dir,
+    print_json, to_json,
 };
 use crate::outputs::Outputs;
 use crate::plot::{Panel, Series, Style, figure, order_color};
@@ -88,7 +88,7 @@ fn table_name(id: TableId) -> &'static str {
 const FIGURE_GAMMA: (f64, f64, usize) = (0.0, 15.0, 1501);
 
 fn paper_error(e: impl std::fmt::Display) -> CliError {
-    CliError::Compute(one_line(&e.to_string()))
+    CliError::Compute(join_lines(&e.to_string()))
 }
 
 /// Writes one Figure 5–14 (and its CSV); returns the files written.
@@ -145,12 +145,7 @@ fn figure10_svg(dir: &Path, bar: &Progress, outs: &mut Outputs) -> Result<Vec<Pa
         let rows = rows.into_iter().collect::<Result<Vec<_>, _>>()?;
         let series = (0..spec.orders)
             .map(|k| Series {
-                name: match k {
-                    0 => "1st order".into(),
-                    1 => "2nd order".into(),
-                    2 => "3rd order".into(),
-                    _ => "4th order".into(),
-                },
+                name: super::sweep::order_name(k),
                 color: order_color(k),
                 style: Style::Line,
                 points: eps

@@ -8,18 +8,17 @@ use clap::Args;
 use pipedyn::Case;
 use pipedyn::accuracy::Discretization;
 use pipedyn::paper::StabilityEvent;
-use pipedyn::stability::{OrderFrequency, StabilityAnalyzer};
+use pipedyn::stability::{OrderFrequency, StabilityAnalyzer, sweep};
 use pipedyn::transform::SystemFamily;
-use rayon::prelude::*;
 use serde_json::json;
 
 use super::events::{event_json, find_events};
 use super::frequencies::{clean, order_json};
 use crate::common::{
-    CaseArgs, CliError, EXIT_OK, OutFile, Table, Units, Values, case_header, case_json,
-    check_distinct_outputs, check_out_file, csv_field, csv_num, fmt, fmt_opt, gamma_values,
-    order_count, print_json, warn,
+    CaseArgs, CliError, EXIT_OK, Table, Units, Values, case_header, case_json, check_out_file,
+    csv_field, csv_num, fmt, fmt_opt, gamma_values, order_count, print_json, warn,
 };
+use crate::common::{OutputArgs, OutputFiles, files_json, report_written};
 use crate::outputs::Outputs;
 use crate::plot::{Panel, Secondary, Series, Style, VLine, figure, order_color};
 use crate::progress::{Progress, announce, estimate, progress, threads, timed};
@@ -33,6 +32,9 @@ the range are listed and drawn as dashed lines. Figures are SVG (no bitmap backe
 /// Re ω and Im ω of the lowest orders along Γ_l.
 #[derive(Args, Debug)]
 #[command(allow_negative_numbers = true)]
+#[command(mut_arg("out", |a| a.help("Write the sweep as CSV to FILE (atomically)")))]
+#[command(mut_arg("plot", |a| a.help(
+    "Write the figure (a) Re ω, (b) Im ω against Γ_l, with event markers, to FILE.svg")))]
 pub struct SweepArgs {
     /// Range of Γ_l (–): START:END:STEP (END included when on the grid), a single value, or a
     /// comma list; values in [0, 1e6], at most 100000 points
@@ -45,13 +47,8 @@ pub struct SweepArgs {
           allow_hyphen_values = true)]
     orders: Option<usize>,
 
-    /// Write the sweep as CSV to FILE (atomically)
-    #[arg(long, value_name = "FILE")]
-    out: Option<PathBuf>,
-
-    /// Write the figure (a) Re ω, (b) Im ω against Γ_l, with event markers, to FILE.svg
-    #[arg(long, value_name = "FILE.svg")]
-    plot: Option<PathBuf>,
+    #[command(flatten)]
+    output: OutputArgs,
 
     /// Write the Argand diagram (Im ω against Re ω along the sweep) to FILE.svg
     #[arg(long, value_name = "FILE.svg")]
@@ -82,26 +79,22 @@ impl SweepData {
     }
 }
 
-/// Evaluates the lowest `k` orders on `grid` in parallel (one analyzer per
-/// worker), ticking `bar` per point.
+/// Points per call of [`sweep`]: the progress bar moves between calls, and
+/// each call still has enough points to keep every worker busy.
+const CHUNK: usize = 64;
+
+/// Evaluates the lowest `k` orders on `grid` with the library's parallel
+/// [`sweep`], ticking `bar` after each chunk of points.
 pub fn compute(model: &dyn SystemFamily, grid: &[f64], k: usize, bar: &Progress) -> SweepData {
-    let points = grid
-        .par_iter()
-        .map_init(
-            || StabilityAnalyzer::new(model),
-            |an, &g| {
-                let r = an
-                    .orders(g)
-                    .map(|mut o| {
-                        o.truncate(k);
-                        o
-                    })
-                    .map_err(|e| e.to_string());
-                bar.inc(1);
-                r
-            },
-        )
-        .collect();
+    let mut points = Vec::with_capacity(grid.len());
+    for part in grid.chunks(CHUNK) {
+        points.extend(
+            sweep(model, part, k)
+                .into_iter()
+                .map(|p| p.map(|p| p.orders).map_err(|e| e.to_string())),
+        );
+        bar.inc(part.len() as u64);
+    }
     SweepData {
         gamma: grid.to_vec(),
         points,
@@ -136,13 +129,18 @@ pub fn case_label(case: &Case) -> String {
     format!("{eps}{}, N_W = {}", ends_label(case), case.modes_count())
 }
 
-fn order_name(k: usize) -> String {
-    match k {
-        0 => "1st order".into(),
-        1 => "2nd order".into(),
-        2 => "3rd order".into(),
-        n => format!("{}th order", n + 1),
-    }
+/// The legend name of order `k` (0-based): `1st order`, `2nd order`, …,
+/// `11th order`, `21st order`.
+pub fn order_name(k: usize) -> String {
+    let n = k + 1;
+    let suffix = match (n % 10, n % 100) {
+        (_, 11..=13) => "th",
+        (1, _) => "st",
+        (2, _) => "nd",
+        (3, _) => "rd",
+        _ => "th",
+    };
+    format!("{n}{suffix} order")
 }
 
 /// The two panels of a Figure 5–14-like plot.
@@ -189,7 +187,7 @@ pub fn frequency_panels(data: &SweepData, events: &[StabilityEvent], units: &Uni
                 .join(", "),
         })
         .collect();
-    let top = units.u_per_gamma.map(|f| Secondary {
+    let top = units.u_per_gamma().map(|f| Secondary {
         label: "U_l (m/s)".into(),
         factor: f,
     });
@@ -324,13 +322,7 @@ pub fn to_csv(data: &SweepData, units: &Units) -> String {
 /// Runs the subcommand.
 pub fn run(args: &SweepArgs) -> Result<u8, CliError> {
     let loaded = args.case.load()?;
-    check_distinct_outputs(&[
-        ("--out", &args.out),
-        ("--plot", &args.plot),
-        ("--argand", &args.argand),
-    ])?;
-    let out = check_out_file("--out", &args.out, None)?;
-    let plot = check_out_file("--plot", &args.plot, Some("svg"))?;
+    let OutputFiles { csv: out, plot } = args.output.check(&[("--argand", &args.argand)])?;
     let argand = check_out_file("--argand", &args.argand, Some("svg"))?;
     let case = &loaded.case;
     let k = args.orders.unwrap_or(case.orders());
@@ -436,11 +428,7 @@ pub fn run(args: &SweepArgs) -> Result<u8, CliError> {
             "points": points,
             "failed": data.failures(),
             "events": events.iter().map(|e| event_json(e, &units)).collect::<Vec<_>>(),
-            "files": {
-                "csv": OutFile::shown(&out),
-                "plot": OutFile::shown(&plot),
-                "argand": OutFile::shown(&argand),
-            },
+            "files": files_json(&[("csv", &out), ("plot", &plot), ("argand", &argand)]),
         }));
         return Ok(EXIT_OK);
     }
@@ -484,15 +472,11 @@ pub fn run(args: &SweepArgs) -> Result<u8, CliError> {
             );
         }
     }
-    for (flag, f) in [
+    report_written(&[
         ("CSV", &out),
         ("figure", &plot),
         ("Argand diagram", &argand),
-    ] {
-        if let Some(f) = f {
-            outln!("wrote {flag}: {}", f.0.display());
-        }
-    }
+    ]);
     Ok(EXIT_OK)
 }
 
@@ -515,10 +499,10 @@ mod tests {
 
     #[test]
     fn failed_points_are_rows_marked_with_their_error() {
-        let units = Units {
-            u_per_gamma: Some(0.5),
-            time_scale: Some(2.0),
-        };
+        // The paper's pipe: U_l(Γ_l) by the flow crate's conversion.
+        let case = Case::default_case();
+        let units = Units::of(&case);
+        let u1 = units.u_l(1.0).expect("a pipe case has U_l");
         let d = data();
         assert_eq!(d.failures(), 1);
         let csv = to_csv(&d, &units);
@@ -527,10 +511,36 @@ mod tests {
         let cols = lines[0].split(',').count();
         assert!(lines.iter().all(|l| l.split(',').count() == cols), "{csv}");
         assert!(lines[1].starts_with("0,0,SS,S,1,0,"));
-        assert!(lines[2].starts_with("1,0.5,,") && lines[2].ends_with(",did not converge"));
+        assert!(
+            lines[2].starts_with(&format!("1,{u1},,")) && lines[2].ends_with(",did not converge")
+        );
         // The figure leaves a gap at the failed point.
         let svg = frequency_figure("t", &d, &[], &units).unwrap();
         assert!(svg.starts_with("<svg"));
+    }
+
+    #[test]
+    fn orders_are_named_in_english_ordinals() {
+        let names: Vec<String> = [0, 1, 2, 3, 10, 11, 12, 20, 21, 101, 111]
+            .into_iter()
+            .map(order_name)
+            .collect();
+        assert_eq!(
+            names,
+            [
+                "1st order",
+                "2nd order",
+                "3rd order",
+                "4th order",
+                "11th order",
+                "12th order",
+                "13th order",
+                "21st order",
+                "22nd order",
+                "102nd order",
+                "112th order"
+            ]
+        );
     }
 
     #[test]
