@@ -4,13 +4,15 @@
 //! The Python half builds a virtual environment (default `target/py-venv`),
 //! installs maturin, pytest, NumPy and matplotlib into it from the package
 //! registry, installs the package with `pip install ./crates/python` (the
-//! README's install command), runs `pytest crates/python/tests` against the
+//! README's install command, timed: it prints the wheel's build time), runs
+//! `pytest crates/python/tests` against the
 //! `pipedyn` binary of the Rust half, and runs `examples/notebook.py`
 //! headless (matplotlib's Agg backend), checking that its PNGs exist and
 //! are not empty.
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
+use std::time::Instant;
 
 const USAGE: &str = "usage: cargo xtask test [--rust-only | --python-only] [--venv DIR]";
 
@@ -97,7 +99,9 @@ fn python_tests(root: &Path, venv: &Path) -> Result<(), String> {
             .args(PY_TOOLS),
     )?;
     // The README's install command; without build isolation so that the
-    // maturin just installed is used (no second download).
+    // maturin just installed is used (no second download). Timed: issue 14
+    // wants the wheel built in under 10 minutes on CI's 2 cores.
+    let wheel_start = Instant::now();
     step(
         "pip install ./crates/python",
         Command::new(&py)
@@ -114,6 +118,11 @@ fn python_tests(root: &Path, venv: &Path) -> Result<(), String> {
             .arg("./crates/python")
             .current_dir(root),
     )?;
+    println!(
+        "wheel: built and installed in {:.1} s (release profile, target dir {})",
+        wheel_start.elapsed().as_secs_f64(),
+        cargo_target_dir(root).display()
+    );
     let bin = root.join("target").join("debug").join("pipedyn");
     if !bin.exists() {
         let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
@@ -166,6 +175,14 @@ fn step(name: &str, cmd: &mut Command) -> Result<(), String> {
         Ok(s) => Err(format!("{name} failed ({s})")),
         Err(e) => Err(format!("{name} could not start: {e}")),
     }
+}
+
+/// Where cargo (and so maturin) builds: `CARGO_TARGET_DIR` or `<root>/target`.
+/// What it already holds decides how much of the wheel build is reused.
+fn cargo_target_dir(root: &Path) -> PathBuf {
+    std::env::var_os("CARGO_TARGET_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| root.join("target"))
 }
 
 fn workspace_root() -> PathBuf {

@@ -6,6 +6,11 @@
 //! code: the subcommand runs as usual, and its one JSON object is handed
 //! back instead of being printed. A case can come from TOML text instead of
 //! a file.
+//!
+//! [`sweep_flat`] is the one analysis with a second, array-shaped entry: a
+//! long sweep is dominated by building and parsing its JSON, so it hands
+//! back flat numbers computed by the very functions `pipedyn sweep` uses
+//! (`commands::sweep::compute`, then `frequencies::clean` per order).
 
 use std::cell::RefCell;
 
@@ -13,7 +18,12 @@ use clap::Parser;
 use serde_json::Value;
 
 use crate::Cli;
-use crate::common::{CliError, EXIT_INPUT, one_line};
+use crate::commands::frequencies::clean;
+use crate::common::{CaseArgs, CliError, EXIT_INPUT, one_line};
+use crate::progress::Progress;
+use pipedyn::accuracy::Discretization;
+use pipedyn::map::MAX_VALUES;
+use pipedyn::stability::MAX_GAMMA_L;
 
 thread_local! {
     /// The JSON object of the subcommand running on this thread, when
@@ -42,15 +52,15 @@ impl std::fmt::Display for EmbedError {
 
 impl std::error::Error for EmbedError {}
 
-/// Stores `value` if this thread captures output; returns false if not
+/// Stores `value` if this thread captures output and gives it back if not
 /// (the caller prints it).
-pub(crate) fn capture(value: &Value) -> bool {
+pub(crate) fn capture(value: Value) -> Option<Value> {
     CAPTURE.with(|c| match c.borrow_mut().as_mut() {
         Some(slot) => {
-            *slot = Some(value.clone());
-            true
+            *slot = Some(value);
+            None
         }
-        None => false,
+        None => Some(value),
     })
 }
 
@@ -69,6 +79,26 @@ impl Drop for Reset {
     }
 }
 
+impl From<CliError> for EmbedError {
+    fn from(e: CliError) -> Self {
+        EmbedError {
+            code: e.code(),
+            message: one_line(e.message()),
+        }
+    }
+}
+
+/// The first error line of a rejected command line, as an input error.
+fn parse_error(e: &clap::Error) -> EmbedError {
+    let text = e.render().to_string();
+    EmbedError {
+        code: EXIT_INPUT,
+        message: one_line(text.lines().next().unwrap_or("invalid arguments"))
+            .trim_start_matches("error: ")
+            .to_string(),
+    }
+}
+
 /// Runs `pipedyn <args…> --json` in-process and returns its JSON object.
 ///
 /// `args` are the subcommand and its flags, as on the command line
@@ -84,15 +114,7 @@ pub fn run_json(args: &[String], case_toml: Option<&str>) -> Result<Value, Embed
     let mut argv = vec!["pipedyn".to_string()];
     argv.extend(args.iter().cloned());
     argv.push("--json".into());
-    let cli = Cli::try_parse_from(&argv).map_err(|e| {
-        let text = e.render().to_string();
-        EmbedError {
-            code: EXIT_INPUT,
-            message: one_line(text.lines().next().unwrap_or("invalid arguments"))
-                .trim_start_matches("error: ")
-                .to_string(),
-        }
-    })?;
+    let cli = Cli::try_parse_from(&argv).map_err(|e| parse_error(&e))?;
     let _reset = Reset;
     CAPTURE.with(|c| *c.borrow_mut() = Some(None));
     INLINE_CASE.with(|c| *c.borrow_mut() = case_toml.map(str::to_string));
@@ -105,9 +127,108 @@ pub fn run_json(args: &[String], case_toml: Option<&str>) -> Result<Value, Embed
             code: 3,
             message: "the subcommand produced no JSON object".into(),
         }),
-        Err(e) => Err(EmbedError {
-            code: e.code(),
-            message: one_line(e.message()),
-        }),
+        Err(e) => Err(e.into()),
     }
+}
+
+/// The case flags alone (`--case`, `--set`), parsed as the subcommands do.
+#[derive(clap::Parser, Debug)]
+#[command(name = "pipedyn sweep")]
+struct CaseOnly {
+    #[command(flatten)]
+    case: CaseArgs,
+}
+
+/// A sweep as flat numbers: what `pipedyn sweep --no-events --json` reports
+/// as `points[i].orders[j].re / .im`, without the JSON.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FlatSweep {
+    /// Number of orders per point (`--orders`, default `solver.orders`).
+    pub orders: usize,
+    /// Re ω, Im ω (–) of order j at point i at `2 (i·orders + j)` and the
+    /// next index (row-major, interleaved: complex128 when reinterpreted).
+    /// NaN where a point failed or has fewer orders (the JSON's missing
+    /// entries).
+    pub omega: Vec<f64>,
+    /// The failed points: index into the grid and the solver's message
+    /// (the JSON's `points[i].error`).
+    pub failed: Vec<(usize, String)>,
+}
+
+/// Runs the computation of `pipedyn sweep --gamma-l <gamma> --no-events
+/// [--orders K] <case_args…>` in-process and returns its frequencies as flat
+/// numbers (see [`FlatSweep`]); the same values `--json` prints, bit for bit.
+///
+/// `case_args` are the case flags (`--case FILE`, `--set KEY=VALUE`);
+/// `case_toml`, if given, is the case text used when there is no `--case`.
+/// Γ_l values must be finite, in [0, 1e6], at most 100000 of them (the
+/// limits of `--gamma-l`).
+///
+/// # Errors
+///
+/// [`EmbedError`] code 2 for bad input (case, grid, `orders`), code 3 if the
+/// case cannot be discretized. A point whose solve fails is not an error:
+/// it is NaN and listed in [`FlatSweep::failed`].
+pub fn sweep_flat(
+    case_args: &[String],
+    case_toml: Option<&str>,
+    gamma: &[f64],
+    orders: Option<usize>,
+) -> Result<FlatSweep, EmbedError> {
+    let mut argv = vec!["pipedyn sweep".to_string()];
+    argv.extend(case_args.iter().cloned());
+    let parsed = <CaseOnly as Parser>::try_parse_from(&argv).map_err(|e| parse_error(&e))?;
+    let input = |m: String| EmbedError {
+        code: EXIT_INPUT,
+        message: m,
+    };
+    if gamma.is_empty() || gamma.len() > MAX_VALUES {
+        return Err(input(format!(
+            "gamma_l has {} values: must have 1 to {MAX_VALUES}",
+            gamma.len()
+        )));
+    }
+    if let Some((i, g)) = gamma
+        .iter()
+        .enumerate()
+        .find(|(_, g)| !(g.is_finite() && (0.0..=MAX_GAMMA_L).contains(*g)))
+    {
+        return Err(input(format!(
+            "gamma_l[{i}] = {g} is out of range: values must be in [0, {MAX_GAMMA_L:e}]"
+        )));
+    }
+    let _reset = Reset;
+    INLINE_CASE.with(|c| *c.borrow_mut() = case_toml.map(str::to_string));
+    crate::progress::set_quiet(true);
+    let loaded = parsed.case.load()?;
+    let case = &loaded.case;
+    let k = orders.unwrap_or(case.orders());
+    // The limits of `sweep --orders` (common::order_count, then solver.modes).
+    if !(1..=200).contains(&k) || k > case.modes_count() {
+        return Err(input(format!(
+            "--orders = {k} is out of range: must be an integer in [1, {}] (solver.modes)",
+            case.modes_count().min(200)
+        )));
+    }
+    let model = Discretization::of(case).map_err(CliError::from)?;
+    let data = crate::commands::sweep::compute(&model, gamma, k, &Progress::hidden());
+    let mut omega = vec![f64::NAN; 2 * k * gamma.len()];
+    let mut failed = Vec::new();
+    for (i, p) in data.points.iter().enumerate() {
+        match p {
+            Ok(o) => {
+                for (j, x) in o.iter().take(k).enumerate() {
+                    let w = clean(x);
+                    omega[2 * (i * k + j)] = w.re;
+                    omega[2 * (i * k + j) + 1] = w.im;
+                }
+            }
+            Err(e) => failed.push((i, e.clone())),
+        }
+    }
+    Ok(FlatSweep {
+        orders: k,
+        omega,
+        failed,
+    })
 }

@@ -8,11 +8,30 @@
 //! method returns exactly the numbers `pipedyn … --json` prints, so the Rust
 //! library stays the single source of truth and the two fronts cannot drift.
 //!
+//! A second function, `_pipedyn.sweep(case_args, case_toml, gamma, orders)`,
+//! is the array route of `Case.sweep`: Γ_l goes in and ω comes out as raw
+//! native-endian f64 bytes (NumPy reads them with `np.frombuffer`, no copy
+//! per element), computed by the same functions as `pipedyn sweep`
+//! (`pipedyn_cli::embed::sweep_flat`). A 1500-point sweep spends most of
+//! the JSON route building and parsing text; this route skips it.
+//!
 //! Errors: exit code 2 (bad input) raises `ValueError`, anything else
 //! `RuntimeError`, with the command's one-line message.
 
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
+use pyo3::types::{PyByteArray, PyBytes};
+
+use pipedyn_cli::embed::EmbedError;
+
+/// The Python exception of an embedded run's error.
+fn py_err(e: EmbedError) -> PyErr {
+    if e.code == 2 {
+        PyValueError::new_err(e.message)
+    } else {
+        PyRuntimeError::new_err(e.message)
+    }
+}
 
 /// Runs `pipedyn <args…> --json` in-process; returns the JSON text.
 #[pyfunction]
@@ -21,17 +40,51 @@ fn run_json(py: Python<'_>, args: Vec<String>, case_toml: Option<String>) -> PyR
     // Long computations (sweeps, maps, event searches) run in parallel
     // inside Rust; other Python threads go on meanwhile.
     let result = py.detach(|| pipedyn_cli::embed::run_json(&args, case_toml.as_deref()));
-    match result {
-        Ok(value) => Ok(value.to_string()),
-        Err(e) if e.code == 2 => Err(PyValueError::new_err(e.message)),
-        Err(e) => Err(PyRuntimeError::new_err(e.message)),
+    result.map(|value| value.to_string()).map_err(py_err)
+}
+
+/// ω of the lowest `orders` orders at each Γ_l, as `pipedyn sweep --no-events`.
+///
+/// `gamma` is the grid as native-endian f64 bytes (`ndarray.tobytes()`).
+/// Returns `(orders, omega, failed)`: `omega` a bytearray of
+/// `len(gamma) × orders` complex128 values (Re ω, Im ω interleaved, row
+/// per Γ_l, NaN where a point failed), `failed` a list of
+/// `(index, message)`.
+#[pyfunction]
+#[pyo3(signature = (case_args, case_toml, gamma, orders = None))]
+fn sweep<'py>(
+    py: Python<'py>,
+    case_args: Vec<String>,
+    case_toml: Option<String>,
+    gamma: &Bound<'py, PyBytes>,
+    orders: Option<usize>,
+) -> PyResult<(usize, Bound<'py, PyByteArray>, Vec<(usize, String)>)> {
+    let bytes = gamma.as_bytes();
+    if bytes.len() % 8 != 0 {
+        return Err(PyValueError::new_err(format!(
+            "gamma_l: {} bytes is not a whole number of f64 values",
+            bytes.len()
+        )));
     }
+    let grid: Vec<f64> = bytes
+        .chunks_exact(8)
+        .map(|b| f64::from_ne_bytes(b.try_into().expect("chunks of 8 bytes")))
+        .collect();
+    // The points run in parallel inside Rust; other Python threads go on.
+    let flat = py
+        .detach(|| {
+            pipedyn_cli::embed::sweep_flat(&case_args, case_toml.as_deref(), &grid, orders)
+        })
+        .map_err(py_err)?;
+    let raw: Vec<u8> = flat.omega.iter().flat_map(|x| x.to_ne_bytes()).collect();
+    Ok((flat.orders, PyByteArray::new(py, &raw), flat.failed))
 }
 
 /// The native module `pipedyn._pipedyn`.
 #[pymodule]
 fn _pipedyn(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(run_json, m)?)?;
+    m.add_function(wrap_pyfunction!(sweep, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())
 }

@@ -10,6 +10,7 @@ import math
 import os
 import pathlib
 import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -35,7 +36,17 @@ def close(a, b, tol=TOL):
 
 
 def test_readme_command_prints_the_papers_critical_velocity():
-    assert f"{pipedyn.Case.paper().critical().gamma_l:.6f}" == "6.488936"
+    # The acceptance command of issue 14, verbatim from the README; the
+    # value is Table 1's Γ_l,cr (r1 = r2 = 0.5, ε_g = 0.5) as the CLI prints it.
+    cmd = "import pipedyn; print(pipedyn.Case.paper().critical().gamma_l)"
+    assert cmd in (ROOT / "README.md").read_text()
+    out = subprocess.run([sys.executable, "-c", cmd], capture_output=True, text=True, check=True)
+    assert out.stdout == "6.488936\n"
+    # The printed form is 6 decimals; the value is the CLI's full double.
+    g = pipedyn.Case.paper().critical().gamma_l
+    assert float(g) == cli("critical")["gamma_l_cr"]
+    assert repr(g) == repr(float(g)) and type(g + 0.0) is float
+    assert f"{g:.12f}" == f"{float(g):.12f}" and f"{g}" == "6.488936"
 
 
 def test_modes_match_the_cli():
@@ -149,6 +160,50 @@ def test_a_case_is_immutable():
 
 def test_sweep_of_1500_points_has_every_point():
     # The speed of this sweep is measured in docs/benchmarks.md
-    # (benches/python_sweep.py), not asserted here.
+    # (benches/baseline/python_sweep.py), not asserted here.
     out = pipedyn.Case.paper().sweep(np.linspace(0, 15, 1500))
     assert out.shape == (1500, 4) and np.all(np.isfinite(out))
+    assert out.dtype == np.complex128 and out.flags.writeable
+
+
+def test_sweep_with_overrides_orders_and_toml_matches_the_cli(tmp_path):
+    g = np.linspace(0.5, 14.5, 15)
+    text = ",".join(repr(float(x)) for x in g)
+    d = cli("sweep", "--gamma-l", text, "--orders", "3", "--set", "fluid.eps_g=0.9",
+            "--set", "boundary.top.r=0.3", "--no-events")
+    ref = [[complex(o["re"], o["im"]) for o in p["orders"]] for p in d["points"]]
+    case = pipedyn.Case.paper().with_(**{"fluid.eps_g": 0.9, "boundary.top.r": 0.3})
+    close(case.sweep(g, orders=3), ref)
+    toml = (ROOT / "fixtures" / "fu2025.toml").read_text()
+    d = cli("sweep", "--gamma-l", text, "--orders", "2", "--no-events")
+    ref = [[complex(o["re"], o["im"]) for o in p["orders"]] for p in d["points"]]
+    close(pipedyn.Case.from_toml(toml).sweep(list(g), orders=2), ref)
+
+
+def test_sweep_bad_input_raises_value_error():
+    case = pipedyn.Case.paper()
+    with pytest.raises(ValueError, match=r"gamma_l\[1\] = -1"):
+        case.sweep([0.0, -1.0])
+    with pytest.raises(ValueError, match="gamma_l"):
+        case.sweep([1.0, float("nan")])
+    with pytest.raises(ValueError, match="gamma_l has 0 values"):
+        case.sweep([])
+    r = subprocess.run([BIN, "sweep", "--orders", "11", "--gamma-l", "1", "--json"],
+                       capture_output=True, text=True)
+    assert r.returncode == 2
+    with pytest.raises(ValueError) as e:
+        case.sweep([1.0], orders=11)
+    assert str(e.value) in r.stderr
+
+
+def test_sweep_agrees_with_an_independent_numpy_implementation():
+    # Source: benches/baseline/sweep_numpy.py, the model of docs/model.md
+    # §2-§8 written again in NumPy (own root finder, own quadrature,
+    # numpy.linalg.eigvals on the companion matrix, own classification).
+    sys.path.insert(0, str(ROOT / "benches" / "baseline"))
+    import sweep_numpy
+
+    g = np.linspace(0, 15, 61)
+    ours = pipedyn.Case.paper().sweep(g)
+    theirs = sweep_numpy.sweep(g)
+    close(ours, theirs, tol=1e-8)

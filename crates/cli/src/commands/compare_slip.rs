@@ -257,7 +257,7 @@ pub fn run(args: &CompareSlipArgs) -> Result<u8, CliError> {
                 })
             })
             .collect();
-        print_json(&json!({
+        print_json(json!({
             "command": "compare-slip",
             "case": case_json(&loaded),
             "gamma_max": gamma_max,

@@ -157,7 +157,7 @@ pub fn run(args: &ConvergenceArgs) -> Result<u8, CliError> {
                                   "gamma_l_cr_error": null, "failure": e }),
             })
             .collect();
-        print_json(&json!({
+        print_json(json!({
             "command": "convergence",
             "case": case_json(&loaded),
             "gamma_l": args.gamma_l,

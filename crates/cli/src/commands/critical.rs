@@ -63,7 +63,7 @@ pub fn run(args: &CriticalArgs) -> Result<u8, CliError> {
         InstabilityKind::Flutter => "flutter",
     });
     if args.case.json {
-        print_json(&json!({
+        print_json(json!({
             "command": "critical",
             "case": case_json(&loaded),
             "gamma_max": gamma_max,

@@ -123,7 +123,7 @@ pub fn run(args: &EventsArgs) -> Result<u8, CliError> {
     let changes: Vec<_> = events.iter().map(|e| e.change.clone()).collect();
     let generic: Vec<InstabilityEvent> = instability_events(&changes);
     if args.case.json {
-        print_json(&json!({
+        print_json(json!({
             "command": "events",
             "case": case_json(&loaded),
             "gamma_max": gamma_max,

@@ -97,7 +97,7 @@ pub fn run(args: &FrequenciesArgs) -> Result<u8, CliError> {
     let k = loaded.case.orders().min(ords.len());
     let pattern: String = ords.iter().take(k).map(|o| o.slot.code()).collect();
     if args.case.json {
-        print_json(&json!({
+        print_json(json!({
             "command": "frequencies",
             "case": case_json(&loaded),
             "gamma_l": args.gamma_l,

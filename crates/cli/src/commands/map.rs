@@ -282,7 +282,7 @@ pub fn run(args: &MapArgs) -> Result<u8, CliError> {
                 })
             })
             .collect();
-        print_json(&json!({
+        print_json(json!({
             "command": "map",
             "case": case_json(&loaded),
             "gamma_max": gamma_max,

@@ -28,7 +28,7 @@ pub fn run(args: &ModesArgs) -> Result<u8, CliError> {
     let beam: Vec<f64> = mu.iter().map(|m| m * m).collect();
     let hz: Vec<Option<f64>> = beam.iter().map(|w| units.hz(*w)).collect();
     if args.case.json {
-        print_json(&json!({
+        print_json(json!({
             "command": "modes",
             "case": case_json(&loaded),
             "mu": mu,

@@ -98,7 +98,7 @@ fn entries_table(entries: &[Entry]) -> String {
 pub fn run(args: &PluginsArgs) -> Result<u8, CliError> {
     let (boundary, slip) = (boundary(), slip());
     if args.json {
-        print_json(&json!({
+        print_json(json!({
             "boundary": entries_json(&boundary),
             "slip": entries_json(&slip),
         }));

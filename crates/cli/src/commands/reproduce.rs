@@ -397,7 +397,7 @@ pub fn run(args: &ReproduceArgs) -> Result<u8, CliError> {
         EXIT_TOLERANCE
     };
     if args.json {
-        print_json(&summary_json(&repro, &files));
+        print_json(summary_json(&repro, &files));
         return Ok(code);
     }
     out!("{}", repro.to_markdown());

@@ -477,7 +477,7 @@ pub fn run(args: &ResponseArgs) -> Result<u8, CliError> {
             files.insert("field".into(), json!(OutFile::shown(&field)));
             files.insert("animation".into(), json!(OutFile::shown(&animate)));
         }
-        print_json(&value);
+        print_json(value);
         return Ok(EXIT_OK);
     }
     out!("{}", case_header(&loaded));

@@ -220,7 +220,7 @@ pub fn run(args: &ShapesArgs) -> Result<u8, CliError> {
                 })
             })
             .collect();
-        print_json(&json!({
+        print_json(json!({
             "command": "shapes",
             "case": case_json(&loaded),
             "gamma_l": args.gamma_l,

@@ -427,7 +427,7 @@ pub fn run(args: &SweepArgs) -> Result<u8, CliError> {
                 }),
             })
             .collect();
-        print_json(&json!({
+        print_json(json!({
             "command": "sweep",
             "case": case_json(&loaded),
             "orders": k,

@@ -15,7 +15,7 @@ Errors: bad input raises :class:`ValueError`, a failed computation
 :class:`RuntimeError`, each with the command line's one-line message.
 
 >>> import pipedyn
->>> round(pipedyn.Case.paper().critical().gamma_l, 6)
+>>> print(pipedyn.Case.paper().critical().gamma_l)
 6.488936
 """
 
@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import json
 import math
+import warnings
 from dataclasses import dataclass, field
 from os import PathLike, fspath
 from typing import Any, Iterable, Mapping, Optional, Sequence, Tuple, Union
@@ -34,6 +35,7 @@ from . import _pipedyn
 __all__ = [
     "Case",
     "Critical",
+    "GammaL",
     "Event",
     "ConvergenceRow",
     "Tables",
@@ -86,17 +88,39 @@ def _omega(d: Mapping[str, Any]) -> complex:
     return complex(d["re"], d["im"])
 
 
+class GammaL(float):
+    """A Γ_l (dimensionless liquid velocity) that prints as ``pipedyn critical`` does.
+
+    ``str()`` and ``print()`` give 6 decimals, the command's table format
+    (``6.488936``); everything else is the full double the command's JSON
+    holds: ``repr()``, ``float()``, arithmetic (which returns plain floats),
+    comparisons and any explicit format such as ``f"{x:.12f}"``.
+    """
+
+    __slots__ = ()
+
+    def __str__(self) -> str:
+        return f"{float(self):.6f}"
+
+    def __format__(self, spec: str) -> str:
+        return str(self) if spec == "" else float.__format__(float(self), spec)
+
+    def __repr__(self) -> str:
+        return float.__repr__(float(self))
+
+
 @dataclass(frozen=True)
 class Critical:
     """The first loss of stability up to ``gamma_max``.
 
-    ``gamma_l`` is Γ_l,cr (None if the system stays stable); ``kind`` is
+    ``gamma_l`` is Γ_l,cr (a :class:`GammaL`: prints with 6 decimals, is the
+    full double otherwise; None if the system stays stable); ``kind`` is
     ``"divergence"`` or ``"flutter"``; ``order`` the 1-based mode order at
     onset; ``omega`` the complex frequency at onset; ``u_l_m_per_s`` the
     liquid velocity in m/s (None for a dimensionless case).
     """
 
-    gamma_l: Optional[float]
+    gamma_l: Optional[GammaL]
     kind: Optional[str]
     order: Optional[int]
     omega: Optional[complex]
@@ -227,8 +251,9 @@ class Case:
             args += ["--gamma-max", _number(gamma_max)]
         d = self._call(args)
         om = d.get("omega")
+        g = d["gamma_l_cr"]
         return Critical(
-            gamma_l=d["gamma_l_cr"],
+            gamma_l=None if g is None else GammaL(g),
             kind=d.get("kind"),
             order=d.get("order"),
             omega=None if om is None else _omega(om),
@@ -263,14 +288,23 @@ class Case:
     def sweep(self, gamma_l: Iterable[float], orders: int = 4) -> np.ndarray:
         """ω of the lowest ``orders`` orders at each Γ_l: complex array of shape (len(gamma_l), orders).
 
-        A point whose solve failed is a row of NaN.
+        The numbers of ``pipedyn sweep --no-events --json`` (its
+        ``points[i].orders[j]``), computed in parallel in Rust with the GIL
+        released and handed over as a flat buffer (no JSON). A point whose
+        solve failed is a row of NaN and raises a :class:`RuntimeWarning`
+        naming it.
         """
-        d = self._call(["sweep", "--gamma-l", _values(gamma_l, "gamma_l"),
-                        "--orders", str(int(orders)), "--no-events"])
-        out = np.full((len(d["points"]), int(orders)), complex(np.nan, np.nan), dtype=complex)
-        for i, p in enumerate(d["points"]):
-            for j, o in enumerate(p["orders"][: int(orders)]):
-                out[i, j] = complex(o["re"], o["im"])
+        grid = np.ascontiguousarray(np.asarray(gamma_l, dtype=np.float64).ravel())
+        k, raw, failed = _pipedyn.sweep(self._case_args(), self._toml, grid.tobytes(), int(orders))
+        out = np.frombuffer(raw, dtype=np.complex128).reshape(grid.size, k)
+        if failed:
+            i, msg = failed[0]
+            warnings.warn(
+                f"{len(failed)} of {grid.size} sweep points failed (NaN rows); "
+                f"first at gamma_l = {grid[i]!r}: {msg}",
+                RuntimeWarning,
+                stacklevel=2,
+            )
         return out
 
     def map(self, x: Tuple[str, Iterable[float]], y: Tuple[str, Iterable[float]],
