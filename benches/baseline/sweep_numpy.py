@@ -64,38 +64,38 @@ def _basis(mu, x):
 
 
 def _end_matrix(mu, r_top=R_TOP, r_bottom=R_BOTTOM):
-    """B(μ): w = 0 and (1 − r) X'' ∓ 3r X' = 0 at x = 0 / x = 1 (§3), rows scaled by 1/μ."""
+    """B(μ): w = 0 and (1 − r) X'' ∓ 3r X' = 0 at x = 0 / x = 1 (§3), rows scaled by 1/μ.
+
+    μ may be an array: the result is then a stack of 4 × 4 matrices.
+    """
+    mu = np.asarray(mu, dtype=float)
     rows = []
     for x, r, sign in ((0.0, r_top, -1.0), (1.0, r_bottom, 1.0)):
-        d0, d1, d2 = _basis(mu, np.array(x))
+        d0, d1, d2 = _basis(mu, x)
         rows.append(d0)
         # X'' = μ² d2, X' = μ d1: (1 − r) μ² d2 + sign·3r μ d1, divided by μ.
         rows.append((1 - r) * mu * d2 + sign * 3 * r * d1)
-    return np.array(rows)
+    return np.moveaxis(np.array(rows), (0, 1), (-2, -1))
 
 
 def beam_modes(n=N_W, step=1e-2):
     """The first n roots μ_i of det B(μ) and the null vectors a_i (§5)."""
     grid = np.arange(1.0, (n + 1) * math.pi + 1.0, step)
-    det = np.array([np.linalg.det(_end_matrix(m)) for m in grid])
-    roots = []
-    for i in np.nonzero(np.sign(det[:-1]) * np.sign(det[1:]) < 0)[0]:
-        lo, hi = grid[i], grid[i + 1]
-        flo = det[i]
-        for _ in range(80):  # bisection to rounding
-            mid = 0.5 * (lo + hi)
-            fm = np.linalg.det(_end_matrix(mid))
-            if np.sign(fm) == np.sign(flo):
-                lo, flo = mid, fm
-            else:
-                hi = mid
-        roots.append(0.5 * (lo + hi))
-        if len(roots) == n:
-            break
-    if len(roots) != n:
-        raise RuntimeError(f"found {len(roots)} of {n} beam eigenvalues")
-    vecs = [np.linalg.svd(_end_matrix(m))[2][-1] for m in roots]
-    return np.array(roots), np.array(vecs)
+    det = np.linalg.det(_end_matrix(grid))
+    idx = np.nonzero(np.sign(det[:-1]) * np.sign(det[1:]) < 0)[0][:n]
+    if len(idx) != n:
+        raise RuntimeError(f"found {len(idx)} of {n} beam eigenvalues")
+    # Bisection of every bracket at once, to rounding.
+    lo, hi, flo = grid[idx], grid[idx + 1], det[idx]
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        fm = np.linalg.det(_end_matrix(mid))
+        left = np.sign(fm) == np.sign(flo)
+        lo, flo = np.where(left, mid, lo), np.where(left, fm, flo)
+        hi = np.where(left, hi, mid)
+    roots = 0.5 * (lo + hi)
+    vecs = np.linalg.svd(_end_matrix(roots))[2][:, -1, :]
+    return roots, vecs
 
 
 def gauss_grid(panels=64, nodes=16):

@@ -43,6 +43,10 @@ fn run_json(py: Python<'_>, args: Vec<String>, case_toml: Option<String>) -> PyR
     result.map(|value| value.to_string()).map_err(py_err)
 }
 
+/// What `sweep` returns: the order count, ω as complex128 bytes, the
+/// failed points `(index, message)`.
+type SweepResult<'py> = (usize, Bound<'py, PyByteArray>, Vec<(usize, String)>);
+
 /// ω of the lowest `orders` orders at each Γ_l, as `pipedyn sweep --no-events`.
 ///
 /// `gamma` is the grid as native-endian f64 bytes (`ndarray.tobytes()`).
@@ -58,7 +62,7 @@ fn sweep<'py>(
     case_toml: Option<String>,
     gamma: &Bound<'py, PyBytes>,
     orders: Option<usize>,
-) -> PyResult<(usize, Bound<'py, PyByteArray>, Vec<(usize, String)>)> {
+) -> PyResult<SweepResult<'py>> {
     let bytes = gamma.as_bytes();
     if bytes.len() % 8 != 0 {
         return Err(PyValueError::new_err(format!(
@@ -72,9 +76,7 @@ fn sweep<'py>(
         .collect();
     // The points run in parallel inside Rust; other Python threads go on.
     let flat = py
-        .detach(|| {
-            pipedyn_cli::embed::sweep_flat(&case_args, case_toml.as_deref(), &grid, orders)
-        })
+        .detach(|| pipedyn_cli::embed::sweep_flat(&case_args, case_toml.as_deref(), &grid, orders))
         .map_err(py_err)?;
     let raw: Vec<u8> = flat.omega.iter().flat_map(|x| x.to_ne_bytes()).collect();
     Ok((flat.orders, PyByteArray::new(py, &raw), flat.failed))
