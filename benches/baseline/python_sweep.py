@@ -48,14 +48,20 @@ import sweep_numpy  # noqa: E402
 
 
 def median_seconds(fn, repeats):
-    """Median wall time of `repeats` calls after one warm-up call, and the last result."""
+    """Median wall time and median CPU time (all threads of the process) of
+    `repeats` calls after one warm-up call, and the last result.
+
+    On a shared machine the wall time grows with the load; the CPU time
+    does much less (it is what the computation itself costs).
+    """
     result = fn()
-    times = []
+    wall, cpu = [], []
     for _ in range(repeats):
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         result = fn()
-        times.append(time.perf_counter() - t0)
-    return statistics.median(times), result
+        wall.append(time.perf_counter() - t0)
+        cpu.append(time.process_time() - c0)
+    return statistics.median(wall), statistics.median(cpu), result
 
 
 def load():
@@ -72,26 +78,31 @@ def main():
     ap.add_argument("--repeats", type=int, default=21, help="timed calls of pipedyn (median)")
     ap.add_argument("--numpy-repeats", type=int, default=3, help="timed calls of NumPy (median)")
     ap.add_argument("--markdown", action="store_true", help="also print docs/benchmarks.md rows")
+    ap.add_argument("--wait-idle", type=float, default=0.0, metavar="SECONDS",
+                    help="first wait up to SECONDS for the 1-minute load to fall below 1.0")
     args = ap.parse_args()
+    deadline = time.monotonic() + args.wait_idle
+    while time.monotonic() < deadline and (load() or [0.0])[0] >= 1.0:
+        time.sleep(5)
 
     grid = np.linspace(0, 15, args.points)
     case = pipedyn.Case.paper()
     load_before = load()
-    t_native, ours = median_seconds(lambda: case.sweep(grid), args.repeats)
+    t_native, c_native, ours = median_seconds(lambda: case.sweep(grid), args.repeats)
     text = ",".join(repr(float(g)) for g in grid)
-    t_json, _ = median_seconds(
+    t_json, c_json, _ = median_seconds(
         lambda: json.loads(_pipedyn.run_json(["sweep", "--gamma-l", text, "--orders", "4", "--no-events"])),
         max(3, args.repeats // 3),
     )
-    t_loop, theirs = median_seconds(lambda: sweep_numpy.sweep(grid), args.numpy_repeats)
-    t_batch, batched = median_seconds(lambda: sweep_numpy.sweep_batched(grid), args.numpy_repeats)
+    t_loop, c_loop, theirs = median_seconds(lambda: sweep_numpy.sweep(grid), args.numpy_repeats)
+    t_batch, c_batch, batched = median_seconds(lambda: sweep_numpy.sweep_batched(grid), args.numpy_repeats)
     load_after = load()
 
     scale = float(np.nanmax(np.abs(ours)))
     dev = float(np.nanmax(np.abs(theirs - ours))) / scale
     dev_batched = float(np.nanmax(np.abs(batched - ours))) / scale
-    # Points where the two put a different number of roots on an axis
-    # (a classification differing right at a coalescence).
+    # Points where some order differs by more than 1e-6 of max |ω| (a
+    # root classified differently right at a coalescence would show here).
     differ = int(np.sum(np.any((np.abs(theirs - ours) > 1e-6 * scale), axis=1)))
     out = {
         "date_utc": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M"),
@@ -105,12 +116,14 @@ def main():
         },
         "points": args.points,
         "orders": ours.shape[1],
-        "pipedyn_native_s": t_native,
-        "pipedyn_json_route_s": t_json,
-        "numpy_loop_s": t_loop,
-        "numpy_batched_s": t_batch,
-        "numpy_loop_over_native": t_loop / t_native,
-        "numpy_batched_over_native": t_batch / t_native,
+        "wall_s": {"pipedyn_native": t_native, "pipedyn_json_route": t_json,
+                   "numpy_loop": t_loop, "numpy_batched": t_batch},
+        "cpu_s": {"pipedyn_native": c_native, "pipedyn_json_route": c_json,
+                  "numpy_loop": c_loop, "numpy_batched": c_batch},
+        "numpy_loop_over_native_wall": t_loop / t_native,
+        "numpy_batched_over_native_wall": t_batch / t_native,
+        "numpy_loop_over_native_cpu": c_loop / c_native,
+        "numpy_batched_over_native_cpu": c_batch / c_native,
         "max_rel_deviation_loop": dev,
         "max_rel_deviation_batched": dev_batched,
         "points_differing_beyond_1e-6": differ,
@@ -118,10 +131,14 @@ def main():
     print(json.dumps(out, indent=1))
     if args.markdown:
         ms = lambda s: f"{1e3 * s:.1f} ms"  # noqa: E731
-        print(f"| `Case.sweep` (native array route) | {ms(t_native)} | 1× |")
-        print(f"| the same through the JSON route (`run_json`) | {ms(t_json)} | {t_json / t_native:.1f}× |")
-        print(f"| NumPy, one `eigvals` per point (sweep_numpy.sweep) | {ms(t_loop)} | {t_loop / t_native:.0f}× |")
-        print(f"| NumPy, one batched `eigvals` (sweep_numpy.sweep_batched) | {ms(t_batch)} | {t_batch / t_native:.0f}× |")
+        rows = [
+            ("`Case.sweep` (native array route, 2 threads)", t_native, c_native),
+            ("the same through the JSON route (`_pipedyn.run_json`)", t_json, c_json),
+            ("NumPy, one `eigvals` per point (`sweep_numpy.sweep`)", t_loop, c_loop),
+            ("NumPy, one batched `eigvals` (`sweep_numpy.sweep_batched`)", t_batch, c_batch),
+        ]
+        for name, t, c in rows:
+            print(f"| {name} | {ms(t)} | {t / t_native:.1f}× | {ms(c)} | {c / c_native:.1f}× |")
     return 0
 
 

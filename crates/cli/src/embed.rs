@@ -232,3 +232,63 @@ pub fn sweep_flat(
         failed,
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn args(a: &[&str]) -> Vec<String> {
+        a.iter().map(|s| s.to_string()).collect()
+    }
+
+    /// The flat route against `sweep --json` (the JSON route's own numbers):
+    /// bit for bit, with an override, fewer orders than the case's and NaN
+    /// nowhere.
+    #[test]
+    fn sweep_flat_equals_sweep_json_bit_for_bit() {
+        let case = args(&["--set", "fluid.eps_g=0.9"]);
+        let grid = [0.0, 3.5, 7.0, 12.25];
+        let flat = sweep_flat(&case, None, &grid, Some(3)).expect("a valid sweep");
+        let mut cmd = args(&["sweep", "--gamma-l", "0,3.5,7,12.25", "--orders", "3"]);
+        cmd.push("--no-events".into());
+        cmd.extend(case);
+        let json = run_json(&cmd, None).expect("a valid sweep");
+        assert_eq!(flat.orders, 3);
+        assert!(flat.failed.is_empty());
+        let points = json["points"].as_array().expect("points");
+        assert_eq!(flat.omega.len(), 2 * 3 * points.len());
+        for (i, p) in points.iter().enumerate() {
+            for (j, o) in p["orders"].as_array().expect("orders").iter().enumerate() {
+                let re = o["re"].as_f64().expect("re");
+                let im = o["im"].as_f64().expect("im");
+                assert_eq!(flat.omega[2 * (i * 3 + j)].to_bits(), re.to_bits());
+                assert_eq!(flat.omega[2 * (i * 3 + j) + 1].to_bits(), im.to_bits());
+            }
+        }
+    }
+
+    #[test]
+    fn sweep_flat_rejects_bad_input_as_code_2_naming_it() {
+        let e = sweep_flat(&[], None, &[1.0, -1.0], None).expect_err("negative Γ_l");
+        assert_eq!(e.code, 2);
+        assert!(e.message.contains("gamma_l[1]"), "{e}");
+        let e = sweep_flat(&[], None, &[f64::NAN], None).expect_err("NaN");
+        assert_eq!(e.code, 2);
+        let e = sweep_flat(&[], None, &[], None).expect_err("empty");
+        assert!(e.message.contains("gamma_l has 0 values"), "{e}");
+        let e = sweep_flat(&[], None, &[1.0], Some(11)).expect_err("more orders than N_W");
+        assert!(e.message.contains("--orders = 11"), "{e}");
+        let e = sweep_flat(&args(&["--set", "fluid.eps_g=2"]), None, &[1.0], None)
+            .expect_err("bad case");
+        assert!(e.code == 2 && e.message.contains("fluid.eps_g"), "{e}");
+        let e = sweep_flat(&args(&["--bogus"]), None, &[1.0], None).expect_err("bad flag");
+        assert_eq!(e.code, 2);
+    }
+
+    #[test]
+    fn sweep_flat_uses_the_inline_case_text() {
+        let text = "[dimensionless]\nthis is not a case";
+        let e = sweep_flat(&[], Some(text), &[1.0], None).expect_err("bad TOML");
+        assert_eq!(e.code, 2);
+    }
+}

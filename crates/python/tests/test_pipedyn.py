@@ -206,4 +206,4 @@ def test_sweep_agrees_with_an_independent_numpy_implementation():
     g = np.linspace(0, 15, 61)
     ours = pipedyn.Case.paper().sweep(g)
     theirs = sweep_numpy.sweep(g)
-    close(ours, theirs, tol=1e-8)
+    close(ours, theirs, tol=1e-10)
