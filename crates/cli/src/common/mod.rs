@@ -32,6 +32,4 @@ pub use units::Units;
 
 pub use crate::outputs::{OutFile, check_out_dir, check_out_file, prepare_out_dir};
 pub use crate::stdio::join_lines;
-/// The old name of [`join_lines`], still imported by `embed.rs` (which
-/// another change edits at the same time); rename there once it lands.
 pub use crate::stdio::warn;
