@@ -7,12 +7,30 @@
 //! `foundation+external-damping` and `internal+external-damping` (C is no
 //! longer skew: the general companion path). Serial sweeps, so the figure
 //! does not depend on how busy the other core is.
+//!
+//! `terms/sweep_1500_serial_cpu/<terms>` is the same sweep timed by the CPU
+//! time of the bench's own thread (Linux `/proc/thread-self/schedstat`,
+//! the scheduler's on-CPU nanoseconds) instead of the wall clock: on a
+//! shared machine, time spent waiting for a core is left out, so the
+//! ratios stay meaningful under load. Where that file cannot be read the
+//! group falls back to the wall clock.
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use pipedyn::Case;
 use pipedyn::stability::{linspace, sweep_serial};
 use std::hint::black_box;
-use std::time::Duration;
+use std::time::{Duration, Instant};
+
+/// On-CPU time of this thread in nanoseconds (first field of
+/// `/proc/thread-self/schedstat`), or `None` where it is not available.
+fn thread_cpu_ns() -> Option<u64> {
+    std::fs::read_to_string("/proc/thread-self/schedstat")
+        .ok()?
+        .split_whitespace()
+        .next()?
+        .parse()
+        .ok()
+}
 
 /// Points of the Γ_l sweep on [0, 15].
 const SWEEP_POINTS: usize = 1500;
@@ -47,6 +65,22 @@ fn terms(c: &mut Criterion) {
             BenchmarkId::new("sweep_1500_serial", name),
             &grid,
             |b, grid| b.iter(|| sweep_serial(&model, black_box(grid), 4)),
+        );
+        g.bench_with_input(
+            BenchmarkId::new("sweep_1500_serial_cpu", name),
+            &grid,
+            |b, grid| {
+                b.iter_custom(|iters| {
+                    let (wall, cpu) = (Instant::now(), thread_cpu_ns());
+                    for _ in 0..iters {
+                        black_box(sweep_serial(&model, black_box(grid), 4));
+                    }
+                    match (cpu, thread_cpu_ns()) {
+                        (Some(a), Some(b)) => Duration::from_nanos(b.saturating_sub(a)),
+                        _ => wall.elapsed(),
+                    }
+                })
+            },
         );
     }
     g.finish();

@@ -1,6 +1,6 @@
 //! `pipedyn plugins` (assert_cmd): the JSON contract
-//! `{"boundary": [...], "slip": [...]}` and the terminal table, checked
-//! against the registries of the library itself.
+//! `{"boundary": [...], "slip": [...], "terms": [...]}` and the terminal
+//! table, checked against the registries of the library itself.
 
 use assert_cmd::Command;
 use serde_json::Value;
@@ -26,7 +26,7 @@ fn keys(v: &Value) -> Vec<&str> {
 /// The registry as the library sees it: (name, summary, params).
 type Listing = Vec<(String, String, Vec<(String, String)>)>;
 
-fn registry() -> (Listing, Listing) {
+fn registry() -> (Listing, Listing, Listing) {
     let own = |p: &[(&str, &str)]| {
         p.iter()
             .map(|(a, b)| (a.to_string(), b.to_string()))
@@ -39,7 +39,11 @@ fn registry() -> (Listing, Listing) {
     let slip = pipedyn::flow::slip_models()
         .map(|e| (e.name.to_string(), e.summary.to_string(), own(e.params)))
         .collect();
-    (boundary, slip)
+    let terms = pipedyn::transform::term_models()
+        .into_iter()
+        .map(|e| (e.name.to_string(), e.summary.to_string(), own(e.params)))
+        .collect();
+    (boundary, slip, terms)
 }
 
 fn listing(v: &Value) -> Listing {
@@ -75,10 +79,34 @@ fn json_lists_every_registered_model_with_its_parameters() {
     assert_eq!(code, 0, "{stderr}");
     assert!(stderr.is_empty(), "{stderr}");
     let v: Value = serde_json::from_str(&stdout).expect("one JSON object");
-    assert_eq!(keys(&v), ["boundary", "slip"]);
-    let (boundary, slip) = registry();
+    assert_eq!(keys(&v), ["boundary", "slip", "terms"]);
+    let (boundary, slip, terms) = registry();
     assert_eq!(listing(&v["boundary"]), boundary);
     assert_eq!(listing(&v["slip"]), slip);
+    assert_eq!(listing(&v["terms"]), terms);
+
+    // The built-in terms (docs/model.md §13), sorted by name, each with its
+    // SI and dimensionless keys.
+    let names: Vec<&str> = terms.iter().map(|e| e.0.as_str()).collect();
+    assert_eq!(
+        names,
+        [
+            "axial-tension",
+            "elastic-foundation",
+            "external-damping",
+            "internal-damping",
+            "tip-mass"
+        ]
+    );
+    let term_keys = |name: &str| -> Vec<&str> {
+        let entry = terms.iter().find(|e| e.0 == name).unwrap();
+        entry.2.iter().map(|p| p.0.as_str()).collect()
+    };
+    assert_eq!(term_keys("elastic-foundation"), ["k", "k_star"]);
+    assert_eq!(term_keys("axial-tension"), ["tension", "t_star"]);
+    assert_eq!(term_keys("internal-damping"), ["alpha_star"]);
+    assert_eq!(term_keys("external-damping"), ["sigma_star"]);
+    assert_eq!(term_keys("tip-mass"), ["mass", "chi"]);
 
     // The built-ins, sorted by name, with the spring's three alternatives.
     let names: Vec<&str> = boundary.iter().map(|e| e.0.as_str()).collect();
@@ -122,8 +150,8 @@ fn table_shows_models_parameters_and_where_they_go() {
     let (code, stdout, stderr) = pipedyn(&["plugins"]);
     assert_eq!(code, 0, "{stderr}");
     assert!(stderr.is_empty(), "{stderr}");
-    let (boundary, slip) = registry();
-    for (name, summary, params) in boundary.iter().chain(&slip) {
+    let (boundary, slip, terms) = registry();
+    for (name, summary, params) in boundary.iter().chain(&slip).chain(&terms) {
         let line = stdout
             .lines()
             .find(|l| l.starts_with(&format!("{name} ")))
@@ -153,6 +181,7 @@ fn table_shows_models_parameters_and_where_they_go() {
     assert!(rows.windows(2).all(|w| w[0] == w[1]), "{rows:?}\n{stdout}");
     assert!(stdout.contains("fluid.slip_params"));
     assert!(stdout.contains("[boundary.top]"));
+    assert!(stdout.contains("[[terms]]"));
 }
 
 #[test]

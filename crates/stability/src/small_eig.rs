@@ -17,6 +17,7 @@ pub const SMALL_EIG_MAX: usize = 48;
 pub struct SmallEigen {
     a: Vec<f64>,
     ort: Vec<f64>,
+    acc: Vec<f64>,
 }
 
 impl SmallEigen {
@@ -40,7 +41,7 @@ impl SmallEigen {
                 self.a[i * n + j] = entry(i, j);
             }
         }
-        orthes(n, &mut self.a, &mut self.ort);
+        orthes(n, &mut self.a, &mut self.ort, &mut self.acc);
         hqr(n, &mut self.a, wr, wi)
     }
 }
@@ -52,11 +53,18 @@ pub fn hessenberg_eigenvalues(n: usize, a: &mut [f64], wr: &mut [f64], wi: &mut 
 }
 
 /// Householder similarity reduction to upper Hessenberg form, in place
-/// (row-major `a`).
-fn orthes(n: usize, a: &mut [f64], ort: &mut [f64]) {
+/// (row-major `a`). `acc` is workspace (resized to n).
+///
+/// The left product (I − u uᵀ/h) A is formed row by row (fᵀ = uᵀA
+/// accumulated over the rows, then each row updated), so every inner loop
+/// runs over one contiguous row; the sums are taken in the same order as
+/// EISPACK's column loop, so the result is the same to the bit.
+fn orthes(n: usize, a: &mut [f64], ort: &mut [f64], acc: &mut Vec<f64>) {
     if n < 3 {
         return;
     }
+    acc.clear();
+    acc.resize(n, 0.0);
     for m in 1..n - 1 {
         let mut scale = 0.0;
         for i in m..n {
@@ -74,25 +82,31 @@ fn orthes(n: usize, a: &mut [f64], ort: &mut [f64]) {
         h -= ort[m] * g;
         ort[m] -= g;
         // (I − u uᵀ/h) A on columns m.., then A (I − u uᵀ/h) on all rows.
-        for j in m..n {
-            let mut f = 0.0;
-            for i in m..n {
-                f += ort[i] * a[i * n + j];
-            }
-            f /= h;
-            for i in m..n {
-                a[i * n + j] -= f * ort[i];
+        let f = &mut acc[m..n];
+        f.iter_mut().for_each(|x| *x = 0.0);
+        for (i, &u) in ort.iter().enumerate().take(n).skip(m) {
+            let row = &a[i * n + m..(i + 1) * n];
+            for (fj, x) in f.iter_mut().zip(row) {
+                *fj += u * x;
             }
         }
-        for i in 0..n {
-            let row = &mut a[i * n..(i + 1) * n];
+        f.iter_mut().for_each(|x| *x /= h);
+        for (i, &u) in ort.iter().enumerate().take(n).skip(m) {
+            let row = &mut a[i * n + m..(i + 1) * n];
+            for (x, fj) in row.iter_mut().zip(f.iter()) {
+                *x -= fj * u;
+            }
+        }
+        let u = &ort[m..n];
+        for row in a.chunks_exact_mut(n) {
+            let seg = &mut row[m..n];
             let mut f = 0.0;
-            for j in m..n {
-                f += ort[j] * row[j];
+            for (x, uj) in seg.iter().zip(u) {
+                f += uj * x;
             }
             f /= h;
-            for j in m..n {
-                row[j] -= f * ort[j];
+            for (x, uj) in seg.iter_mut().zip(u) {
+                *x -= f * uj;
             }
         }
         a[m * n + m - 1] = scale * g;
@@ -241,24 +255,44 @@ fn hqr(n: usize, a: &mut [f64], wr: &mut [f64], wi: &mut [f64]) -> bool {
                     let z = r / s;
                     q /= p;
                     r /= p;
-                    for j in k..=nu {
-                        let mut pp = a[at(k, j)] + q * a[at(k + 1, j)];
-                        if k != nu - 1 {
-                            pp += r * a[at(k + 2, j)];
-                            a[at(k + 2, j)] -= pp * z;
+                    // Row and column updates over contiguous slices (the
+                    // same arithmetic as EISPACK's indexed loops).
+                    let (upper, lower) = a.split_at_mut((k + 1) * n);
+                    let row0 = &mut upper[k * n + k..k * n + nu + 1];
+                    if k != nu - 1 {
+                        let (r1, r2) = lower.split_at_mut(n);
+                        let (row1, row2) = (&mut r1[k..=nu], &mut r2[k..=nu]);
+                        for ((a0, a1), a2) in row0.iter_mut().zip(row1).zip(row2) {
+                            let pp = *a0 + q * *a1 + r * *a2;
+                            *a2 -= pp * z;
+                            *a1 -= pp * y;
+                            *a0 -= pp * x;
                         }
-                        a[at(k + 1, j)] -= pp * y;
-                        a[at(k, j)] -= pp * x;
+                    } else {
+                        let row1 = &mut lower[k..=nu];
+                        for (a0, a1) in row0.iter_mut().zip(row1) {
+                            let pp = *a0 + q * *a1;
+                            *a1 -= pp * y;
+                            *a0 -= pp * x;
+                        }
                     }
                     let mmin = if nu < k + 3 { nu } else { k + 3 };
-                    for i in l..=mmin {
-                        let mut pp = x * a[at(i, k)] + y * a[at(i, k + 1)];
-                        if k != nu - 1 {
-                            pp += z * a[at(i, k + 2)];
-                            a[at(i, k + 2)] -= pp * r;
+                    let rows = a[l * n..(mmin + 1) * n].chunks_exact_mut(n);
+                    if k != nu - 1 {
+                        for row in rows {
+                            let s = &mut row[k..k + 3];
+                            let pp = x * s[0] + y * s[1] + z * s[2];
+                            s[2] -= pp * r;
+                            s[1] -= pp * q;
+                            s[0] -= pp;
                         }
-                        a[at(i, k + 1)] -= pp * q;
-                        a[at(i, k)] -= pp;
+                    } else {
+                        for row in rows {
+                            let s = &mut row[k..k + 2];
+                            let pp = x * s[0] + y * s[1];
+                            s[1] -= pp * q;
+                            s[0] -= pp;
+                        }
                     }
                 }
                 k += 1;

@@ -1,7 +1,7 @@
-//! # pipedyn-example-plugins: one end condition and one slip model, outside the core
+//! # pipedyn-example-plugins: an end condition, a slip model and a term, outside the core
 //!
 //! A worked example of pipedyn's plugin registries. Nothing in the pipedyn
-//! crates knows these two models; they become usable from case files by
+//! crates knows these three models; they become usable from case files by
 //! name as soon as this crate is linked into a binary:
 //!
 //! - boundary model **`rotational-compliance`**: a pinned end whose torsion
@@ -12,6 +12,9 @@
 //!   the rigid limit without an infinity.
 //! - slip model **`constant-slip`**: K = U_g/U_l = k, a fixed slip ratio for
 //!   every ε_g (k = 1 is homogeneous flow, bit for bit).
+//! - term **`pasternak-foundation`** ([`term`]): a two-parameter elastic
+//!   foundation k* w − g* w'', a spring bed whose springs are tied by a
+//!   shear layer (g* = 0 is the built-in `elastic-foundation`).
 //!
 //! The binary `pipedyn-with-plugins` is the full `pipedyn` command with
 //! this crate linked in (`src/main.rs`, three lines). Because `inventory`
@@ -27,11 +30,20 @@
 //! [fluid]
 //! slip = "constant-slip"
 //! slip_params = { k = 2.0 }  # K = U_g/U_l, > 0
+//!
+//! [[terms]]
+//! model = "pasternak-foundation"
+//! k_star = 100.0             # = kL^4/EI, >= 0
+//! g_star = 2.0               # = G_p L^2/EI, >= 0
 //! ```
 //!
 //! Conventions are the core's (docs/model.md §3): a boundary model gives two
 //! relations among X, X', X'', X''' in the outward coordinate s of its end,
 //! where the torsion spring reads X_ss + λ X_s = 0.
+
+pub mod term;
+
+pub use term::PasternakFoundation;
 
 use pipedyn::eigen::{BoundaryCondition, BoundaryModelEntry, EigenError};
 use pipedyn::flow::{FlowError, SlipModel, SlipModelEntry};

@@ -283,3 +283,143 @@ fn bad_plugin_parameters_name_the_key() {
         assert!(r.stdout.is_empty());
     }
 }
+
+/// A pinned–pinned pipe of single-phase water with g = 0 (γ = 0) and a
+/// `[[terms]]` list, N_W = 20.
+fn foundation_case(terms: &str) -> tempfile::NamedTempFile {
+    let text = format!(
+        r#"
+[pipe]
+ei = 0.003
+length = 0.547
+mass_per_length = 0.0657
+inner_diameter = 0.00925
+gravity = 0.0
+
+[fluid]
+rho_gas = 1.2
+rho_liquid = 1000.0
+eps_g = 0.0
+slip = "homogeneous"
+
+[boundary.top]
+model = "simply-supported"
+
+[boundary.bottom]
+model = "simply-supported"
+
+[solver]
+modes = 20
+{terms}
+"#
+    );
+    let file = tempfile::Builder::new().suffix(".toml").tempfile().unwrap();
+    std::fs::write(file.path(), text).unwrap();
+    file
+}
+
+fn pasternak(k_star: f64, g_star: f64) -> String {
+    format!(
+        "[[terms]]\nmodel = \"pasternak-foundation\"\nk_star = {k_star:?}\ng_star = {g_star:?}\n"
+    )
+}
+
+/// Source: the closed form of a pinned–pinned beam on a Pasternak
+/// foundation conveying fluid, γ = 0: the static buckling of
+/// w'''' + (Γ² − g*) w'' + k* w = 0 in sin nπx gives
+/// Γ_cr² = min_n [n²π² + k*/(n²π²) + g*] (docs/model.md §13, the
+/// foundation-and-tension check with T* = g*). k* = 500 has n = 2.
+#[test]
+fn pasternak_term_from_a_case_file_matches_the_closed_form() {
+    let v = json(&["plugins"]);
+    let term = v["terms"]
+        .as_array()
+        .expect("plugins lists the terms")
+        .iter()
+        .find(|e| e["name"] == "pasternak-foundation")
+        .expect("the plugin term is listed");
+    let keys: Vec<&str> = term["params"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|p| p["name"].as_str().unwrap())
+        .collect();
+    assert_eq!(keys, ["k_star", "g_star"]);
+
+    for (k_star, g_star, mode) in [
+        (0.0, 0.0, 1),
+        (100.0, 2.0, 1),
+        (10.0, 7.5, 1),
+        (500.0, 0.0, 2),
+        (500.0, 10.0, 2),
+    ] {
+        let file = foundation_case(&pasternak(k_star, g_star));
+        let r = json(&["critical", "--case", file.path().to_str().unwrap()]);
+        let exact = |n: i32| {
+            let q = (f64::from(n) * PI).powi(2);
+            q + k_star / q + g_star
+        };
+        let best = (1..=6)
+            .min_by(|&a, &b| exact(a).total_cmp(&exact(b)))
+            .unwrap();
+        assert_eq!(best, mode, "k* = {k_star}: the critical mode");
+        let g = num(&r["gamma_l_cr"]);
+        assert!(
+            (g * g - exact(best)).abs() < 1e-6,
+            "k* = {k_star}, g* = {g_star}: Γ_cr² = {} vs {}",
+            g * g,
+            exact(best)
+        );
+        // The next mode's closed form is farther than the tolerance, so
+        // picking the wrong n would fail.
+        assert!((exact(best + 1) - exact(best)).abs() > 1e-3);
+    }
+}
+
+/// g* = 0 is the built-in Winkler `elastic-foundation`, and k* = 0 the
+/// built-in `axial-tension` with T* = g*: the same blocks, so the same
+/// frequencies bit for bit (the comparison can fail: g* changes them).
+#[test]
+fn pasternak_limits_are_the_built_in_terms_bit_for_bit() {
+    let freqs = |terms: &str| {
+        let file = foundation_case(terms);
+        let v = json(&[
+            "frequencies",
+            "--case",
+            file.path().to_str().unwrap(),
+            "--gamma-l",
+            "2",
+        ]);
+        v["omega"].clone()
+    };
+    let winkler = freqs("[[terms]]\nmodel = \"elastic-foundation\"\nk_star = 100.0\n");
+    assert_eq!(freqs(&pasternak(100.0, 0.0)), winkler);
+    let tension = freqs("[[terms]]\nmodel = \"axial-tension\"\nt_star = 3.0\n");
+    assert_eq!(freqs(&pasternak(0.0, 3.0)), tension);
+    assert_ne!(freqs(&pasternak(100.0, 3.0)), winkler);
+}
+
+#[test]
+fn bad_pasternak_parameters_name_the_key() {
+    for (terms, key) in [
+        (
+            pasternak(-1.0, 0.0),
+            "terms[0].k_star = -1.0 is out of range",
+        ),
+        (
+            pasternak(0.0, -2.0),
+            "terms[0].g_star = -2.0 is out of range",
+        ),
+        (
+            "[[terms]]\nmodel = \"pasternak-foundation\"\nk_star = 1.0\nkk = 2.0\n".to_string(),
+            "terms[0].kk",
+        ),
+    ] {
+        let file = foundation_case(&terms);
+        let r = run(&["critical", "--case", file.path().to_str().unwrap()]);
+        assert_eq!(r.code, 2, "{terms}: {}", r.stderr);
+        assert_eq!(r.stderr.lines().count(), 1, "{terms}: {}", r.stderr);
+        assert!(r.stderr.contains(key), "{terms}: {}", r.stderr);
+        assert!(r.stdout.is_empty());
+    }
+}

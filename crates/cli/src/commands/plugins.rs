@@ -1,9 +1,10 @@
-//! `pipedyn plugins`: every registered boundary model and slip model, with
-//! its parameters.
+//! `pipedyn plugins`: every registered boundary model, slip model and term
+//! of the equation of motion, with its parameters.
 //!
 //! The lists come from the registries (`pipedyn::eigen::boundary_models`,
-//! `pipedyn::flow::slip_models`), so a binary that links extra plugin crates
-//! lists their models too; nothing here knows a model by name.
+//! `pipedyn::flow::slip_models`, `pipedyn::transform::term_models`), so a
+//! binary that links extra plugin crates lists their models too; nothing
+//! here knows a model by name.
 
 use clap::Args;
 use serde_json::{Value, json};
@@ -11,16 +12,17 @@ use serde_json::{Value, json};
 use crate::common::{CliError, EXIT_OK, Table, print_json};
 
 /// The long help of the subcommand.
-pub const LONG_ABOUT: &str = "Every boundary model (the `model` key of boundary.top and boundary.bottom) and\n\
-every slip model (fluid.slip) this binary knows: the built-in ones and those of any plugin\n\
-crate linked into it, sorted by name, each with its parameters (keys of its boundary table,\n\
-or of fluid.slip_params) and a one-line description.\n\
+pub const LONG_ABOUT: &str = "Every boundary model (the `model` key of boundary.top and boundary.bottom), every\n\
+slip model (fluid.slip) and every extra term of the equation of motion (the `model` key of a\n\
+[[terms]] table) this binary knows: the built-in ones and those of any plugin crate linked\n\
+into it, sorted by name, each with its parameters (keys of its boundary table, of\n\
+fluid.slip_params or of its [[terms]] table) and a one-line description.\n\
 \n\
---json prints {\"boundary\": [...], \"slip\": [...]}, each entry\n\
+--json prints {\"boundary\": [...], \"slip\": [...], \"terms\": [...]}, each entry\n\
 {\"name\": NAME, \"params\": [{\"name\": KEY, \"description\": MEANING}, ...], \"description\": SUMMARY}\n\
 (params is [] for a model without parameters).";
 
-/// Lists the registered boundary and slip models.
+/// Lists the registered boundary models, slip models and terms.
 #[derive(Args, Debug)]
 pub struct PluginsArgs {
     /// Print exactly one JSON object on stdout (nothing else) instead of
@@ -49,6 +51,17 @@ fn boundary() -> Vec<Entry> {
 
 fn slip() -> Vec<Entry> {
     pipedyn::flow::slip_models()
+        .map(|e| Entry {
+            name: e.name,
+            summary: e.summary,
+            params: e.params,
+        })
+        .collect()
+}
+
+fn terms() -> Vec<Entry> {
+    pipedyn::transform::term_models()
+        .into_iter()
         .map(|e| Entry {
             name: e.name,
             summary: e.summary,
@@ -96,11 +109,12 @@ fn entries_table(entries: &[Entry]) -> String {
 
 /// Runs the subcommand.
 pub fn run(args: &PluginsArgs) -> Result<u8, CliError> {
-    let (boundary, slip) = (boundary(), slip());
+    let (boundary, slip, terms) = (boundary(), slip(), terms());
     if args.json {
         print_json(&json!({
             "boundary": entries_json(&boundary),
             "slip": entries_json(&slip),
+            "terms": entries_json(&terms),
         }));
         return Ok(EXIT_OK);
     }
@@ -115,5 +129,11 @@ pub fn run(args: &PluginsArgs) -> Result<u8, CliError> {
         slip.len()
     );
     out!("{}", entries_table(&slip));
+    outln!(
+        "\nTerms ({}) added to the paper's equation of motion, each chosen by `model` in a\n\
+         [[terms]] table; parameters are the other keys of that table:\n",
+        terms.len()
+    );
+    out!("{}", entries_table(&terms));
     Ok(EXIT_OK)
 }
