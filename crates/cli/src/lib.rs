@@ -5,7 +5,7 @@
 //! the command line. See `pipedyn --help`.
 //!
 //! The command is a library so that a user's own binary can link extra
-//! plugin crates (boundary models, slip models) and still be the full
+//! plugin crates (boundary models, slip models, terms) and still be the full
 //! `pipedyn` command. Plugins register through `inventory` at link time, and
 //! the linker drops a crate that nothing references, so the binary names
 //! each plugin crate:
@@ -46,7 +46,7 @@ Linear dynamics and stability of a vertical pipe conveying gas–liquid two-phas
 Every analysis subcommand reads a case file (--case FILE, TOML in SI units or with a
 [dimensionless] table; default: the paper's pipe of Table 3, built in), applies --set
 KEY=VALUE overrides, prints an aligned table, or exactly one JSON object with --json.
-`pipedyn plugins` lists the boundary and slip models a case can name.
+`pipedyn plugins` lists the boundary models, slip models and terms a case can name.
 
 Units: Γ_l is the dimensionless liquid velocity (the paper's \"flow velocity\") and is
 shown with U_l in m/s; ω is the dimensionless complex frequency of w̄ ∝ e^(iωτ)
@@ -68,7 +68,7 @@ Examples:
   pipedyn critical --set fluid.eps_g=0.9
   pipedyn sweep --gamma-l 0:15:0.02 --plot fig.svg --argand argand.svg
   pipedyn map --x boundary.top.r=0:1:0.05 --y boundary.bottom.r=0:1:0.05 --plot map.svg
-  pipedyn plugins              # the boundary and slip models this binary knows
+  pipedyn plugins              # the boundary models, slip models and terms this binary knows
   pipedyn shapes --gamma-l 7 --orders 4 --plot shapes.svg
   pipedyn response --w0 mode:1 --v0 zero --tau 0:20:0.05 --animate pipe.svg --energy";
 
@@ -125,7 +125,7 @@ enum Command {
     /// Tables 1, 2 and 5 against the paper, plus Figures 3 and 5–14 (exit 1 if out of tolerance)
     #[command(long_about = commands::reproduce::LONG_ABOUT)]
     Reproduce(commands::reproduce::ReproduceArgs),
-    /// Every registered boundary model and slip model (built-in and plugins), with its parameters
+    /// Every registered boundary model, slip model and term (built-in and plugins), with its parameters
     #[command(long_about = commands::plugins::LONG_ABOUT)]
     Plugins(commands::plugins::PluginsArgs),
 }
