@@ -23,12 +23,17 @@ pub enum EigenError {
         /// Registered names, sorted.
         known: Vec<String>,
     },
-    /// A model's parameter table did not parse (unknown key, wrong type, …).
-    #[error("invalid parameters for boundary model `{model}`: {message}")]
+    /// A model's parameters were rejected (unknown key, wrong type,
+    /// conflicting alternatives, …).
+    #[error("invalid parameters for boundary model `{model}`: {}{message}", key_prefix(key))]
     InvalidParameters {
         /// Registered model name.
         model: String,
-        /// What was wrong, naming the key.
+        /// The parameter it is about (`r`), or its full path once a caller
+        /// has prefixed it (`boundary.top.r`); `None` for the table as a
+        /// whole.
+        key: Option<String>,
+        /// What was wrong.
         message: String,
     },
     /// A boundary model returned relations that cannot describe an end.
@@ -101,11 +106,35 @@ impl EigenError {
                 value,
                 expected,
             },
-            EigenError::InvalidParameters { model, message } => EigenError::InvalidParameters {
+            EigenError::InvalidParameters {
                 model,
-                message: format!("{prefix}: {message}"),
+                key,
+                message,
+            } => EigenError::InvalidParameters {
+                model,
+                key: Some(match key {
+                    Some(k) => format!("{prefix}.{}", pipedyn_params::key_segment(&k)),
+                    None => prefix.to_string(),
+                }),
+                message,
             },
             other => other,
+        }
+    }
+}
+
+/// `"key: "` for a keyed message, nothing otherwise.
+fn key_prefix(key: &Option<String>) -> String {
+    key.as_ref().map(|k| format!("{k}: ")).unwrap_or_default()
+}
+
+impl EigenError {
+    /// A parameter error of boundary model `model` (its key kept as data).
+    pub fn params(model: &str, err: pipedyn_params::ParamError) -> Self {
+        EigenError::InvalidParameters {
+            model: model.to_string(),
+            key: err.key,
+            message: err.message,
         }
     }
 }

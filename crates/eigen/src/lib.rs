@@ -19,7 +19,7 @@
 //!   modes at μ = 0 first), coefficients and derivatives X̃^(k)(x), k ≤ 4;
 //!   the basis is checked orthonormal ([`ORTHONORMALITY_TOL`]).
 //! - Registry: [`BoundaryModelEntry`] (via `inventory`), [`boundary_model`]
-//!   builds a model by name from a TOML table, [`boundary_models`] lists them.
+//!   builds a model by name from its [`Params`], [`boundary_models`] lists them.
 //! - [`numeric`]: Gauss–Legendre quadrature and Brent's root finder, shared
 //!   with the downstream crates.
 //!
@@ -79,9 +79,10 @@ pub use boundary::classic::{Clamped, RotationalSpring, SimplySupported};
 pub use boundary::elastic::{Elastic, Free, Guided};
 pub use boundary::linear::Linear;
 pub use boundary::{
-    BoundaryCondition, BoundaryModelEntry, BuildContext, BuildFn, boundary_model, boundary_models,
-    parse_params,
+    BoundaryCondition, BoundaryModelEntry, BuildContext, BuildFn, boundary_alternatives,
+    boundary_model, boundary_models, parse_params,
 };
+pub use pipedyn_params::{Alternatives, ParamError, Params, Value as ParamValue};
 pub use error::EigenError;
 pub use modes::{
     MAX_MODES, MU_SCAN_START, ModeBasis, ModeSet, ORTHONORMALITY_TOL, characteristic_determinant,

@@ -166,8 +166,8 @@ fn non_self_adjoint_rows_are_refused_by_solve() {
     );
 }
 
-fn table(src: &str) -> toml::Table {
-    src.parse().unwrap()
+fn table(src: &str) -> pipedyn_eigen::Params {
+    toml::from_str(src).unwrap()
 }
 
 fn build(model: &str, src: &str, ctx: &BuildContext) -> Result<Box<dyn BoundaryCondition>, String> {

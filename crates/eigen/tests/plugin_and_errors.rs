@@ -31,6 +31,7 @@ pipedyn_eigen::inventory::submit! {
         params: &[],
         name: "plugin-guided",
         summary: "test plugin: sliding clamp",
+        alternatives: &[],
         build: |params, _| {
             parse_params::<NoParams>("plugin-guided", params)?;
             Ok(Box::new(PluginGuided))
@@ -43,8 +44,8 @@ fn plugin_model_is_found_by_name_and_solved() {
     let names: Vec<_> = boundary_models().iter().map(|e| e.name).collect();
     assert!(names.contains(&"plugin-guided"), "{names:?}");
     let ctx = BuildContext::default();
-    let bottom = boundary_model("plugin-guided", &toml::Table::new(), &ctx).unwrap();
-    let top = boundary_model("simply-supported", &toml::Table::new(), &ctx).unwrap();
+    let bottom = boundary_model("plugin-guided", &pipedyn_eigen::Params::new(), &ctx).unwrap();
+    let top = boundary_model("simply-supported", &pipedyn_eigen::Params::new(), &ctx).unwrap();
     // Pinned–guided: cos μ = 0 ⇒ μ_i = (i − 1/2)π (closed form).
     let modes = solve(top.as_ref(), bottom.as_ref(), 8).unwrap();
     for (i, mu) in modes.mu().iter().enumerate() {
@@ -69,8 +70,8 @@ fn builtin_models_are_registered() {
     }
 }
 
-fn table(src: &str) -> toml::Table {
-    src.parse().unwrap()
+fn table(src: &str) -> pipedyn_eigen::Params {
+    toml::from_str(src).unwrap()
 }
 
 #[test]
@@ -103,7 +104,7 @@ fn bad_inputs_name_the_field() {
     let ctx = BuildContext::default();
     let msg = |r: Result<Box<dyn BoundaryCondition>, EigenError>| r.unwrap_err().to_string();
 
-    let m = msg(boundary_model("no-such-end", &toml::Table::new(), &ctx));
+    let m = msg(boundary_model("no-such-end", &pipedyn_eigen::Params::new(), &ctx));
     assert!(
         m.contains("no-such-end") && m.contains("rotational-spring"),
         "{m}"

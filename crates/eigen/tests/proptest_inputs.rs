@@ -35,8 +35,7 @@ proptest! {
         // Through the registry, with TOML floats.
         let ctx = BuildContext { ei: Some(ei), length: Some(len) };
         for key in ["r", "lambda", "stiffness"] {
-            let mut t = toml::Table::new();
-            t.insert(key.into(), toml::Value::Float(r));
+            let t = pipedyn_eigen::Params::new().with(key, r);
             let _ = boundary_model("rotational-spring", &t, &ctx);
         }
     }
@@ -74,18 +73,14 @@ proptest! {
     ) {
         let ctx = BuildContext { ei: Some(ei), length: Some(len) };
         let keys = ["t", "kappa", "translational_stiffness", "r", "lambda", "rotational_stiffness"];
-        let mut t = toml::Table::new();
-        t.insert(keys[key].into(), toml::Value::Float(a));
-        t.insert(keys[(key + 3) % 6].into(), toml::Value::Float(b));
+        let t = pipedyn_eigen::Params::new()
+            .with(keys[key], a)
+            .with(keys[(key + 3) % 6], b);
         if let Ok(end) = boundary_model("elastic", &t, &ctx) {
             let _ = solve(end.as_ref(), end.as_ref(), 5);
         }
-        let rows = toml::Value::Array(vec![
-            toml::Value::Array([a, b, c, d].map(toml::Value::Float).to_vec()),
-            toml::Value::Array([d, c, a, b].map(toml::Value::Float).to_vec()),
-        ]);
-        let mut t = toml::Table::new();
-        t.insert("rows".into(), rows);
+        let rows = vec![vec![a, b, c, d], vec![d, c, a, b]];
+        let t = pipedyn_eigen::Params::new().with("rows", rows);
         if let Ok(end) = boundary_model("linear", &t, &ctx) {
             let _ = solve(end.as_ref(), &pipedyn_eigen::Clamped, 5);
             let _ = solve(end.as_ref(), end.as_ref(), 5);

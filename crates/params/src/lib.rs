@@ -314,6 +314,78 @@ fn one_of<'a>(names: impl Iterator<Item = &'a str>) -> String {
     }
 }
 
+/// Any self-describing format (a TOML table, JSON object) can be read into
+/// [`Params`]: numbers, strings, booleans, arrays and nested tables. An
+/// unsigned integer beyond `i64` becomes a float.
+impl<'de> de::Deserialize<'de> for Value {
+    fn deserialize<D: de::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct V;
+        impl<'de> Visitor<'de> for V {
+            type Value = Value;
+            fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+                f.write_str("a number, string, boolean, array or table")
+            }
+            fn visit_i64<E>(self, v: i64) -> Result<Value, E> {
+                Ok(Value::Integer(v))
+            }
+            fn visit_u64<E>(self, v: u64) -> Result<Value, E> {
+                Ok(i64::try_from(v).map_or(Value::Float(v as f64), Value::Integer))
+            }
+            fn visit_f64<E>(self, v: f64) -> Result<Value, E> {
+                Ok(Value::Float(v))
+            }
+            fn visit_bool<E>(self, v: bool) -> Result<Value, E> {
+                Ok(Value::Bool(v))
+            }
+            fn visit_str<E>(self, v: &str) -> Result<Value, E> {
+                Ok(Value::String(v.to_string()))
+            }
+            fn visit_string<E>(self, v: String) -> Result<Value, E> {
+                Ok(Value::String(v))
+            }
+            fn visit_seq<A: de::SeqAccess<'de>>(self, mut seq: A) -> Result<Value, A::Error> {
+                let mut items = Vec::new();
+                while let Some(v) = seq.next_element()? {
+                    items.push(v);
+                }
+                Ok(Value::Array(items))
+            }
+            fn visit_map<A: de::MapAccess<'de>>(self, map: A) -> Result<Value, A::Error> {
+                Params::visit(map).map(Value::Table)
+            }
+        }
+        d.deserialize_any(V)
+    }
+}
+
+impl Params {
+    fn visit<'de, A: de::MapAccess<'de>>(mut map: A) -> Result<Params, A::Error> {
+        let mut values = BTreeMap::new();
+        while let Some((k, v)) = map.next_entry::<String, Value>()? {
+            values.insert(k, v);
+        }
+        Ok(Params { values })
+    }
+}
+
+/// Reads a table of a self-describing format, e.g.
+/// `toml::from_str::<Params>("r = 0.5")`.
+impl<'de> de::Deserialize<'de> for Params {
+    fn deserialize<D: de::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct V;
+        impl<'de> Visitor<'de> for V {
+            type Value = Params;
+            fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+                f.write_str("a table of parameters")
+            }
+            fn visit_map<A: de::MapAccess<'de>>(self, map: A) -> Result<Params, A::Error> {
+                Params::visit(map)
+            }
+        }
+        d.deserialize_map(V)
+    }
+}
+
 /// The whole table: a map whose value errors get their key attached.
 struct TableDeserializer<'a>(&'a Params);
 

@@ -2,6 +2,7 @@
 //! with a torsion spring (docs/model.md §3 Boundary conditions).
 
 use super::{BoundaryCondition, BoundaryModelEntry, BuildContext, NoParams, parse_params};
+use pipedyn_params::{Alternatives, Params};
 use crate::error::{EigenError, check_range};
 use serde::Deserialize;
 
@@ -120,6 +121,12 @@ impl BoundaryCondition for RotationalSpring {
     }
 }
 
+/// The three forms of the torsion spring: exactly one is given.
+const SPRING_FORMS: Alternatives = Alternatives {
+    forms: &[&["r"], &["lambda"], &["stiffness"]],
+    required: true,
+};
+
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct SpringParams {
@@ -129,7 +136,7 @@ struct SpringParams {
 }
 
 fn build_spring(
-    params: &toml::Table,
+    params: &Params,
     ctx: &BuildContext,
 ) -> Result<Box<dyn BoundaryCondition>, EigenError> {
     let p: SpringParams = parse_params("rotational-spring", params)?;
@@ -141,6 +148,7 @@ fn build_spring(
             _ => {
                 return Err(EigenError::InvalidParameters {
                     model: "rotational-spring".into(),
+                    key: None,
                     message: "`stiffness` (N·m/rad) needs the pipe's EI and length".into(),
                 });
             }
@@ -148,6 +156,7 @@ fn build_spring(
         _ => {
             return Err(EigenError::InvalidParameters {
                 model: "rotational-spring".into(),
+                key: None,
                 message: "give exactly one of `r` (in [0, 1]), `lambda` (>= 0) or `stiffness` (N·m/rad, >= 0)".into(),
             });
         }
@@ -160,6 +169,7 @@ inventory::submit! {
         name: "simply-supported",
         summary: "pinned end: X = 0, X'' = 0",
         params: &[],
+        alternatives: &[],
         build: |params, _| {
             parse_params::<NoParams>("simply-supported", params)?;
             Ok(Box::new(SimplySupported))
@@ -172,6 +182,7 @@ inventory::submit! {
         name: "clamped",
         summary: "clamped end: X = 0, X' = 0",
         params: &[],
+        alternatives: &[],
         build: |params, _| {
             parse_params::<NoParams>("clamped", params)?;
             Ok(Box::new(Clamped))
@@ -188,6 +199,7 @@ inventory::submit! {
             ("lambda", "dimensionless rotational stiffness lambda = kL/EI, >= 0 (alternative to r)"),
             ("stiffness", "torsion spring stiffness k in N·m/rad, >= 0 (alternative to r; needs pipe.ei, pipe.length)"),
         ],
+        alternatives: &[SPRING_FORMS],
         build: build_spring,
     }
 }

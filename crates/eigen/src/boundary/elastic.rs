@@ -31,6 +31,7 @@
 //! solver's row scaling, with no infinities.
 
 use super::{BoundaryCondition, BoundaryModelEntry, BuildContext, NoParams, parse_params};
+use pipedyn_params::{Alternatives, Params};
 use crate::error::{EigenError, check_range};
 use serde::Deserialize;
 
@@ -194,6 +195,7 @@ const ROTATION: SpringKeys = SpringKeys {
 fn invalid(message: String) -> EigenError {
     EigenError::InvalidParameters {
         model: "elastic".into(),
+        key: None,
         message,
     }
 }
@@ -251,7 +253,7 @@ fn spring_factor(
 }
 
 fn build_elastic(
-    params: &toml::Table,
+    params: &Params,
     ctx: &BuildContext,
 ) -> Result<Box<dyn BoundaryCondition>, EigenError> {
     let p: ElasticParams = parse_params("elastic", params)?;
@@ -265,6 +267,7 @@ inventory::submit! {
         name: "free",
         summary: "free end: X'' = 0, X''' = 0 (rigid-body modes at mu = 0 are kept)",
         params: &[],
+        alternatives: &[],
         build: |params, _| {
             parse_params::<NoParams>("free", params)?;
             Ok(Box::new(Free))
@@ -277,6 +280,7 @@ inventory::submit! {
         name: "guided",
         summary: "guided (sliding) end: X' = 0, X''' = 0",
         params: &[],
+        alternatives: &[],
         build: |params, _| {
             parse_params::<NoParams>("guided", params)?;
             Ok(Box::new(Guided))
@@ -295,6 +299,16 @@ inventory::submit! {
             ("r", "rotational stiffness factor r = lambda/(lambda + 3), in [0, 1] (0 no moment, 1 no rotation); default 0"),
             ("lambda", "dimensionless rotational stiffness lambda = k_r L/EI, >= 0 (alternative to r)"),
             ("rotational_stiffness", "torsion spring k_r in N·m/rad, >= 0 (alternative to r; needs pipe.ei, pipe.length)"),
+        ],
+        alternatives: &[
+            Alternatives {
+                forms: &[&["t"], &["kappa"], &["translational_stiffness"]],
+                required: false,
+            },
+            Alternatives {
+                forms: &[&["r"], &["lambda"], &["rotational_stiffness"]],
+                required: false,
+            },
         ],
         build: build_elastic,
     }

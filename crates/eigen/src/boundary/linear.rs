@@ -32,6 +32,7 @@ pub struct Linear {
 fn invalid(message: String) -> EigenError {
     EigenError::InvalidParameters {
         model: "linear".into(),
+        key: None,
         message,
     }
 }
@@ -135,15 +136,18 @@ inventory::submit! {
         params: &[
             ("rows", "two rows of four finite numbers (coefficients of X, X_s, X_ss, X_sss, outward s), independent, with non-negative end energy X_sss X - X_ss X_s"),
         ],
+        alternatives: &[],
         build: |params, _| {
-            // serde's shape errors ("invalid length 1") do not name the key.
+            // serde's shape errors ("invalid length 1") do not say what
+            // shape is wanted.
             let p: LinearParams = parse_params("linear", params).map_err(|e| match e {
-                EigenError::InvalidParameters { model, message }
-                    if !message.contains("rows") && !message.contains("unknown field") =>
+                EigenError::InvalidParameters { model, key: Some(key), message }
+                    if key == "rows" && !message.starts_with("missing field") =>
                 {
                     EigenError::InvalidParameters {
                         model,
-                        message: format!("`rows` must be two rows of four numbers: {message}"),
+                        key: Some(key),
+                        message: format!("must be two rows of four numbers: {message}"),
                     }
                 }
                 other => other,

@@ -7,6 +7,7 @@
 //! - `linear`: any two constant relations given as numbers.
 
 use crate::error::EigenError;
+use pipedyn_params::{Alternatives, Params};
 use serde::Deserialize;
 use std::fmt::Debug;
 
@@ -76,10 +77,17 @@ pub struct BuildContext {
 ///         name: "my-end",
 ///         summary: "what it is",
 ///         params: &[],
+///         alternatives: &[],
 ///         build: |params, ctx| { /* parse params */ Ok(Box::new(MyEnd)) },
 ///     }
 /// }
 /// ```
+///
+/// The builder receives a [`Params`] (not a TOML table: a plugin does not
+/// depend on the facade's file format). [`parse_params`] deserializes it
+/// into a `#[serde(deny_unknown_fields)]` struct; its errors keep the key
+/// they are about, which the facade names by its full path
+/// (`boundary.top.r`).
 ///
 /// `inventory` collects entries at link time, and the linker drops a crate
 /// that nothing references. A binary that uses a plugin crate must therefore
@@ -93,15 +101,18 @@ pub struct BoundaryModelEntry {
     /// valid range), for listings such as `pipedyn plugins`. Empty for a
     /// model without parameters.
     pub params: &'static [(&'static str, &'static str)],
-    /// Builds the model from its parameter table (the case file's
+    /// Parameters given in one of several forms (a spring's `r`, `lambda`
+    /// or `stiffness`). The builder checks them; a case override of one
+    /// form removes the others (see [`Alternatives`]). Empty if none.
+    pub alternatives: &'static [Alternatives],
+    /// Builds the model from its parameters (the case file's
     /// `[boundary.top]` table without the `model` key). Unknown keys must be
     /// rejected.
     pub build: BuildFn,
 }
 
 /// Signature of a boundary model's builder.
-pub type BuildFn =
-    fn(&toml::Table, &BuildContext) -> Result<Box<dyn BoundaryCondition>, EigenError>;
+pub type BuildFn = fn(&Params, &BuildContext) -> Result<Box<dyn BoundaryCondition>, EigenError>;
 
 inventory::collect!(BoundaryModelEntry);
 
@@ -115,7 +126,7 @@ pub fn boundary_models() -> Vec<&'static BoundaryModelEntry> {
 /// Builds the boundary model registered as `name` from its parameters.
 pub fn boundary_model(
     name: &str,
-    params: &toml::Table,
+    params: &Params,
     ctx: &BuildContext,
 ) -> Result<Box<dyn BoundaryCondition>, EigenError> {
     let models = boundary_models();
@@ -128,19 +139,25 @@ pub fn boundary_model(
     }
 }
 
-/// Parses a model's parameter table into `T` (which should use
+/// Parses a model's parameters into `T` (which should use
 /// `#[serde(deny_unknown_fields)]`), mapping errors to
-/// [`EigenError::InvalidParameters`].
+/// [`EigenError::InvalidParameters`] with the key they are about.
 pub fn parse_params<T: for<'de> Deserialize<'de>>(
     model: &str,
-    params: &toml::Table,
+    params: &Params,
 ) -> Result<T, EigenError> {
-    toml::Value::Table(params.clone())
-        .try_into()
-        .map_err(|e: toml::de::Error| EigenError::InvalidParameters {
-            model: model.to_string(),
-            message: e.message().trim().to_string(),
-        })
+    params
+        .deserialize()
+        .map_err(|e| EigenError::params(model, e))
+}
+
+/// The declared [`Alternatives`] of the boundary model `name` (empty for
+/// an unknown name).
+pub fn boundary_alternatives(name: &str) -> &'static [Alternatives] {
+    boundary_models()
+        .into_iter()
+        .find(|e| e.name == name)
+        .map_or(&[], |e| e.alternatives)
 }
 
 /// A parameter table that must be empty.
