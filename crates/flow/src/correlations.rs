@@ -12,6 +12,7 @@
 use crate::rates::quality_from_eps_g;
 use crate::slip::{NoParams, two_phase_eps_g};
 use crate::{FlowError, SlipModel, SlipModelEntry, parse_params};
+use pipedyn_params::Params;
 
 /// Zivi (1964): K = (ρ_l / ρ_g)^(1/3), registered as `"zivi"`. No parameters.
 ///
@@ -116,17 +117,17 @@ impl SlipModel for Armand {
     }
 }
 
-fn build_zivi(params: &toml::Table) -> Result<Box<dyn SlipModel>, FlowError> {
+fn build_zivi(params: &Params) -> Result<Box<dyn SlipModel>, FlowError> {
     let NoParams {} = parse_params(Zivi.name(), params)?;
     Ok(Box::new(Zivi))
 }
 
-fn build_chisholm(params: &toml::Table) -> Result<Box<dyn SlipModel>, FlowError> {
+fn build_chisholm(params: &Params) -> Result<Box<dyn SlipModel>, FlowError> {
     let NoParams {} = parse_params(Chisholm.name(), params)?;
     Ok(Box::new(Chisholm))
 }
 
-fn build_armand(params: &toml::Table) -> Result<Box<dyn SlipModel>, FlowError> {
+fn build_armand(params: &Params) -> Result<Box<dyn SlipModel>, FlowError> {
     let NoParams {} = parse_params(Armand.name(), params)?;
     Ok(Box::new(Armand))
 }
@@ -142,7 +143,7 @@ fn default_entrainment() -> f64 {
     Smith::default().entrainment
 }
 
-fn build_smith(params: &toml::Table) -> Result<Box<dyn SlipModel>, FlowError> {
+fn build_smith(params: &Params) -> Result<Box<dyn SlipModel>, FlowError> {
     let SmithParams { e } = parse_params("smith", params)?;
     if !(0.0..=1.0).contains(&e) {
         return Err(FlowError::out_of_range(
@@ -156,6 +157,7 @@ fn build_smith(params: &toml::Table) -> Result<Box<dyn SlipModel>, FlowError> {
 
 inventory::submit! {
     SlipModelEntry {
+        alternatives: &[],
         params: &[],
         name: "zivi",
         summary: "K = (rho_l / rho_g)^(1/3) (Zivi 1964); no parameters",
@@ -165,6 +167,7 @@ inventory::submit! {
 
 inventory::submit! {
     SlipModelEntry {
+        alternatives: &[],
         params: &[("e", "entrainment factor, in [0, 1]; default 0.4")],
         name: "smith",
         summary: "K = e + (1-e) sqrt((rho_l/rho_g + e(1-x)/x) / (1 + e(1-x)/x)), x the quality (Smith 1969)",
@@ -174,6 +177,7 @@ inventory::submit! {
 
 inventory::submit! {
     SlipModelEntry {
+        alternatives: &[],
         params: &[],
         name: "chisholm",
         summary: "K = sqrt(1 - x (1 - rho_l/rho_g)), x the quality (Chisholm 1973); no parameters",
@@ -183,6 +187,7 @@ inventory::submit! {
 
 inventory::submit! {
     SlipModelEntry {
+        alternatives: &[],
         params: &[],
         name: "armand",
         summary: "alpha = 0.833 eps_g (Armand 1946), i.e. K = (1 - 0.833 eps_g) / (0.833 (1 - eps_g)); no parameters",

@@ -20,6 +20,7 @@
 
 use crate::slip::{FlowConditions, two_phase_eps_g};
 use crate::{FlowError, SlipModel, SlipModelEntry, parse_params};
+use pipedyn_params::{Alternatives, Params};
 
 /// K of a drift-flux model at mixture velocity `j` (m/s, >= 0).
 fn drift_slip(eps_g: f64, c0: f64, v_gj: f64, j: f64) -> Result<f64, FlowError> {
@@ -234,7 +235,7 @@ impl WgParams {
     }
 }
 
-fn build_wg(params: &toml::Table) -> Result<Box<dyn SlipModel>, FlowError> {
+fn build_wg(params: &Params) -> Result<Box<dyn SlipModel>, FlowError> {
     let wg: WgParams = parse_params("woldesemayat-ghajar", params)?;
     Ok(Box::new(wg.build()?))
 }
@@ -252,11 +253,12 @@ struct DriftParams {
 fn invalid(message: &str) -> FlowError {
     FlowError::InvalidParameters {
         model: "drift-flux".into(),
+        key: None,
         message: message.into(),
     }
 }
 
-fn build_drift(params: &toml::Table) -> Result<Box<dyn SlipModel>, FlowError> {
+fn build_drift(params: &Params) -> Result<Box<dyn SlipModel>, FlowError> {
     let p: DriftParams = parse_params("drift-flux", params)?;
     let closure = match (p.closure.as_deref(), p.c0, p.v_gj) {
         (None, Some(c0), Some(v_gj)) => {
@@ -300,6 +302,10 @@ inventory::submit! {
             ("surface_tension", "with closure: sigma, N/m, > 0; default 0.0728"),
             ("system_pressure", "with closure: P_sys, Pa, > 0; default 101325"),
         ],
+        alternatives: &[Alternatives {
+            forms: &[&["c0", "v_gj"], &["closure", "surface_tension", "system_pressure"]],
+            required: true,
+        }],
         name: "drift-flux",
         summary: "U_g = C0 j + V_gj (Zuber & Findlay 1965), C0 and V_gj given or from a closure",
         build: build_drift,
@@ -312,6 +318,7 @@ inventory::submit! {
             ("surface_tension", "sigma, N/m, > 0; default 0.0728"),
             ("system_pressure", "P_sys, Pa, > 0; default 101325"),
         ],
+        alternatives: &[],
         name: "woldesemayat-ghajar",
         summary: "drift-flux closure for any inclination (Woldesemayat & Ghajar 2007); velocity-dependent",
         build: build_wg,

@@ -26,13 +26,17 @@ pub enum FlowError {
         /// The registered names, sorted.
         known: Vec<String>,
     },
-    /// The parameter table of a slip model was rejected (unknown key, missing key,
-    /// wrong type or invalid value). `message` names the key.
-    #[error("invalid parameters for slip model `{model}`: {message}")]
+    /// The parameters of a slip model were rejected (unknown key, missing key,
+    /// wrong type, invalid value or conflicting alternatives).
+    #[error("invalid parameters for slip model `{model}`: {}{message}", key_prefix(key))]
     InvalidParameters {
         /// The registered name of the model.
         model: String,
-        /// What is wrong, naming the key.
+        /// The parameter it is about (`k`), or its full path once a caller
+        /// has prefixed it (`fluid.slip_params.k`); `None` for the table as
+        /// a whole.
+        key: Option<String>,
+        /// What is wrong.
         message: String,
     },
     /// A dimensional conversion was asked of a state built from dimensionless
@@ -67,7 +71,21 @@ pub enum FlowError {
     },
 }
 
+/// `"key: "` for a keyed message, nothing otherwise.
+fn key_prefix(key: &Option<String>) -> String {
+    key.as_ref().map(|k| format!("{k}: ")).unwrap_or_default()
+}
+
 impl FlowError {
+    /// A parameter error of slip model `model` (its key kept as data).
+    pub fn params(model: &str, err: pipedyn_params::ParamError) -> Self {
+        FlowError::InvalidParameters {
+            model: model.to_string(),
+            key: err.key,
+            message: err.message,
+        }
+    }
+
     /// Shorthand for [`FlowError::OutOfRange`].
     pub fn out_of_range(field: impl Into<String>, value: f64, expected: &'static str) -> Self {
         Self::OutOfRange {

@@ -31,7 +31,7 @@
 //!     k: f64,
 //! }
 //!
-//! fn build(params: &toml::Table) -> Result<Box<dyn SlipModel>, FlowError> {
+//! fn build(params: &pipedyn_flow::Params) -> Result<Box<dyn SlipModel>, FlowError> {
 //!     let Params { k } = parse_params("doc-constant-slip", params)?;
 //!     Ok(Box::new(ConstantSlip { k }))
 //! }
@@ -39,13 +39,14 @@
 //! pipedyn_flow::inventory::submit! {
 //!     SlipModelEntry {
 //!         params: &[],
+//!         alternatives: &[],
 //!         name: "doc-constant-slip",
 //!         summary: "K = k, a constant",
 //!         build,
 //!     }
 //! }
 //!
-//! let params: toml::Table = toml::from_str("k = 2.0").unwrap();
+//! let params = pipedyn_flow::Params::new().with("k", 2.0);
 //! let model = slip_model("doc-constant-slip", &params)?;
 //! assert_eq!(model.slip_ratio(0.3, 1.2, 1000.0)?, 2.0);
 //! # Ok::<(), FlowError>(())
@@ -61,6 +62,7 @@
 //! Names must be unique across all linked crates; if two entries share a
 //! name, which one [`slip_model`] returns is unspecified.
 
+use pipedyn_params::{Alternatives, Params};
 use serde::de::DeserializeOwned;
 
 use crate::FlowError;
@@ -145,10 +147,15 @@ pub struct SlipModelEntry {
     /// valid range), for listings such as `pipedyn plugins`. Empty for a
     /// model without parameters.
     pub params: &'static [(&'static str, &'static str)],
-    /// Builds the model from its parameter table (the TOML table of the case
-    /// file). Models without parameters must reject any key; [`parse_params`]
-    /// with a `#[serde(deny_unknown_fields)]` struct does that.
-    pub build: fn(&toml::Table) -> Result<Box<dyn SlipModel>, FlowError>,
+    /// Parameters given in one of several forms (drift-flux: `c0` with
+    /// `v_gj`, or a `closure`). The builder checks them; a case override of
+    /// one form removes the others. Empty if none.
+    pub alternatives: &'static [Alternatives],
+    /// Builds the model from its parameters (the case file's
+    /// `fluid.slip_params`). Models without parameters must reject any key;
+    /// [`parse_params`] with a `#[serde(deny_unknown_fields)]` struct does
+    /// that.
+    pub build: fn(&Params) -> Result<Box<dyn SlipModel>, FlowError>,
 }
 
 inventory::collect!(SlipModelEntry);
@@ -160,7 +167,7 @@ inventory::collect!(SlipModelEntry);
 /// [`FlowError::UnknownModel`] (listing the registered names) if no model is
 /// registered as `name`; whatever the model's `build` returns otherwise,
 /// typically [`FlowError::InvalidParameters`].
-pub fn slip_model(name: &str, params: &toml::Table) -> Result<Box<dyn SlipModel>, FlowError> {
+pub fn slip_model(name: &str, params: &Params) -> Result<Box<dyn SlipModel>, FlowError> {
     let entry = inventory::iter::<SlipModelEntry>
         .into_iter()
         .find(|entry| entry.name == name)
@@ -179,22 +186,24 @@ pub fn slip_models() -> impl Iterator<Item = &'static SlipModelEntry> {
     entries.into_iter()
 }
 
-/// Deserializes a model's parameter table into `P`, mapping failures to
-/// [`FlowError::InvalidParameters`] for `model`.
+/// Deserializes a model's parameters into `P`, mapping failures to
+/// [`FlowError::InvalidParameters`] for `model`, with the key they are
+/// about.
 ///
 /// Use a `#[derive(Deserialize)] #[serde(deny_unknown_fields)]` struct so that
-/// misspelled keys are errors; the message then names the key.
-pub fn parse_params<P: DeserializeOwned>(
-    model: &str,
-    params: &toml::Table,
-) -> Result<P, FlowError> {
+/// misspelled keys are errors.
+pub fn parse_params<P: DeserializeOwned>(model: &str, params: &Params) -> Result<P, FlowError> {
     params
-        .clone()
-        .try_into()
-        .map_err(|err: toml::de::Error| FlowError::InvalidParameters {
-            model: model.to_owned(),
-            message: err.message().to_owned(),
-        })
+        .deserialize()
+        .map_err(|err| FlowError::params(model, err))
+}
+
+/// The declared [`Alternatives`] of the slip model `name` (empty for an
+/// unknown name).
+pub fn slip_alternatives(name: &str) -> &'static [Alternatives] {
+    slip_models()
+        .find(|e| e.name == name)
+        .map_or(&[], |e| e.alternatives)
 }
 
 /// The parameter struct of models that take no parameters.
@@ -250,12 +259,12 @@ impl SlipModel for Homogeneous {
     }
 }
 
-fn build_monette_pettigrew(params: &toml::Table) -> Result<Box<dyn SlipModel>, FlowError> {
+fn build_monette_pettigrew(params: &Params) -> Result<Box<dyn SlipModel>, FlowError> {
     let NoParams {} = parse_params(MonettePettigrew.name(), params)?;
     Ok(Box::new(MonettePettigrew))
 }
 
-fn build_homogeneous(params: &toml::Table) -> Result<Box<dyn SlipModel>, FlowError> {
+fn build_homogeneous(params: &Params) -> Result<Box<dyn SlipModel>, FlowError> {
     let NoParams {} = parse_params(Homogeneous.name(), params)?;
     Ok(Box::new(Homogeneous))
 }
@@ -263,6 +272,7 @@ fn build_homogeneous(params: &toml::Table) -> Result<Box<dyn SlipModel>, FlowErr
 inventory::submit! {
     SlipModelEntry {
         params: &[],
+        alternatives: &[],
         name: "monette-pettigrew",
         summary: "K = sqrt(eps_g / (1 - eps_g)) (Monette & Pettigrew 2004); no parameters",
         build: build_monette_pettigrew,
@@ -272,6 +282,7 @@ inventory::submit! {
 inventory::submit! {
     SlipModelEntry {
         params: &[],
+        alternatives: &[],
         name: "homogeneous",
         summary: "K = 1, no slip: void fraction equals eps_g; no parameters",
         build: build_homogeneous,
@@ -313,18 +324,18 @@ mod tests {
         assert_eq!(names.len(), sorted.len(), "duplicate registrations");
         // Every built-in model but drift-flux has defaults for all its
         // parameters; drift-flux needs c0 and v_gj (or a closure).
-        let drift: toml::Table = toml::from_str("c0 = 1.0\nv_gj = 0.0").unwrap();
+        let drift = Params::new().with("c0", 1.0).with("v_gj", 0.0);
         for entry in slip_models() {
             let params = if entry.name == "drift-flux" {
                 drift.clone()
             } else {
-                toml::Table::new()
+                Params::new()
             };
             let model = (entry.build)(&params).unwrap();
             assert_eq!(model.name(), entry.name);
         }
         assert!(matches!(
-            slip_model("drift-flux", &toml::Table::new()),
+            slip_model("drift-flux", &Params::new()),
             Err(FlowError::InvalidParameters { .. })
         ));
     }

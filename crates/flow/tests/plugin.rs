@@ -32,7 +32,7 @@ struct ConstantSlipParams {
     k: f64,
 }
 
-fn build_constant_slip(params: &toml::Table) -> Result<Box<dyn SlipModel>, FlowError> {
+fn build_constant_slip(params: &pipedyn_flow::Params) -> Result<Box<dyn SlipModel>, FlowError> {
     let ConstantSlipParams { k } = parse_params("constant-slip", params)?;
     Ok(Box::new(ConstantSlip { k }))
 }
@@ -40,6 +40,7 @@ fn build_constant_slip(params: &toml::Table) -> Result<Box<dyn SlipModel>, FlowE
 pipedyn_flow::inventory::submit! {
     SlipModelEntry {
         params: &[],
+        alternatives: &[],
         name: "constant-slip",
         summary: "K = k, a constant (test plugin)",
         build: build_constant_slip,
@@ -59,7 +60,7 @@ const KNOWN: [&str; 9] = [
     "zivi",
 ];
 
-fn table(text: &str) -> toml::Table {
+fn table(text: &str) -> pipedyn_flow::Params {
     toml::from_str(text).unwrap()
 }
 
@@ -84,16 +85,16 @@ fn plugin_model_is_registered_and_used() {
 #[test]
 fn builtin_models_build_from_empty_tables() {
     for name in ["monette-pettigrew", "homogeneous"] {
-        let model = slip_model(name, &toml::Table::new()).unwrap();
+        let model = slip_model(name, &pipedyn_flow::Params::new()).unwrap();
         assert_eq!(model.name(), name);
     }
-    let mp = slip_model("monette-pettigrew", &toml::Table::new()).unwrap();
+    let mp = slip_model("monette-pettigrew", &pipedyn_flow::Params::new()).unwrap();
     assert_rel(mp.slip_ratio(0.9, 1.2, 1000.0).unwrap(), 3.0, 1e-14);
 }
 
 #[test]
 fn unknown_model_lists_known_names() {
-    let err = slip_model("drift-flux-x", &toml::Table::new()).unwrap_err();
+    let err = slip_model("drift-flux-x", &pipedyn_flow::Params::new()).unwrap_err();
     let FlowError::UnknownModel { name, known } = &err else {
         panic!("unexpected error {err:?}");
     };
@@ -112,8 +113,9 @@ fn unknown_model_lists_known_names() {
 fn unknown_parameter_key_is_named() {
     let err = slip_model("monette-pettigrew", &table("exponent = 0.5")).unwrap_err();
     assert!(
-        matches!(&err, FlowError::InvalidParameters { model, message }
-            if model == "monette-pettigrew" && message.contains("exponent")),
+        matches!(&err, FlowError::InvalidParameters { model, key, message }
+            if model == "monette-pettigrew" && key.as_deref() == Some("exponent")
+                && message.contains("exponent")),
         "{err:?}"
     );
     assert!(err.to_string().contains("`exponent`"), "{err}");
@@ -124,7 +126,7 @@ fn unknown_parameter_key_is_named() {
 
 #[test]
 fn missing_or_mistyped_plugin_parameter_is_reported() {
-    let err = slip_model("constant-slip", &toml::Table::new()).unwrap_err();
+    let err = slip_model("constant-slip", &pipedyn_flow::Params::new()).unwrap_err();
     assert!(
         matches!(err, FlowError::InvalidParameters { .. }),
         "{err:?}"

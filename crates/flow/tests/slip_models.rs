@@ -94,7 +94,7 @@ fn armand_void_fraction_is_0833_eps_g() {
             rho_gas: RHO_L / ratio,
             rho_liquid: RHO_L,
             eps_g,
-            slip: Arc::from(slip_model("armand", &toml::Table::new()).unwrap()),
+            slip: Arc::from(slip_model("armand", &pipedyn_flow::Params::new()).unwrap()),
         };
         let state = TwoPhaseState::new(table.pipe.clone(), fluid).unwrap();
         assert!((state.void_fraction() - 0.833 * eps_g).abs() <= 1e-12);
@@ -322,7 +322,7 @@ fn mass_flow_rates_fix_the_operating_point() {
         .unwrap();
     for name in ["monette-pettigrew", "woldesemayat-ghajar", "zivi"] {
         let mut fluid = table.fluid(eps_g, pipedyn_flow::Homogeneous);
-        fluid.slip = Arc::from(slip_model(name, &toml::Table::new()).unwrap());
+        fluid.slip = Arc::from(slip_model(name, &pipedyn_flow::Params::new()).unwrap());
         let state = TwoPhaseState::new(table.pipe.clone(), fluid).unwrap();
         let point = state.operating_point_at_mixture_velocity(j).unwrap();
         let again = state.operating_point(point.gamma_l).unwrap();
