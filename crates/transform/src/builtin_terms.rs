@@ -7,6 +7,7 @@ use crate::error::{TransformError, check_range};
 use crate::structure::Symmetry;
 use crate::term::{Block, Coefficient, Target, Term, TermContext, TermEntry, parse_params};
 use faer::Mat;
+use pipedyn_params::{Alternatives, Params};
 use serde::Deserialize;
 
 const NON_NEGATIVE: &str = "a finite number >= 0";
@@ -250,11 +251,13 @@ fn one_of(
             }
             to_star(v, ctx).ok_or_else(|| TransformError::InvalidParameters {
                 model: model.into(),
+                key: None,
                 message: format!("`{}` needs the pipe's {needs}", si.0),
             })
         }
         _ => Err(TransformError::InvalidParameters {
             model: model.into(),
+            key: None,
             message: format!("give exactly one of `{}` or `{}`", si.0, star.0),
         }),
     }
@@ -268,7 +271,7 @@ struct FoundationParams {
 }
 
 fn build_foundation(
-    params: &toml::Table,
+    params: &Params,
     ctx: &TermContext,
 ) -> Result<Box<dyn Term>, TransformError> {
     const NAME: &str = "elastic-foundation";
@@ -294,7 +297,7 @@ struct TensionParams {
     t_star: Option<f64>,
 }
 
-fn build_tension(params: &toml::Table, ctx: &TermContext) -> Result<Box<dyn Term>, TransformError> {
+fn build_tension(params: &Params, ctx: &TermContext) -> Result<Box<dyn Term>, TransformError> {
     const NAME: &str = "axial-tension";
     let p: TensionParams = parse_params(NAME, params)?;
     let t_star = one_of(
@@ -328,7 +331,7 @@ struct TipMassParams {
 }
 
 fn build_tip_mass(
-    params: &toml::Table,
+    params: &Params,
     ctx: &TermContext,
 ) -> Result<Box<dyn Term>, TransformError> {
     const NAME: &str = "tip-mass";
@@ -355,6 +358,10 @@ inventory::submit! {
             ("k", "foundation modulus k in N/m^2, >= 0 (needs pipe.ei, pipe.length)"),
             ("k_star", "dimensionless modulus k* = kL^4/EI, >= 0 (alternative to k)"),
         ],
+        alternatives: &[Alternatives {
+            forms: &[&["k"], &["k_star"]],
+            required: true,
+        }],
         build: build_foundation,
     }
 }
@@ -367,6 +374,10 @@ inventory::submit! {
             ("tension", "axial tension T in N, finite, < 0 is compression (needs pipe.ei, pipe.length)"),
             ("t_star", "dimensionless tension T* = TL^2/EI, finite, either sign (alternative to tension)"),
         ],
+        alternatives: &[Alternatives {
+            forms: &[&["tension"], &["t_star"]],
+            required: true,
+        }],
         build: build_tension,
     }
 }
@@ -376,6 +387,7 @@ inventory::submit! {
         name: "internal-damping",
         summary: "Kelvin-Voigt damping alpha* dw''''/dtau: alpha_star >= 0",
         params: &[("alpha_star", "dimensionless Kelvin-Voigt coefficient alpha*, >= 0")],
+        alternatives: &[],
         build: |params, _| {
             let p: InternalParams = parse_params("internal-damping", params)?;
             Ok(Box::new(InternalDamping::new(p.alpha_star)?))
@@ -388,6 +400,7 @@ inventory::submit! {
         name: "external-damping",
         summary: "viscous damping sigma* dw/dtau: sigma_star >= 0",
         params: &[("sigma_star", "dimensionless viscous coefficient sigma*, >= 0")],
+        alternatives: &[],
         build: |params, _| {
             let p: ExternalParams = parse_params("external-damping", params)?;
             Ok(Box::new(ExternalDamping::new(p.sigma_star)?))
@@ -403,6 +416,10 @@ inventory::submit! {
             ("mass", "tip mass m_e in kg, >= 0 (needs the pipe and fluid data)"),
             ("chi", "mass ratio chi = m_e/((sum M_k + m) L), >= 0 (alternative to mass)"),
         ],
+        alternatives: &[Alternatives {
+            forms: &[&["mass"], &["chi"]],
+            required: true,
+        }],
         build: build_tip_mass,
     }
 }

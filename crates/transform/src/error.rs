@@ -28,11 +28,14 @@ pub enum TransformError {
     },
     /// A term's parameter table did not parse (unknown key, wrong type,
     /// missing or conflicting alternatives).
-    #[error("invalid parameters for term `{model}`: {message}")]
+    #[error("invalid parameters for term `{model}`: {}{message}", key_prefix(key))]
     InvalidParameters {
         /// Registered term name.
         model: String,
-        /// What was wrong, naming the key.
+        /// The parameter it is about (`k_star`), or its full path once a
+        /// caller has prefixed it; `None` for the table as a whole.
+        key: Option<String>,
+        /// What was wrong.
         message: String,
     },
     /// A term cannot act on this basis or returned an unusable block (wrong
@@ -44,6 +47,22 @@ pub enum TransformError {
         /// What is wrong.
         message: String,
     },
+}
+
+/// `"key: "` for a keyed message, nothing otherwise.
+fn key_prefix(key: &Option<String>) -> String {
+    key.as_ref().map(|k| format!("{k}: ")).unwrap_or_default()
+}
+
+impl TransformError {
+    /// A parameter error of term `model` (its key kept as data).
+    pub fn params(model: &str, err: pipedyn_params::ParamError) -> Self {
+        TransformError::InvalidParameters {
+            model: model.to_string(),
+            key: err.key,
+            message: err.message,
+        }
+    }
 }
 
 /// Rejects NaN and infinities and values outside `[lo, hi]`.

@@ -7,6 +7,7 @@ use crate::error::TransformError;
 use crate::structure::Symmetry;
 use faer::Mat;
 use pipedyn_flow::{FlowLoading, TwoPhaseState};
+use pipedyn_params::{Alternatives, Params};
 use serde::Deserialize;
 use std::fmt::Debug;
 
@@ -141,6 +142,7 @@ impl TermContext {
 ///         name: "my-term",
 ///         summary: "what it adds",
 ///         params: &[("p", "meaning, unit, range")],
+///         alternatives: &[],
 ///         build: |params, ctx| { /* parse params */ Ok(Box::new(MyTerm)) },
 ///     }
 /// }
@@ -155,13 +157,18 @@ pub struct TermEntry {
     pub summary: &'static str,
     /// The accepted parameters, as (key, meaning with unit and valid range).
     pub params: &'static [(&'static str, &'static str)],
-    /// Builds the term from its parameter table (the `[[terms]]` table
-    /// without `model`). Unknown keys must be rejected.
+    /// Parameters given in one of several forms (`k` or `k_star`). The
+    /// builder checks them; a case override of one form removes the
+    /// others. Empty if none.
+    pub alternatives: &'static [Alternatives],
+    /// Builds the term from its parameters (the `[[terms]]` table without
+    /// `model`). Unknown keys must be rejected ([`parse_params`] with a
+    /// `#[serde(deny_unknown_fields)]` struct does that).
     pub build: TermBuildFn,
 }
 
 /// Signature of a term's builder.
-pub type TermBuildFn = fn(&toml::Table, &TermContext) -> Result<Box<dyn Term>, TransformError>;
+pub type TermBuildFn = fn(&Params, &TermContext) -> Result<Box<dyn Term>, TransformError>;
 
 inventory::collect!(TermEntry);
 
@@ -180,7 +187,7 @@ pub fn term_models() -> Vec<&'static TermEntry> {
 /// builder's error.
 pub fn term_model(
     name: &str,
-    params: &toml::Table,
+    params: &Params,
     ctx: &TermContext,
 ) -> Result<Box<dyn Term>, TransformError> {
     let models = term_models();
@@ -193,17 +200,23 @@ pub fn term_model(
     }
 }
 
-/// Parses a term's parameter table into `T` (use
+/// Parses a term's parameters into `T` (use
 /// `#[serde(deny_unknown_fields)]`), mapping errors to
-/// [`TransformError::InvalidParameters`].
+/// [`TransformError::InvalidParameters`] with the key they are about.
 pub fn parse_params<T: for<'de> Deserialize<'de>>(
     model: &str,
-    params: &toml::Table,
+    params: &Params,
 ) -> Result<T, TransformError> {
-    toml::Value::Table(params.clone())
-        .try_into()
-        .map_err(|e: toml::de::Error| TransformError::InvalidParameters {
-            model: model.to_string(),
-            message: e.message().trim().to_string(),
-        })
+    params
+        .deserialize()
+        .map_err(|e| TransformError::params(model, e))
+}
+
+/// The declared [`Alternatives`] of the term `name` (empty for an unknown
+/// name).
+pub fn term_alternatives(name: &str) -> &'static [Alternatives] {
+    term_models()
+        .into_iter()
+        .find(|e| e.name == name)
+        .map_or(&[], |e| e.alternatives)
 }

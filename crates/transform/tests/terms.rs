@@ -177,7 +177,7 @@ fn builders_convert_si_keys_and_reject_bad_ones() {
         length: Some(0.5),
         total_mass_per_length: Some(4.0),
     };
-    let table = |s: &str| -> toml::Table { s.parse().unwrap() };
+    let table = |s: &str| -> pipedyn_transform::Params { toml::from_str(s).unwrap() };
     // k* = kL⁴/EI, T* = TL²/EI, χ = m_e/((ΣM + m)L).
     let f = term_model("elastic-foundation", &table("k = 64.0"), &ctx).unwrap();
     assert_eq!(f.describe(), "elastic-foundation (k* = 2)");
