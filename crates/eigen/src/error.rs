@@ -25,7 +25,10 @@ pub enum EigenError {
     },
     /// A model's parameters were rejected (unknown key, wrong type,
     /// conflicting alternatives, …).
-    #[error("invalid parameters for boundary model `{model}`: {}{message}", key_prefix(key))]
+    #[error(
+        "invalid parameters for boundary model `{model}`: {}{message}",
+        key_prefix(key)
+    )]
     InvalidParameters {
         /// Registered model name.
         model: String,

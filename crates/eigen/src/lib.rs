@@ -82,12 +82,12 @@ pub use boundary::{
     BoundaryCondition, BoundaryModelEntry, BuildContext, BuildFn, boundary_alternatives,
     boundary_model, boundary_models, parse_params,
 };
-pub use pipedyn_params::{Alternatives, ParamError, Params, Value as ParamValue};
 pub use error::EigenError;
 pub use modes::{
     MAX_MODES, MU_SCAN_START, ModeBasis, ModeSet, ORTHONORMALITY_TOL, characteristic_determinant,
     solve,
 };
+pub use pipedyn_params::{Alternatives, ParamError, Params, Value as ParamValue};
 pub use small::{KRYLOV_MU_MAX, RIGID_TOL};
 
 // Re-exported so plugin crates register with the same `inventory` version.

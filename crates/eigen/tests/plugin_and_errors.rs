@@ -104,7 +104,11 @@ fn bad_inputs_name_the_field() {
     let ctx = BuildContext::default();
     let msg = |r: Result<Box<dyn BoundaryCondition>, EigenError>| r.unwrap_err().to_string();
 
-    let m = msg(boundary_model("no-such-end", &pipedyn_eigen::Params::new(), &ctx));
+    let m = msg(boundary_model(
+        "no-such-end",
+        &pipedyn_eigen::Params::new(),
+        &ctx,
+    ));
     assert!(
         m.contains("no-such-end") && m.contains("rotational-spring"),
         "{m}"

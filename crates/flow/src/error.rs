@@ -28,7 +28,10 @@ pub enum FlowError {
     },
     /// The parameters of a slip model were rejected (unknown key, missing key,
     /// wrong type, invalid value or conflicting alternatives).
-    #[error("invalid parameters for slip model `{model}`: {}{message}", key_prefix(key))]
+    #[error(
+        "invalid parameters for slip model `{model}`: {}{message}",
+        key_prefix(key)
+    )]
     InvalidParameters {
         /// The registered name of the model.
         model: String,

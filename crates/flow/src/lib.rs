@@ -101,11 +101,10 @@ pub use drift::{DriftClosure, DriftFlux, P_ATM, WoldesemayatGhajar};
 pub use error::FlowError;
 pub use operating::{OperatingPoint, SAMPLES as OPERATING_POINT_SAMPLES};
 pub use pipe::{Fluid, Pipe};
-pub use rates::{FlowSpec, eps_g_from_quality, mass_flows, quality_from_eps_g};
 pub use pipedyn_params::{Alternatives, ParamError, Params, Value as ParamValue};
+pub use rates::{FlowSpec, eps_g_from_quality, mass_flows, quality_from_eps_g};
 pub use slip::{
     FlowConditions, Homogeneous, MonettePettigrew, SlipModel, SlipModelEntry, parse_params,
-    slip_alternatives,
-    slip_model, slip_models,
+    slip_alternatives, slip_model, slip_models,
 };
 pub use state::{FlowLoading, TwoPhaseState, validate_gamma_l};

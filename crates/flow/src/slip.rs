@@ -193,9 +193,7 @@ pub fn slip_models() -> impl Iterator<Item = &'static SlipModelEntry> {
 /// Use a `#[derive(Deserialize)] #[serde(deny_unknown_fields)]` struct so that
 /// misspelled keys are errors.
 pub fn parse_params<P: DeserializeOwned>(model: &str, params: &Params) -> Result<P, FlowError> {
-    params
-        .deserialize()
-        .map_err(|err| FlowError::params(model, err))
+    params.parse().map_err(|err| FlowError::params(model, err))
 }
 
 /// The declared [`Alternatives`] of the slip model `name` (empty for an

@@ -10,7 +10,7 @@
 //! - [`Params`]: name → [`Value`] (number, string, boolean, array, table),
 //!   with typed getters ([`Params::number`], [`Params::string`], …), an
 //!   unknown-key check ([`Params::check_known`]) and serde support
-//!   ([`Params::deserialize`], for a `#[serde(deny_unknown_fields)]`
+//!   ([`Params::parse`], for a `#[serde(deny_unknown_fields)]`
 //!   struct);
 //! - [`ParamError`]: what is wrong, with the parameter's key as data (never
 //!   scraped from a message), so a caller can name it by its full path;
@@ -225,7 +225,7 @@ impl Params {
     /// `#[derive(Deserialize)] #[serde(deny_unknown_fields)]` struct of
     /// `Option<f64>` fields. Errors carry the key they are about
     /// ([`ParamError::key`]).
-    pub fn deserialize<T: DeserializeOwned>(&self) -> Result<T, ParamError> {
+    pub fn parse<T: DeserializeOwned>(&self) -> Result<T, ParamError> {
         T::deserialize(TableDeserializer(self))
     }
 }
@@ -405,7 +405,8 @@ impl<'de> de::MapAccess<'de> for TableAccess<'_> {
             None => Ok(None),
             Some((k, v)) => {
                 self.current = Some((k.as_str(), v));
-                let key: de::value::StrDeserializer<'_, ParamError> = k.as_str().into_deserializer();
+                let key: de::value::StrDeserializer<'_, ParamError> =
+                    k.as_str().into_deserializer();
                 seed.deserialize(key).map(Some)
             }
         }
@@ -419,13 +420,12 @@ impl<'de> de::MapAccess<'de> for TableAccess<'_> {
             .current
             .take()
             .ok_or_else(|| ParamError::table("value without a key"))?;
-        seed.deserialize(ValueDeserializer(value))
-            .map_err(|mut e| {
-                if e.key.is_none() {
-                    e.key = Some(key.to_string());
-                }
-                e
-            })
+        seed.deserialize(ValueDeserializer(value)).map_err(|mut e| {
+            if e.key.is_none() {
+                e.key = Some(key.to_string());
+            }
+            e
+        })
     }
 }
 
@@ -459,8 +459,7 @@ impl<'de> de::Deserializer<'de> for ValueDeserializer<'_> {
             Value::String(s) => visitor.visit_str(s),
             Value::Bool(b) => visitor.visit_bool(*b),
             Value::Array(items) => {
-                let mut seq =
-                    de::value::SeqDeserializer::new(items.iter().map(ValueDeserializer));
+                let mut seq = de::value::SeqDeserializer::new(items.iter().map(ValueDeserializer));
                 let out = visitor.visit_seq(&mut seq)?;
                 seq.end()?;
                 Ok(out)
@@ -641,7 +640,7 @@ mod tests {
     #[test]
     fn deserializes_numbers_from_integers_and_floats() {
         let p = Params::new().with("r", 1_i64).with("lambda", 0.5);
-        let s: Spring = p.deserialize().unwrap();
+        let s: Spring = p.parse().unwrap();
         assert_eq!(
             s,
             Spring {
@@ -653,24 +652,24 @@ mod tests {
 
     #[test]
     fn errors_carry_the_key() {
-        let e = Params::new().with("rr", 1.0).deserialize::<Spring>().unwrap_err();
+        let e = Params::new().with("rr", 1.0).parse::<Spring>().unwrap_err();
         assert_eq!(e.key.as_deref(), Some("rr"));
-        assert_eq!(
-            e.message,
-            "unknown field `rr`, expected `r` or `lambda`"
-        );
+        assert_eq!(e.message, "unknown field `rr`, expected `r` or `lambda`");
         let e = Params::new()
             .with("r", "half")
-            .deserialize::<Spring>()
+            .parse::<Spring>()
             .unwrap_err();
         assert_eq!(e.key.as_deref(), Some("r"));
-        assert!(e.message.starts_with("invalid type: string \"half\""), "{e}");
+        assert!(
+            e.message.starts_with("invalid type: string \"half\""),
+            "{e}"
+        );
         let e = Params::new()
             .with("rows", vec![vec![1.0]])
-            .deserialize::<Rows>()
+            .parse::<Rows>()
             .unwrap_err();
         assert_eq!(e.key.as_deref(), Some("rows"));
-        let e = Params::new().deserialize::<Rows>().unwrap_err();
+        let e = Params::new().parse::<Rows>().unwrap_err();
         assert_eq!(e.to_string(), "rows: missing field `rows`");
     }
 
@@ -681,7 +680,10 @@ mod tests {
         assert_eq!(p.number("absent"), Ok(None));
         assert_eq!(p.string("name"), Ok(Some("x")));
         let e = p.number("name").unwrap_err();
-        assert_eq!(e.to_string(), "name: invalid type: string \"x\", expected a number");
+        assert_eq!(
+            e.to_string(),
+            "name: invalid type: string \"x\", expected a number"
+        );
         assert!(p.check_known(&["k", "name"]).is_ok());
         let e = p.check_known(&["k"]).unwrap_err();
         assert_eq!(e.key.as_deref(), Some("name"));

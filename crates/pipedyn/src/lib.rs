@@ -67,5 +67,6 @@ pub use case::{Case, CaseError, FU2025_CASE};
 pub use pipedyn_collocation as collocation;
 pub use pipedyn_eigen as eigen;
 pub use pipedyn_flow as flow;
+pub use pipedyn_params as params;
 pub use pipedyn_stability as stability;
 pub use pipedyn_transform as transform;

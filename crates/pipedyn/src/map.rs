@@ -329,7 +329,7 @@ pub fn critical_map_with(
             return Err(MapError::Axis(format!("axis `{}` has no values", axis.key)));
         }
     }
-    if conflicting_axes(&x.key, &y.key) {
+    if conflicting_axes(case, &x.key, &y.key) {
         return Err(MapError::Axis(format!(
             "axes `{}` and `{}` set the same parameter (one would overwrite the other); \
              choose two independent keys",
@@ -394,30 +394,13 @@ impl fmt::Display for Axis {
     }
 }
 
-/// True if two override keys address the same parameter: equal after
-/// normalising the dotted segments, or alternative forms of one end's
-/// spring (`r`, `lambda`, `stiffness`) or its `model`, which replace each
-/// other in the case layer.
-fn conflicting_axes(a: &str, b: &str) -> bool {
-    let norm = |k: &str| -> Vec<String> { k.split('.').map(|p| p.trim().to_string()).collect() };
-    let (a, b) = (norm(a), norm(b));
-    if a == b {
-        return true;
-    }
-    let end_param = |k: &[String]| -> Option<(String, bool)> {
-        match k {
-            [root, end, p] if root == "boundary" => Some((
-                end.clone(),
-                matches!(p.as_str(), "r" | "lambda" | "stiffness" | "model"),
-            )),
-            [root, end] if root == "boundary" => Some((end.clone(), true)),
-            _ => None,
-        }
-    };
-    matches!(
-        (end_param(&a), end_param(&b)),
-        (Some((ea, true)), Some((eb, true))) if ea == eb
-    )
+/// True if two override keys address the same parameter on `case`: equal
+/// after normalising the segments, one inside the other, a `model` and its
+/// parameters, or alternative forms of one parameter as the model's
+/// registry entry declares them (`r`, `lambda`, `stiffness` of a torsion
+/// spring), which replace each other in the case layer.
+fn conflicting_axes(case: &Case, a: &str, b: &str) -> bool {
+    case.overrides_conflict(a, b)
 }
 
 #[cfg(test)]
@@ -486,18 +469,37 @@ mod tests {
 #[cfg(test)]
 mod axis_conflict_tests {
     use super::conflicting_axes;
+    use crate::Case;
 
     #[test]
     fn alternative_spring_keys_conflict() {
-        assert!(conflicting_axes("boundary.top.r", "boundary.top.lambda"));
+        let case = Case::default_case();
+        let conflicting = |a, b| conflicting_axes(&case, a, b);
+        assert!(conflicting("boundary.top.r", "boundary.top.lambda"));
+        assert!(conflicting("boundary.top.stiffness", "boundary.top.model"));
+        assert!(conflicting("boundary.top.r", " boundary . top . r"));
+        assert!(conflicting("boundary.top", "boundary.top.r"));
+        assert!(conflicting("fluid.eps_g", "fluid.eps_g"));
+        assert!(!conflicting("boundary.top.r", "boundary.bottom.r"));
+        assert!(!conflicting("fluid.eps_g", "boundary.bottom.r"));
+        assert!(!conflicting("pipe.ei", "pipe.length"));
+        // The alternatives come from the end's model: elastic's r and
+        // rotational_stiffness are one spring, its t and r two.
+        let elastic = case.with_overrides(&[
+            ("boundary.top.model".into(), "elastic".into()),
+            ("boundary.top.r".into(), "0.5".into()),
+        ]);
+        let elastic = elastic.unwrap();
         assert!(conflicting_axes(
-            "boundary.top.stiffness",
-            "boundary.top.model"
+            &elastic,
+            "boundary.top.r",
+            "boundary.top.rotational_stiffness"
         ));
-        assert!(conflicting_axes("boundary.top.r", " boundary . top . r"));
-        assert!(conflicting_axes("fluid.eps_g", "fluid.eps_g"));
-        assert!(!conflicting_axes("boundary.top.r", "boundary.bottom.r"));
-        assert!(!conflicting_axes("fluid.eps_g", "boundary.bottom.r"));
-        assert!(!conflicting_axes("pipe.ei", "pipe.length"));
+        assert!(!conflicting_axes(
+            &elastic,
+            "boundary.top.t",
+            "boundary.top.r"
+        ));
+        assert!(conflicting_axes(&elastic, "terms[0].k", "terms.0.k"));
     }
 }

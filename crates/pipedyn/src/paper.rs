@@ -269,7 +269,7 @@ pub fn paper_state(eps_g: f64) -> Result<TwoPhaseState, PaperError> {
         inner_diameter: col("inner_diameter_m")?,
         gravity: PAPER_GRAVITY,
     };
-    let slip = pipedyn_flow::slip_model("monette-pettigrew", &toml::Table::new())?;
+    let slip = pipedyn_flow::slip_model("monette-pettigrew", &pipedyn_flow::Params::new())?;
     let fluid = Fluid {
         rho_gas: col("rho_gas_kg_m3")?,
         rho_liquid: col("rho_liquid_kg_m3")?,

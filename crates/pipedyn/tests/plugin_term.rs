@@ -43,6 +43,7 @@ inventory::submit! {
         name: "test-plugin-spring",
         summary: "test plugin: Winkler foundation k* w",
         params: &[("k_star", "k* = kL^4/EI")],
+        alternatives: &[],
         build: |params, _| {
             let p: PluginParams = parse_params("test-plugin-spring", params)?;
             Ok(Box::new(PluginSpring { k_star: p.k_star }))

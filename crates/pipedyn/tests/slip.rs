@@ -221,6 +221,7 @@ impl SlipModel for LinearInJ {
 pipedyn::flow::inventory::submit! {
     pipedyn::flow::SlipModelEntry {
         params: &[],
+        alternatives: &[],
         name: "test-linear-in-j",
         summary: "K = 1 + 0.4 j (test)",
         build: |_| Ok(Box::new(LinearInJ)),

@@ -270,10 +270,7 @@ struct FoundationParams {
     k_star: Option<f64>,
 }
 
-fn build_foundation(
-    params: &Params,
-    ctx: &TermContext,
-) -> Result<Box<dyn Term>, TransformError> {
+fn build_foundation(params: &Params, ctx: &TermContext) -> Result<Box<dyn Term>, TransformError> {
     const NAME: &str = "elastic-foundation";
     let p: FoundationParams = parse_params(NAME, params)?;
     if let Some(k) = p.k {
@@ -330,10 +327,7 @@ struct TipMassParams {
     chi: Option<f64>,
 }
 
-fn build_tip_mass(
-    params: &Params,
-    ctx: &TermContext,
-) -> Result<Box<dyn Term>, TransformError> {
+fn build_tip_mass(params: &Params, ctx: &TermContext) -> Result<Box<dyn Term>, TransformError> {
     const NAME: &str = "tip-mass";
     let p: TipMassParams = parse_params(NAME, params)?;
     if let Some(m) = p.mass {

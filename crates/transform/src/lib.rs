@@ -56,8 +56,8 @@ pub use builtin_terms::{
 pub use error::TransformError;
 pub use model::{SystemFamily, TruncatedModel, TruncatedSystem};
 pub use paper_terms::{Bending, Centrifugal, Coriolis, GravityTension, Inertia, paper_terms};
-pub use structure::{STRUCTURE_TOL, Structure, Symmetry};
 pub use pipedyn_params::{Alternatives, ParamError, Params, Value as ParamValue};
+pub use structure::{STRUCTURE_TOL, Structure, Symmetry};
 pub use term::{
     Block, Coefficient, Target, Term, TermBuildFn, TermContext, TermEntry, parse_params,
     term_alternatives, term_model, term_models,

@@ -207,9 +207,7 @@ pub fn parse_params<T: for<'de> Deserialize<'de>>(
     model: &str,
     params: &Params,
 ) -> Result<T, TransformError> {
-    params
-        .deserialize()
-        .map_err(|e| TransformError::params(model, e))
+    params.parse().map_err(|e| TransformError::params(model, e))
 }
 
 /// The declared [`Alternatives`] of the term `name` (empty for an unknown

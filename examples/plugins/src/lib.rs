@@ -29,6 +29,10 @@
 //! slip_params = { k = 2.0 }  # K = U_g/U_l, > 0
 //! ```
 //!
+//! Builders receive a [`pipedyn::params::Params`], pipedyn's own parameter
+//! type, so this crate does not depend on the TOML parser's version; a
+//! `#[serde(deny_unknown_fields)]` struct reads it through `parse_params`.
+//!
 //! Conventions are the core's (docs/model.md §3): a boundary model gives two
 //! relations among X, X', X'', X''' in the outward coordinate s of its end,
 //! where the torsion spring reads X_ss + λ X_s = 0.
@@ -100,7 +104,7 @@ struct ComplianceParams {
 }
 
 fn build_compliance(
-    params: &toml::Table,
+    params: &pipedyn::params::Params,
     _ctx: &pipedyn::eigen::BuildContext,
 ) -> Result<Box<dyn BoundaryCondition>, EigenError> {
     let ComplianceParams { c } = pipedyn::eigen::parse_params("rotational-compliance", params)?;
@@ -112,6 +116,7 @@ pipedyn::eigen::inventory::submit! {
         name: "rotational-compliance",
         summary: "pinned end with a torsion spring given by its compliance c = EI/(kL) = 1/lambda (0 clamped)",
         params: &[("c", "dimensionless compliance c = EI/(kL) = 1/lambda, finite, >= 0 (0 is clamped)")],
+        alternatives: &[],
         build: build_compliance,
     }
 }
@@ -172,7 +177,7 @@ struct SlipParams {
     k: f64,
 }
 
-fn build_constant_slip(params: &toml::Table) -> Result<Box<dyn SlipModel>, FlowError> {
+fn build_constant_slip(params: &pipedyn::params::Params) -> Result<Box<dyn SlipModel>, FlowError> {
     let SlipParams { k } = pipedyn::flow::parse_params("constant-slip", params)?;
     Ok(Box::new(ConstantSlip::new(k)?))
 }
@@ -182,6 +187,7 @@ pipedyn::flow::inventory::submit! {
         name: "constant-slip",
         summary: "constant slip ratio K = U_g/U_l = k for every eps_g (k = 1 is homogeneous)",
         params: &[("k", "slip ratio K = U_g/U_l, finite, > 0")],
+        alternatives: &[],
         build: build_constant_slip,
     }
 }

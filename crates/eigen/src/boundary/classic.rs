@@ -2,8 +2,8 @@
 //! with a torsion spring (docs/model.md §3 Boundary conditions).
 
 use super::{BoundaryCondition, BoundaryModelEntry, BuildContext, NoParams, parse_params};
-use pipedyn_params::{Alternatives, Params};
 use crate::error::{EigenError, check_range};
+use pipedyn_params::{Alternatives, Params};
 use serde::Deserialize;
 
 /// Simply supported (pinned) end: X = 0, X'' = 0.

@@ -31,8 +31,8 @@
 //! solver's row scaling, with no infinities.
 
 use super::{BoundaryCondition, BoundaryModelEntry, BuildContext, NoParams, parse_params};
-use pipedyn_params::{Alternatives, Params};
 use crate::error::{EigenError, check_range};
+use pipedyn_params::{Alternatives, Params};
 use serde::Deserialize;
 
 /// Free end: no moment, no shear: X_ss = 0, X_sss = 0.

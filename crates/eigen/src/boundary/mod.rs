@@ -146,9 +146,7 @@ pub fn parse_params<T: for<'de> Deserialize<'de>>(
     model: &str,
     params: &Params,
 ) -> Result<T, EigenError> {
-    params
-        .deserialize()
-        .map_err(|e| EigenError::params(model, e))
+    params.parse().map_err(|e| EigenError::params(model, e))
 }
 
 /// The declared [`Alternatives`] of the boundary model `name` (empty for

@@ -8,7 +8,9 @@ use std::sync::Arc;
 use pipedyn_transform::{Term, TermContext, TransformError, term_model};
 use toml::{Table, Value};
 
-use super::{CaseError, culprit, dotted, one_line, type_error, write_table};
+use pipedyn_params::FieldPath;
+
+use super::{CaseError, dotted, model_params, one_line, type_error, write_table};
 
 /// The root key of the terms array.
 pub(super) const TERMS_KEY: &str = "terms";
@@ -46,9 +48,8 @@ pub(super) fn build_terms(raw: &Table, ctx: &TermContext) -> Result<Vec<Arc<dyn 
                 });
             }
         };
-        let mut params = table.clone();
-        params.remove("model");
-        let term = term_model(model, &params, ctx).map_err(|e| term_error(e, &prefix, &params))?;
+        let params = model_params(table, &FieldPath::of(TERMS_KEY).index(i))?;
+        let term = term_model(model, &params, ctx).map_err(|e| term_error(e, &prefix))?;
         out.push(Arc::from(term));
     }
     Ok(out)
@@ -68,19 +69,32 @@ impl CaseError {
     }
 }
 
-/// Puts the case key (`terms[i].<param>`) on a term builder's error.
-pub(super) fn term_error(err: TransformError, prefix: &str, params: &Table) -> CaseError {
+/// Puts the case key (`terms[i].<param>`) on a term builder's error; the
+/// builder's errors carry the parameter's key as data.
+pub(super) fn term_error(err: TransformError, prefix: &str) -> CaseError {
     match err {
         TransformError::UnknownModel { .. } => CaseError::Invalid {
             key: dotted(prefix, "model"),
             message: one_line(&err.to_string()),
         },
-        TransformError::InvalidParameters { ref message, .. } => CaseError::Invalid {
-            key: match culprit(message, params) {
+        TransformError::InvalidParameters {
+            model,
+            key,
+            message,
+        } => CaseError::Invalid {
+            key: match key {
                 Some(k) => dotted(prefix, &k),
                 None => prefix.to_string(),
             },
-            message: one_line(&err.to_string()),
+            // The key leads the line; the message names the term.
+            message: one_line(
+                &TransformError::InvalidParameters {
+                    model,
+                    key: None,
+                    message,
+                }
+                .to_string(),
+            ),
         },
         TransformError::OutOfRange {
             field,
