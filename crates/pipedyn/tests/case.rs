@@ -541,6 +541,24 @@ fn wrong_types() {
     );
     // Overrides through a value that is not a table.
     assert_error(with("pipe.ei.x", "1"), &["pipe.ei", "not a table"]);
+    // The key of a parameter error is data from the builder, not guessed
+    // from serde's text: two parameters with the same bad value.
+    assert_error(
+        with("boundary.top.model", "elastic").and_then(|c| {
+            c.with_overrides(&[
+                ("boundary.top.t".into(), "\"x\"".into()),
+                ("boundary.top.r".into(), "\"x\"".into()),
+            ])
+        }),
+        &["boundary.top.r: invalid type: string \"x\""],
+    );
+    assert_error(
+        Case::default_case().with_overrides(&[
+            ("boundary.top.model".into(), "linear".into()),
+            ("boundary.top.rows".into(), "[[1]]".into()),
+        ]),
+        &["boundary.top.rows: must be two rows of four numbers"],
+    );
 }
 
 #[test]

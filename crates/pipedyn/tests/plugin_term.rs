@@ -185,3 +185,91 @@ fn bad_terms_are_errors_naming_the_key() {
     let e = case.model().unwrap_err().to_string();
     assert!(e.starts_with("terms[0]: term `tip-mass`"), "{e}");
 }
+
+/// `--set` reaches `[[terms]]` by index (`terms.0.k_star` or
+/// `terms[0].k_star`); an index equal to the count appends a term. Checked
+/// against the same case written out in the file (an independent path: the
+/// TOML parser, no override), through the closed form of docs/model.md §10.
+#[test]
+fn overrides_reach_terms_by_index() {
+    let set = |case: &Case, pairs: &[(&str, &str)]| {
+        let pairs: Vec<(String, String)> = pairs
+            .iter()
+            .map(|(k, v)| (k.to_string(), v.to_string()))
+            .collect();
+        case.with_overrides(&pairs)
+    };
+    let written = Case::from_toml_str(&case_text(
+        "[[terms]]\nmodel = \"elastic-foundation\"\nk_star = 100.0\n",
+    ))
+    .unwrap();
+    let plain = Case::from_toml_str(&case_text("")).unwrap();
+
+    // Appending: model and parameter in either order.
+    for pairs in [
+        [
+            ("terms.0.model", "elastic-foundation"),
+            ("terms.0.k_star", "100.0"),
+        ],
+        [
+            ("terms[0].k_star", "100.0"),
+            ("terms[0].model", "elastic-foundation"),
+        ],
+    ] {
+        let appended = set(&plain, &pairs).unwrap();
+        assert_eq!(appended.to_toml_string(), written.to_toml_string());
+    }
+
+    // Editing an existing term: the closed form Γ_cr² = min_n [n²π² + k*/(n²π²)].
+    let stiffer = set(&written, &[("terms.0.k_star", "400")]).unwrap();
+    let g = critical_gamma(&stiffer.model().unwrap(), 20.0)
+        .unwrap()
+        .unwrap();
+    let exact = (1..=5)
+        .map(|n| (n as f64 * PI).powi(2) + 400.0 / (n as f64 * PI).powi(2))
+        .fold(f64::INFINITY, f64::min);
+    assert!((g * g - exact).abs() < 1e-6, "{} vs {exact}", g * g);
+
+    // `k` and `k_star` are alternatives declared by the term's registry
+    // entry: setting one removes the other.
+    let si = set(&written, &[("terms.0.k", "1.0")]).unwrap();
+    let table = si.table()["terms"].as_array().unwrap()[0]
+        .as_table()
+        .unwrap();
+    assert!(table.contains_key("k") && !table.contains_key("k_star"));
+    // A different model drops the old model's parameters.
+    let damped = set(
+        &written,
+        &[
+            ("terms.0.model", "external-damping"),
+            ("terms.0.sigma_star", "0.1"),
+        ],
+    )
+    .unwrap();
+    assert_eq!(damped.terms()[0].name(), "external-damping");
+
+    // Errors name the key as the messages do: `terms[i].key`.
+    let e = set(&written, &[("terms.0.k_star", "-1")])
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.starts_with("terms[0].k_star = -1.0 is out of range"),
+        "{e}"
+    );
+    let e = set(&written, &[("terms.0.kk", "1")])
+        .unwrap_err()
+        .to_string();
+    assert!(e.starts_with("terms[0].kk: "), "{e}");
+    let e = set(&written, &[("terms.2.k_star", "1")])
+        .unwrap_err()
+        .to_string();
+    assert!(e.starts_with("terms[2]: index out of range"), "{e}");
+    assert!(e.contains("[0, 1]"), "{e}");
+    let e = set(&written, &[("terms.0.model.x", "1")])
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.starts_with("terms[0].model: is a string, not a table"),
+        "{e}"
+    );
+}
