@@ -94,7 +94,9 @@ pub struct CaseArgs {
     /// `--set boundary.top.r=0.3`, `--set solver.modes=12`,
     /// `--set fluid.slip=homogeneous`. VALUE is a TOML value; a bare word
     /// that is not a number or boolean is a string. Repeatable. Unknown
-    /// keys are errors.
+    /// keys are errors. `[[terms]]` are reached by index:
+    /// `--set terms.0.k_star=100` (or `terms[0].k_star`); index = count
+    /// appends a term (`--set terms.0.model=elastic-foundation`).
     #[arg(long = "set", value_name = "KEY=VALUE")]
     pub set: Vec<String>,
 

@@ -73,7 +73,16 @@
 //! (`k` in N/m² or `k_star`), `axial-tension` (`tension` in N or `t_star`),
 //! `internal-damping` (`alpha_star`), `external-damping` (`sigma_star`),
 //! `tip-mass` (`mass` in kg or `chi`). Their errors name the key as
-//! `terms[i].key` (i from 0). Overrides cannot reach into the array.
+//! `terms[i].key` (i from 0). Overrides reach the array by index (see
+//! below).
+//!
+//! Model parameters (a boundary table, `fluid.slip_params`, a `[[terms]]`
+//! table, each without `model`) reach the builders as
+//! [`pipedyn_params::Params`], pipedyn's own type, never as a TOML table.
+//! Each registry entry declares its parameters and the ones that are
+//! alternatives of each other ([`pipedyn_params::Alternatives`], e.g. `r`,
+//! `lambda`, `stiffness` of `rotational-spring`); the override rules below
+//! and [`Case::overrides_conflict`] use those declarations.
 //!
 //! # Errors
 //!
@@ -81,8 +90,11 @@
 //! full dotted path (`pipe.eii`, `boundary.top.r`, `fluid.slip_params.k`)
 //! and, for ranges, the valid range. Unknown keys of the fixed schema are
 //! reported before anything else. Errors of the boundary and slip builders
-//! keep their [`EigenError`] / [`FlowError`] type, with the dotted key put in
-//! front of their message; an unknown model name is a [`CaseError::Invalid`]
+//! keep their [`EigenError`] / [`FlowError`] type; the parameter they are
+//! about is data in the error (`key` of `InvalidParameters`, `field` of
+//! `OutOfRange`, filled from serde's `unknown_field` / `missing_field`
+//! calls and the entry being read, never parsed out of a message), and the
+//! facade puts the table's [`pipedyn_params::FieldPath`] in front of it; an unknown model name is a [`CaseError::Invalid`]
 //! for `boundary.top.model` / `fluid.slip` whose message lists the known
 //! models.
 //!
@@ -98,16 +110,23 @@
 //!   `nan`); failing that, as a Rust `f64` (`1e400` is then `inf`, and is
 //!   rejected as out of range); failing that, it is taken as a string
 //!   (`homogeneous`). Surrounding whitespace is ignored.
-//! - Setting one of `r`, `lambda`, `stiffness` under `boundary.top` or
-//!   `boundary.bottom` removes the other two from that table (they are
-//!   alternatives).
+//! - Setting a model parameter removes its alternatives (as the model's
+//!   registry entry declares them) from the same table: `r`, `lambda`,
+//!   `stiffness` of `rotational-spring`; `k`, `k_star` of
+//!   `elastic-foundation`; `c0` with `v_gj` against `closure` of
+//!   `drift-flux` under `fluid.slip_params`.
+//! - `[[terms]]` tables are reached by index: `terms.0.k_star=100` or
+//!   `terms[0].k_star=100` (errors name it `terms[0].k_star`). An index
+//!   equal to the number of terms appends a table
+//!   (`terms.0.model=elastic-foundation` on a case without terms); a larger
+//!   one is an error naming it.
 //! - Setting one form of the flow (`fluid.eps_g`, `fluid.quality`, or a
 //!   mass flow rate) removes the other forms from `[fluid]`.
-//! - Setting `boundary.top.model` (or `bottom`) to a *different* model
-//!   removes every other key of that table: parameters belong to a model.
+//! - Setting `boundary.top.model` (or `bottom`, or `terms.<i>.model`) to a
+//!   *different* model removes every other key of that table: parameters belong to a model.
 //!   Setting it to the model it already has changes nothing.
-//! - Overrides of `boundary`, `boundary.<end>` and `boundary.<end>.model`
-//!   are applied first, the others after them in the order given, so
+//! - Overrides of `boundary`, `boundary.<end>`, `boundary.<end>.model` and
+//!   `terms.<i>.model` are applied first, the others after them in the order given, so
 //!   `boundary.top.r=0.3` and `boundary.top.model=rotational-spring` work in
 //!   either order.
 
