@@ -124,7 +124,10 @@ struct PasternakParams {
     g_star: f64,
 }
 
-fn build(params: &toml::Table, _ctx: &TermContext) -> Result<Box<dyn Term>, TransformError> {
+fn build(
+    params: &pipedyn::params::Params,
+    _ctx: &TermContext,
+) -> Result<Box<dyn Term>, TransformError> {
     let PasternakParams { k_star, g_star } = parse_params(NAME, params)?;
     Ok(Box::new(PasternakFoundation::new(k_star, g_star)?))
 }
@@ -137,6 +140,7 @@ pipedyn::eigen::inventory::submit! {
             ("k_star", "spring modulus k* = kL^4/EI, finite, >= 0 (default 0)"),
             ("g_star", "shear-layer stiffness g* = G_p L^2/EI, finite, >= 0 (default 0)"),
         ],
+        alternatives: &[],
         build,
     }
 }
@@ -167,8 +171,7 @@ mod tests {
             .expect("the plugin is registered");
         let keys: Vec<&str> = entry.params.iter().map(|p| p.0).collect();
         assert_eq!(keys, ["k_star", "g_star"]);
-        let mut params = toml::Table::new();
-        params.insert("g_star".into(), toml::Value::Float(2.5));
+        let params = pipedyn::params::Params::new().with("g_star", 2.5);
         let term = (entry.build)(&params, &TermContext::default()).unwrap();
         assert_eq!(term.describe(), "pasternak-foundation (k* = 0, g* = 2.5)");
     }
