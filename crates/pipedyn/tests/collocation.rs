@@ -271,16 +271,15 @@ fn auto_truncation_picks_the_smallest_adequate_order() {
     let _ = max_order_error;
 }
 
-/// Source: GITT at N_W = 30 (a second discretization). The event search of
-/// pipedyn-stability runs unchanged on the collocation model (through
+/// Source: GITT at N_W = 30 (a second discretization). The event search
+/// of pipedyn-stability runs unchanged on the collocation model (through
 /// `StabilityAnalyzer`, spurious roots dropped). Collocation's matrices do
-/// not have the gyroscopic structure, so its patterns use the general
-/// per-order kinds rather than the paper's F f slots (docs/model.md §10);
-/// what both must agree on is where the system loses and regains
-/// stability on [0, 15], to within GITT's truncation error and the search
-/// resolution.
+/// not have the gyroscopic structure (K ≠ Kᵀ), but its spectrum shows the
+/// Hamiltonian pairing (docs/model.md §12), so neutral roots are decided
+/// and the patterns are the paper's S / D / F f slots: every pattern change
+/// on [0, 15] must be the same, at the same Γ_l to within GITT's truncation
+/// error and the search resolution.
 #[test]
-#[ignore = "known gap: collocation's undamped non-gyroscopic matrices give neutral roots that the general classifier reports undecided, so no change is found; see the closing note of issue 11"]
 fn events_agree_with_gitt() {
     use pipedyn::stability::EventOptions;
     let case = Case::default_case();
@@ -291,28 +290,38 @@ fn events_agree_with_gitt() {
         .unwrap();
     let colloc = case.collocation_model().unwrap();
     let options = EventOptions::default();
-    let stability_changes = |changes: Vec<pipedyn::stability::PatternChange>| {
-        changes
-            .into_iter()
-            .filter(|c| c.from.is_stable() != c.to.is_stable())
-            .map(|c| (c.gamma_l, c.to.is_stable()))
+    let a = StabilityAnalyzer::new(&gitt)
+        .events(15.0, &options)
+        .unwrap();
+    let b = StabilityAnalyzer::new(&colloc)
+        .events(15.0, &options)
+        .unwrap();
+    let show = |c: &[pipedyn::stability::PatternChange]| {
+        c.iter()
+            .map(|c| format!("{:.5} {} -> {}", c.gamma_l, c.from, c.to))
             .collect::<Vec<_>>()
     };
-    let a = stability_changes(
-        StabilityAnalyzer::new(&gitt)
-            .events(15.0, &options)
-            .unwrap(),
-    );
-    let b = stability_changes(
-        StabilityAnalyzer::new(&colloc)
-            .events(15.0, &options)
-            .unwrap(),
-    );
-    assert_eq!(a.len(), b.len(), "{a:?}\n{b:?}");
-    // Divergence at 6.4889, restabilization at 8.742, flutter at 8.779.
-    assert!(a.len() >= 3, "{a:?}");
+    assert_eq!(a.len(), b.len(), "{:?}\n{:?}", show(&a), show(&b));
+    // Divergence at 6.4889, restabilization at 8.742, flutter at 8.779, …
+    assert!(a.len() >= 3, "{:?}", show(&a));
+    assert!(a[0].to.to_string().starts_with('D'), "{:?}", show(&a));
     for (x, y) in a.iter().zip(&b) {
-        assert_eq!(x.1, y.1, "{x:?} vs {y:?}");
-        assert!((x.0 - y.0).abs() < 1e-4, "{x:?} vs {y:?}");
+        assert_eq!(
+            (&x.from, &x.to),
+            (&y.from, &y.to),
+            "{:?}\n{:?}",
+            show(&a),
+            show(&b)
+        );
+        assert!((x.gamma_l - y.gamma_l).abs() < 1e-4, "{x:?} vs {y:?}");
     }
+    // And the first instability (divergence of order 1 at Γ_l,cr) by both.
+    let fa = pipedyn::stability::first_instability(&gitt, 15.0)
+        .unwrap()
+        .unwrap();
+    let fb = pipedyn::stability::first_instability(&colloc, 15.0)
+        .unwrap()
+        .unwrap();
+    assert_eq!((fa.kind, fa.order), (fb.kind, fb.order));
+    assert!((fa.gamma_l - fb.gamma_l).abs() < 1e-5, "{fa:?} vs {fb:?}");
 }

@@ -2,7 +2,9 @@
 
 use crate::classify::{RootTolerance, general_orders, orders_with, pattern_with};
 use crate::error::StabilityError;
-use crate::pattern::{OrderFrequency, SlotPattern, hamiltonian_orders};
+use crate::pattern::{
+    OrderFrequency, Slot, SlotPattern, hamiltonian_orders, hamiltonian_orders_with,
+};
 use crate::qep::{ComplexFrequency, QepSolver};
 use crate::structure::Structure;
 use pipedyn_transform::{SystemFamily, TruncatedSystem};
@@ -136,15 +138,29 @@ impl<'a> StabilityAnalyzer<'a> {
             )),
             PatternMode::Hamiltonian => Err(StabilityError::StructureChanged { gamma_l }),
             // Each point keeps the tolerance of its own structure (a
-            // gyroscopic point's neutral roots are stable), but the orders
-            // are the general ones, never F f pairs.
-            PatternMode::General => Ok(SlotPattern(
-                general_orders(f, &RootTolerance::new(f, s))
-                    .into_iter()
-                    .take(k)
-                    .map(|o| o.kind.slot())
-                    .collect(),
-            )),
+            // gyroscopic point's neutral roots are stable). The orders are
+            // the general ones, never F f pairs, except at a point of a
+            // general system whose spectrum shows the Hamiltonian pairing
+            // (collocation of a conservative system): there a flutter
+            // quadruple's two roots share Re ω to rounding, so per-root
+            // orders would swap at random; the paper's slots are used.
+            PatternMode::General => {
+                let tol = RootTolerance::new(f, s);
+                let slots: Vec<Slot> = if tol.paired {
+                    hamiltonian_orders_with(f, tol.re, tol.im)
+                        .into_iter()
+                        .take(k)
+                        .map(|o| o.slot)
+                        .collect()
+                } else {
+                    general_orders(f, &tol)
+                        .into_iter()
+                        .take(k)
+                        .map(|o| o.kind.slot())
+                        .collect()
+                };
+                Ok(SlotPattern(slots))
+            }
         }
     }
 

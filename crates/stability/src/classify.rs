@@ -8,7 +8,9 @@
 //! [`RootTolerance`]; a root the tolerance cannot decide is
 //! [`RootKind::Undecided`], never guessed.
 
-use crate::pattern::{CLASSIFY_RTOL, OrderFrequency, Slot, SlotPattern, hamiltonian_orders};
+use crate::pattern::{
+    CLASSIFY_RTOL, OrderFrequency, Slot, SlotPattern, hamiltonian_orders, hamiltonian_orders_with,
+};
 use crate::qep::ComplexFrequency;
 use crate::structure::Structure;
 use serde::Serialize;
@@ -37,7 +39,9 @@ pub enum RootKind {
     /// Im ω < −tol off the axis: oscillatory growth.
     Flutter,
     /// |Im ω| within the tolerance of a system without the gyroscopic
-    /// structure: the sign of Im ω is below what the computation resolves.
+    /// structure whose spectrum lacks the Hamiltonian pairing (see
+    /// [`conjugate_paired`]): the sign of Im ω is below what the
+    /// computation resolves.
     Undecided,
 }
 
@@ -78,24 +82,39 @@ pub struct RootTolerance {
     pub re: f64,
     /// The structure the tolerance was chosen for.
     pub structure: Structure,
+    /// For a general system: its spectrum shows the Hamiltonian pairing of
+    /// a conservative gyroscopic system ([`conjugate_paired`]), so a root
+    /// within `im` of the real axis is neutral. Always `false` for a
+    /// gyroscopic system (its structure already decides).
+    pub paired: bool,
 }
 
 impl RootTolerance {
     /// Tolerances for the spectrum `freqs` of a system with `structure`:
     /// re = [`CLASSIFY_RTOL`] · s, im = [`CLASSIFY_RTOL`] · s (gyroscopic)
-    /// or [`GENERAL_IM_RTOL`] · s (general), s = max(1, max |ω|).
+    /// or [`GENERAL_IM_RTOL`] · s (general), s = max(1, max |ω|); for a
+    /// general system, `paired` from [`conjugate_paired`] with that `im`.
     pub fn new(freqs: &[ComplexFrequency], structure: Structure) -> Self {
         let scale = freqs.iter().fold(1.0_f64, |m, w| m.max(w.abs()));
-        let im_rtol = if structure.is_gyroscopic() {
+        let gyroscopic = structure.is_gyroscopic();
+        let im_rtol = if gyroscopic {
             CLASSIFY_RTOL
         } else {
             GENERAL_IM_RTOL
         };
+        let im = im_rtol * scale;
         Self {
-            im: im_rtol * scale,
+            im,
             re: CLASSIFY_RTOL * scale,
             structure,
+            paired: !gyroscopic && conjugate_paired(freqs, im),
         }
+    }
+
+    /// True if a root within `im` of the real axis is neutral: the system
+    /// is gyroscopic, or its spectrum shows the Hamiltonian pairing.
+    pub fn neutral_is_stable(&self) -> bool {
+        self.structure.is_gyroscopic() || self.paired
     }
 
     /// The kind of root `w`.
@@ -108,9 +127,9 @@ impl RootTolerance {
         }
         if w.im > -self.im {
             // Neutral within the tolerance: only a Hamiltonian spectrum
-            // guarantees that such a root is neutral rather than slowly
-            // growing.
-            return if self.structure.is_gyroscopic() {
+            // (by structure, or shown by the roots themselves) says that
+            // such a root is neutral rather than slowly growing.
+            return if self.neutral_is_stable() {
                 RootKind::Stable
             } else {
                 RootKind::Undecided
@@ -194,9 +213,54 @@ pub fn has_hamiltonian_pairing(freqs: &[ComplexFrequency], tol: &RootTolerance) 
     })
 }
 
+/// Relative tolerance of the conjugate match in [`conjugate_paired`]:
+/// a root ω's partner must lie within `PAIRING_RTOL` · max(1, |ω|) of ω̄.
+///
+/// A quadruple ±a ± ib of an exactly Hamiltonian system comes out of the
+/// general (unstructured) eigensolver with its members off by rounding:
+/// measured on Chebyshev collocation of the paper's cases (24 … 64
+/// points, Γ_l ≤ 25, every resolved root) below 5e-8 of |ω|. A damped
+/// root has no partner at all (its mirror −ω̄ decays too), so the
+/// mismatch is then of order |Im ω| itself.
+pub const PAIRING_RTOL: f64 = 1e-6;
+
+/// True if the spectrum shows the Hamiltonian pairing of a conservative
+/// gyroscopic system: every root ω with |Im ω| > `neutral` has a partner,
+/// another root of the spectrum (never ω itself), within
+/// [`PAIRING_RTOL`] · max(1, |ω|) of ω̄ (docs/model.md §12).
+///
+/// A real QEP always pairs ω with −ω̄; a Hamiltonian spectrum pairs it
+/// with ω̄ as well (quadruples ω, −ω, ω̄, −ω̄). Where that pairing holds, a
+/// simple root within `neutral` of the real axis cannot be a slowly
+/// growing one: its conjugate would be another root at distance 2|Im ω|.
+/// Damping breaks the pairing (a decaying root with |Im ω| > `neutral`
+/// has no growing twin), and so does a growing root with |Im ω| > `neutral`
+/// of a damped or follower-loaded system whose twin decays; then the
+/// function is false and neutral roots stay undecided. Roots within
+/// `neutral` of the axis carry no evidence either way: a spectrum whose
+/// every root lies there (C ≈ 0) is paired. An empty spectrum is not.
+pub fn conjugate_paired(freqs: &[ComplexFrequency], neutral: f64) -> bool {
+    !freqs.is_empty()
+        && freqs.iter().enumerate().all(|(i, w)| {
+            if !(w.re.is_finite() && w.im.is_finite()) {
+                return false;
+            }
+            if w.im.abs() <= neutral {
+                return true;
+            }
+            let near = PAIRING_RTOL * w.abs().max(1.0);
+            freqs
+                .iter()
+                .enumerate()
+                .any(|(j, v)| j != i && (v.re - w.re).abs() <= near && (v.im + w.im).abs() <= near)
+        })
+}
+
 /// The orders of a spectrum whose system has `structure`, as
 /// [`OrderFrequency`] slots: the paper's S / D / F f ([`crate::orders`]) for a
-/// gyroscopic system, the general per-order kinds S / D / F / ? of
+/// gyroscopic system and for a general one whose spectrum shows the
+/// Hamiltonian pairing ([`conjugate_paired`]; then with the general
+/// tolerance on Im ω), the general per-order kinds S / D / F / ? of
 /// [`general_orders`] otherwise (F is then one order's own flutter, never
 /// half of a coupled pair).
 pub fn orders_with(freqs: &[ComplexFrequency], structure: Structure) -> Vec<OrderFrequency> {
@@ -204,6 +268,9 @@ pub fn orders_with(freqs: &[ComplexFrequency], structure: Structure) -> Vec<Orde
         return hamiltonian_orders(freqs);
     }
     let tol = RootTolerance::new(freqs, structure);
+    if tol.paired {
+        return hamiltonian_orders_with(freqs, tol.re, tol.im);
+    }
     general_orders(freqs, &tol)
         .into_iter()
         .map(|o| OrderFrequency {

@@ -67,8 +67,9 @@ pub struct Instability {
 ///    tolerance of [`RootTolerance`]) the onset is located to 1e-12: by
 ///    Brent's method on g (general systems, where g crosses zero with a
 ///    finite slope), or by bisection on "some root is unstable" where both
-///    ends are gyroscopic (stable roots there are exactly neutral, g = 0,
-///    and flutter starts with a square-root branch).
+///    ends are gyroscopic or have a Hamiltonian-paired spectrum
+///    ([`crate::conjugate_paired`]; stable roots there are exactly
+///    neutral, g = 0, and flutter starts with a square-root branch).
 /// 3. The kind and order are read from the classification just above the
 ///    onset, never assumed.
 ///
@@ -79,8 +80,9 @@ pub struct Instability {
 /// # Errors
 ///
 /// `OutOfRange` for `gamma_max`; [`StabilityError::Undecided`] where a
-/// sample of a system without the gyroscopic structure has a growth rate
-/// within the tolerance of zero and no unstable sample follows it
+/// sample of a system without the gyroscopic structure or a paired
+/// spectrum has a growth rate within the tolerance of zero and no unstable
+/// sample follows it
 /// directly; solver errors.
 pub fn first_instability(
     model: &dyn SystemFamily,
@@ -132,7 +134,9 @@ pub fn first_instability(
 struct Sample {
     growth: f64,
     tol: f64,
-    gyroscopic: bool,
+    /// Neutral roots are exactly neutral here (gyroscopic, or a paired
+    /// spectrum).
+    neutral_exact: bool,
     unstable: bool,
     undecided: bool,
 }
@@ -150,7 +154,9 @@ fn sample(an: &mut StabilityAnalyzer<'_>, g: f64) -> Result<Sample, StabilityErr
     Ok(Sample {
         growth,
         tol: tol.im,
-        gyroscopic: structure.is_gyroscopic(),
+        // Neutral roots exactly neutral (g = 0 up to rounding on the
+        // stable side): the structure or the spectrum's pairing says so.
+        neutral_exact: tol.neutral_is_stable(),
         unstable,
         undecided: undecided && !unstable,
     })
@@ -174,7 +180,7 @@ fn locate(
     } else {
         hi
     };
-    if sa.gyroscopic && sb.gyroscopic && undecided.is_none() {
+    if sa.neutral_exact && sb.neutral_exact && undecided.is_none() {
         let (mut lo, mut up) = (a, hi);
         while up - lo > 1e-12 * up.max(1.0) {
             let m = 0.5 * (lo + up);

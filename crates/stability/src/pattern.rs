@@ -123,6 +123,18 @@ pub fn orders(freqs: &[ComplexFrequency]) -> Vec<OrderFrequency> {
 pub(crate) fn hamiltonian_orders(freqs: &[ComplexFrequency]) -> Vec<OrderFrequency> {
     let scale = freqs.iter().fold(1.0_f64, |m, w| m.max(w.abs()));
     let tol = CLASSIFY_RTOL * scale;
+    hamiltonian_orders_with(freqs, tol, tol)
+}
+
+/// The paper's slot classification of a Hamiltonian spectrum with the
+/// absolute tolerances `tol` (on Re ω: the imaginary axis) and `tol_im`
+/// (on Im ω: a real root), e.g. those of a general system whose spectrum
+/// shows the pairing ([`crate::conjugate_paired`]).
+pub(crate) fn hamiltonian_orders_with(
+    freqs: &[ComplexFrequency],
+    tol: f64,
+    tol_im: f64,
+) -> Vec<OrderFrequency> {
     let mut out = Vec::with_capacity(freqs.len() / 2);
     // Imaginary axis: pairs ±iσ, one order each; report the growing root.
     let mut axis: Vec<f64> = freqs
@@ -145,7 +157,7 @@ pub(crate) fn hamiltonian_orders(freqs: &[ComplexFrequency]) -> Vec<OrderFrequen
     let mut units: Vec<(f64, Slot, ComplexFrequency, Option<ComplexFrequency>)> = Vec::new();
     let mut flutter: Vec<ComplexFrequency> = Vec::new();
     for w in freqs.iter().filter(|w| w.re > tol) {
-        if w.im.abs() <= tol {
+        if w.im.abs() <= tol_im {
             units.push((w.re, Slot::Stable, *w, None));
         } else {
             flutter.push(*w);

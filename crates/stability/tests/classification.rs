@@ -31,6 +31,41 @@ fn root_kinds_follow_the_sign_rules() {
     assert_eq!(general.classify(w(f64::NAN, 0.0)), RootKind::Undecided);
 }
 
+// docs/model.md §12: a general system's spectrum with the Hamiltonian
+// pairing (quadruples ±a ± ib, real roots) decides neutral roots; a root
+// is never its own partner, and one damped root without a twin breaks it.
+#[test]
+fn conjugate_pairing_decides_neutral_roots_only_when_every_root_is_paired() {
+    let tiny = 1e-12;
+    let paired = [
+        w(-5.0, -1.0),
+        w(-5.0, 1.0),
+        w(-2.0, tiny),
+        w(2.0, -tiny),
+        w(5.0, -1.0),
+        w(5.0, 1.0),
+    ];
+    let tol = RootTolerance::new(&paired, Structure::General);
+    assert!(tol.paired);
+    assert_eq!(tol.classify(w(2.0, -tiny)), RootKind::Stable);
+    assert_eq!(tol.classify(w(5.0, -1.0)), RootKind::Flutter);
+    let s: String = orders_with(&paired, Structure::General)
+        .iter()
+        .map(|o| o.slot.code())
+        .collect();
+    assert_eq!(s, "SFf");
+    // One lightly damped order (Im ω = 1e-4 > tol_im, no twin): not paired,
+    // and the neutral root is undecided again.
+    let damped = [w(-3.0, 1e-4), w(-2.0, tiny), w(2.0, -tiny), w(3.0, 1e-4)];
+    let tol = RootTolerance::new(&damped, Structure::General);
+    assert!(!tol.paired);
+    assert_eq!(tol.classify(w(2.0, -tiny)), RootKind::Undecided);
+    // A root 1e-7 off the axis is not its own conjugate (no self-pairing).
+    let single = [w(-3.0, 1e-7), w(3.0, 1e-7)];
+    assert!(!pipedyn_stability::conjugate_paired(&single, 1e-9 * 3.0));
+    assert!(!RootTolerance::new(&paired, Structure::Gyroscopic).paired);
+}
+
 #[test]
 fn damped_spectrum_is_not_flutter_and_overdamped_is_not_divergence() {
     // Two damped oscillatory roots (with their mirrors −ω̄) and an
@@ -64,13 +99,22 @@ fn hamiltonian_quadruple_is_still_f_f() {
     let spectrum = [w(-3.0, -1.0), w(-3.0, 1.0), w(3.0, -1.0), w(3.0, 1.0)];
     let s: String = orders(&spectrum).iter().map(|o| o.slot.code()).collect();
     assert_eq!(s, "Ff");
-    // The same roots of a general system are two orders... here one root
-    // per order with Re ω > 0: the growing one is flutter.
+    // The same roots of a general system: the spectrum shows the
+    // Hamiltonian pairing (docs/model.md §12), so the slots are the paper's.
     let s: String = orders_with(&spectrum, Structure::General)
         .iter()
         .map(|o| o.slot.code())
         .collect();
-    assert_eq!(s, "FS");
+    assert_eq!(s, "Ff");
+    // With a damped order beside them (Im ω = 0.3, no twin) the pairing is
+    // broken: one root per order with Re ω > 0, the growing one flutter.
+    let mut damped = spectrum.to_vec();
+    damped.extend([w(-7.0, 0.3), w(7.0, 0.3)]);
+    let s: String = orders_with(&damped, Structure::General)
+        .iter()
+        .map(|o| o.slot.code())
+        .collect();
+    assert_eq!(s, "FSS");
 }
 
 fn change(g: f64, from: &str, to: &str) -> PatternChange {

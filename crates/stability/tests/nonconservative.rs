@@ -317,3 +317,67 @@ fn first_instability_matches_brute_force_scan() {
         }
     }
 }
+
+// Closed form (undamped circulatory stiffness, a follower-type load with
+// C = 0): K = [[1, Γ], [−Γ, 4]] has eigenvalues ν = 5/2 ± √(9/4 − Γ²), the
+// roots are ω = ±√ν: real (neutral) for Γ < 3/2, a quadruple ±a ± ib
+// (flutter) above. K is not symmetric, so the structure is general, but the
+// spectrum shows the Hamiltonian pairing (docs/model.md §12): neutral roots
+// are decided stable, not undecided, and flutter starts exactly at 3/2.
+#[test]
+fn undamped_follower_load_is_paired_and_flutters_at_three_halves_closed_form() {
+    #[derive(Debug)]
+    struct Follower;
+    impl SystemFamily for Follower {
+        fn order(&self) -> usize {
+            2
+        }
+        fn system_into(&self, g: f64, out: &mut TruncatedSystem) {
+            *out = TruncatedSystem::zeros(2);
+            out.stiffness = mat(&[&[1.0, g], &[-g, 4.0]]);
+        }
+    }
+    let mut an = StabilityAnalyzer::new(&Follower);
+    let (freqs, s) = an.frequencies_with_structure(1.0).unwrap();
+    let freqs = freqs.to_vec();
+    assert_eq!(s, Structure::General);
+    let tol = RootTolerance::new(&freqs, s);
+    assert!(tol.paired, "{freqs:?}");
+    for &w in &freqs {
+        assert_eq!(tol.classify(w), RootKind::Stable, "{w:?}");
+    }
+    assert_eq!(an.pattern(1.0, 2).unwrap().to_string(), "SS");
+    assert_eq!(an.pattern(2.0, 2).unwrap().to_string(), "Ff");
+    let fi = first_instability(&Follower, 3.0).unwrap().unwrap();
+    assert_eq!(fi.kind, InstabilityKind::Flutter, "{fi:?}");
+    assert!((fi.gamma_l - 1.5).abs() < 1e-9, "{fi:?}");
+    let events = instability_events(&an.events(3.0, &EventOptions::default()).unwrap());
+    assert_eq!(events.len(), 2, "{events:?}");
+    assert!(events.iter().all(|e| e.transition == Transition::Onset));
+    assert!((events[0].gamma_l - 1.5).abs() < 1e-4, "{events:?}");
+}
+
+// The same follower load with a little damping C = 0.02 I breaks the
+// pairing (every root decays at rate 0.01 and has no growing twin): the
+// spectrum is not paired, and the roots are stable because they decay;
+// with negative damping C = −0.02 I every root grows at 0.01 and is
+// flutter, never stable. Closed form: ω = ic/2 ± √(ν − c²/4).
+#[test]
+fn damping_of_either_sign_breaks_the_pairing_closed_form() {
+    for (c, kind) in [(0.02, RootKind::Stable), (-0.02, RootKind::Flutter)] {
+        let fam = Family {
+            c: mat(&[&[c, 0.0], &[0.0, c]]),
+            k0: mat(&[&[1.0, 1.0], &[-1.0, 4.0]]),
+            k2: Mat::zeros(2, 2),
+        };
+        let mut an = StabilityAnalyzer::new(&fam);
+        let (freqs, s) = an.frequencies_with_structure(0.0).unwrap();
+        let freqs = freqs.to_vec();
+        let tol = RootTolerance::new(&freqs, s);
+        assert!(!tol.paired, "c = {c}: {freqs:?}");
+        for &w in &freqs {
+            assert!((w.im - c / 2.0).abs() < 1e-12, "{w:?}");
+            assert_eq!(tol.classify(w), kind, "c = {c}: {w:?}");
+        }
+    }
+}
