@@ -504,7 +504,20 @@ impl Case {
     }
 
     /// The collocation model of the case (whatever `solver.method` says).
+    ///
+    /// Fails with [`CaseError::Invalid`] on `terms` if the case has
+    /// `[[terms]]`: the collocation model discretizes the paper's terms
+    /// only, and dropping a term would be a silent wrong answer.
     pub fn collocation_model(&self) -> Result<CollocationModel, CaseError> {
+        if let Some(t) = self.terms.first() {
+            return Err(CaseError::Invalid {
+                key: "terms".into(),
+                message: format!(
+                    "the term `{}` has no collocation form; solver.method = \"collocation\" takes only the paper's terms (use solver.method = \"gitt\")",
+                    t.name()
+                ),
+            });
+        }
         Ok(CollocationModel::new(
             self.top(),
             self.bottom(),
@@ -561,6 +574,21 @@ impl Case {
         write_table(&mut out, "solver", &solver, SOLVER_KEYS, &[]);
         terms::write_terms(&mut out, &self.raw);
         out
+    }
+
+    /// Ok for `solver.method = "gitt"`; for `"collocation"` an error
+    /// naming `what` (an analysis that needs GITT's eigenfunctions, e.g.
+    /// the time response), so that it never silently runs on GITT.
+    pub fn require_gitt(&self, what: &str) -> Result<(), CaseError> {
+        match self.method {
+            Method::Gitt => Ok(()),
+            Method::Collocation => Err(CaseError::Invalid {
+                key: "solver.method".into(),
+                message: format!(
+                    "\"collocation\" is not supported by {what}, which needs GITT's eigenfunctions (use solver.method = \"gitt\")"
+                ),
+            }),
+        }
     }
 
     /// The eigenfunctions of the end conditions: `solve(top, bottom, modes)`.

@@ -30,7 +30,7 @@ use std::fmt;
 use rayon::prelude::*;
 use serde::Serialize;
 
-use crate::case::{Case, CaseError};
+use crate::case::{Case, CaseError, Method};
 use crate::stability::{StabilityError, critical_gamma};
 
 /// Largest number of values one [`parse_values`] list may hold.
@@ -324,6 +324,11 @@ pub fn critical_map_with(
     if !(gamma_max.is_finite() && gamma_max > 0.0) {
         return Err(MapError::GammaMax(gamma_max));
     }
+    // A case collocation refuses as a whole (e.g. with [[terms]]) is bad
+    // input, not a grid of failed points.
+    if case.method() == Method::Collocation {
+        case.collocation_model()?;
+    }
     for axis in [x, y] {
         if axis.is_empty() {
             return Err(MapError::Axis(format!("axis `{}` has no values", axis.key)));
@@ -384,6 +389,13 @@ fn point(
         (x.key.clone(), override_text(xv)),
         (y.key.clone(), override_text(yv)),
     ])?;
+    // Each point by the case's own method (solver.method): collocation
+    // finds det K = 0 by its own test (pipedyn_collocation::critical_gamma).
+    if variant.method() == Method::Collocation {
+        let model = variant.collocation_model()?;
+        return pipedyn_collocation::critical_gamma(&model, gamma_max)
+            .map_err(|e| MapPointError::Case(CaseError::from(e)));
+    }
     let model = variant.model()?;
     Ok(critical_gamma(&model, gamma_max)?)
 }

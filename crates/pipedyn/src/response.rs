@@ -148,6 +148,7 @@ pub struct FreeResponse {
 /// v0 sin(πx) (dimensionless), from rest at w = 0.
 pub fn free_response(case: &Case, gamma_l: f64, v0: f64) -> Result<FreeResponse, ResponseError> {
     check_args(gamma_l, v0)?;
+    case.require_gitt("the time response")?;
     let modes = case.mode_set()?;
     let model = case.model()?;
     free_response_of(&model, &modes, gamma_l, v0)
@@ -162,6 +163,7 @@ pub fn free_response_from(
     v0: &InitialShape,
 ) -> Result<FreeResponse, ResponseError> {
     check_args(gamma_l, 0.0)?;
+    case.require_gitt("the time response")?;
     let modes = case.mode_set()?;
     let model = case.model()?;
     free_response_from_of(&model, &modes, gamma_l, w0, v0)

@@ -114,6 +114,7 @@ pub fn mode_shapes(
     let x: Vec<f64> = (0..points)
         .map(|j| j as f64 / (points - 1) as f64)
         .collect();
+    case.require_gitt("mode shapes")?;
     let modes = case.mode_set()?;
     let model = case.model()?;
     mode_shapes_of(&model, &modes, gamma_l, orders, &x)

@@ -325,3 +325,70 @@ fn events_agree_with_gitt() {
     assert_eq!((fa.kind, fa.order), (fb.kind, fb.order));
     assert!((fa.gamma_l - fb.gamma_l).abs() < 1e-5, "{fa:?} vs {fb:?}");
 }
+
+/// Source: GITT at N_W = 24 (a second discretization; its Γ_l,cr error is
+/// below 1e-6 on these cases). `map` with solver.method = "collocation"
+/// computes every point by collocation.
+#[test]
+fn map_by_collocation_agrees_with_gitt() {
+    use pipedyn::map::{Axis, critical_map};
+    let x = Axis::new("boundary.top.r", vec![0.3, 0.8]);
+    let y = Axis::new("fluid.eps_g", vec![0.2, 0.7]);
+    let base = Case::default_case();
+    let gitt = critical_map(
+        &base.with_override("solver.modes", "24").unwrap(),
+        &x,
+        &y,
+        30.0,
+    );
+    let colloc = critical_map(
+        &base.with_override("solver.method", "collocation").unwrap(),
+        &x,
+        &y,
+        30.0,
+    );
+    let (gitt, colloc) = (gitt.unwrap(), colloc.unwrap());
+    for (a, b) in gitt.points.iter().zip(&colloc.points) {
+        let (a, b) = (
+            a.gamma_l_cr.clone().unwrap().unwrap(),
+            b.gamma_l_cr.clone().unwrap().unwrap(),
+        );
+        assert!((a - b).abs() < 2e-6, "GITT {a} collocation {b}");
+    }
+    // The two maps differ: collocation really ran (at N_W = 24 GITT is off
+    // by more than rounding).
+    assert_ne!(gitt.points, colloc.points);
+}
+
+/// The time response and mode shapes need GITT's eigenfunctions: with
+/// solver.method = "collocation" they refuse, naming the key, instead of
+/// silently using GITT; [[terms]] are refused by collocation, naming the
+/// term, instead of being dropped.
+#[test]
+fn analyses_collocation_cannot_do_are_refused() {
+    let case = Case::default_case()
+        .with_override("solver.method", "collocation")
+        .unwrap();
+    let err = pipedyn::response::free_response(&case, 1.0, 0.1).unwrap_err();
+    assert!(
+        err.to_string()
+            .starts_with("solver.method: \"collocation\" is not supported by the time response"),
+        "{err}"
+    );
+    let err = pipedyn::shapes::mode_shapes(&case, 1.0, 2, 11).unwrap_err();
+    assert!(
+        err.to_string().contains("not supported by mode shapes"),
+        "{err}"
+    );
+    let with_term = Case::from_toml_str(&format!(
+        "{}\n[[terms]]\nmodel = \"elastic-foundation\"\nk_star = 10.0\n",
+        case.to_toml_string()
+    ))
+    .unwrap();
+    let err = with_term.collocation_model().unwrap_err().to_string();
+    assert!(
+        err.contains("`elastic-foundation`") && err.starts_with("terms:"),
+        "{err}"
+    );
+    assert!(pipedyn::accuracy::Discretization::of(&with_term).is_err());
+}

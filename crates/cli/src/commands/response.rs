@@ -127,6 +127,8 @@ pub const MAX_PHASE_ERROR: f64 = 1e-3;
 /// resolved to [`MAX_PHASE_ERROR`] rad in double precision (its rounding is
 /// about |ω|·τ·ε): the result would be noise, whatever the stability.
 pub fn check_precision(case: &Case, gamma_l: f64, taus: &[f64]) -> Result<(), CliError> {
+    // Before any GITT computation: collocation is refused, never replaced.
+    case.require_gitt("the time response")?;
     let tau_max = taus.iter().fold(0.0_f64, |m, t| m.max(t.abs()));
     if tau_max == 0.0 {
         return Ok(());
