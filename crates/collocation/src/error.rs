@@ -34,6 +34,16 @@ pub enum CollocationError {
         /// Estimated condition number of the 4 × 4 boundary block.
         condition: f64,
     },
+    /// A term of the equation that collocation cannot take: no strong
+    /// form ([`pipedyn_transform::Term::strong_form`] is `None`), or a part
+    /// this discretization does not support.
+    #[error("the term `{term}` cannot be collocated: {reason} (use solver.method = \"gitt\")")]
+    UnsupportedTerm {
+        /// The term's registered name.
+        term: String,
+        /// Why.
+        reason: String,
+    },
     /// The matrices contain NaN or infinities.
     #[error("the collocation matrices are not finite (check the inputs)")]
     NotFinite,

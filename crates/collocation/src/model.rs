@@ -7,7 +7,8 @@ use faer::Mat;
 use faer::linalg::solvers::Solve;
 use pipedyn_eigen::BoundaryCondition;
 use pipedyn_flow::{FlowLoading, TwoPhaseState};
-use pipedyn_transform::{SystemFamily, TruncatedSystem};
+use pipedyn_transform::{Coefficient, SystemFamily, Target, Term, TruncatedSystem};
+use std::sync::Arc;
 
 /// Fewest collocation points accepted (N + 1 nodes, ends included).
 pub const MIN_POINTS: usize = 16;
@@ -59,6 +60,8 @@ pub struct CollocationModel {
     d1: Mat<f64>,
     d2: Mat<f64>,
     base_stiffness: Mat<f64>,
+    /// Γ_l-independent damping of the extra terms (S⁻¹ΣS), if any.
+    extra_damping: Option<Mat<f64>>,
     state: TwoPhaseState,
 }
 
@@ -74,6 +77,26 @@ impl CollocationModel {
         bottom: &dyn BoundaryCondition,
         points: usize,
         state: TwoPhaseState,
+    ) -> Result<Self, CollocationError> {
+        Self::with_terms(top, bottom, points, state, &[])
+    }
+
+    /// [`Self::new`] with extra terms of the equation (docs/model.md §13)
+    /// beside the paper's, each through its strong form
+    /// ([`Term::strong_form`]): a(x) ∂ᵐw/∂xᵐ on the interior nodes, with the
+    /// same boundary elimination.
+    ///
+    /// Fails with [`CollocationError::UnsupportedTerm`], naming the term, if
+    /// a term has no strong form, has a part with a Γ_l-dependent
+    /// coefficient or on the mass (collocation keeps M = I, and its Γ_l,cr
+    /// test needs K = K₀ + (ΣΓ_k²) D̂₂), a derivative above 4, or needs
+    /// w = 0 at an end whose relations do not fix it.
+    pub fn with_terms(
+        top: &dyn BoundaryCondition,
+        bottom: &dyn BoundaryCondition,
+        points: usize,
+        state: TwoPhaseState,
+        terms: &[Arc<dyn Term>],
     ) -> Result<Self, CollocationError> {
         if !(MIN_POINTS..=MAX_POINTS).contains(&points) {
             return Err(CollocationError::OutOfRange {
@@ -149,9 +172,52 @@ impl CollocationModel {
         let d4 = reduce(&d[3]);
         let xi: Vec<f64> = interior.iter().map(|&k| x[k]).collect();
         let gamma = state.gamma();
-        let base_stiffness = Mat::from_fn(ni, ni, |r, c| {
+        let mut base_stiffness = Mat::from_fn(ni, ni, |r, c| {
             d4[(r, c)] + gamma * ((xi[r] - 1.0) * d2[(r, c)] + d1[(r, c)])
         });
+        let mut extra_damping: Option<Mat<f64>> = None;
+        for term in terms {
+            let refuse = |reason: &str| CollocationError::UnsupportedTerm {
+                term: term.name().to_string(),
+                reason: reason.to_string(),
+            };
+            let parts = term
+                .strong_form()
+                .ok_or_else(|| refuse("it has no strong (pointwise) form"))?;
+            for part in parts {
+                if !matches!(part.coefficient, Coefficient::Constant) {
+                    return Err(refuse("a part with a flow-dependent coefficient"));
+                }
+                if part.derivative > 4 {
+                    return Err(refuse("a derivative of order above 4"));
+                }
+                if part.needs_fixed_ends && !(fixes_value(&top_rows) && fixes_value(&bottom_rows)) {
+                    return Err(refuse(
+                        "its strong form needs w = 0 at both ends, and an end here lets w move",
+                    ));
+                }
+                let dm = match part.derivative {
+                    0 => Mat::<f64>::identity(ni, ni),
+                    m => reduce(&d[m - 1]),
+                };
+                let op = Mat::from_fn(ni, ni, |r, c| {
+                    part.factor * (part.profile)(xi[r]) * dm[(r, c)]
+                });
+                match part.target {
+                    Target::Stiffness => base_stiffness += &op,
+                    Target::Damping => match extra_damping.as_mut() {
+                        Some(c) => *c += &op,
+                        None => extra_damping = Some(op),
+                    },
+                    Target::Mass => {
+                        return Err(refuse("a mass part (collocation keeps M = I)"));
+                    }
+                }
+            }
+        }
+        if extra_damping.as_ref().is_some_and(|c| !c.is_all_finite()) {
+            return Err(CollocationError::NotFinite);
+        }
         if !(base_stiffness.is_all_finite() && d2.is_all_finite()) {
             return Err(CollocationError::NotFinite);
         }
@@ -170,6 +236,7 @@ impl CollocationModel {
             d1: similar(&d1),
             d2: similar(&d2),
             base_stiffness: similar(&base_stiffness),
+            extra_damping: extra_damping.as_ref().map(similar),
             state,
         })
     }
@@ -239,6 +306,9 @@ impl SystemFamily for CollocationModel {
                 out.damping[(i, j)] = c * self.d1[(i, j)];
                 out.mass[(i, j)] = f64::from(u8::from(i == j));
             }
+        }
+        if let Some(extra) = &self.extra_damping {
+            out.damping += extra;
         }
     }
 
@@ -328,6 +398,30 @@ fn modal_basis(k0: &Mat<f64>) -> Result<(Mat<f64>, Mat<f64>), CollocationError> 
         return Err(CollocationError::NotFinite);
     }
     Ok((basis, inverse))
+}
+
+/// True if an end's two relations force X = 0 there: (1, 0, 0, 0) lies in
+/// their span, i.e. a combination of the rows has no derivative part and
+/// a non-zero X part (relative tolerance 1e-12).
+fn fixes_value(rows: &[[f64; 4]; 2]) -> bool {
+    let [a, b] = rows;
+    let scale = a.iter().chain(b).fold(0.0_f64, |m, v| m.max(v.abs()));
+    let tol = 1e-12 * scale * scale;
+    // The combination (b_k, −a_k) kills derivative k; it must kill all three.
+    let k = (1..4)
+        .max_by(|&i, &j| {
+            a[i].abs()
+                .max(b[i].abs())
+                .total_cmp(&a[j].abs().max(b[j].abs()))
+        })
+        .unwrap_or(1);
+    let (s, t) = if a[k] == 0.0 && b[k] == 0.0 {
+        // No derivative part at all: either row is a multiple of X.
+        return a[0] != 0.0 || b[0] != 0.0;
+    } else {
+        (b[k], -a[k])
+    };
+    (1..4).all(|m| (s * a[m] + t * b[m]).abs() <= tol) && (s * a[0] + t * b[0]).abs() > tol
 }
 
 /// The relations of an end, checked to be independent of μ.

@@ -503,26 +503,17 @@ impl Case {
         self.tolerance
     }
 
-    /// The collocation model of the case (whatever `solver.method` says).
-    ///
-    /// Fails with [`CaseError::Invalid`] on `terms` if the case has
-    /// `[[terms]]`: the collocation model discretizes the paper's terms
-    /// only, and dropping a term would be a silent wrong answer.
+    /// The collocation model of the case (whatever `solver.method` says),
+    /// with the case's `[[terms]]` through their strong forms
+    /// ([`CollocationModel::with_terms`]); a term without one is refused,
+    /// naming it, never dropped.
     pub fn collocation_model(&self) -> Result<CollocationModel, CaseError> {
-        if let Some(t) = self.terms.first() {
-            return Err(CaseError::Invalid {
-                key: "terms".into(),
-                message: format!(
-                    "the term `{}` has no collocation form; solver.method = \"collocation\" takes only the paper's terms (use solver.method = \"gitt\")",
-                    t.name()
-                ),
-            });
-        }
-        Ok(CollocationModel::new(
+        Ok(CollocationModel::with_terms(
             self.top(),
             self.bottom(),
             self.points,
             self.state.clone(),
+            &self.terms,
         )?)
     }
 

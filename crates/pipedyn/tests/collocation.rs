@@ -140,6 +140,27 @@ fn clamped_free_beam_has_the_classical_first_frequency() {
     assert!((w - 3.5160152685).abs() < 1e-9, "{w}");
 }
 
+/// Source: the classical cantilever root β₁ = 1.8751040687 (Blevins).
+/// The convergence in points of clamped–free ω₁ (docs/model.md §15,
+/// Rounding): converged to 1e-9 at 16 points, then rounding (in the reduced
+/// K₀, whose entries grow like N⁸) takes over; at the default it stays
+/// below 1e-7, inside the 5e-7 that the reference needs.
+#[test]
+fn clamped_free_first_frequency_against_points() {
+    let still = TwoPhaseState::dimensionless(0.3, 0.0, 0.0, 0.0).unwrap();
+    let error = |p: usize| {
+        let m = CollocationModel::new(&Clamped, &Free, p, still.clone()).unwrap();
+        (lowest(&m) - 3.5160152685).abs()
+    };
+    let e16 = error(16);
+    assert!(e16 < 1e-9, "16 points: {e16:.2e}");
+    for p in [20, 24, DEFAULT_POINTS, 40] {
+        let e = error(p);
+        eprintln!("clamped-free, {p} points: |Δω₁| = {e:.2e}");
+        assert!(e < 1e-7, "{p} points: {e:.2e}");
+    }
+}
+
 /// Source: pinned–pinned beam, ω₁ = π² (closed form).
 #[test]
 fn pinned_pinned_beam_has_frequency_pi_squared() {
@@ -380,15 +401,93 @@ fn analyses_collocation_cannot_do_are_refused() {
         err.to_string().contains("not supported by mode shapes"),
         "{err}"
     );
+    // A tip mass has no pointwise form (it belongs in the end's relations).
     let with_term = Case::from_toml_str(&format!(
-        "{}\n[[terms]]\nmodel = \"elastic-foundation\"\nk_star = 10.0\n",
+        "{}\n[[terms]]\nmodel = \"tip-mass\"\nchi = 0.5\n",
         case.to_toml_string()
     ))
     .unwrap();
     let err = with_term.collocation_model().unwrap_err().to_string();
     assert!(
-        err.contains("`elastic-foundation`") && err.starts_with("terms:"),
+        err.contains("the term `tip-mass` cannot be collocated: it has no strong"),
         "{err}"
     );
     assert!(pipedyn::accuracy::Discretization::of(&with_term).is_err());
+}
+
+fn with_terms(terms: &str) -> Case {
+    let case = Case::default_case();
+    Case::from_toml_str(&format!("{}\n{terms}", case.to_toml_string())).unwrap()
+}
+
+/// Source: closed form. A pinned–pinned beam on an elastic foundation k*
+/// without gravity: K_nn = n⁴π⁴ − Γ² n²π² + k*, so divergence at
+/// Γ² = min_n (n²π² + k*/(n²π²)) (docs/model.md §13; n = 2 for k* = 500).
+/// The term enters collocation through its strong form k* w.
+#[test]
+fn elastic_foundation_by_collocation_has_the_closed_form_divergence() {
+    use pipedyn::transform::{ElasticFoundation, Term};
+    let still = TwoPhaseState::dimensionless(0.3, 0.0, 0.0, 0.0).unwrap();
+    for k_star in [0.0, 100.0, 500.0] {
+        let terms: Vec<Arc<dyn Term>> = vec![Arc::new(ElasticFoundation::new(k_star).unwrap())];
+        let m = CollocationModel::with_terms(
+            &SimplySupported,
+            &SimplySupported,
+            DEFAULT_POINTS,
+            still.clone(),
+            &terms,
+        )
+        .unwrap();
+        let g = critical_gamma(&m, 30.0).unwrap().unwrap();
+        let s = m.loading(g).velocity_sq_sum;
+        let pi2 = std::f64::consts::PI.powi(2);
+        let exact = (1..6)
+            .map(|n| (n * n) as f64 * pi2 + k_star / ((n * n) as f64 * pi2))
+            .fold(f64::INFINITY, f64::min);
+        assert!(
+            (s - exact).abs() < 1e-8 * exact,
+            "k* = {k_star}: {s} vs {exact}"
+        );
+    }
+}
+
+/// Source: GITT at N_W = 40 (a second discretization). Every built-in term
+/// with a strong form (foundation, axial tension, internal and external
+/// damping) on the default case: Γ_l,cr and the lowest four roots at
+/// Γ_l = 4 agree (relative 1e-6).
+#[test]
+fn builtin_terms_by_collocation_agree_with_gitt() {
+    let case = with_terms(
+        "[[terms]]\nmodel = \"elastic-foundation\"\nk_star = 50.0\n\
+         [[terms]]\nmodel = \"axial-tension\"\nt_star = 3.0\n\
+         [[terms]]\nmodel = \"internal-damping\"\nalpha_star = 0.001\n\
+         [[terms]]\nmodel = \"external-damping\"\nsigma_star = 0.4\n",
+    );
+    let gitt = case
+        .with_override("solver.modes", "40")
+        .unwrap()
+        .model()
+        .unwrap();
+    let colloc = case.collocation_model().unwrap();
+    let ga = pipedyn::stability::critical_gamma(&gitt, 30.0)
+        .unwrap()
+        .unwrap();
+    let gb = critical_gamma(&colloc, 30.0).unwrap().unwrap();
+    assert!(
+        (ga - gb).abs() < 1e-6 * ga,
+        "Γ_l,cr GITT {ga} collocation {gb}"
+    );
+    let lowest = |f: &[pipedyn::stability::ComplexFrequency]| {
+        let mut v: Vec<_> = f.iter().copied().filter(|w| w.re >= 0.0).collect();
+        v.sort_by(|a, b| a.abs().total_cmp(&b.abs()));
+        v.truncate(4);
+        v
+    };
+    let a = lowest(StabilityAnalyzer::new(&gitt).frequencies(4.0).unwrap());
+    let b = lowest(StabilityAnalyzer::new(&colloc).frequencies(4.0).unwrap());
+    for (x, y) in a.iter().zip(&b) {
+        let rel = (x.re - y.re).hypot(x.im - y.im) / x.abs();
+        assert!(rel < 1e-6, "GITT {x:?} collocation {y:?} ({rel:.1e})");
+        assert!(x.im > 0.0, "damped: {x:?}");
+    }
 }

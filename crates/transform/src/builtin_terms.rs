@@ -5,7 +5,10 @@
 use crate::GittOperators;
 use crate::error::{TransformError, check_range};
 use crate::structure::Symmetry;
-use crate::term::{Block, Coefficient, Target, Term, TermContext, TermEntry, parse_params};
+use crate::term::{
+    Block, Coefficient, StrongPart, Target, Term, TermContext, TermEntry, parse_params,
+    unit_profile,
+};
 use faer::Mat;
 use serde::Deserialize;
 
@@ -47,6 +50,18 @@ impl Term for ElasticFoundation {
             symmetry: Symmetry::Symmetric,
         }])
     }
+
+    // k* w: pointwise as it is.
+    fn strong_form(&self) -> Option<Vec<StrongPart>> {
+        Some(vec![StrongPart {
+            target: Target::Stiffness,
+            coefficient: Coefficient::Constant,
+            factor: self.k_star,
+            derivative: 0,
+            profile: unit_profile,
+            needs_fixed_ends: false,
+        }])
+    }
 }
 
 /// Uniform axial tension −T* w'', T* = TL²/EI of either sign (T* < 0 is
@@ -84,6 +99,18 @@ impl Term for AxialTension {
             factor: self.t_star,
             matrix: basis.slope_product(),
             symmetry: Symmetry::Symmetric,
+        }])
+    }
+
+    // −T* w''; equal to the energy block only where w = 0 at both ends.
+    fn strong_form(&self) -> Option<Vec<StrongPart>> {
+        Some(vec![StrongPart {
+            target: Target::Stiffness,
+            coefficient: Coefficient::Constant,
+            factor: -self.t_star,
+            derivative: 2,
+            profile: unit_profile,
+            needs_fixed_ends: true,
         }])
     }
 }
@@ -125,6 +152,18 @@ impl Term for InternalDamping {
             symmetry: Symmetry::Symmetric,
         }])
     }
+
+    // α* ∂⁵w/∂x⁴∂τ: the block α* μ⁴ δ_ij is ∫ X̃_i α* X̃_j''''.
+    fn strong_form(&self) -> Option<Vec<StrongPart>> {
+        Some(vec![StrongPart {
+            target: Target::Damping,
+            coefficient: Coefficient::Constant,
+            factor: self.alpha_star,
+            derivative: 4,
+            profile: unit_profile,
+            needs_fixed_ends: false,
+        }])
+    }
 }
 
 /// Viscous external damping σ* ∂w/∂τ: C += σ* I.
@@ -161,6 +200,18 @@ impl Term for ExternalDamping {
             factor: self.sigma_star,
             matrix: Mat::identity(n, n),
             symmetry: Symmetry::Symmetric,
+        }])
+    }
+
+    // σ* ∂w/∂τ.
+    fn strong_form(&self) -> Option<Vec<StrongPart>> {
+        Some(vec![StrongPart {
+            target: Target::Damping,
+            coefficient: Coefficient::Constant,
+            factor: self.sigma_star,
+            derivative: 0,
+            profile: unit_profile,
+            needs_fixed_ends: false,
         }])
     }
 }

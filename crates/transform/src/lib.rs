@@ -58,8 +58,8 @@ pub use model::{SystemFamily, TruncatedModel, TruncatedSystem};
 pub use paper_terms::{Bending, Centrifugal, Coriolis, GravityTension, Inertia, paper_terms};
 pub use structure::{STRUCTURE_TOL, Structure, Symmetry};
 pub use term::{
-    Block, Coefficient, Target, Term, TermBuildFn, TermContext, TermEntry, parse_params,
-    term_model, term_models,
+    Block, Coefficient, StrongPart, Target, Term, TermBuildFn, TermContext, TermEntry,
+    parse_params, term_model, term_models, unit_profile,
 };
 
 use faer::linalg::matmul::matmul;
