@@ -15,10 +15,14 @@
 //!
 //! ## Principal types and functions
 //!
-//! - [`CollocationModel`]: the collocated system bound to a flow state; it
+//! - [`CollocationModel`]: the collocated system bound to a flow state
+//!   (extra terms through their strong forms,
+//!   [`CollocationModel::with_terms`]); it
 //!   implements [`pipedyn_transform::SystemFamily`], so every analysis of
 //!   `pipedyn-stability` (frequencies, slot patterns, events, sweeps) runs on
-//!   it unchanged, through the solver's general (non-symmetric) path.
+//!   it unchanged, through the solver's general (non-symmetric) path; its
+//!   spectrum shows the Hamiltonian pairing, so neutral roots are decided
+//!   (docs/model.md §12).
 //! - [`critical_gamma`]: Γ_l,cr for a collocation model. The stability
 //!   crate's `critical_gamma` reads the symmetric part of K, which is only
 //!   valid for GITT's symmetric K; this one finds where det K(Γ_l) vanishes.

@@ -30,7 +30,9 @@
 //!   eigenvectors (faer). [`scaled_residual`] checks an eigenpair.
 //! - [`RootTolerance`] / [`RootKind`]: one root is stable, divergent,
 //!   fluttering or undecided, with scale-aware tolerances
-//!   ([`CLASSIFY_RTOL`], [`GENERAL_IM_RTOL`]).
+//!   ([`CLASSIFY_RTOL`], [`GENERAL_IM_RTOL`]); [`conjugate_paired`]: a
+//!   general system's spectrum with the Hamiltonian pairing (within
+//!   [`PAIRING_RTOL`]) decides its neutral roots.
 //! - [`orders`] / [`pattern`] (spectrum only) and [`orders_with`] /
 //!   [`pattern_with`] (structure known): the paper's slots S / D / F f for
 //!   a gyroscopic system, the general per-order kinds S / D / F / ? of
@@ -58,9 +60,12 @@
 //! - The gyroscopic classification tolerance assumes eigenvalue errors
 //!   near a double root of order √ε × spectral scale; at N_W beyond ~100
 //!   it may need care.
-//! - A general system without damping (C = 0 with a non-symmetric K, e.g.
-//!   a free top end at Γ_l = 0 with gravity) has neutral roots whose sign of
-//!   Im ω the general tolerance cannot decide: they are reported undecided.
+//! - A general system whose spectrum lacks the Hamiltonian pairing
+//!   ([`conjugate_paired`]) has neutral roots whose sign of Im ω the general
+//!   tolerance cannot decide: they are reported undecided. Undamped systems
+//!   (C = 0 with a non-symmetric K, e.g. a free top end at Γ_l = 0 with
+//!   gravity) and collocation of the conservative pipe have paired spectra
+//!   and are decided (docs/model.md §12).
 
 mod analyzer;
 mod classify;
