@@ -140,6 +140,27 @@ fn clamped_free_beam_has_the_classical_first_frequency() {
     assert!((w - 3.5160152685).abs() < 1e-9, "{w}");
 }
 
+/// Source: the classical cantilever root β₁ = 1.8751040687 (Blevins).
+/// The convergence in points of clamped–free ω₁ (docs/model.md §15,
+/// Rounding): converged to 1e-9 at 16 points, then rounding (in the reduced
+/// K₀, whose entries grow like N⁸) takes over; at the default it stays
+/// below 1e-7, inside the 5e-7 that the reference needs.
+#[test]
+fn clamped_free_first_frequency_against_points() {
+    let still = TwoPhaseState::dimensionless(0.3, 0.0, 0.0, 0.0).unwrap();
+    let error = |p: usize| {
+        let m = CollocationModel::new(&Clamped, &Free, p, still.clone()).unwrap();
+        (lowest(&m) - 3.5160152685).abs()
+    };
+    let e16 = error(16);
+    assert!(e16 < 1e-9, "16 points: {e16:.2e}");
+    for p in [20, 24, DEFAULT_POINTS, 40] {
+        let e = error(p);
+        eprintln!("clamped-free, {p} points: |Δω₁| = {e:.2e}");
+        assert!(e < 1e-7, "{p} points: {e:.2e}");
+    }
+}
+
 /// Source: pinned–pinned beam, ω₁ = π² (closed form).
 #[test]
 fn pinned_pinned_beam_has_frequency_pi_squared() {
@@ -271,16 +292,15 @@ fn auto_truncation_picks_the_smallest_adequate_order() {
     let _ = max_order_error;
 }
 
-/// Source: GITT at N_W = 30 (a second discretization). The event search of
-/// pipedyn-stability runs unchanged on the collocation model (through
+/// Source: GITT at N_W = 30 (a second discretization). The event search
+/// of pipedyn-stability runs unchanged on the collocation model (through
 /// `StabilityAnalyzer`, spurious roots dropped). Collocation's matrices do
-/// not have the gyroscopic structure, so its patterns use the general
-/// per-order kinds rather than the paper's F f slots (docs/model.md §10);
-/// what both must agree on is where the system loses and regains
-/// stability on [0, 15], to within GITT's truncation error and the search
-/// resolution.
+/// not have the gyroscopic structure (K ≠ Kᵀ), but its spectrum shows the
+/// Hamiltonian pairing (docs/model.md §12), so neutral roots are decided
+/// and the patterns are the paper's S / D / F f slots: every pattern change
+/// on [0, 15] must be the same, at the same Γ_l to within GITT's truncation
+/// error and the search resolution.
 #[test]
-#[ignore = "known gap: collocation's undamped non-gyroscopic matrices give neutral roots that the general classifier reports undecided, so no change is found; see the closing note of issue 11"]
 fn events_agree_with_gitt() {
     use pipedyn::stability::EventOptions;
     let case = Case::default_case();
@@ -291,28 +311,183 @@ fn events_agree_with_gitt() {
         .unwrap();
     let colloc = case.collocation_model().unwrap();
     let options = EventOptions::default();
-    let stability_changes = |changes: Vec<pipedyn::stability::PatternChange>| {
-        changes
-            .into_iter()
-            .filter(|c| c.from.is_stable() != c.to.is_stable())
-            .map(|c| (c.gamma_l, c.to.is_stable()))
+    let a = StabilityAnalyzer::new(&gitt)
+        .events(15.0, &options)
+        .unwrap();
+    let b = StabilityAnalyzer::new(&colloc)
+        .events(15.0, &options)
+        .unwrap();
+    let show = |c: &[pipedyn::stability::PatternChange]| {
+        c.iter()
+            .map(|c| format!("{:.5} {} -> {}", c.gamma_l, c.from, c.to))
             .collect::<Vec<_>>()
     };
-    let a = stability_changes(
-        StabilityAnalyzer::new(&gitt)
-            .events(15.0, &options)
-            .unwrap(),
-    );
-    let b = stability_changes(
-        StabilityAnalyzer::new(&colloc)
-            .events(15.0, &options)
-            .unwrap(),
-    );
-    assert_eq!(a.len(), b.len(), "{a:?}\n{b:?}");
-    // Divergence at 6.4889, restabilization at 8.742, flutter at 8.779.
-    assert!(a.len() >= 3, "{a:?}");
+    assert_eq!(a.len(), b.len(), "{:?}\n{:?}", show(&a), show(&b));
+    // Divergence at 6.4889, restabilization at 8.742, flutter at 8.779, …
+    assert!(a.len() >= 3, "{:?}", show(&a));
+    assert!(a[0].to.to_string().starts_with('D'), "{:?}", show(&a));
     for (x, y) in a.iter().zip(&b) {
-        assert_eq!(x.1, y.1, "{x:?} vs {y:?}");
-        assert!((x.0 - y.0).abs() < 1e-4, "{x:?} vs {y:?}");
+        assert_eq!(
+            (&x.from, &x.to),
+            (&y.from, &y.to),
+            "{:?}\n{:?}",
+            show(&a),
+            show(&b)
+        );
+        assert!((x.gamma_l - y.gamma_l).abs() < 1e-4, "{x:?} vs {y:?}");
+    }
+    // And the first instability (divergence of order 1 at Γ_l,cr) by both.
+    let fa = pipedyn::stability::first_instability(&gitt, 15.0)
+        .unwrap()
+        .unwrap();
+    let fb = pipedyn::stability::first_instability(&colloc, 15.0)
+        .unwrap()
+        .unwrap();
+    assert_eq!((fa.kind, fa.order), (fb.kind, fb.order));
+    assert!((fa.gamma_l - fb.gamma_l).abs() < 1e-5, "{fa:?} vs {fb:?}");
+}
+
+/// Source: GITT at N_W = 24 (a second discretization; its Γ_l,cr error is
+/// below 1e-6 on these cases). `map` with solver.method = "collocation"
+/// computes every point by collocation.
+#[test]
+fn map_by_collocation_agrees_with_gitt() {
+    use pipedyn::map::{Axis, critical_map};
+    let x = Axis::new("boundary.top.r", vec![0.3, 0.8]);
+    let y = Axis::new("fluid.eps_g", vec![0.2, 0.7]);
+    let base = Case::default_case();
+    let gitt = critical_map(
+        &base.with_override("solver.modes", "24").unwrap(),
+        &x,
+        &y,
+        30.0,
+    );
+    let colloc = critical_map(
+        &base.with_override("solver.method", "collocation").unwrap(),
+        &x,
+        &y,
+        30.0,
+    );
+    let (gitt, colloc) = (gitt.unwrap(), colloc.unwrap());
+    for (a, b) in gitt.points.iter().zip(&colloc.points) {
+        let (a, b) = (
+            a.gamma_l_cr.clone().unwrap().unwrap(),
+            b.gamma_l_cr.clone().unwrap().unwrap(),
+        );
+        assert!((a - b).abs() < 2e-6, "GITT {a} collocation {b}");
+    }
+    // The two maps differ: collocation really ran (at N_W = 24 GITT is off
+    // by more than rounding).
+    assert_ne!(gitt.points, colloc.points);
+}
+
+/// The time response and mode shapes need GITT's eigenfunctions: with
+/// solver.method = "collocation" they refuse, naming the key, instead of
+/// silently using GITT; [[terms]] are refused by collocation, naming the
+/// term, instead of being dropped.
+#[test]
+fn analyses_collocation_cannot_do_are_refused() {
+    let case = Case::default_case()
+        .with_override("solver.method", "collocation")
+        .unwrap();
+    let err = pipedyn::response::free_response(&case, 1.0, 0.1).unwrap_err();
+    assert!(
+        err.to_string()
+            .starts_with("solver.method: \"collocation\" is not supported by the time response"),
+        "{err}"
+    );
+    let err = pipedyn::shapes::mode_shapes(&case, 1.0, 2, 11).unwrap_err();
+    assert!(
+        err.to_string().contains("not supported by mode shapes"),
+        "{err}"
+    );
+    // A tip mass has no pointwise form (it belongs in the end's relations).
+    let with_term = Case::from_toml_str(&format!(
+        "{}\n[[terms]]\nmodel = \"tip-mass\"\nchi = 0.5\n",
+        case.to_toml_string()
+    ))
+    .unwrap();
+    let err = with_term.collocation_model().unwrap_err().to_string();
+    assert!(
+        err.contains("the term `tip-mass` cannot be collocated: it has no strong"),
+        "{err}"
+    );
+    assert!(pipedyn::accuracy::Discretization::of(&with_term).is_err());
+}
+
+fn with_terms(terms: &str) -> Case {
+    let case = Case::default_case();
+    Case::from_toml_str(&format!("{}\n{terms}", case.to_toml_string())).unwrap()
+}
+
+/// Source: closed form. A pinned–pinned beam on an elastic foundation k*
+/// without gravity: K_nn = n⁴π⁴ − Γ² n²π² + k*, so divergence at
+/// Γ² = min_n (n²π² + k*/(n²π²)) (docs/model.md §13; n = 2 for k* = 500).
+/// The term enters collocation through its strong form k* w.
+#[test]
+fn elastic_foundation_by_collocation_has_the_closed_form_divergence() {
+    use pipedyn::transform::{ElasticFoundation, Term};
+    let still = TwoPhaseState::dimensionless(0.3, 0.0, 0.0, 0.0).unwrap();
+    for k_star in [0.0, 100.0, 500.0] {
+        let terms: Vec<Arc<dyn Term>> = vec![Arc::new(ElasticFoundation::new(k_star).unwrap())];
+        let m = CollocationModel::with_terms(
+            &SimplySupported,
+            &SimplySupported,
+            DEFAULT_POINTS,
+            still.clone(),
+            &terms,
+        )
+        .unwrap();
+        let g = critical_gamma(&m, 30.0).unwrap().unwrap();
+        let s = m.loading(g).velocity_sq_sum;
+        let pi2 = std::f64::consts::PI.powi(2);
+        let exact = (1..6)
+            .map(|n| (n * n) as f64 * pi2 + k_star / ((n * n) as f64 * pi2))
+            .fold(f64::INFINITY, f64::min);
+        assert!(
+            (s - exact).abs() < 1e-8 * exact,
+            "k* = {k_star}: {s} vs {exact}"
+        );
+    }
+}
+
+/// Source: GITT at N_W = 40 (a second discretization). Every built-in term
+/// with a strong form (foundation, axial tension, internal and external
+/// damping) on the default case: Γ_l,cr and the lowest four roots at
+/// Γ_l = 4 agree (relative 1e-6).
+#[test]
+fn builtin_terms_by_collocation_agree_with_gitt() {
+    let case = with_terms(
+        "[[terms]]\nmodel = \"elastic-foundation\"\nk_star = 50.0\n\
+         [[terms]]\nmodel = \"axial-tension\"\nt_star = 3.0\n\
+         [[terms]]\nmodel = \"internal-damping\"\nalpha_star = 0.001\n\
+         [[terms]]\nmodel = \"external-damping\"\nsigma_star = 0.4\n",
+    );
+    let gitt = case
+        .with_override("solver.modes", "40")
+        .unwrap()
+        .model()
+        .unwrap();
+    let colloc = case.collocation_model().unwrap();
+    let ga = pipedyn::stability::critical_gamma(&gitt, 30.0)
+        .unwrap()
+        .unwrap();
+    let gb = critical_gamma(&colloc, 30.0).unwrap().unwrap();
+    assert!(
+        (ga - gb).abs() < 1e-6 * ga,
+        "Γ_l,cr GITT {ga} collocation {gb}"
+    );
+    let lowest = |f: &[pipedyn::stability::ComplexFrequency]| {
+        let mut v: Vec<_> = f.iter().copied().filter(|w| w.re >= 0.0).collect();
+        v.sort_by(|a, b| a.abs().total_cmp(&b.abs()));
+        v.truncate(4);
+        v
+    };
+    let a = lowest(StabilityAnalyzer::new(&gitt).frequencies(4.0).unwrap());
+    let b = lowest(StabilityAnalyzer::new(&colloc).frequencies(4.0).unwrap());
+    for (x, y) in a.iter().zip(&b) {
+        let rel = (x.re - y.re).hypot(x.im - y.im) / x.abs();
+        assert!(rel < 1e-6, "GITT {x:?} collocation {y:?} ({rel:.1e})");
+        assert!(x.im > 0.0, "damped: {x:?}");
     }
 }

@@ -59,8 +59,8 @@ pub use paper_terms::{Bending, Centrifugal, Coriolis, GravityTension, Inertia, p
 pub use pipedyn_params::{Alternatives, ParamError, Params, Value as ParamValue};
 pub use structure::{STRUCTURE_TOL, Structure, Symmetry};
 pub use term::{
-    Block, Coefficient, Target, Term, TermBuildFn, TermContext, TermEntry, parse_params,
-    term_alternatives, term_model, term_models,
+    Block, Coefficient, StrongPart, Target, Term, TermBuildFn, TermContext, TermEntry,
+    parse_params, term_alternatives, term_model, term_models, unit_profile,
 };
 
 use faer::linalg::matmul::matmul;

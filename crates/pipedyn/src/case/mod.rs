@@ -441,13 +441,17 @@ impl Case {
         self.tolerance
     }
 
-    /// The collocation model of the case (whatever `solver.method` says).
+    /// The collocation model of the case (whatever `solver.method` says),
+    /// with the case's `[[terms]]` through their strong forms
+    /// ([`CollocationModel::with_terms`]); a term without one is refused,
+    /// naming it, never dropped.
     pub fn collocation_model(&self) -> Result<CollocationModel, CaseError> {
-        Ok(CollocationModel::new(
+        Ok(CollocationModel::with_terms(
             self.top(),
             self.bottom(),
             self.points,
             self.state.clone(),
+            &self.terms,
         )?)
     }
 
@@ -499,6 +503,21 @@ impl Case {
         write_table(&mut out, "solver", &solver, SOLVER_KEYS, &[]);
         terms::write_terms(&mut out, &self.raw);
         out
+    }
+
+    /// Ok for `solver.method = "gitt"`; for `"collocation"` an error
+    /// naming `what` (an analysis that needs GITT's eigenfunctions, e.g.
+    /// the time response), so that it never silently runs on GITT.
+    pub fn require_gitt(&self, what: &str) -> Result<(), CaseError> {
+        match self.method {
+            Method::Gitt => Ok(()),
+            Method::Collocation => Err(CaseError::Invalid {
+                key: "solver.method".into(),
+                message: format!(
+                    "\"collocation\" is not supported by {what}, which needs GITT's eigenfunctions (use solver.method = \"gitt\")"
+                ),
+            }),
+        }
     }
 
     /// The eigenfunctions of the end conditions: `solve(top, bottom, modes)`.
