@@ -38,36 +38,19 @@ struct Entry {
     params: &'static [(&'static str, &'static str)],
 }
 
-fn boundary() -> Vec<Entry> {
-    pipedyn::eigen::boundary_models()
-        .into_iter()
-        .map(|e| Entry {
-            name: e.name,
-            summary: e.summary,
-            params: e.params,
-        })
-        .collect()
-}
-
-fn slip() -> Vec<Entry> {
-    pipedyn::flow::slip_models()
-        .map(|e| Entry {
-            name: e.name,
-            summary: e.summary,
-            params: e.params,
-        })
-        .collect()
-}
-
-fn terms() -> Vec<Entry> {
-    pipedyn::transform::term_models()
-        .into_iter()
-        .map(|e| Entry {
-            name: e.name,
-            summary: e.summary,
-            params: e.params,
-        })
-        .collect()
+/// The entries of one registry: each registry has its own entry type with
+/// the same three fields.
+macro_rules! entries {
+    ($registry:expr) => {
+        $registry
+            .into_iter()
+            .map(|e| Entry {
+                name: e.name,
+                summary: e.summary,
+                params: e.params,
+            })
+            .collect::<Vec<Entry>>()
+    };
 }
 
 fn entries_json(entries: &[Entry]) -> Value {
@@ -109,7 +92,9 @@ fn entries_table(entries: &[Entry]) -> String {
 
 /// Runs the subcommand.
 pub fn run(args: &PluginsArgs) -> Result<u8, CliError> {
-    let (boundary, slip, terms) = (boundary(), slip(), terms());
+    let boundary = entries!(pipedyn::eigen::boundary_models());
+    let slip = entries!(pipedyn::flow::slip_models());
+    let terms = entries!(pipedyn::transform::term_models());
     if args.json {
         print_json(json!({
             "boundary": entries_json(&boundary),

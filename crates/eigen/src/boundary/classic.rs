@@ -1,7 +1,9 @@
 //! The paper's end conditions: simply supported, clamped, and a pinned end
 //! with a torsion spring (docs/model.md §3 Boundary conditions).
 
-use super::{BoundaryCondition, BoundaryModelEntry, BuildContext, NoParams, parse_params};
+use super::{
+    BoundaryCondition, BoundaryModelEntry, BuildContext, NoParams, parse_params, register_fixed_end,
+};
 use crate::error::{EigenError, check_range};
 use pipedyn_params::{Alternatives, Params};
 use serde::Deserialize;
@@ -164,31 +166,13 @@ fn build_spring(
     Ok(Box::new(spring))
 }
 
-inventory::submit! {
-    BoundaryModelEntry {
-        name: "simply-supported",
-        summary: "pinned end: X = 0, X'' = 0",
-        params: &[],
-        alternatives: &[],
-        build: |params, _| {
-            parse_params::<NoParams>("simply-supported", params)?;
-            Ok(Box::new(SimplySupported))
-        },
-    }
-}
+register_fixed_end!(
+    "simply-supported",
+    "pinned end: X = 0, X'' = 0",
+    SimplySupported
+);
 
-inventory::submit! {
-    BoundaryModelEntry {
-        name: "clamped",
-        summary: "clamped end: X = 0, X' = 0",
-        params: &[],
-        alternatives: &[],
-        build: |params, _| {
-            parse_params::<NoParams>("clamped", params)?;
-            Ok(Box::new(Clamped))
-        },
-    }
-}
+register_fixed_end!("clamped", "clamped end: X = 0, X' = 0", Clamped);
 
 inventory::submit! {
     BoundaryModelEntry {

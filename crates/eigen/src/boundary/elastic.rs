@@ -30,7 +30,9 @@
 //! [`Clamped`](super::classic::Clamped) and [`Guided`], row for row after the
 //! solver's row scaling, with no infinities.
 
-use super::{BoundaryCondition, BoundaryModelEntry, BuildContext, NoParams, parse_params};
+use super::{
+    BoundaryCondition, BoundaryModelEntry, BuildContext, NoParams, parse_params, register_fixed_end,
+};
 use crate::error::{EigenError, check_range};
 use pipedyn_params::{Alternatives, Params};
 use serde::Deserialize;
@@ -262,31 +264,13 @@ fn build_elastic(
     Ok(Box::new(Elastic::from_factors(t, r)?))
 }
 
-inventory::submit! {
-    BoundaryModelEntry {
-        name: "free",
-        summary: "free end: X'' = 0, X''' = 0 (rigid-body modes at mu = 0 are kept)",
-        params: &[],
-        alternatives: &[],
-        build: |params, _| {
-            parse_params::<NoParams>("free", params)?;
-            Ok(Box::new(Free))
-        },
-    }
-}
+register_fixed_end!(
+    "free",
+    "free end: X'' = 0, X''' = 0 (rigid-body modes at mu = 0 are kept)",
+    Free
+);
 
-inventory::submit! {
-    BoundaryModelEntry {
-        name: "guided",
-        summary: "guided (sliding) end: X' = 0, X''' = 0",
-        params: &[],
-        alternatives: &[],
-        build: |params, _| {
-            parse_params::<NoParams>("guided", params)?;
-            Ok(Box::new(Guided))
-        },
-    }
-}
+register_fixed_end!("guided", "guided (sliding) end: X' = 0, X''' = 0", Guided);
 
 inventory::submit! {
     BoundaryModelEntry {

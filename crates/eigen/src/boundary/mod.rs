@@ -162,3 +162,23 @@ pub fn boundary_alternatives(name: &str) -> &'static [Alternatives] {
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 pub(crate) struct NoParams {}
+
+/// Registers an end condition that takes no parameters (a unit struct):
+/// its entry refuses any key and builds the one value of the type.
+macro_rules! register_fixed_end {
+    ($name:literal, $summary:literal, $end:expr) => {
+        inventory::submit! {
+            BoundaryModelEntry {
+                name: $name,
+                summary: $summary,
+                params: &[],
+                alternatives: &[],
+                build: |params, _| {
+                    parse_params::<NoParams>($name, params)?;
+                    Ok(Box::new($end))
+                },
+            }
+        }
+    };
+}
+pub(crate) use register_fixed_end;

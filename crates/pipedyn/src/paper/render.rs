@@ -31,6 +31,15 @@ pub(crate) enum CsvField {
     Within,
 }
 
+/// The CSV fields of a table compared with one value per cell (Tables 1
+/// and 2): computed, paper, deviation, within.
+pub(crate) const COMPARED_FIELDS: &[CsvField] = &[
+    CsvField::Computed,
+    CsvField::Paper,
+    CsvField::Deviation,
+    CsvField::Within,
+];
+
 impl CsvField {
     fn name(self) -> &'static str {
         match self {
@@ -63,6 +72,17 @@ pub(crate) struct LayoutRow<'a> {
     pub csv_keys: Vec<String>,
     /// One cell per column group.
     pub cells: &'a [Cell],
+}
+
+impl<'a> LayoutRow<'a> {
+    /// A row whose key cells read the same in Markdown and CSV.
+    pub(crate) fn same_keys(keys: Vec<String>, cells: &'a [Cell]) -> Self {
+        Self {
+            markdown_keys: keys.clone(),
+            csv_keys: keys,
+            cells,
+        }
+    }
 }
 
 /// A comparison table: key columns, then one (computed, paper, Δ) group per

@@ -3,7 +3,7 @@
 
 use super::cell::{Cell, failures, worst};
 use super::model::{BoundaryRow, boundary_rows, paper_model};
-use super::render::{CsvField, Delta, Layout, LayoutRow};
+use super::render::{COMPARED_FIELDS, Delta, Layout, LayoutRow};
 use super::{PAPER_MODES, PaperError, TABLE1_GAMMA_MAX, tolerance};
 use pipedyn_stability::critical_gamma;
 use rayon::prelude::*;
@@ -82,12 +82,7 @@ impl Table1 {
                 .collect(),
             digits: 3,
             delta: ("Δ", Delta::Absolute),
-            csv_fields: &[
-                CsvField::Computed,
-                CsvField::Paper,
-                CsvField::Deviation,
-                CsvField::Within,
-            ],
+            csv_fields: COMPARED_FIELDS,
             rows: self
                 .rows
                 .iter()
@@ -97,11 +92,7 @@ impl Table1 {
                         r.boundary.lambda1.clone(),
                         r.boundary.lambda2.clone(),
                     ];
-                    LayoutRow {
-                        markdown_keys: keys.clone(),
-                        csv_keys: keys,
-                        cells: &r.cells,
-                    }
+                    LayoutRow::same_keys(keys, &r.cells)
                 })
                 .collect(),
             notes: String::new(),

@@ -4,7 +4,7 @@
 use super::cell::{Cell, failures, worst};
 use super::fixtures::{Fixture, TABLE2_CSV};
 use super::model::{boundary_rows, paper_model};
-use super::render::{CsvField, Delta, Layout, LayoutRow};
+use super::render::{COMPARED_FIELDS, Delta, Layout, LayoutRow};
 use super::{PaperError, TABLE2_GAMMA_L, tolerance};
 use pipedyn_stability::StabilityAnalyzer;
 use rayon::prelude::*;
@@ -130,22 +130,13 @@ impl Table2 {
                 .collect(),
             digits: 3,
             delta: ("Δ%", Delta::RelativePercent),
-            csv_fields: &[
-                CsvField::Computed,
-                CsvField::Paper,
-                CsvField::Deviation,
-                CsvField::Within,
-            ],
+            csv_fields: COMPARED_FIELDS,
             rows: self
                 .rows
                 .iter()
                 .map(|r| {
                     let keys = vec![r.order.to_string(), r.bc.clone(), r.eps_g.to_string()];
-                    LayoutRow {
-                        markdown_keys: keys.clone(),
-                        csv_keys: keys,
-                        cells: &r.cells,
-                    }
+                    LayoutRow::same_keys(keys, &r.cells)
                 })
                 .collect(),
             notes: String::new(),
