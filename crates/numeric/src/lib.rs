@@ -31,8 +31,6 @@
 //!   faer call made outside it; the workspace keeps every faer call inside
 //!   one, and `.ci/run` checks that the clearing instruction lives only here.
 
-#![warn(missing_docs)]
-
 pub mod faer_scope;
 pub mod format;
 pub mod quadrature;
