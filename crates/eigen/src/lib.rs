@@ -59,7 +59,8 @@
 //! A new end condition is a type implementing [`BoundaryCondition`] plus an
 //! `inventory::submit!` of a [`BoundaryModelEntry`], in any crate. Because the
 //! linker drops crates nothing references, a binary using a plugin crate must
-//! reference it (`use my_plugin as _;`).
+//! reference it (`use my_plugin as _;`). [`BoundaryModelEntry`] has a complete,
+//! tested example.
 //!
 //! ## References
 //!

@@ -69,18 +69,88 @@ pub struct BuildContext {
 
 /// A registered boundary model.
 ///
-/// Register with `inventory::submit!` from any crate:
+/// Register with `inventory::submit!` from any crate (through the
+/// re-export [`inventory`](crate::inventory), so that the plugin and the
+/// core share one `inventory` version). This example registers a pinned end
+/// on a torsion spring of dimensionless stiffness λ = kL/EI, builds it by
+/// name as the registry does for a case file, and checks it against the
+/// closed form: at λ = 0 both ends are simply supported, μ_n = nπ
+/// (docs/model.md §3, §5).
 ///
-/// ```ignore
-/// inventory::submit! {
-///     pipedyn_eigen::BoundaryModelEntry {
-///         name: "my-end",
-///         summary: "what it is",
-///         params: &[],
-///         alternatives: &[],
-///         build: |params, ctx| { /* parse params */ Ok(Box::new(MyEnd)) },
+/// ```
+/// use pipedyn_eigen::{
+///     BoundaryCondition, BoundaryModelEntry, BuildContext, EigenError, Params,
+/// };
+///
+/// /// Pinned end, torsion spring λ ≥ 0: X = 0 and X_ss + λ X_s = 0 in the
+/// /// outward coordinate s.
+/// #[derive(Debug)]
+/// struct TorsionPin {
+///     lambda: f64,
+/// }
+///
+/// impl BoundaryCondition for TorsionPin {
+///     fn name(&self) -> &'static str {
+///         "doc-torsion-pin"
+///     }
+///     fn relations(&self, _mu: f64) -> [[f64; 4]; 2] {
+///         [[1.0, 0.0, 0.0, 0.0], [0.0, self.lambda, 1.0, 0.0]]
 ///     }
 /// }
+///
+/// #[derive(serde::Deserialize)]
+/// #[serde(deny_unknown_fields)]
+/// struct TorsionPinParams {
+///     lambda: f64,
+/// }
+///
+/// fn build(
+///     params: &Params,
+///     _ctx: &BuildContext,
+/// ) -> Result<Box<dyn BoundaryCondition>, EigenError> {
+///     let p: TorsionPinParams = pipedyn_eigen::parse_params("doc-torsion-pin", params)?;
+///     if !(p.lambda.is_finite() && p.lambda >= 0.0) {
+///         return Err(EigenError::InvalidParameters {
+///             model: "doc-torsion-pin".into(),
+///             key: Some("lambda".into()),
+///             message: format!("must be finite and >= 0, got {}", p.lambda),
+///         });
+///     }
+///     Ok(Box::new(TorsionPin { lambda: p.lambda }))
+/// }
+///
+/// pipedyn_eigen::inventory::submit! {
+///     BoundaryModelEntry {
+///         name: "doc-torsion-pin",
+///         summary: "pinned end on a torsion spring lambda = kL/EI",
+///         params: &[("lambda", "dimensionless stiffness kL/EI, finite, >= 0")],
+///         alternatives: &[],
+///         build,
+///     }
+/// }
+///
+/// let ctx = BuildContext::default();
+/// let end = pipedyn_eigen::boundary_model(
+///     "doc-torsion-pin",
+///     &Params::new().with("lambda", 0.0),
+///     &ctx,
+/// )?;
+/// let beam_modes = pipedyn_eigen::solve(end.as_ref(), end.as_ref(), 3)?;
+/// for (n, mu) in beam_modes.mu().iter().enumerate() {
+///     let exact = (n + 1) as f64 * std::f64::consts::PI;
+///     assert!((mu - exact).abs() < 1e-9, "mu_{} = {mu}, expected {exact}", n + 1);
+/// }
+///
+/// // Bad input is a typed error naming the key, never a panic.
+/// let err = pipedyn_eigen::boundary_model(
+///     "doc-torsion-pin",
+///     &Params::new().with("lambda", -1.0),
+///     &ctx,
+/// )
+/// .unwrap_err();
+/// assert!(matches!(err, EigenError::InvalidParameters { key: Some(ref k), .. } if k == "lambda"));
+/// assert!(pipedyn_eigen::boundary_model("doc-torsion-pin", &Params::new().with("r", 0.5), &ctx).is_err());
+/// # Ok::<(), EigenError>(())
 /// ```
 ///
 /// The builder receives a [`Params`] (not a TOML table: a plugin does not
