@@ -63,7 +63,7 @@ fn truncation(c: &mut Criterion) {
         .sample_size(20);
     for n in ORDERS {
         let case = case(n);
-        let modes = case.mode_set().expect("modes");
+        let modes = case.beam_modes().expect("modes");
         let ops = GittOperators::assemble(&modes);
         let model = ops.bind(case.state().clone());
         let sys = model.system(GAMMA_L);

@@ -15,7 +15,7 @@
 //!   [`Elastic`] (translational and rotational springs, factors t, r ∈ [0, 1]
 //!   whose corners are exactly free, pinned, clamped and guided) and
 //!   [`Linear`] (two numeric rows from the case file).
-//! - [`solve`]`(top, bottom, n)` → [`ModeSet`]: eigenvalues (rigid-body
+//! - [`solve`]`(top, bottom, n)` → [`BeamModes`]: eigenvalues (rigid-body
 //!   modes at μ = 0 first), coefficients and derivatives X̃^(k)(x), k ≤ 4;
 //!   the basis is checked orthonormal ([`ORTHONORMALITY_TOL`]).
 //! - Registry: [`BoundaryModelEntry`] (via `inventory`), [`boundary_model`]
@@ -87,7 +87,7 @@ pub use boundary::{
 };
 pub use error::EigenError;
 pub use modes::{
-    MAX_MODES, MU_SCAN_START, ModeBasis, ModeSet, ORTHONORMALITY_TOL, characteristic_determinant,
+    BeamModes, MAX_MODES, MU_SCAN_START, ModeBasis, ORTHONORMALITY_TOL, characteristic_determinant,
     solve,
 };
 pub use pipedyn_params::{Alternatives, ParamError, Params, Value as ParamValue};

@@ -40,14 +40,14 @@ const SCAN_STEP: f64 = PI / 8.0;
 /// have a positive leading coefficient; other Krylov modes have their
 /// largest coefficient positive. Normalization: ∫₀¹ X̃_i² dx = 1.
 #[derive(Clone, Debug, PartialEq)]
-pub struct ModeSet {
+pub struct BeamModes {
     mu: Vec<f64>,
     shapes: Vec<Shape>,
     top: String,
     bottom: String,
 }
 
-/// Which basis a mode's [`ModeSet::coefficients`] refer to.
+/// Which basis a mode's [`BeamModes::coefficients`] refer to.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum ModeBasis {
     /// (sin μx, cos μx, e^(−μx), e^(−μ(1−x))): every root the exponential
@@ -187,7 +187,7 @@ pub fn solve(
     top: &dyn BoundaryCondition,
     bottom: &dyn BoundaryCondition,
     n: usize,
-) -> Result<ModeSet, EigenError> {
+) -> Result<BeamModes, EigenError> {
     if n == 0 || n > MAX_MODES {
         return Err(EigenError::OutOfRange {
             field: "solver.modes".into(),
@@ -290,7 +290,7 @@ pub fn solve(
             None => Shape::Exponential(exponential_shape(top, bottom, mu, &rule)?),
         });
     }
-    let set = ModeSet {
+    let set = BeamModes {
         mu: mu_all,
         shapes,
         top: top.describe(),
@@ -356,7 +356,7 @@ fn exponential_shape(
     Ok(best.map(|c| c * scale))
 }
 
-impl ModeSet {
+impl BeamModes {
     /// Number of modes N.
     pub fn len(&self) -> usize {
         self.mu.len()

@@ -9,7 +9,7 @@
 //! - [`Case`]: a parsed and validated case file (pipe, fluid, end
 //!   conditions, solver settings), with `--set KEY=VALUE` overrides
 //!   ([`Case::from_toml_str_with_overrides`], [`Case::with_override`]) and
-//!   the builders [`Case::mode_set`] and [`Case::model`].
+//!   the builders [`Case::beam_modes`] and [`Case::model`].
 //! - [`CaseError`]: every failure as one line naming the dotted key
 //!   (`pipe.eii`, `boundary.top.r`, …) and, for ranges, the valid range.
 //! - [`FU2025_CASE`]: the default case, Table 3 of the paper

@@ -6,7 +6,7 @@
 //! constant coefficients, so it is solved **exactly** from the
 //! eigen-decomposition of its 2N × 2N state matrix: with the eigenpairs
 //! λ_k, a_k of the quadratic problem (λ = iω, from faer's eigensolver via
-//! [`QepSolver::modes`]) the state is
+//! [`QepSolver::eigenpairs`]) the state is
 //!
 //! ```text
 //!     (w̄, w̄'/s)(τ) = Σ_k c_k e^(λ_k τ) (a_k, λ_k a_k / s),
@@ -48,7 +48,7 @@ pub use energy::Energy;
 pub use initial::{InitialShape, Projection, Samples};
 
 use crate::case::{Case, CaseError};
-use crate::eigen::ModeSet;
+use crate::eigen::BeamModes;
 use crate::stability::{QepSolver, StabilityError};
 use crate::transform::{TruncatedModel, TruncatedSystem};
 use faer::linalg::solvers::Solve;
@@ -127,7 +127,7 @@ fn exp_times(l: c64, tau: f64) -> c64 {
 #[derive(Clone, Debug)]
 pub struct FreeResponse {
     gamma_l: f64,
-    modes: ModeSet,
+    modes: BeamModes,
     /// State eigenvalues λ_k (w̄ ∝ e^(λτ)).
     lambda: Vec<c64>,
     /// c_k a_k: the contribution of eigenpair k to w̄ (N entries each).
@@ -150,7 +150,7 @@ pub struct FreeResponse {
 pub fn free_response(case: &Case, gamma_l: f64, v0: f64) -> Result<FreeResponse, ResponseError> {
     check_args(gamma_l, v0)?;
     case.require_gitt("the time response")?;
-    let modes = case.mode_set()?;
+    let modes = case.beam_modes()?;
     let model = case.model()?;
     free_response_of(&model, &modes, gamma_l, v0)
 }
@@ -165,7 +165,7 @@ pub fn free_response_from(
 ) -> Result<FreeResponse, ResponseError> {
     check_args(gamma_l, 0.0)?;
     case.require_gitt("the time response")?;
-    let modes = case.mode_set()?;
+    let modes = case.beam_modes()?;
     let model = case.model()?;
     free_response_from_of(&model, &modes, gamma_l, w0, v0)
 }
@@ -189,10 +189,10 @@ fn check_args(gamma_l: f64, v0: f64) -> Result<(), ResponseError> {
 }
 
 /// [`free_response`] for an already built model; `modes` must be the mode
-/// set the model was assembled from (as [`Case::mode_set`] returns it).
+/// set the model was assembled from (as [`Case::beam_modes`] returns it).
 pub fn free_response_of(
     model: &TruncatedModel,
-    modes: &ModeSet,
+    modes: &BeamModes,
     gamma_l: f64,
     v0: f64,
 ) -> Result<FreeResponse, ResponseError> {
@@ -205,10 +205,10 @@ pub fn free_response_of(
 }
 
 /// [`free_response_from`] for an already built model; `modes` must be the
-/// mode set the model was assembled from (as [`Case::mode_set`] returns it).
+/// mode set the model was assembled from (as [`Case::beam_modes`] returns it).
 pub fn free_response_from_of(
     model: &TruncatedModel,
-    modes: &ModeSet,
+    modes: &BeamModes,
     gamma_l: f64,
     w0: &InitialShape,
     v0: &InitialShape,
@@ -223,7 +223,7 @@ pub fn free_response_from_of(
     }
     let n = model.order();
     let system = model.system(gamma_l);
-    let eig = QepSolver::new(n).modes(&system)?;
+    let eig = QepSolver::new(n).eigenpairs(&system)?;
     // Range errors of a shape name the argument it came from.
     let named = |field: &'static str| {
         move |e: ResponseError| match e {
@@ -339,7 +339,7 @@ impl FreeResponse {
     }
 
     /// The mode set of the expansion.
-    pub fn modes(&self) -> &ModeSet {
+    pub fn beam_modes(&self) -> &BeamModes {
         &self.modes
     }
 

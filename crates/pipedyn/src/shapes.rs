@@ -9,7 +9,7 @@
 //! ```
 //!
 //! X̃_i the beam eigenfunctions of the case's end conditions (any ends: the
-//! shapes come from the [`ModeSet`]). Orders are those of
+//! shapes come from the [`BeamModes`]). Orders are those of
 //! [`crate::stability::orders`] (the slot numbering of every other result).
 //! Each shape is normalized so that max over x ∈ [0, 1] of |w_k| is 1 and
 //! w_k is real and positive where |w_k| is largest; the maximum is located
@@ -37,7 +37,7 @@
 use faer::c64;
 
 use crate::case::Case;
-use crate::eigen::ModeSet;
+use crate::eigen::BeamModes;
 use crate::response::ResponseError;
 use crate::stability::{ComplexFrequency, QepSolver, Slot, orders};
 use crate::transform::TruncatedModel;
@@ -115,7 +115,7 @@ pub fn mode_shapes(
         .map(|j| j as f64 / (points - 1) as f64)
         .collect();
     case.require_gitt("mode shapes")?;
-    let modes = case.mode_set()?;
+    let modes = case.beam_modes()?;
     let model = case.model()?;
     mode_shapes_of(&model, &modes, gamma_l, orders, &x)
 }
@@ -128,7 +128,7 @@ pub fn mode_shapes(
 /// As [`mode_shapes`]; `x` values must be finite and in [0, 1].
 pub fn mode_shapes_of(
     model: &TruncatedModel,
-    modes: &ModeSet,
+    modes: &BeamModes,
     gamma_l: f64,
     count: usize,
     x: &[f64],
@@ -159,7 +159,7 @@ pub fn mode_shapes_of(
         });
     }
     let system = model.system(gamma_l);
-    let eig = QepSolver::new(n).modes(&system)?;
+    let eig = QepSolver::new(n).eigenpairs(&system)?;
     let omegas: Vec<ComplexFrequency> = eig.iter().map(|m| m.omega).collect();
     let slots = orders(&omegas);
     if count == 0 || count > slots.len() {

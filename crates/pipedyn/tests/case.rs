@@ -125,7 +125,7 @@ fn fixture_file_is_the_default_case_and_round_trips() {
 #[test]
 fn eigenvalues_and_model_of_the_default_case() {
     let case = Case::default_case();
-    let modes = case.mode_set().unwrap();
+    let modes = case.beam_modes().unwrap();
     assert_eq!(modes.len(), 10);
     assert!((modes.mu()[0] - 3.70969).abs() < 1e-4, "{}", modes.mu()[0]);
     let model = case.model().unwrap();
@@ -186,7 +186,7 @@ fn override_spring_factor() {
 fn override_modes() {
     let case = with("solver.modes", "12").unwrap();
     assert_eq!(case.modes_count(), 12);
-    assert_eq!(case.mode_set().unwrap().len(), 12);
+    assert_eq!(case.beam_modes().unwrap().len(), 12);
 }
 
 #[test]
@@ -759,7 +759,7 @@ fn hostile_documents_never_panic() {
 #[test]
 fn extreme_but_valid_springs_build() {
     let clamped = with("boundary.top.r", "1").unwrap();
-    assert!(clamped.mode_set().is_ok());
+    assert!(clamped.beam_modes().is_ok());
     let pinned = with("boundary.bottom.lambda", "0").unwrap();
     assert!((spring_factor(pinned.bottom())).abs() < 1e-15);
 }

@@ -30,7 +30,7 @@ impl System<f64, DVector<f64>> for Truncated {
 }
 
 fn integrate(case: &Case, gamma_l: f64, v0: f64, tau_end: f64) -> Vec<f64> {
-    let modes = case.mode_set().unwrap();
+    let modes = case.beam_modes().unwrap();
     let model = case.model().unwrap();
     let n = model.order();
     let sys = model.system(gamma_l);
@@ -68,7 +68,7 @@ fn compare_at_300(case: &Case) {
     let exact = free_response(case, 4.0, 1.0).unwrap();
     let reference = integrate(case, 4.0, 1.0, 300.0);
     let modal = exact.modal(300.0);
-    let modes = exact.modes();
+    let modes = exact.beam_modes();
     let mut w_ref = 0.0;
     for (i, (a, b)) in modal.iter().zip(&reference).enumerate() {
         assert!(

@@ -8,7 +8,7 @@ use std::f64::consts::PI;
 
 use pipedyn::Case;
 use pipedyn::eigen::{
-    BoundaryCondition, Clamped, ModeSet, RotationalSpring, SimplySupported, solve,
+    BeamModes, BoundaryCondition, Clamped, RotationalSpring, SimplySupported, solve,
 };
 use pipedyn::flow::TwoPhaseState;
 use pipedyn::response::{
@@ -40,7 +40,7 @@ fn built(
     n: usize,
     beta: f64,
     gamma: f64,
-) -> (ModeSet, TruncatedModel) {
+) -> (BeamModes, TruncatedModel) {
     let modes = solve(top, bottom, n).unwrap();
     let state = TwoPhaseState::dimensionless(beta, 0.0, gamma, 0.0).unwrap();
     let model = GittOperators::assemble(&modes).bind(state);
@@ -272,7 +272,7 @@ fn default_initial_condition_is_unchanged() {
     let case = Case::default_case()
         .with_override("solver.modes", "6")
         .unwrap();
-    let modes = case.mode_set().unwrap();
+    let modes = case.beam_modes().unwrap();
     let model = case.model().unwrap();
     let old = free_response_of(&model, &modes, 4.0, 0.7).unwrap();
     let new = free_response_from(
@@ -317,7 +317,7 @@ fn projections_and_their_errors() {
     assert!(p.error > 0.0 && p.error < 1e-4, "{}", p.error);
     // sin(πx) has w'' = 0 at the ends but not the spring relation.
     let case = Case::default_case();
-    let (m, o) = (case.mode_set().unwrap(), case.model().unwrap());
+    let (m, o) = (case.beam_modes().unwrap(), case.model().unwrap());
     let p = initial::project(
         &InitialShape::from_name("w0", "sin:1").unwrap(),
         &m,

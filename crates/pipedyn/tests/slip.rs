@@ -174,7 +174,7 @@ fn check_against_fixed_point(case: &Case, alpha_of_j: impl Fn(f64) -> f64) -> f6
         slip: Arc::new(Frozen(k)),
     };
     let frozen = TwoPhaseState::new(pipe, fluid).unwrap();
-    let modes = case.mode_set().unwrap();
+    let modes = case.beam_modes().unwrap();
     let model = GittOperators::assemble(&modes).bind(frozen);
     let gamma_frozen = critical_gamma(&model, case.gamma_max()).unwrap().unwrap();
     assert!(

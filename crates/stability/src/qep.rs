@@ -268,7 +268,7 @@ impl QepSolver {
 
     /// Frequencies with their modal vectors a (length N, unit 2-norm), in
     /// the same order as [`Self::frequencies`].
-    pub fn modes(&mut self, sys: &TruncatedSystem) -> Result<Vec<QepMode>, StabilityError> {
+    pub fn eigenpairs(&mut self, sys: &TruncatedSystem) -> Result<Vec<QepMode>, StabilityError> {
         let alpha = self.linearize(sys)?;
         if self.structure.is_gyroscopic() {
             self.fill_companion_from_scaled();

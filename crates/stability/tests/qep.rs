@@ -48,7 +48,7 @@ fn residuals_are_at_rounding_level() {
         let m = model(r1, r2, 12, paper_like());
         let sys = m.system(g);
         let mut solver = QepSolver::new(12);
-        let modes = solver.modes(&sys).unwrap();
+        let modes = solver.eigenpairs(&sys).unwrap();
         assert_eq!(modes.len(), 24);
         for md in &modes {
             let r = scaled_residual(&sys, md.omega, &md.vector);

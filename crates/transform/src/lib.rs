@@ -24,7 +24,7 @@
 //!
 //! ## Principal types
 //!
-//! - [`GittOperators`]: A, B, G and μ⁴ for a [`ModeSet`], assembled once by
+//! - [`GittOperators`]: A, B, G and μ⁴ for a [`BeamModes`], assembled once by
 //!   Gauss–Legendre quadrature; independent of the flow.
 //! - [`Term`], [`Block`], [`TermEntry`] (the `inventory` registry,
 //!   [`term_models`], [`term_model`]): the extension point.
@@ -65,7 +65,7 @@ pub use term::{
 
 use faer::linalg::matmul::matmul;
 use faer::{Accum, Mat, Par};
-use pipedyn_eigen::ModeSet;
+use pipedyn_eigen::BeamModes;
 use pipedyn_flow::TwoPhaseState;
 use pipedyn_numeric::{CompositeRule, faer_call};
 
@@ -77,18 +77,18 @@ pub struct GittOperators {
     b: Mat<f64>,
     g: Mat<f64>,
     rule: CompositeRule,
-    modes: ModeSet,
+    modes: BeamModes,
 }
 
 impl GittOperators {
     /// Assembles A, B and G with the default rule for the highest mode.
-    pub fn assemble(modes: &ModeSet) -> Self {
+    pub fn assemble(modes: &BeamModes) -> Self {
         let mu_max = modes.mu().last().copied().unwrap_or(1.0);
         Self::assemble_with_rule(modes, CompositeRule::for_wavenumber(mu_max))
     }
 
     /// Assembles with a caller-chosen quadrature rule on [0, 1].
-    pub fn assemble_with_rule(modes: &ModeSet, rule: CompositeRule) -> Self {
+    pub fn assemble_with_rule(modes: &BeamModes, rule: CompositeRule) -> Self {
         let n = modes.len();
         let q = rule.len();
         // Rows: modes; columns: quadrature nodes.
@@ -155,7 +155,7 @@ impl GittOperators {
 
     /// Projection of a shape f(x) on the modes: ∫ X̃_i f dx, evaluated with
     /// `modes` (the set these operators were assembled from).
-    pub fn project(&self, modes: &ModeSet, mut f: impl FnMut(f64) -> f64) -> Vec<f64> {
+    pub fn project(&self, modes: &BeamModes, mut f: impl FnMut(f64) -> f64) -> Vec<f64> {
         let fx: Vec<f64> = self.rule.nodes.iter().map(|&x| f(x)).collect();
         (0..modes.len())
             .map(|i| {
@@ -171,7 +171,7 @@ impl GittOperators {
     }
 
     /// The eigenfunctions these operators were assembled from.
-    pub fn modes(&self) -> &ModeSet {
+    pub fn beam_modes(&self) -> &BeamModes {
         &self.modes
     }
 

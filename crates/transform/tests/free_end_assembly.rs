@@ -8,7 +8,7 @@
 #![allow(clippy::needless_range_loop)]
 
 use faer::c64;
-use pipedyn_eigen::{BoundaryCondition, Clamped, Free, ModeSet, SimplySupported, numeric, solve};
+use pipedyn_eigen::{BeamModes, BoundaryCondition, Clamped, Free, SimplySupported, numeric, solve};
 use pipedyn_flow::TwoPhaseState;
 use pipedyn_stability::QepSolver;
 use pipedyn_transform::GittOperators;
@@ -100,13 +100,13 @@ fn pinned_free_operators_include_the_rigid_mode() {
 /// Beyond the kept modes r_k does not vanish: w'' and w' do not satisfy the
 /// clamped–free conditions (w''(0) ≠ 0), so their projections decay like
 /// 1/μ_k, and the unweighted residual falls like 1/N_W only.
-fn cantilever_residual(n_w: usize, test: &ModeSet) -> (f64, f64, f64, f64) {
+fn cantilever_residual(n_w: usize, test: &BeamModes) -> (f64, f64, f64, f64) {
     let (beta, gamma_l) = (0.2, 3.0);
     let state = TwoPhaseState::dimensionless(beta, 0.0, 0.0, 0.0).unwrap();
     let modes = solve(&Clamped, &Free, n_w).unwrap();
     let model = GittOperators::assemble(&modes).bind(state);
     let sys = model.system(gamma_l);
-    let pairs = QepSolver::new(n_w).modes(&sys).unwrap();
+    let pairs = QepSolver::new(n_w).eigenpairs(&sys).unwrap();
     // The lowest eigenpair with Re ω > 0.
     let pair = pairs
         .iter()

@@ -130,7 +130,7 @@ fn point(
 }
 
 fn compute(case: &Case, eps: &[f64], gamma_max: f64) -> Result<Vec<ModelRow>, CliError> {
-    let operators = GittOperators::assemble(&case.mode_set()?);
+    let operators = GittOperators::assemble(&case.beam_modes()?);
     let rows: Vec<ModelRow> = slip_models()
         .collect::<Vec<_>>()
         .into_par_iter()

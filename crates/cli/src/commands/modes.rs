@@ -22,7 +22,7 @@ pub struct ModesArgs {
 /// Runs the subcommand.
 pub fn run(args: &ModesArgs) -> Result<u8, CliError> {
     let loaded = args.case.load()?;
-    let modes = loaded.case.mode_set()?;
+    let modes = loaded.case.beam_modes()?;
     let units = Units::of(&loaded.case);
     let mu = modes.mu().to_vec();
     let beam: Vec<f64> = mu.iter().map(|m| m * m).collect();

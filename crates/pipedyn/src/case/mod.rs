@@ -136,7 +136,7 @@ use std::sync::Arc;
 
 use pipedyn_collocation::CollocationModel;
 use pipedyn_eigen::{
-    BoundaryCondition, BuildContext, EigenError, MAX_MODES, ModeSet, boundary_model, solve,
+    BeamModes, BoundaryCondition, BuildContext, EigenError, MAX_MODES, boundary_model, solve,
 };
 use pipedyn_flow::{FlowError, FlowSpec, Fluid, OperatingPoint, Pipe, TwoPhaseState, slip_model};
 use pipedyn_params::{FieldPath, Params};
@@ -521,15 +521,15 @@ impl Case {
     }
 
     /// The eigenfunctions of the end conditions: `solve(top, bottom, modes)`.
-    pub fn mode_set(&self) -> Result<ModeSet, CaseError> {
+    pub fn beam_modes(&self) -> Result<BeamModes, CaseError> {
         Ok(solve(self.top(), self.bottom(), self.modes)?)
     }
 
-    /// The truncated GITT model: operators assembled on [`Case::mode_set`]
+    /// The truncated GITT model: operators assembled on [`Case::beam_modes`]
     /// and bound to the flow state, with the paper's terms and then
     /// [`Case::terms`].
     pub fn model(&self) -> Result<TruncatedModel, CaseError> {
-        let modes = self.mode_set()?;
+        let modes = self.beam_modes()?;
         let operators = GittOperators::assemble(&modes);
         if self.terms.is_empty() {
             return Ok(operators.bind(self.state.clone()));

@@ -36,15 +36,16 @@ pub fn paper_state(eps_g: f64) -> Result<TwoPhaseState, PaperError> {
     Ok(TwoPhaseState::new(pipe, fluid)?)
 }
 
-/// The truncated model of the paper's pipe.
+/// The truncated model of the paper's pipe: N_W = `n_w` beam modes under
+/// `top` and `bottom`, bound to the flow state at gas fraction `eps_g`.
 pub fn paper_model(
     top: &dyn BoundaryCondition,
     bottom: &dyn BoundaryCondition,
-    modes: usize,
+    n_w: usize,
     eps_g: f64,
 ) -> Result<TruncatedModel, PaperError> {
-    let set = pipedyn_eigen::solve(top, bottom, modes)?;
-    Ok(GittOperators::assemble(&set).bind(paper_state(eps_g)?))
+    let beam_modes = pipedyn_eigen::solve(top, bottom, n_w)?;
+    Ok(GittOperators::assemble(&beam_modes).bind(paper_state(eps_g)?))
 }
 
 /// The paper's case (the default case: Table 3's pipe, N_W = 10) with gas

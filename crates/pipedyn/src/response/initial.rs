@@ -10,7 +10,7 @@
 
 use std::f64::consts::PI;
 
-use crate::eigen::ModeSet;
+use crate::eigen::BeamModes;
 use crate::transform::GittOperators;
 use pipedyn_numeric::{CompositeRule, gauss_legendre};
 
@@ -151,7 +151,7 @@ impl InitialShape {
 
     /// f(x); `modes` is needed for [`InitialShape::BeamMode`] (an index
     /// past the set gives 0).
-    pub fn eval(&self, modes: &ModeSet, x: f64) -> f64 {
+    pub fn eval(&self, modes: &BeamModes, x: f64) -> f64 {
         match self {
             Self::Zero => 0.0,
             Self::Sine { k, amplitude } => amplitude * (*k as f64 * PI * x).sin(),
@@ -238,7 +238,7 @@ fn rule_for(shape: &InitialShape, mu_max: f64) -> (Vec<f64>, Vec<f64>) {
 /// (`mode`) or a non-finite amplitude (`amplitude`).
 pub fn project(
     shape: &InitialShape,
-    modes: &ModeSet,
+    modes: &BeamModes,
     operators: &GittOperators,
 ) -> Result<Projection, ResponseError> {
     let n = modes.len();
