@@ -173,18 +173,101 @@ impl TermContext {
 
 /// A registered term.
 ///
-/// Register with `inventory::submit!` from any crate:
+/// Register with `inventory::submit!` from any crate. This example
+/// registers a Winkler foundation k* w (k* = kL⁴/EI ≥ 0, dimensionless)
+/// whose stiffness block is the Gram matrix ∫ X̃_i X̃_j dx computed by the
+/// operators' quadrature, builds it by name as the registry does for a
+/// `[[terms]]` table, and checks the block against the closed form: the
+/// beam modes are orthonormal, so the block is k* I (docs/model.md §5,
+/// §13).
 ///
-/// ```ignore
-/// inventory::submit! {
-///     pipedyn_transform::TermEntry {
-///         name: "my-term",
-///         summary: "what it adds",
-///         params: &[("p", "meaning, unit, range")],
-///         alternatives: &[],
-///         build: |params, ctx| { /* parse params */ Ok(Box::new(MyTerm)) },
+/// ```
+/// use pipedyn_eigen::{SimplySupported, solve};
+/// use pipedyn_transform::{
+///     Block, Coefficient, GittOperators, Params, Symmetry, Target, Term, TermContext, TermEntry,
+///     TransformError,
+/// };
+///
+/// #[derive(Debug)]
+/// struct SpringBed {
+///     k_star: f64,
+/// }
+///
+/// impl Term for SpringBed {
+///     fn name(&self) -> &'static str {
+///         "doc-spring-bed"
+///     }
+///     fn blocks(&self, basis: &GittOperators) -> Result<Vec<Block>, TransformError> {
+///         let modes = basis.beam_modes();
+///         let n = basis.order();
+///         // Column j: ∫ X̃_i X̃_j dx for every i.
+///         let gram = faer::Mat::from_fn(n, n, |i, j| {
+///             basis.project(modes, |x| modes.value(j, x))[i]
+///         });
+///         Ok(vec![Block {
+///             target: Target::Stiffness,
+///             coefficient: Coefficient::Constant,
+///             factor: self.k_star,
+///             matrix: gram,
+///             symmetry: Symmetry::Symmetric,
+///         }])
 ///     }
 /// }
+///
+/// #[derive(serde::Deserialize)]
+/// #[serde(deny_unknown_fields)]
+/// struct SpringBedParams {
+///     k_star: f64,
+/// }
+///
+/// fn build(params: &Params, _ctx: &TermContext) -> Result<Box<dyn Term>, TransformError> {
+///     let p: SpringBedParams = pipedyn_transform::parse_params("doc-spring-bed", params)?;
+///     if !(p.k_star.is_finite() && p.k_star >= 0.0) {
+///         return Err(TransformError::InvalidParameters {
+///             model: "doc-spring-bed".into(),
+///             key: Some("k_star".into()),
+///             message: format!("must be finite and >= 0, got {}", p.k_star),
+///         });
+///     }
+///     Ok(Box::new(SpringBed { k_star: p.k_star }))
+/// }
+///
+/// inventory::submit! {
+///     TermEntry {
+///         name: "doc-spring-bed",
+///         summary: "Winkler foundation k_star w",
+///         params: &[("k_star", "dimensionless modulus kL^4/EI, finite, >= 0")],
+///         alternatives: &[],
+///         build,
+///     }
+/// }
+///
+/// let ctx = TermContext::default();
+/// let term = pipedyn_transform::term_model(
+///     "doc-spring-bed",
+///     &Params::new().with("k_star", 2.5),
+///     &ctx,
+/// )?;
+/// let basis = GittOperators::assemble(&solve(&SimplySupported, &SimplySupported, 4).unwrap());
+/// let blocks = term.blocks(&basis)?;
+/// assert_eq!(blocks.len(), 1);
+/// assert_eq!(blocks[0].factor, 2.5);
+/// for i in 0..4 {
+///     for j in 0..4 {
+///         let delta = if i == j { 1.0 } else { 0.0 };
+///         assert!((blocks[0].matrix[(i, j)] - delta).abs() < 1e-10);
+///     }
+/// }
+///
+/// // Bad input is a typed error naming the key, never a panic.
+/// let err = pipedyn_transform::term_model(
+///     "doc-spring-bed",
+///     &Params::new().with("k_star", -1.0),
+///     &ctx,
+/// )
+/// .unwrap_err();
+/// assert!(matches!(err, TransformError::InvalidParameters { key: Some(ref k), .. } if k == "k_star"));
+/// # Ok::<(), TransformError>(())
 /// ```
 ///
 /// As for boundary models, a binary must reference the plugin crate
