@@ -6,27 +6,30 @@ use super::*;
 // ---------------------------------------------------------------- building
 
 pub(super) fn build(raw: Table) -> Result<Case, CaseError> {
-    check_unknown_keys(&raw)?;
+    let schema: CaseSchema = de::from_table(&raw)?;
 
-    let (state, flow_spec) = match optional_table(&raw, "", "dimensionless")? {
-        Some(groups) => (dimensionless_state(&raw, groups)?, None),
+    let (state, flow_spec) = match &schema.dimensionless {
+        Some(groups) => (dimensionless_state(&schema, groups)?, None),
         None => {
-            let (state, spec) = dimensional_state(&raw)?;
+            let (state, spec) = dimensional_state(&schema)?;
             (state, Some(spec))
         }
     };
 
-    let boundary_t = required_table(&raw, "", "boundary")?;
+    let boundary: BoundarySchema = CaseSchema::section(schema.boundary.as_ref(), "boundary")?
+        .ok_or_else(|| CaseError::MissingKey {
+            key: "boundary".into(),
+        })?;
     let ctx = BuildContext {
         ei: state.pipe().map(|p| p.ei),
         length: state.pipe().map(|p| p.length),
     };
-    let top = build_end(boundary_t, "top", &ctx)?;
-    let bottom = build_end(boundary_t, "bottom", &ctx)?;
+    let top = build_end(&boundary.top, "top", &ctx)?;
+    let bottom = build_end(&boundary.bottom, "bottom", &ctx)?;
 
-    let empty = Table::new();
-    let solver_t = optional_table(&raw, "", "solver")?.unwrap_or(&empty);
-    let auto_modes = match solver_t.get("modes") {
+    let solver: SolverSchema =
+        CaseSchema::section(schema.solver.as_ref(), "solver")?.unwrap_or_default();
+    let auto_modes = match &solver.modes {
         Some(Value::String(s)) if s == "auto" => true,
         Some(Value::String(s)) => {
             return Err(CaseError::Invalid {
@@ -43,7 +46,7 @@ pub(super) fn build(raw: Table) -> Result<Case, CaseError> {
         DEFAULT_MODES
     } else {
         optional_integer(
-            solver_t,
+            solver.modes.as_ref(),
             "solver",
             "modes",
             1,
@@ -52,7 +55,7 @@ pub(super) fn build(raw: Table) -> Result<Case, CaseError> {
         )?
         .unwrap_or(DEFAULT_MODES)
     };
-    let method = match solver_t.get("method") {
+    let method = match &solver.method {
         None => Method::Gitt,
         Some(Value::String(s)) if s == "gitt" => Method::Gitt,
         Some(Value::String(s)) if s == "collocation" => Method::Collocation,
@@ -67,7 +70,7 @@ pub(super) fn build(raw: Table) -> Result<Case, CaseError> {
         }
     };
     let points = optional_integer(
-        solver_t,
+        solver.points.as_ref(),
         "solver",
         "points",
         pipedyn_collocation::MIN_POINTS as i64,
@@ -79,7 +82,7 @@ pub(super) fn build(raw: Table) -> Result<Case, CaseError> {
         ),
     )?
     .unwrap_or(pipedyn_collocation::DEFAULT_POINTS);
-    let tolerance = match optional_number(solver_t, "solver", "tolerance")? {
+    let tolerance = match solver.tolerance {
         None => DEFAULT_TOLERANCE,
         Some(t) if (1e-12..=1e-1).contains(&t) => t,
         Some(t) => {
@@ -90,7 +93,7 @@ pub(super) fn build(raw: Table) -> Result<Case, CaseError> {
             });
         }
     };
-    let gamma_max = match optional_number(solver_t, "solver", "gamma_max")? {
+    let gamma_max = match solver.gamma_max {
         None => DEFAULT_GAMMA_MAX,
         Some(g) if g.is_finite() && g > 0.0 => g,
         Some(g) => {
@@ -102,7 +105,7 @@ pub(super) fn build(raw: Table) -> Result<Case, CaseError> {
         }
     };
     let orders = optional_integer(
-        solver_t,
+        solver.orders.as_ref(),
         "solver",
         "orders",
         1,
@@ -130,31 +133,33 @@ pub(super) fn build(raw: Table) -> Result<Case, CaseError> {
 }
 
 /// The `[pipe]` and `[fluid]` tables, in SI units.
-pub(super) fn dimensional_state(raw: &Table) -> Result<(TwoPhaseState, FlowSpec), CaseError> {
-    let pipe_t = required_table(raw, "", "pipe")?;
+pub(super) fn dimensional_state(
+    schema: &CaseSchema,
+) -> Result<(TwoPhaseState, FlowSpec), CaseError> {
+    let missing = |key: &str| CaseError::MissingKey { key: key.into() };
+    let p: PipeSchema =
+        CaseSchema::section(schema.pipe.as_ref(), "pipe")?.ok_or_else(|| missing("pipe"))?;
     let pipe = Pipe {
-        ei: required_number(pipe_t, "pipe", "ei")?,
-        length: required_number(pipe_t, "pipe", "length")?,
-        mass_per_length: required_number(pipe_t, "pipe", "mass_per_length")?,
-        inner_diameter: required_number(pipe_t, "pipe", "inner_diameter")?,
-        gravity: required_number(pipe_t, "pipe", "gravity")?,
+        ei: p.ei,
+        length: p.length,
+        mass_per_length: p.mass_per_length,
+        inner_diameter: p.inner_diameter,
+        gravity: p.gravity,
     };
     pipe.validate()?;
 
-    let fluid_t = required_table(raw, "", "fluid")?;
-    let rho_gas = required_number(fluid_t, "fluid", "rho_gas")?;
-    let rho_liquid = required_number(fluid_t, "fluid", "rho_liquid")?;
-    let flow_spec = flow_spec(fluid_t)?;
-    let eps_g = flow_spec.eps_g(rho_gas, rho_liquid)?;
-    let slip_name = required_string(fluid_t, "fluid", "slip")?;
-    let slip_params = match optional_table(fluid_t, "fluid", "slip_params")? {
+    let f: FluidSchema =
+        CaseSchema::section(schema.fluid.as_ref(), "fluid")?.ok_or_else(|| missing("fluid"))?;
+    let flow_spec = flow_spec(&f)?;
+    let eps_g = flow_spec.eps_g(f.rho_gas, f.rho_liquid)?;
+    let slip_params = match &f.slip_params {
         Some(t) => model_params(t, &FieldPath::of("fluid").key("slip_params"))?,
         None => Params::new(),
     };
-    let slip = slip_model(slip_name, &slip_params).map_err(slip_error)?;
+    let slip = slip_model(&f.slip, &slip_params).map_err(slip_error)?;
     let fluid = Fluid {
-        rho_gas,
-        rho_liquid,
+        rho_gas: f.rho_gas,
+        rho_liquid: f.rho_liquid,
         eps_g,
         slip: Arc::from(slip),
     };
@@ -164,9 +169,16 @@ pub(super) fn dimensional_state(raw: &Table) -> Result<(TwoPhaseState, FlowSpec)
 
 /// The `[dimensionless]` table: the groups of the equation of motion given
 /// directly. Excludes `[pipe]` and `[fluid]` (see the module docs).
-pub(super) fn dimensionless_state(raw: &Table, groups: &Table) -> Result<TwoPhaseState, CaseError> {
+pub(super) fn dimensionless_state(
+    schema: &CaseSchema,
+    groups: &Value,
+) -> Result<TwoPhaseState, CaseError> {
     const PREFIX: &str = "dimensionless";
-    if let Some(other) = ["pipe", "fluid"].into_iter().find(|k| raw.contains_key(*k)) {
+    let given = [
+        ("pipe", schema.pipe.is_some()),
+        ("fluid", schema.fluid.is_some()),
+    ];
+    if let Some((other, _)) = given.into_iter().find(|(_, present)| *present) {
         return Err(CaseError::Invalid {
             key: other.into(),
             message: "not allowed together with [dimensionless]: a case gives either [pipe] and \
@@ -174,11 +186,10 @@ pub(super) fn dimensionless_state(raw: &Table, groups: &Table) -> Result<TwoPhas
                 .into(),
         });
     }
-    let beta_l = required_number(groups, PREFIX, "beta")?;
-    let gamma = required_number(groups, PREFIX, "gamma")?;
-    let beta_g = optional_number(groups, PREFIX, "beta_g")?.unwrap_or(0.0);
-    let ratio = optional_number(groups, PREFIX, "gas_velocity_ratio")?.unwrap_or(0.0);
-    TwoPhaseState::dimensionless(beta_l, beta_g, gamma, ratio).map_err(|e| match e {
+    let groups: DimensionlessSchema = de::from_value(groups, FieldPath::of(PREFIX))?;
+    let beta_g = groups.beta_g.unwrap_or(0.0);
+    let ratio = groups.gas_velocity_ratio.unwrap_or(0.0);
+    TwoPhaseState::dimensionless(groups.beta, beta_g, groups.gamma, ratio).map_err(|e| match e {
         // The constructor names its arguments; name the case keys instead.
         FlowError::OutOfRange {
             field,
@@ -198,18 +209,30 @@ pub(super) fn dimensionless_state(raw: &Table, groups: &Table) -> Result<TwoPhas
 }
 
 /// The one form of the flow that `[fluid]` gives.
-pub(super) fn flow_spec(fluid: &Table) -> Result<FlowSpec, CaseError> {
+pub(super) fn flow_spec(fluid: &FluidSchema) -> Result<FlowSpec, CaseError> {
+    let value = |key: &str| match key {
+        "eps_g" => fluid.eps_g,
+        "quality" => fluid.quality,
+        "mass_flow_gas" => fluid.mass_flow_gas,
+        "mass_flow_liquid" => fluid.mass_flow_liquid,
+        _ => None,
+    };
     let given: Vec<&[&str]> = FLOW_FORMS
         .iter()
         .copied()
-        .filter(|form| form.iter().any(|k| fluid.contains_key(*k)))
+        .filter(|form| form.iter().any(|k| value(k).is_some()))
         .collect();
     let keys = |form: &[&str]| {
         form.iter()
-            .filter(|k| fluid.contains_key(**k))
+            .filter(|k| value(k).is_some())
             .map(|k| format!("fluid.{k}"))
             .collect::<Vec<_>>()
             .join(" and ")
+    };
+    let required = |key: &str| {
+        value(key).ok_or_else(|| CaseError::MissingKey {
+            key: format!("fluid.{key}"),
+        })
     };
     match given.as_slice() {
         // Today's form is the one to name (the schema lists the others).
@@ -217,13 +240,11 @@ pub(super) fn flow_spec(fluid: &Table) -> Result<FlowSpec, CaseError> {
             key: "fluid.eps_g".into(),
         }),
         [form] => match *form {
-            ["eps_g"] => Ok(FlowSpec::EpsG(required_number(fluid, "fluid", "eps_g")?)),
-            ["quality"] => Ok(FlowSpec::Quality(required_number(
-                fluid, "fluid", "quality",
-            )?)),
+            ["eps_g"] => Ok(FlowSpec::EpsG(required("eps_g")?)),
+            ["quality"] => Ok(FlowSpec::Quality(required("quality")?)),
             _ => Ok(FlowSpec::MassFlows {
-                gas: required_number(fluid, "fluid", "mass_flow_gas")?,
-                liquid: required_number(fluid, "fluid", "mass_flow_liquid")?,
+                gas: required("mass_flow_gas")?,
+                liquid: required("mass_flow_liquid")?,
             }),
         },
         [first, second, ..] => Err(CaseError::Invalid {
@@ -239,13 +260,12 @@ pub(super) fn flow_spec(fluid: &Table) -> Result<FlowSpec, CaseError> {
 }
 
 pub(super) fn build_end(
-    boundary: &Table,
+    table: &Table,
     end: &str,
     ctx: &BuildContext,
 ) -> Result<Box<dyn BoundaryCondition>, CaseError> {
     let path = FieldPath::of("boundary").key(end);
     let prefix = path.to_string();
-    let table = required_table(boundary, "boundary", end)?;
     let model = required_string(table, &prefix, "model")?;
     let params = model_params(table, &path)?;
     boundary_model(model, &params, ctx).map_err(|e| boundary_error(e, &path))

@@ -144,10 +144,12 @@ use pipedyn_transform::{GittOperators, Term, TermContext, TruncatedModel};
 use toml::{Table, Value};
 
 mod build;
+mod de;
 mod error;
 mod format;
 mod overrides;
 mod read;
+mod schema;
 mod terms;
 mod walk;
 
@@ -157,6 +159,7 @@ use format::*;
 use overrides::*;
 pub use read::MAX_CASE_FILE_BYTES;
 use read::*;
+use schema::*;
 use walk::*;
 
 /// The default case: the pipe of Fu et al. (2025), Table 3, with ε_g = 0.5,
@@ -170,14 +173,6 @@ pub const DEFAULT_GAMMA_MAX: f64 = 30.0;
 /// Default of `solver.orders` (capped at `solver.modes`).
 pub const DEFAULT_ORDERS: usize = 4;
 
-const ROOT_KEYS: &[&str] = &[
-    "pipe",
-    "fluid",
-    "dimensionless",
-    "boundary",
-    "solver",
-    terms::TERMS_KEY,
-];
 const PIPE_KEYS: &[&str] = &[
     "ei",
     "length",
