@@ -232,3 +232,56 @@ impl<'de> MapAccess<'de> for Entries<'_> {
         })
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use serde::Deserialize;
+
+    #[derive(Debug, Deserialize)]
+    #[serde(deny_unknown_fields)]
+    struct Outer {
+        #[allow(dead_code)]
+        inner: Inner,
+    }
+
+    #[derive(Debug, Deserialize)]
+    #[serde(deny_unknown_fields)]
+    struct Inner {
+        #[allow(dead_code)]
+        x: f64,
+        #[allow(dead_code)]
+        name: Option<String>,
+    }
+
+    fn read(src: &str) -> Result<Outer, String> {
+        let table: Table = src.parse().unwrap();
+        from_value(&Value::Table(table), FieldPath::of("a")).map_err(|e| e.to_string())
+    }
+
+    /// Every error names the full dotted key below the starting path.
+    #[test]
+    fn errors_name_the_full_path() {
+        assert!(read("[inner]\nx = 1").is_ok(), "an integer is a number");
+        assert_eq!(
+            read("[inner]\nx = 1\nxx = 2").unwrap_err(),
+            "unknown key `a.inner.xx`"
+        );
+        assert_eq!(
+            read("[inner]\nname = \"n\"").unwrap_err(),
+            "missing key `a.inner.x`"
+        );
+        assert_eq!(
+            read("[inner]\nx = \"s\"").unwrap_err(),
+            "a.inner.x: must be a number, found a string \"s\""
+        );
+        assert_eq!(
+            read("[inner]\nx = 1\nname = 2").unwrap_err(),
+            "a.inner.name: must be a string, found an integer 2"
+        );
+        assert_eq!(
+            read("inner = [1, 2]").unwrap_err(),
+            "a.inner: must be a table, found an array of length 2"
+        );
+    }
+}

@@ -88,8 +88,12 @@
 //!
 //! Every [`CaseError`] displays as one line naming the offending key by its
 //! full dotted path (`pipe.eii`, `boundary.top.r`, `fluid.slip_params.k`)
-//! and, for ranges, the valid range. Unknown keys of the fixed schema are
-//! reported before anything else. Errors of the boundary and slip builders
+//! and, for ranges, the valid range. The fixed schema is serde structs
+//! (`deny_unknown_fields`) read by a deserializer that tracks the path;
+//! a table's unknown keys are reported before anything else in it, and
+//! the tables are read in the order the case is built (the root's keys,
+//! `[dimensionless]` or `[pipe]` then `[fluid]`, `[boundary]`, `[solver]`,
+//! `[[terms]]`). Errors of the boundary and slip builders
 //! keep their [`EigenError`] / [`FlowError`] type; the parameter they are
 //! about is data in the error (`key` of `InvalidParameters`, `field` of
 //! `OutOfRange`, filled from serde's `unknown_field` / `missing_field`
