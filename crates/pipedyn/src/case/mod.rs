@@ -88,8 +88,12 @@
 //!
 //! Every [`CaseError`] displays as one line naming the offending key by its
 //! full dotted path (`pipe.eii`, `boundary.top.r`, `fluid.slip_params.k`)
-//! and, for ranges, the valid range. Unknown keys of the fixed schema are
-//! reported before anything else. Errors of the boundary and slip builders
+//! and, for ranges, the valid range. The fixed schema is serde structs
+//! (`deny_unknown_fields`) read by a deserializer that tracks the path;
+//! a table's unknown keys are reported before anything else in it, and
+//! the tables are read in the order the case is built (the root's keys,
+//! `[dimensionless]` or `[pipe]` then `[fluid]`, `[boundary]`, `[solver]`,
+//! `[[terms]]`). Errors of the boundary and slip builders
 //! keep their [`EigenError`] / [`FlowError`] type; the parameter they are
 //! about is data in the error (`key` of `InvalidParameters`, `field` of
 //! `OutOfRange`, filled from serde's `unknown_field` / `missing_field`
@@ -144,10 +148,12 @@ use pipedyn_transform::{GittOperators, Term, TermContext, TruncatedModel};
 use toml::{Table, Value};
 
 mod build;
+mod de;
 mod error;
 mod format;
 mod overrides;
 mod read;
+mod schema;
 mod terms;
 mod walk;
 
@@ -157,6 +163,7 @@ use format::*;
 use overrides::*;
 pub use read::MAX_CASE_FILE_BYTES;
 use read::*;
+use schema::*;
 use walk::*;
 
 /// The default case: the pipe of Fu et al. (2025), Table 3, with ε_g = 0.5,
@@ -170,14 +177,6 @@ pub const DEFAULT_GAMMA_MAX: f64 = 30.0;
 /// Default of `solver.orders` (capped at `solver.modes`).
 pub const DEFAULT_ORDERS: usize = 4;
 
-const ROOT_KEYS: &[&str] = &[
-    "pipe",
-    "fluid",
-    "dimensionless",
-    "boundary",
-    "solver",
-    terms::TERMS_KEY,
-];
 const PIPE_KEYS: &[&str] = &[
     "ei",
     "length",
