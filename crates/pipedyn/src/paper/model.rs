@@ -8,28 +8,66 @@ use pipedyn_eigen::{BoundaryCondition, Clamped, RotationalSpring, SimplySupporte
 use pipedyn_flow::{Fluid, Pipe, TwoPhaseState};
 use pipedyn_transform::{GittOperators, TruncatedModel};
 use serde::Serialize;
-use std::sync::Arc;
+use std::sync::{Arc, OnceLock};
+
+/// Table 3's numbers, parsed once: every table entry builds a state from
+/// them, and parsing the CSV again for each of Table 2's solves cost about
+/// a tenth of that table's time.
+#[derive(Clone, Copy, Debug)]
+struct Table3 {
+    ei: f64,
+    length: f64,
+    mass_per_length: f64,
+    inner_diameter: f64,
+    rho_gas: f64,
+    rho_liquid: f64,
+}
+
+impl Table3 {
+    fn parse() -> Result<Self, PaperError> {
+        let csv = Fixture::parse("table3.csv", TABLE3_CSV)?;
+        let row = csv
+            .records()
+            .first()
+            .ok_or_else(|| csv.error("no data row".into()))?;
+        let col = |name: &str| -> Result<f64, PaperError> { csv.number(row, csv.column(name)?) };
+        Ok(Self {
+            ei: col("ei_n_m2")?,
+            length: col("length_m")?,
+            mass_per_length: col("mass_per_length_kg_m")?,
+            inner_diameter: col("inner_diameter_m")?,
+            rho_gas: col("rho_gas_kg_m3")?,
+            rho_liquid: col("rho_liquid_kg_m3")?,
+        })
+    }
+
+    /// The parsed table (an error, re-derived on each call, only if the
+    /// embedded fixture is broken).
+    fn get() -> Result<Self, PaperError> {
+        static PARSED: OnceLock<Table3> = OnceLock::new();
+        if let Some(t) = PARSED.get() {
+            return Ok(*t);
+        }
+        let t = Self::parse()?;
+        Ok(*PARSED.get_or_init(|| t))
+    }
+}
 
 /// Table 3's pipe with the paper's fluid at gas volume fraction `eps_g`
 /// (Monette–Pettigrew slip).
 pub fn paper_state(eps_g: f64) -> Result<TwoPhaseState, PaperError> {
-    let csv = Fixture::parse("table3.csv", TABLE3_CSV)?;
-    let row = csv
-        .records()
-        .first()
-        .ok_or_else(|| csv.error("no data row".into()))?;
-    let col = |name: &str| -> Result<f64, PaperError> { csv.number(row, csv.column(name)?) };
+    let t = Table3::get()?;
     let pipe = Pipe {
-        ei: col("ei_n_m2")?,
-        length: col("length_m")?,
-        mass_per_length: col("mass_per_length_kg_m")?,
-        inner_diameter: col("inner_diameter_m")?,
+        ei: t.ei,
+        length: t.length,
+        mass_per_length: t.mass_per_length,
+        inner_diameter: t.inner_diameter,
         gravity: PAPER_GRAVITY,
     };
     let slip = pipedyn_flow::slip_model("monette-pettigrew", &pipedyn_flow::Params::new())?;
     let fluid = Fluid {
-        rho_gas: col("rho_gas_kg_m3")?,
-        rho_liquid: col("rho_liquid_kg_m3")?,
+        rho_gas: t.rho_gas,
+        rho_liquid: t.rho_liquid,
         eps_g,
         slip: Arc::from(slip),
     };
