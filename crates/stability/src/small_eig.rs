@@ -6,11 +6,14 @@
 //! Computation* II, 1971). For the 2N × 2N companion matrices of N_W ≤ 20
 //! this is several times faster than faer's general eigensolver, whose cost
 //! at that size is dominated by per-reflector overhead (see
-//! docs/benchmarks.md). Larger matrices, and any case where the iteration
-//! does not converge, go to faer.
+//! docs/benchmarks.md); it stays faster up to order 188 at least (the
+//! collocation companion at 96 points: 7.0 ms against faer's 8.5 ms of
+//! CPU time, 0.96 against 1.69 ms at 48 points). Larger matrices, and any
+//! case where the iteration does not converge, go to faer.
 
-/// Largest order handled here; above it faer's blocked algorithms win.
-pub const SMALL_EIG_MAX: usize = 48;
+/// Largest order handled here (2 × 96 collocation points, 2 × 100 modes);
+/// faer's blocked algorithms take larger matrices.
+pub const SMALL_EIG_MAX: usize = 200;
 
 /// Reusable workspace for [`SmallEigen::eigenvalues`].
 #[derive(Clone, Debug, Default)]
@@ -98,7 +101,38 @@ fn orthes(n: usize, a: &mut [f64], ort: &mut [f64], acc: &mut Vec<f64>) {
             }
         }
         let u = &ort[m..n];
-        for row in a.chunks_exact_mut(n) {
+        // Four rows at a time: one row's dot product is a chain of
+        // dependent additions (latency bound); four independent chains
+        // keep the adder busy. Each row's sum keeps its order, so the
+        // result is the same to the bit.
+        let mut quads = a.chunks_exact_mut(4 * n);
+        for quad in &mut quads {
+            let (r0, rest) = quad.split_at_mut(n);
+            let (r1, rest) = rest.split_at_mut(n);
+            let (r2, r3) = rest.split_at_mut(n);
+            let (s0, s1, s2, s3) = (&mut r0[m..n], &mut r1[m..n], &mut r2[m..n], &mut r3[m..n]);
+            let (mut f0, mut f1, mut f2, mut f3) = (0.0, 0.0, 0.0, 0.0);
+            for ((((uj, x0), x1), x2), x3) in u.iter().zip(&*s0).zip(&*s1).zip(&*s2).zip(&*s3) {
+                f0 += uj * x0;
+                f1 += uj * x1;
+                f2 += uj * x2;
+                f3 += uj * x3;
+            }
+            let (f0, f1, f2, f3) = (f0 / h, f1 / h, f2 / h, f3 / h);
+            for ((((uj, x0), x1), x2), x3) in u
+                .iter()
+                .zip(s0.iter_mut())
+                .zip(s1.iter_mut())
+                .zip(s2.iter_mut())
+                .zip(s3.iter_mut())
+            {
+                *x0 -= f0 * uj;
+                *x1 -= f1 * uj;
+                *x2 -= f2 * uj;
+                *x3 -= f3 * uj;
+            }
+        }
+        for row in quads.into_remainder().chunks_exact_mut(n) {
             let seg = &mut row[m..n];
             let mut f = 0.0;
             for (x, uj) in seg.iter().zip(u) {
@@ -326,8 +360,20 @@ mod tests {
     fn matches_faer_on_random_matrices() {
         let mut seed = 7;
         let mut solver = SmallEigen::default();
-        for n in [1, 2, 3, 5, 8, 13, 20, 33, 48] {
-            for _ in 0..20 {
+        for (n, reps) in [
+            (1, 20),
+            (2, 20),
+            (3, 20),
+            (5, 20),
+            (8, 20),
+            (13, 20),
+            (20, 20),
+            (33, 20),
+            (48, 20),
+            (90, 4),
+            (200, 2),
+        ] {
+            for _ in 0..reps {
                 let m = Mat::from_fn(n, n, |_, _| lcg(&mut seed));
                 let (mut wr, mut wi) = (vec![0.0; n], vec![0.0; n]);
                 assert!(solver.eigenvalues(n, |i, j| m[(i, j)], &mut wr, &mut wi));
