@@ -87,7 +87,27 @@ fn orthes(n: usize, a: &mut [f64], ort: &mut [f64], acc: &mut Vec<f64>) {
         // (I − u uᵀ/h) A on columns m.., then A (I − u uᵀ/h) on all rows.
         let f = &mut acc[m..n];
         f.iter_mut().for_each(|x| *x = 0.0);
-        for (i, &u) in ort.iter().enumerate().take(n).skip(m) {
+        // fᵀ = uᵀA four rows per pass over f: each f_j still adds the rows
+        // in ascending order (the same to the bit), with a quarter of the
+        // loads and stores of f.
+        let mut i = m;
+        while i + 4 <= n {
+            let (u0, u1, u2, u3) = (ort[i], ort[i + 1], ort[i + 2], ort[i + 3]);
+            let r0 = &a[i * n + m..(i + 1) * n];
+            let r1 = &a[(i + 1) * n + m..(i + 2) * n];
+            let r2 = &a[(i + 2) * n + m..(i + 3) * n];
+            let r3 = &a[(i + 3) * n + m..(i + 4) * n];
+            for ((((fj, x0), x1), x2), x3) in f.iter_mut().zip(r0).zip(r1).zip(r2).zip(r3) {
+                let mut t = *fj;
+                t += u0 * x0;
+                t += u1 * x1;
+                t += u2 * x2;
+                t += u3 * x3;
+                *fj = t;
+            }
+            i += 4;
+        }
+        for (i, &u) in ort.iter().enumerate().take(n).skip(i) {
             let row = &a[i * n + m..(i + 1) * n];
             for (fj, x) in f.iter_mut().zip(row) {
                 *fj += u * x;
