@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Times `Case.sweep(np.linspace(0, 15, 1500))` against plain NumPy, in one run.
 
-Issue 14's speed figures (docs/benchmarks.md, section "Python"):
+Issue 14's speed figures (docs/benchmarks-by-hand.md, section "Python"):
 
 - pipedyn: `pipedyn.Case.paper().sweep(grid)` (the native array route: Rust
   computes the points in parallel with the GIL released), and for reference
@@ -25,7 +25,7 @@ installed the package, with NumPy on one BLAS thread:
         python benches/baseline/python_sweep.py
 
 Prints one JSON object and, with `--markdown`, the table rows of
-docs/benchmarks.md.
+docs/benchmarks-by-hand.md.
 """
 
 import argparse
@@ -77,7 +77,7 @@ def main():
     ap.add_argument("--points", type=int, default=1500)
     ap.add_argument("--repeats", type=int, default=21, help="timed calls of pipedyn (median)")
     ap.add_argument("--numpy-repeats", type=int, default=3, help="timed calls of NumPy (median)")
-    ap.add_argument("--markdown", action="store_true", help="also print docs/benchmarks.md rows")
+    ap.add_argument("--markdown", action="store_true", help="also print docs/benchmarks-by-hand.md rows")
     ap.add_argument("--wait-idle", type=float, default=0.0, metavar="SECONDS",
                     help="first wait up to SECONDS for the 1-minute load to fall below 1.0")
     args = ap.parse_args()

@@ -1,6 +1,6 @@
 //! Accuracy against cost of GITT and Chebyshev collocation (issue 11):
 //! writes docs/figures/accuracy-cost.svg and prints the Markdown table of
-//! docs/benchmarks.md § "Accuracy against cost".
+//! docs/benchmarks-by-hand.md § "Accuracy against cost".
 //!
 //! `cargo run --release -p pipedyn-cli --example accuracy_cost`
 //!

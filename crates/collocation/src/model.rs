@@ -18,7 +18,7 @@ pub const MIN_POINTS: usize = 16;
 pub const MAX_POINTS: usize = 96;
 /// Default number of collocation points: Γ_l,cr of the paper's cases is
 /// converged to rounding (≈ 1e-10) from 24 points on, and 32 resolve the
-/// lowest five orders to 1e-7 (docs/benchmarks.md).
+/// lowest five orders to 1e-7 (docs/benchmarks-by-hand.md).
 pub const DEFAULT_POINTS: usize = 32;
 
 /// Wavenumbers at which an end's relations are compared; any difference

@@ -159,7 +159,7 @@ def test_a_case_is_immutable():
 
 
 def test_sweep_of_1500_points_has_every_point():
-    # The speed of this sweep is measured in docs/benchmarks.md
+    # The speed of this sweep is measured in docs/benchmarks-by-hand.md
     # (benches/baseline/python_sweep.py), not asserted here.
     out = pipedyn.Case.paper().sweep(np.linspace(0, 15, 1500))
     assert out.shape == (1500, 4) and np.all(np.isfinite(out))

@@ -6,7 +6,7 @@
 //! Computation* II, 1971). For the 2N × 2N companion matrices of N_W ≤ 20
 //! this is several times faster than faer's general eigensolver, whose cost
 //! at that size is dominated by per-reflector overhead (see
-//! docs/benchmarks.md); it stays faster up to order 188 at least (the
+//! docs/benchmarks.md, docs/benchmarks-by-hand.md); it stays faster up to order 188 at least (the
 //! collocation companion at 96 points: 7.0 ms against faer's 8.5 ms of
 //! CPU time, 0.96 against 1.69 ms at 48 points). Larger matrices, and any
 //! case where the iteration does not converge, go to faer.

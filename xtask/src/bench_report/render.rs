@@ -61,6 +61,12 @@ fn header_section(r: &Report, w: &mut String) {
          criterion's raw results are in `target/criterion/`.\n",
         m.date
     );
+    let _ = writeln!(
+        w,
+        "Measurements of later issues (10, 11 and 14: extra terms, collocation, \
+         Python) are hand-written in [benchmarks-by-hand.md](benchmarks-by-hand.md), \
+         which this command does not touch.\n"
+    );
 }
 
 /// The targets of issue #5 with PASS/FAIL.
