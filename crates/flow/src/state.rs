@@ -484,18 +484,40 @@ impl TwoPhaseState {
         converted("u_l", u_l, u_l * at(j)?.gamma_l_per_u_l)
     }
 
-    /// Liquid velocity U_l in m/s at Γ_l = `gamma_l` (finite, >= 0).
+    /// The velocity scale of a constant state: U_l in m/s per unit Γ_l,
+    /// 1 / (L sqrt(M_l / EI)) (the inverse of Γ_l = U_l L sqrt(M_l / EI),
+    /// docs/model.md §2 "Dimensionless groups"). [`liquid_velocity`](Self::liquid_velocity)
+    /// is Γ_l × this, and it is the factor of a secondary U_l axis.
+    ///
+    /// # Errors
+    ///
+    /// [`FlowError::NoPipe`] for a dimensionless state. For a
+    /// velocity-dependent state U_l is not proportional to Γ_l and this
+    /// fails with [`FlowError::VelocityDependent`]; use
+    /// [`liquid_velocity`](Self::liquid_velocity) at each Γ_l.
+    pub fn liquid_velocity_per_gamma_l(&self) -> Result<f64, FlowError> {
+        let dims = self.dims()?;
+        self.fixed("the velocity scale")?;
+        // Γ_l / U_l is finite and > 0 (checked when the state was built);
+        // its inverse can still overflow for extreme inputs.
+        converted("gamma_l", 1.0, 1.0 / dims.gamma_l_per_u_l)
+    }
+
+    /// Liquid velocity U_l in m/s at Γ_l = `gamma_l` (finite, >= 0): for a
+    /// constant state Γ_l × [`liquid_velocity_per_gamma_l`](Self::liquid_velocity_per_gamma_l),
+    /// for a velocity-dependent one that of the [`operating_point`](Self::operating_point).
     ///
     /// # Errors
     ///
     /// [`FlowError::NoPipe`] for a dimensionless state; `OutOfRange` for `gamma_l`.
     pub fn liquid_velocity(&self, gamma_l: f64) -> Result<f64, FlowError> {
-        let dims = self.dims()?;
+        self.dims()?;
         validate_gamma_l(gamma_l)?;
         if !self.is_constant() {
             return Ok(self.operating_point(gamma_l)?.liquid_velocity);
         }
-        converted("gamma_l", gamma_l, gamma_l / dims.gamma_l_per_u_l)
+        let per_gamma_l = self.liquid_velocity_per_gamma_l()?;
+        converted("gamma_l", gamma_l, gamma_l * per_gamma_l)
     }
 
     /// Gas velocity U_g = K U_l in m/s at Γ_l = `gamma_l` (finite, >= 0).
@@ -562,13 +584,34 @@ impl TwoPhaseState {
         converted("omega", omega, omega / dims.time_scale)
     }
 
-    /// A dimensionless frequency ω (finite, any sign) in Hz: ω / (2π time scale).
+    /// A dimensionless frequency ω (finite, any sign) in Hz: ω / (2π time
+    /// scale), the same expression, bit for bit, as
+    /// [`omega_to_hz_at`](Self::omega_to_hz_at) of a constant state
+    /// (docs/model.md §7, §14 "Hz and seconds").
     ///
     /// # Errors
     ///
     /// [`FlowError::NoPipe`] for a dimensionless state; `OutOfRange` for `omega`.
     pub fn omega_to_hz(&self, omega: f64) -> Result<f64, FlowError> {
-        Ok(self.omega_to_rad_per_s(omega)? / TAU)
+        let dims = self.dims()?;
+        self.fixed("the time scale")?;
+        finite("omega", omega)?;
+        converted("omega", omega, omega / (TAU * dims.time_scale))
+    }
+
+    /// A dimensionless time τ (finite, any sign) in seconds: τ × time scale
+    /// (τ = (t / L²) sqrt(EI / (M_l + M_g + m)), docs/model.md §2).
+    ///
+    /// # Errors
+    ///
+    /// [`FlowError::NoPipe`] for a dimensionless state,
+    /// [`FlowError::VelocityDependent`] for a velocity-dependent one;
+    /// `OutOfRange` for `tau`.
+    pub fn tau_to_seconds(&self, tau: f64) -> Result<f64, FlowError> {
+        let dims = self.dims()?;
+        self.fixed("the time scale")?;
+        finite("tau", tau)?;
+        converted("tau", tau, tau * dims.time_scale)
     }
 
     /// The dimensionless frequency of an angular frequency `w` in rad/s

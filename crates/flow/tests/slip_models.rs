@@ -235,6 +235,14 @@ fn velocity_dependent_operating_point_matches_a_fixed_point() {
         state.time_scale(),
         Err(FlowError::VelocityDependent { .. })
     ));
+    // The Γ_l-free scales are refused too: U_l is not proportional to Γ_l.
+    for refused in [
+        state.liquid_velocity_per_gamma_l(),
+        state.omega_to_hz(1.0),
+        state.tau_to_seconds(1.0),
+    ] {
+        assert!(matches!(refused, Err(FlowError::VelocityDependent { .. })));
+    }
     for gamma_l in [0.5, 3.0, 8.0, 20.0] {
         let point = state.operating_point(gamma_l).unwrap();
         let alpha = fixed_point_alpha(&table, 0.5, gamma_l, |j| 1.0 + 0.3 * j);

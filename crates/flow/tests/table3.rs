@@ -116,6 +116,68 @@ fn frequency_round_trip() {
     }
 }
 
+// A constant state has one definition of each scale: U_l = Γ_l × the
+// velocity scale and Hz = ω / (2π t), the same expression as the operating
+// point's `omega_to_hz_at`, bit for bit.
+#[test]
+fn constant_state_scales_are_one_expression() {
+    for eps_g in [0.0, 0.5, 0.9] {
+        let s = state(eps_g);
+        let per = s.liquid_velocity_per_gamma_l().unwrap();
+        let t = s.time_scale().unwrap();
+        for gamma_l in [0.0, 1.0, 0.37, 4.0, 9.8696, 25.0] {
+            let u_l = s.liquid_velocity(gamma_l).unwrap();
+            assert_eq!(
+                u_l.to_bits(),
+                (gamma_l * per).to_bits(),
+                "{eps_g} {gamma_l}"
+            );
+            for omega in [-3.0, 0.5, 9.8696, 120.0] {
+                let hz = s.omega_to_hz(omega).unwrap();
+                let at = s.omega_to_hz_at(omega, gamma_l).unwrap();
+                assert_eq!(hz.to_bits(), at.to_bits(), "{eps_g} {gamma_l} {omega}");
+            }
+        }
+        for tau in [-2.0, 0.0, 0.25, 30.0] {
+            assert_eq!(
+                s.tau_to_seconds(tau).unwrap().to_bits(),
+                (tau * t).to_bits()
+            );
+        }
+    }
+}
+
+// Independent hand computation from the pipe's SI parameters, with the
+// dimensionless groups of docs/model.md §2 (Γ_l = U_l L sqrt(M_l / EI),
+// τ = (t / L²) sqrt(EI / (M_l + M_g + m))): at ε_g = 0.5 Monette–Pettigrew
+// gives K = sqrt(ε_g / (1 − ε_g)) = 1, hence α = 0.5 (docs/model.md §4).
+#[test]
+fn constant_state_scales_match_the_dimensionless_groups_by_hand() {
+    let table = Table3::load();
+    let s = state(0.5);
+    let p = &table.pipe;
+    let area = std::f64::consts::PI * p.inner_diameter * p.inner_diameter / 4.0;
+    let m_l = table.rho_liquid * area * 0.5;
+    let m_g = table.rho_gas * area * 0.5;
+    let per = 1.0 / (p.length * (m_l / p.ei).sqrt());
+    let t = p.length * p.length * ((m_l + m_g + p.mass_per_length) / p.ei).sqrt();
+    assert_rel(s.liquid_velocity_per_gamma_l().unwrap(), per, 1e-12);
+    assert_rel(s.liquid_velocity(4.0).unwrap(), 4.0 * per, 1e-12);
+    assert_rel(
+        s.omega_to_hz(9.8696).unwrap(),
+        9.8696 / (2.0 * std::f64::consts::PI * t),
+        1e-12,
+    );
+    assert_rel(s.tau_to_seconds(0.25).unwrap(), 0.25 * t, 1e-12);
+}
+
+#[test]
+fn dimensionless_state_has_no_scales() {
+    let s = TwoPhaseState::dimensionless(0.3, 0.0, 1.0, 0.0).unwrap();
+    assert_eq!(s.liquid_velocity_per_gamma_l(), Err(FlowError::NoPipe));
+    assert_eq!(s.tau_to_seconds(1.0), Err(FlowError::NoPipe));
+}
+
 #[test]
 fn conversions_reject_bad_inputs() {
     let s = state(0.5);
@@ -125,6 +187,7 @@ fn conversions_reject_bad_inputs() {
     assert!(message(s.liquid_velocity(f64::INFINITY).unwrap_err()).starts_with("gamma_l = inf "));
     assert!(message(s.gas_velocity(-2.0).unwrap_err()).starts_with("gamma_l = -2 "));
     assert!(message(s.omega_to_hz(f64::NAN).unwrap_err()).starts_with("omega = NaN "));
+    assert!(message(s.tau_to_seconds(f64::INFINITY).unwrap_err()).starts_with("tau = inf "));
     assert!(message(s.rad_per_s_to_omega(f64::NEG_INFINITY).unwrap_err()).starts_with("w = -inf "));
     assert!(message(s.gamma_l_from_velocity(f64::MAX).unwrap_err()).starts_with("u_l = "));
 }
