@@ -7,6 +7,8 @@
 
 use std::fmt::Write as _;
 
+use crate::common::Units;
+
 /// What to animate.
 #[derive(Clone, Debug)]
 pub struct Animation<'a> {
@@ -18,8 +20,8 @@ pub struct Animation<'a> {
     pub x: &'a [f64],
     /// Frames: τ and w(x_j, τ) at every x_j.
     pub frames: &'a [(f64, Vec<f64>)],
-    /// Seconds of the time scale per unit τ, to label t in s (if known).
-    pub time_scale: Option<f64>,
+    /// The case's conversions, to label t in s (if known).
+    pub units: Units<'a>,
     /// Display time of one frame, in seconds.
     pub frame_seconds: f64,
 }
@@ -120,8 +122,9 @@ stroke-linejoin=\"round\" points=\""
         }
         let _ = writeln!(s, "\"/>");
         let t = a
-            .time_scale
-            .map(|ts| format!(", t = {:.4} s", tau * ts))
+            .units
+            .seconds(*tau)
+            .map(|t| format!(", t = {t:.4} s"))
             .unwrap_or_default();
         let _ = writeln!(
             s,

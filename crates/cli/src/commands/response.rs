@@ -383,7 +383,7 @@ pub fn run(args: &ResponseArgs) -> Result<u8, CliError> {
             subtitle: &subtitle,
             x: &xs,
             frames: &frames,
-            time_scale: units.time_scale(),
+            units,
             frame_seconds: 0.05,
         })
         .map_err(CliError::Compute)?;

@@ -144,7 +144,7 @@ pub fn case_header(loaded: &Loaded) -> String {
         c.modes_count()
     );
     if let Ok(ts) = s.time_scale() {
-        let per = s.liquid_velocity(1.0).ok();
+        let per = s.liquid_velocity_per_gamma_l().ok();
         let _ = writeln!(
             out,
             "  units: τ = t / {ts:.5} s; Γ_l = 1 ↔ U_l = {} m/s",

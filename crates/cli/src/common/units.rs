@@ -1,14 +1,8 @@
-//! SI values of dimensionless results for display, from `pipedyn_flow`'s
-//! own conversions (`TwoPhaseState::liquid_velocity`, `time_scale`,
-//! `omega_to_rad_per_s`): the CLI defines no unit of its own.
-//!
-//! Two scalings stay here, in the order of operations the outputs have
-//! always had: U_l = Γ_l × U_l(1) and Hz = ω / (2π t). Calling
-//! `liquid_velocity(Γ_l)` (Γ_l / a rather than Γ_l × (1 / a)) and
-//! `omega_to_hz` ((ω / t) / 2π) instead changes the last binary digit of
-//! some values: `cargo xtask same-output --base main` measured 9 of 39
-//! outputs differing in the 16th–17th significant digit. Outputs must stay
-//! byte-identical, so the two products keep their order.
+//! SI values of dimensionless results for display: thin calls of
+//! `pipedyn_flow::TwoPhaseState`'s conversions (`liquid_velocity`,
+//! `liquid_velocity_per_gamma_l`, `time_scale`, `omega_to_hz`,
+//! `omega_to_rad_per_s`, `tau_to_seconds`). The CLI computes no unit of its
+//! own; what it adds is only the policy of when SI columns are shown.
 
 use pipedyn::Case;
 use pipedyn::flow::TwoPhaseState;
@@ -16,7 +10,8 @@ use pipedyn::flow::TwoPhaseState;
 /// The display conversions of a case: each is `None` for a dimensionless
 /// state, and for a velocity-dependent slip model, whose U_l and time scale
 /// are not proportional to Γ_l and τ (the commands show `–` then rather
-/// than mixing operating points in one column).
+/// than mixing operating points in one column), and where flow refuses the
+/// value (a non-finite input or result).
 #[derive(Clone, Copy, Debug)]
 pub struct Units<'a> {
     /// The state whose conversions apply; `None` if they do not.
@@ -32,34 +27,34 @@ impl<'a> Units<'a> {
         }
     }
 
-    /// U_l in m/s at Γ_l: Γ_l × U_l(Γ_l = 1) (see the module docs).
+    /// U_l in m/s at Γ_l ([`TwoPhaseState::liquid_velocity`]).
     pub fn u_l(&self, gamma_l: f64) -> Option<f64> {
-        self.u_per_gamma().map(|k| k * gamma_l)
+        self.state?.liquid_velocity(gamma_l).ok()
     }
 
-    /// U_l in m/s per unit Γ_l (also the factor of a secondary axis).
+    /// U_l in m/s per unit Γ_l, the factor of a secondary axis
+    /// ([`TwoPhaseState::liquid_velocity_per_gamma_l`]).
     pub fn u_per_gamma(&self) -> Option<f64> {
-        self.state?.liquid_velocity(1.0).ok()
+        self.state?.liquid_velocity_per_gamma_l().ok()
     }
 
-    /// Seconds per unit τ.
+    /// Seconds per unit τ ([`TwoPhaseState::time_scale`]).
     pub fn time_scale(&self) -> Option<f64> {
         self.state?.time_scale().ok()
     }
 
-    /// Re ω in Hz: ω / (2π t) (see the module docs).
+    /// Re ω in Hz ([`TwoPhaseState::omega_to_hz`]).
     pub fn hz(&self, omega: f64) -> Option<f64> {
-        self.time_scale()
-            .map(|t| omega / (2.0 * std::f64::consts::PI * t))
+        self.state?.omega_to_hz(omega).ok()
     }
 
-    /// A rate (Im ω) in 1/s.
+    /// A rate (Im ω) in 1/s ([`TwoPhaseState::omega_to_rad_per_s`]).
     pub fn per_s(&self, rate: f64) -> Option<f64> {
         self.state?.omega_to_rad_per_s(rate).ok()
     }
 
-    /// τ in seconds.
+    /// τ in seconds ([`TwoPhaseState::tau_to_seconds`]).
     pub fn seconds(&self, tau: f64) -> Option<f64> {
-        self.time_scale().map(|t| tau * t)
+        self.state?.tau_to_seconds(tau).ok()
     }
 }
