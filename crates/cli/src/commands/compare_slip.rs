@@ -13,10 +13,9 @@ use serde_json::json;
 use toml::Value;
 
 use crate::common::{
-    CaseArgs, CliError, EXIT_OK, Table, case_header, case_json, csv_field, csv_num, print_json,
-    warn,
+    CliError, EXIT_OK, Table, case_header, case_json, csv_field, csv_num, print_json, warn,
 };
-use crate::common::{GammaMaxArg, OutputArgs, OutputFiles, files_json, report_written};
+use crate::common::{CriticalSearchArgs, OutputFiles, files_json, report_written};
 use crate::plot::{Panel, Series, Style, figure, order_color};
 
 /// The long help of the subcommand.
@@ -43,13 +42,7 @@ pub struct CompareSlipArgs {
     eps_g: EpsValues,
 
     #[command(flatten)]
-    search: GammaMaxArg,
-
-    #[command(flatten)]
-    output: OutputArgs,
-
-    #[command(flatten)]
-    case: CaseArgs,
+    common: CriticalSearchArgs,
 }
 
 /// Parsed `--eps-g` values.
@@ -212,10 +205,8 @@ fn to_svg(rows: &[ModelRow], eps: &[f64], case: &Case, gamma_max: f64) -> Result
 
 /// Runs the subcommand.
 pub fn run(args: &CompareSlipArgs) -> Result<u8, CliError> {
-    let loaded = args.case.load()?;
-    let OutputFiles { csv: out, plot } = args.output.check(&[])?;
+    let (loaded, OutputFiles { csv: out, plot }, gamma_max) = args.common.prepare()?;
     let case = &loaded.case;
-    let gamma_max = args.search.gamma_max.unwrap_or(case.gamma_max());
     let eps = &args.eps_g.0;
     let rows = compute(case, eps, gamma_max)?;
     let failed: usize = rows
@@ -238,7 +229,7 @@ pub fn run(args: &CompareSlipArgs) -> Result<u8, CliError> {
         files.stage(&f.0, svg.as_bytes())?;
     }
     files.commit()?;
-    if args.case.json {
+    if args.common.case.json {
         let models: Vec<_> = rows
             .iter()
             .map(|r| {

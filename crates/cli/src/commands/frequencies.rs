@@ -71,6 +71,32 @@ pub fn clean(o: &OrderFrequency) -> ComplexFrequency {
     }
 }
 
+/// The table of mode orders that `frequencies` and `shapes` print: order,
+/// slot, Re ω and Im ω (–), Re ω (Hz), then the command's own `last` column.
+pub fn order_table(last: &str) -> Table {
+    Table::new(&["order", "slot", "Re ω (–)", "Im ω (–)", "Re ω (Hz)", last])
+}
+
+/// A row of [`order_table`]: the 1-based `order`, the slot's code, Re ω and
+/// Im ω to 6 significant digits, Re ω in Hz to 4 (`–` without a pipe),
+/// then `last`.
+pub fn order_row(
+    order: usize,
+    slot: Slot,
+    omega: ComplexFrequency,
+    units: &Units,
+    last: String,
+) -> Vec<String> {
+    vec![
+        order.to_string(),
+        slot.code().to_string(),
+        fmt(omega.re, 6),
+        fmt(omega.im, 6),
+        fmt_opt(units.hz(omega.re), 4),
+        last,
+    ]
+}
+
 /// One order as JSON.
 pub fn order_json(k: usize, o: &OrderFrequency, units: &Units) -> Value {
     let w = clean(o);
@@ -114,24 +140,16 @@ pub fn run(args: &FrequenciesArgs) -> Result<u8, CliError> {
         fmt_opt(units.u_l(args.velocity.gamma_l), 4)
     );
     outln!("Mode orders (S stable, D divergence, F f flutter pair):");
-    let mut t = Table::new(&[
-        "order",
-        "slot",
-        "Re ω (–)",
-        "Im ω (–)",
-        "Re ω (Hz)",
-        "Im ω (1/s)",
-    ]);
+    let mut t = order_table("Im ω (1/s)");
     for (i, o) in ords.iter().enumerate() {
         let w = clean(o);
-        t.row(vec![
-            (i + 1).to_string(),
-            o.slot.code().to_string(),
-            fmt(w.re, 6),
-            fmt(w.im, 6),
-            fmt_opt(units.hz(w.re), 4),
+        t.row(order_row(
+            i + 1,
+            o.slot,
+            w,
+            &units,
             fmt_opt(units.per_s(w.im), 4),
-        ]);
+        ));
     }
     out!("{}", t.render());
     outln!("\nEigenvalues with Re ω >= 0 (ascending Re ω, ties by Im ω):");

@@ -8,10 +8,10 @@ use pipedyn::map::{Axis, CriticalMap, MAX_MAP_POINTS, critical_map_with, overrid
 use serde_json::json;
 
 use crate::common::{
-    CaseArgs, CliError, EXIT_OK, Table, Units, case_header, case_json, csv_field, csv_num, num,
-    print_json, warn,
+    CliError, EXIT_OK, Table, Units, case_header, case_json, csv_field, csv_num, num, print_json,
+    warn,
 };
-use crate::common::{GammaMaxArg, OutputArgs, OutputFiles, files_json, report_written};
+use crate::common::{CriticalSearchArgs, OutputFiles, files_json, report_written};
 use crate::outputs::Outputs;
 use crate::plot::{Cell, HeatMap, heat_map};
 use crate::progress::{announce, estimate, progress, threads, timed};
@@ -46,13 +46,7 @@ pub struct MapArgs {
     y: Axis,
 
     #[command(flatten)]
-    search: GammaMaxArg,
-
-    #[command(flatten)]
-    output: OutputArgs,
-
-    #[command(flatten)]
-    case: CaseArgs,
+    common: CriticalSearchArgs,
 }
 
 fn axis(s: &str) -> Result<Axis, String> {
@@ -225,11 +219,9 @@ pub fn to_csv(case: &Case, map: &CriticalMap) -> String {
 
 /// Runs the subcommand.
 pub fn run(args: &MapArgs) -> Result<u8, CliError> {
-    let loaded = args.case.load()?;
-    let OutputFiles { csv: out, plot } = args.output.check(&[])?;
+    let (loaded, OutputFiles { csv: out, plot }, gamma_max) = args.common.prepare()?;
     let case = &loaded.case;
-    let gamma_max = args.search.gamma_max.unwrap_or(case.gamma_max());
-    let map = compute(case, &args.x, &args.y, gamma_max, args.case.json)?;
+    let map = compute(case, &args.x, &args.y, gamma_max, args.common.case.json)?;
     if map.failures() > 0 {
         warn(&format!(
             "{} of {} grid points failed (marked in the output)",
@@ -250,7 +242,7 @@ pub fn run(args: &MapArgs) -> Result<u8, CliError> {
         files.stage(&f.0, svg.as_bytes())?;
     }
     files.commit()?;
-    if args.case.json {
+    if args.common.case.json {
         let grid: Vec<Vec<Option<f64>>> = (0..map.y.len())
             .map(|iy| {
                 (0..map.x.len())

@@ -7,6 +7,7 @@ use pipedyn::shapes::{ModeShape, ModeShapes, mode_shapes};
 use plotters::style::RGBColor;
 use serde_json::json;
 
+use crate::commands::frequencies::{order_row, order_table};
 use crate::commands::response::response_error;
 use crate::common::{
     CaseArgs, CliError, EXIT_OK, Table, Units, case_header, case_json, fmt, fmt_opt, order_count,
@@ -232,23 +233,9 @@ maximum\n",
         args.velocity.gamma_l,
         fmt_opt(units.u_l(args.velocity.gamma_l), 4)
     );
-    let mut t = Table::new(&[
-        "order",
-        "slot",
-        "Re ω (–)",
-        "Im ω (–)",
-        "Re ω (Hz)",
-        "x_max (–)",
-    ]);
+    let mut t = order_table("x_max (–)");
     for s in &shapes.shapes {
-        t.row(vec![
-            s.order.to_string(),
-            s.slot.code().to_string(),
-            fmt(s.omega.re, 6),
-            fmt(s.omega.im, 6),
-            fmt_opt(units.hz(s.omega.re), 4),
-            fmt(s.x_max, 4),
-        ]);
+        t.row(order_row(s.order, s.slot, s.omega, &units, fmt(s.x_max, 4)));
     }
     out!("{}", t.render());
     outln!();

@@ -11,6 +11,7 @@ use std::path::PathBuf;
 use clap::Args;
 use serde_json::{Map, Value, json};
 
+use super::case_args::{CaseArgs, Loaded};
 use super::error::CliError;
 use super::parse::{gamma_l_value, gamma_max_value};
 use crate::outputs::{OutFile, check_distinct_outputs, check_out_file};
@@ -88,4 +89,35 @@ pub struct GammaMaxArg {
     #[arg(long = "gamma-max", value_name = "G", value_parser = gamma_max_value,
           allow_hyphen_values = true)]
     pub gamma_max: Option<f64>,
+}
+
+/// The flags of a command that searches Γ_l,cr at each of a set of cases
+/// (`compare-slip`, `map`): `--gamma-max`, `--out`, `--plot` and the case
+/// flags, in that order. Each command sets its own help for `gamma_max`,
+/// `out` and `plot` with `mut_arg`.
+#[derive(Args, Debug, Clone)]
+pub struct CriticalSearchArgs {
+    /// `--gamma-max`.
+    #[command(flatten)]
+    pub search: GammaMaxArg,
+
+    /// `--out` and `--plot`.
+    #[command(flatten)]
+    pub output: OutputArgs,
+
+    /// `--case`, `--set`, `--json`.
+    #[command(flatten)]
+    pub case: CaseArgs,
+}
+
+impl CriticalSearchArgs {
+    /// Loads the case, then checks `--out` and `--plot` before any work,
+    /// and returns them with the upper end of the search (`--gamma-max`,
+    /// else the case's `solver.gamma_max`).
+    pub fn prepare(&self) -> Result<(Loaded, OutputFiles, f64), CliError> {
+        let loaded = self.case.load()?;
+        let files = self.output.check(&[])?;
+        let gamma_max = self.search.gamma_max.unwrap_or(loaded.case.gamma_max());
+        Ok((loaded, files, gamma_max))
+    }
 }

@@ -20,7 +20,9 @@ pub mod units;
 
 pub use case_args::{CaseArgs, case_header, case_json};
 pub use error::{CliError, EXIT_COMPUTE, EXIT_INPUT, EXIT_OK, EXIT_TOLERANCE};
-pub use flags::{GammaLArg, GammaMaxArg, OutputArgs, OutputFiles, files_json, report_written};
+pub use flags::{
+    CriticalSearchArgs, GammaLArg, GammaMaxArg, OutputArgs, OutputFiles, files_json, report_written,
+};
 pub use format::{csv_field, csv_num, fmt, fmt_opt, num};
 pub use json::{print_json, to_json};
 pub use parse::{
