@@ -1,3 +1,4 @@
+use pipedyn_params::{RangeError, key_prefix};
 use thiserror::Error;
 
 /// Everything that can go wrong while building end conditions or solving the
@@ -126,11 +127,6 @@ impl EigenError {
     }
 }
 
-/// `"key: "` for a keyed message, nothing otherwise.
-fn key_prefix(key: &Option<String>) -> String {
-    key.as_ref().map(|k| format!("{k}: ")).unwrap_or_default()
-}
-
 impl EigenError {
     /// A parameter error of boundary model `model` (its key kept as data).
     pub fn params(model: &str, err: pipedyn_params::ParamError) -> Self {
@@ -142,21 +138,12 @@ impl EigenError {
     }
 }
 
-/// Rejects NaN and infinities and values outside `[lo, hi]`.
-pub(crate) fn check_range(
-    field: &str,
-    value: f64,
-    lo: f64,
-    hi: f64,
-    expected: &'static str,
-) -> Result<f64, EigenError> {
-    if value.is_finite() && value >= lo && value <= hi {
-        Ok(value)
-    } else {
-        Err(EigenError::OutOfRange {
-            field: field.to_string(),
+impl RangeError for EigenError {
+    fn out_of_range(field: String, value: f64, expected: &'static str) -> Self {
+        EigenError::OutOfRange {
+            field,
             value,
             expected,
-        })
+        }
     }
 }

@@ -1,6 +1,7 @@
 //! The error type of the crate.
 
 use pipedyn_numeric::display_number;
+use pipedyn_params::key_prefix;
 
 /// Everything that can go wrong while building or converting a flow state.
 ///
@@ -74,11 +75,6 @@ pub enum FlowError {
         /// The registered name of the slip model.
         model: String,
     },
-}
-
-/// `"key: "` for a keyed message, nothing otherwise.
-fn key_prefix(key: &Option<String>) -> String {
-    key.as_ref().map(|k| format!("{k}: ")).unwrap_or_default()
 }
 
 impl FlowError {

@@ -85,3 +85,9 @@ pub(crate) fn one_of<'a>(names: impl Iterator<Item = &'a str>) -> String {
         all => format!("one of {}", all.join(", ")),
     }
 }
+
+/// `"key: "` for a keyed message, nothing otherwise: how the eigen, flow and
+/// transform errors put an `InvalidParameters` key before its message.
+pub fn key_prefix(key: &Option<String>) -> String {
+    key.as_ref().map(|k| format!("{k}: ")).unwrap_or_default()
+}

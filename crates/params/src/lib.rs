@@ -18,7 +18,10 @@
 //!   (a spring's `r`, `lambda` or `stiffness`), declared in the registry
 //!   entry;
 //! - [`FieldPath`]: a key's full path in a case file, e.g.
-//!   `boundary.top.r` or `terms[0].k_star`.
+//!   `boundary.top.r` or `terms[0].k_star`;
+//! - [`RangeError`]: the one range check of a model's numbers, for any
+//!   error type with an out-of-range case, and [`key_prefix`], how a keyed
+//!   parameter error puts its key before its message.
 
 use std::collections::BTreeMap;
 use std::fmt;
@@ -29,12 +32,14 @@ mod alternatives;
 mod deser;
 mod error;
 mod path;
+mod range;
 
 pub use alternatives::{Alternatives, rivals};
 use deser::TableDeserializer;
-pub use error::ParamError;
 use error::unknown_key;
+pub use error::{ParamError, key_prefix};
 pub use path::{FieldPath, Segment, key_segment};
+pub use range::RangeError;
 
 /// One parameter's value.
 #[derive(Clone, Debug, PartialEq)]

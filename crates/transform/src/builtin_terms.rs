@@ -3,13 +3,14 @@
 //! under its case-file name.
 
 use crate::GittOperators;
-use crate::error::{TransformError, check_range};
+use crate::error::TransformError;
 use crate::structure::Symmetry;
 use crate::term::{
     Block, Coefficient, StrongPart, Target, Term, TermContext, TermEntry, parse_params,
     unit_profile,
 };
 use faer::Mat;
+use pipedyn_params::RangeError;
 use pipedyn_params::{Alternatives, Params};
 use serde::Deserialize;
 
@@ -25,7 +26,8 @@ pub struct ElasticFoundation {
 impl ElasticFoundation {
     /// From the dimensionless modulus k* = kL⁴/EI (finite, ≥ 0; key `k_star`).
     pub fn new(k_star: f64) -> Result<Self, TransformError> {
-        check_range("k_star", k_star, 0.0, f64::MAX, NON_NEGATIVE).map(|k_star| Self { k_star })
+        TransformError::check_range("k_star", k_star, 0.0, f64::MAX, NON_NEGATIVE)
+            .map(|k_star| Self { k_star })
     }
 
     /// k*.
@@ -77,7 +79,8 @@ pub struct AxialTension {
 impl AxialTension {
     /// From the dimensionless tension T* = TL²/EI (finite; key `t_star`).
     pub fn new(t_star: f64) -> Result<Self, TransformError> {
-        check_range("t_star", t_star, f64::MIN, f64::MAX, FINITE).map(|t_star| Self { t_star })
+        TransformError::check_range("t_star", t_star, f64::MIN, f64::MAX, FINITE)
+            .map(|t_star| Self { t_star })
     }
 
     /// T*.
@@ -125,7 +128,7 @@ pub struct InternalDamping {
 impl InternalDamping {
     /// From α* (finite, ≥ 0; key `alpha_star`).
     pub fn new(alpha_star: f64) -> Result<Self, TransformError> {
-        check_range("alpha_star", alpha_star, 0.0, f64::MAX, NON_NEGATIVE)
+        TransformError::check_range("alpha_star", alpha_star, 0.0, f64::MAX, NON_NEGATIVE)
             .map(|alpha_star| Self { alpha_star })
     }
 
@@ -176,7 +179,7 @@ pub struct ExternalDamping {
 impl ExternalDamping {
     /// From σ* (finite, ≥ 0; key `sigma_star`).
     pub fn new(sigma_star: f64) -> Result<Self, TransformError> {
-        check_range("sigma_star", sigma_star, 0.0, f64::MAX, NON_NEGATIVE)
+        TransformError::check_range("sigma_star", sigma_star, 0.0, f64::MAX, NON_NEGATIVE)
             .map(|sigma_star| Self { sigma_star })
     }
 
@@ -233,7 +236,7 @@ const MOVING_END: f64 = 1e-8;
 impl TipMass {
     /// From the mass ratio χ (finite, ≥ 0; key `chi`).
     pub fn new(chi: f64) -> Result<Self, TransformError> {
-        check_range("chi", chi, 0.0, f64::MAX, NON_NEGATIVE).map(|chi| Self { chi })
+        TransformError::check_range("chi", chi, 0.0, f64::MAX, NON_NEGATIVE).map(|chi| Self { chi })
     }
 
     /// χ.
@@ -325,7 +328,7 @@ fn build_foundation(params: &Params, ctx: &TermContext) -> Result<Box<dyn Term>,
     const NAME: &str = "elastic-foundation";
     let p: FoundationParams = parse_params(NAME, params)?;
     if let Some(k) = p.k {
-        check_range("k", k, 0.0, f64::MAX, "a finite number >= 0 (N/m^2)")?;
+        TransformError::check_range("k", k, 0.0, f64::MAX, "a finite number >= 0 (N/m^2)")?;
     }
     let k_star = one_of(
         NAME,
@@ -382,7 +385,7 @@ fn build_tip_mass(params: &Params, ctx: &TermContext) -> Result<Box<dyn Term>, T
     const NAME: &str = "tip-mass";
     let p: TipMassParams = parse_params(NAME, params)?;
     if let Some(m) = p.mass {
-        check_range("mass", m, 0.0, f64::MAX, "a finite number >= 0 (kg)")?;
+        TransformError::check_range("mass", m, 0.0, f64::MAX, "a finite number >= 0 (kg)")?;
     }
     let chi = one_of(
         NAME,

@@ -1,5 +1,6 @@
 //! Errors of term construction and model assembly.
 
+use pipedyn_params::{RangeError, key_prefix};
 use thiserror::Error;
 
 /// Everything that can go wrong while building a [`Term`](crate::Term) from
@@ -49,11 +50,6 @@ pub enum TransformError {
     },
 }
 
-/// `"key: "` for a keyed message, nothing otherwise.
-fn key_prefix(key: &Option<String>) -> String {
-    key.as_ref().map(|k| format!("{k}: ")).unwrap_or_default()
-}
-
 impl TransformError {
     /// A parameter error of term `model` (its key kept as data).
     pub fn params(model: &str, err: pipedyn_params::ParamError) -> Self {
@@ -65,21 +61,12 @@ impl TransformError {
     }
 }
 
-/// Rejects NaN and infinities and values outside `[lo, hi]`.
-pub(crate) fn check_range(
-    field: &str,
-    value: f64,
-    lo: f64,
-    hi: f64,
-    expected: &'static str,
-) -> Result<f64, TransformError> {
-    if value.is_finite() && (lo..=hi).contains(&value) {
-        Ok(value)
-    } else {
-        Err(TransformError::OutOfRange {
-            field: field.to_string(),
+impl RangeError for TransformError {
+    fn out_of_range(field: String, value: f64, expected: &'static str) -> Self {
+        TransformError::OutOfRange {
+            field,
             value,
             expected,
-        })
+        }
     }
 }

@@ -1,37 +1,25 @@
 //! The paper's end conditions: simply supported, clamped, and a pinned end
 //! with a torsion spring (docs/model.md §3 Boundary conditions).
 
-use super::{
-    BoundaryCondition, BoundaryModelEntry, BuildContext, NoParams, parse_params, register_fixed_end,
-};
-use crate::error::{EigenError, check_range};
-use pipedyn_params::{Alternatives, Params};
+use super::{BoundaryCondition, BoundaryModelEntry, BuildContext, fixed_end, parse_params};
+use crate::error::EigenError;
+use pipedyn_params::{Alternatives, Params, RangeError};
 use serde::Deserialize;
 
-/// Simply supported (pinned) end: X = 0, X'' = 0.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct SimplySupported;
-
-impl BoundaryCondition for SimplySupported {
-    fn name(&self) -> &'static str {
-        "simply-supported"
-    }
-    fn relations(&self, _mu: f64) -> [[f64; 4]; 2] {
-        [[1.0, 0.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0]]
-    }
+fixed_end! {
+    /// Simply supported (pinned) end: X = 0, X'' = 0.
+    SimplySupported,
+    "simply-supported",
+    "pinned end: X = 0, X'' = 0",
+    [[1.0, 0.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0]]
 }
 
-/// Clamped end: X = 0, X' = 0.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct Clamped;
-
-impl BoundaryCondition for Clamped {
-    fn name(&self) -> &'static str {
-        "clamped"
-    }
-    fn relations(&self, _mu: f64) -> [[f64; 4]; 2] {
-        [[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0]]
-    }
+fixed_end! {
+    /// Clamped end: X = 0, X' = 0.
+    Clamped,
+    "clamped",
+    "clamped end: X = 0, X' = 0",
+    [[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0]]
 }
 
 /// Pinned end held against rotation by a linear torsion spring.
@@ -49,13 +37,14 @@ pub struct RotationalSpring {
 impl RotationalSpring {
     /// From the stiffness factor r ∈ [0, 1].
     pub fn from_factor(r: f64) -> Result<Self, EigenError> {
-        check_range("r", r, 0.0, 1.0, "a finite number in [0, 1]").map(|r| Self { r })
+        EigenError::check_range("r", r, 0.0, 1.0, "a finite number in [0, 1]").map(|r| Self { r })
     }
 
     /// From the dimensionless stiffness λ = kL/EI ≥ 0 (finite; use
     /// [`Clamped`] or r = 1 for a rigid end).
     pub fn from_lambda(lambda: f64) -> Result<Self, EigenError> {
-        let lambda = check_range("lambda", lambda, 0.0, f64::MAX, "a finite number >= 0")?;
+        let lambda =
+            EigenError::check_range("lambda", lambda, 0.0, f64::MAX, "a finite number >= 0")?;
         Ok(Self {
             r: lambda / (lambda + 3.0),
         })
@@ -64,21 +53,21 @@ impl RotationalSpring {
     /// From a spring stiffness k in N·m/rad, with the pipe's EI (N·m²) and
     /// length L (m).
     pub fn from_stiffness(k: f64, ei: f64, length: f64) -> Result<Self, EigenError> {
-        let k = check_range(
+        let k = EigenError::check_range(
             "stiffness",
             k,
             0.0,
             f64::MAX,
             "a finite number >= 0 (N·m/rad)",
         )?;
-        let ei = check_range(
+        let ei = EigenError::check_range(
             "pipe.ei",
             ei,
             f64::MIN_POSITIVE,
             f64::MAX,
             "a finite number > 0",
         )?;
-        let length = check_range(
+        let length = EigenError::check_range(
             "pipe.length",
             length,
             f64::MIN_POSITIVE,
@@ -165,14 +154,6 @@ fn build_spring(
     };
     Ok(Box::new(spring))
 }
-
-register_fixed_end!(
-    "simply-supported",
-    "pinned end: X = 0, X'' = 0",
-    SimplySupported
-);
-
-register_fixed_end!("clamped", "clamped end: X = 0, X' = 0", Clamped);
 
 inventory::submit! {
     BoundaryModelEntry {

@@ -30,43 +30,31 @@
 //! [`Clamped`](super::classic::Clamped) and [`Guided`], row for row after the
 //! solver's row scaling, with no infinities.
 
-use super::{
-    BoundaryCondition, BoundaryModelEntry, BuildContext, NoParams, parse_params, register_fixed_end,
-};
-use crate::error::{EigenError, check_range};
-use pipedyn_params::{Alternatives, Params};
+use super::{BoundaryCondition, BoundaryModelEntry, BuildContext, fixed_end, parse_params};
+use crate::error::EigenError;
+use pipedyn_params::{Alternatives, Params, RangeError};
 use serde::Deserialize;
 
-/// Free end: no moment, no shear: X_ss = 0, X_sss = 0.
-///
-/// Rows (outward coordinate) `[[0, 0, 0, −1], [0, 0, 1, 0]]`: the limit
-/// t = 0, r = 0 of [`Elastic`], in the same order and sign.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct Free;
-
-impl BoundaryCondition for Free {
-    fn name(&self) -> &'static str {
-        "free"
-    }
-    fn relations(&self, _mu: f64) -> [[f64; 4]; 2] {
-        [[0.0, 0.0, 0.0, -1.0], [0.0, 0.0, 1.0, 0.0]]
-    }
+fixed_end! {
+    /// Free end: no moment, no shear: X_ss = 0, X_sss = 0.
+    ///
+    /// Rows (outward coordinate) `[[0, 0, 0, −1], [0, 0, 1, 0]]`: the limit
+    /// t = 0, r = 0 of [`Elastic`], in the same order and sign.
+    Free,
+    "free",
+    "free end: X'' = 0, X''' = 0 (rigid-body modes at mu = 0 are kept)",
+    [[0.0, 0.0, 0.0, -1.0], [0.0, 0.0, 1.0, 0.0]]
 }
 
-/// Guided (sliding) end: no rotation, no shear: X_s = 0, X_sss = 0.
-///
-/// Rows (outward coordinate) `[[0, 0, 0, −1], [0, 1, 0, 0]]`: the limit
-/// t = 0, r = 1 of [`Elastic`], in the same order and sign.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct Guided;
-
-impl BoundaryCondition for Guided {
-    fn name(&self) -> &'static str {
-        "guided"
-    }
-    fn relations(&self, _mu: f64) -> [[f64; 4]; 2] {
-        [[0.0, 0.0, 0.0, -1.0], [0.0, 1.0, 0.0, 0.0]]
-    }
+fixed_end! {
+    /// Guided (sliding) end: no rotation, no shear: X_s = 0, X_sss = 0.
+    ///
+    /// Rows (outward coordinate) `[[0, 0, 0, −1], [0, 1, 0, 0]]`: the limit
+    /// t = 0, r = 1 of [`Elastic`], in the same order and sign.
+    Guided,
+    "guided",
+    "guided (sliding) end: X' = 0, X''' = 0",
+    [[0.0, 0.0, 0.0, -1.0], [0.0, 1.0, 0.0, 0.0]]
 }
 
 /// An end on a translational and a rotational spring (see the module doc for
@@ -95,8 +83,8 @@ fn stiffness_of(f: f64) -> f64 {
 impl Elastic {
     /// From the factors t (translation) and r (rotation), each in [0, 1].
     pub fn from_factors(t: f64, r: f64) -> Result<Self, EigenError> {
-        let t = check_range("t", t, 0.0, 1.0, "a finite number in [0, 1]")?;
-        let r = check_range("r", r, 0.0, 1.0, "a finite number in [0, 1]")?;
+        let t = EigenError::check_range("t", t, 0.0, 1.0, "a finite number in [0, 1]")?;
+        let r = EigenError::check_range("r", r, 0.0, 1.0, "a finite number in [0, 1]")?;
         Ok(Self { t, r })
     }
 
@@ -132,7 +120,7 @@ impl Elastic {
 
 /// The factor f = s/(s + 3) of a dimensionless stiffness s ≥ 0.
 fn factor_of(field: &str, s: f64) -> Result<f64, EigenError> {
-    let s = check_range(field, s, 0.0, f64::MAX, "a finite number >= 0")?;
+    let s = EigenError::check_range(field, s, 0.0, f64::MAX, "a finite number >= 0")?;
     Ok(s / (s + 3.0))
 }
 
@@ -213,7 +201,9 @@ fn spring_factor(
 ) -> Result<f64, EigenError> {
     match (factor, dimensionless, si) {
         (None, None, None) => Ok(0.0),
-        (Some(f), None, None) => check_range(keys.factor, f, 0.0, 1.0, "a finite number in [0, 1]"),
+        (Some(f), None, None) => {
+            EigenError::check_range(keys.factor, f, 0.0, 1.0, "a finite number in [0, 1]")
+        }
         (None, Some(s), None) => factor_of(keys.dimensionless, s),
         (None, None, Some(k)) => {
             let (Some(ei), Some(length)) = (ctx.ei, ctx.length) else {
@@ -222,15 +212,15 @@ fn spring_factor(
                     keys.si, keys.si_unit
                 )));
             };
-            let k = check_range(keys.si, k, 0.0, f64::MAX, "a finite number >= 0")?;
-            let ei = check_range(
+            let k = EigenError::check_range(keys.si, k, 0.0, f64::MAX, "a finite number >= 0")?;
+            let ei = EigenError::check_range(
                 "pipe.ei",
                 ei,
                 f64::MIN_POSITIVE,
                 f64::MAX,
                 "a finite number > 0",
             )?;
-            let length = check_range(
+            let length = EigenError::check_range(
                 "pipe.length",
                 length,
                 f64::MIN_POSITIVE,
@@ -263,14 +253,6 @@ fn build_elastic(
     let r = spring_factor(&ROTATION, p.r, p.lambda, p.rotational_stiffness, ctx)?;
     Ok(Box::new(Elastic::from_factors(t, r)?))
 }
-
-register_fixed_end!(
-    "free",
-    "free end: X'' = 0, X''' = 0 (rigid-body modes at mu = 0 are kept)",
-    Free
-);
-
-register_fixed_end!("guided", "guided (sliding) end: X' = 0, X''' = 0", Guided);
 
 inventory::submit! {
     BoundaryModelEntry {

@@ -233,22 +233,40 @@ pub fn boundary_alternatives(name: &str) -> &'static [Alternatives] {
 #[serde(deny_unknown_fields)]
 pub(crate) struct NoParams {}
 
-/// Registers an end condition that takes no parameters (a unit struct):
-/// its entry refuses any key and builds the one value of the type.
-macro_rules! register_fixed_end {
-    ($name:literal, $summary:literal, $end:expr) => {
+/// Defines and registers an end condition that takes no parameters: a unit
+/// struct (with the given doc comment) whose two relations are constant
+/// rows, and a registry entry that refuses any key and builds the one value
+/// of the type.
+macro_rules! fixed_end {
+    (
+        $(#[$doc:meta])*
+        $end:ident, $name:literal, $summary:literal, $rows:expr
+    ) => {
+        $(#[$doc])*
+        #[derive(Clone, Copy, Debug, Default, PartialEq)]
+        pub struct $end;
+
+        impl $crate::boundary::BoundaryCondition for $end {
+            fn name(&self) -> &'static str {
+                $name
+            }
+            fn relations(&self, _mu: f64) -> [[f64; 4]; 2] {
+                $rows
+            }
+        }
+
         inventory::submit! {
-            BoundaryModelEntry {
+            $crate::boundary::BoundaryModelEntry {
                 name: $name,
                 summary: $summary,
                 params: &[],
                 alternatives: &[],
                 build: |params, _| {
-                    parse_params::<NoParams>($name, params)?;
+                    $crate::boundary::parse_params::<$crate::boundary::NoParams>($name, params)?;
                     Ok(Box::new($end))
                 },
             }
         }
     };
 }
-pub(crate) use register_fixed_end;
+pub(crate) use fixed_end;
