@@ -77,41 +77,65 @@ pub struct DriftFlux {
     pub closure: DriftClosure,
 }
 
-impl SlipModel for DriftFlux {
-    fn name(&self) -> &'static str {
-        "drift-flux"
-    }
+/// The one [`SlipModel`] of the drift-flux models: `$model` is registered as
+/// `$name` and takes C0 and V_gj from the [`DriftClosure`] its `closure()`
+/// returns. Constant exactly when V_gj = 0 is given; otherwise
+/// `slip_ratio` refuses with [`FlowError::NeedsFlow`].
+macro_rules! drift_slip_model {
+    ($model:ty, $name:literal) => {
+        impl SlipModel for $model {
+            fn name(&self) -> &'static str {
+                $name
+            }
 
-    fn is_constant(&self) -> bool {
-        matches!(self.closure, DriftClosure::Given { v_gj, .. } if v_gj == 0.0)
-    }
+            fn is_constant(&self) -> bool {
+                matches!(self.closure(), DriftClosure::Given { v_gj, .. } if v_gj == 0.0)
+            }
 
-    fn slip_ratio(&self, eps_g: f64, _rho_gas: f64, _rho_liquid: f64) -> Result<f64, FlowError> {
-        let eps_g = two_phase_eps_g(eps_g)?;
-        match self.closure {
-            DriftClosure::Given { c0, .. } if self.is_constant() => drift_slip(eps_g, c0, 0.0, 0.0),
-            _ => Err(FlowError::NeedsFlow {
-                model: self.name().into(),
-            }),
-        }
-    }
+            fn slip_ratio(
+                &self,
+                eps_g: f64,
+                _rho_gas: f64,
+                _rho_liquid: f64,
+            ) -> Result<f64, FlowError> {
+                let eps_g = two_phase_eps_g(eps_g)?;
+                match self.closure() {
+                    DriftClosure::Given { c0, v_gj } if v_gj == 0.0 => {
+                        drift_slip(eps_g, c0, 0.0, 0.0)
+                    }
+                    _ => Err(FlowError::NeedsFlow {
+                        model: self.name().into(),
+                    }),
+                }
+            }
 
-    fn slip_ratio_in_flow(
-        &self,
-        eps_g: f64,
-        rho_gas: f64,
-        rho_liquid: f64,
-        flow: &FlowConditions,
-    ) -> Result<f64, FlowError> {
-        let eps_g = two_phase_eps_g(eps_g)?;
-        match self.closure {
-            DriftClosure::Given { c0, v_gj } => drift_slip(eps_g, c0, v_gj, flow.mixture_velocity),
-            DriftClosure::WoldesemayatGhajar(wg) => {
-                wg.slip_ratio_in_flow(eps_g, rho_gas, rho_liquid, flow)
+            fn slip_ratio_in_flow(
+                &self,
+                eps_g: f64,
+                rho_gas: f64,
+                rho_liquid: f64,
+                flow: &FlowConditions,
+            ) -> Result<f64, FlowError> {
+                let eps_g = two_phase_eps_g(eps_g)?;
+                let (c0, v_gj) = match self.closure() {
+                    DriftClosure::Given { c0, v_gj } => (c0, v_gj),
+                    DriftClosure::WoldesemayatGhajar(wg) => {
+                        wg.c0_v_gj(eps_g, rho_gas, rho_liquid, flow)?
+                    }
+                };
+                drift_slip(eps_g, c0, v_gj, flow.mixture_velocity)
             }
         }
+    };
+}
+
+impl DriftFlux {
+    fn closure(&self) -> DriftClosure {
+        self.closure
     }
 }
+
+drift_slip_model!(DriftFlux, "drift-flux");
 
 /// Atmospheric pressure P_atm = 101 325 Pa of Woldesemayat & Ghajar's
 /// pressure exponent.
@@ -185,34 +209,13 @@ impl WoldesemayatGhajar {
     }
 }
 
-impl SlipModel for WoldesemayatGhajar {
-    fn name(&self) -> &'static str {
-        "woldesemayat-ghajar"
-    }
-
-    fn is_constant(&self) -> bool {
-        false
-    }
-
-    fn slip_ratio(&self, eps_g: f64, _rho_gas: f64, _rho_liquid: f64) -> Result<f64, FlowError> {
-        two_phase_eps_g(eps_g)?;
-        Err(FlowError::NeedsFlow {
-            model: self.name().into(),
-        })
-    }
-
-    fn slip_ratio_in_flow(
-        &self,
-        eps_g: f64,
-        rho_gas: f64,
-        rho_liquid: f64,
-        flow: &FlowConditions,
-    ) -> Result<f64, FlowError> {
-        let eps_g = two_phase_eps_g(eps_g)?;
-        let (c0, v_gj) = self.c0_v_gj(eps_g, rho_gas, rho_liquid, flow)?;
-        drift_slip(eps_g, c0, v_gj, flow.mixture_velocity)
+impl WoldesemayatGhajar {
+    fn closure(&self) -> DriftClosure {
+        DriftClosure::WoldesemayatGhajar(*self)
     }
 }
+
+drift_slip_model!(WoldesemayatGhajar, "woldesemayat-ghajar");
 
 #[derive(serde::Deserialize)]
 #[serde(deny_unknown_fields)]

@@ -1,7 +1,9 @@
 //! The paper's end conditions: simply supported, clamped, and a pinned end
 //! with a torsion spring (docs/model.md §3 Boundary conditions).
 
-use super::{BoundaryCondition, BoundaryModelEntry, BuildContext, fixed_end, parse_params};
+use super::{
+    BoundaryCondition, BoundaryModelEntry, BuildContext, fixed_end, parse_params, pipe_scales,
+};
 use crate::error::EigenError;
 use pipedyn_params::{Alternatives, Params, RangeError};
 use serde::Deserialize;
@@ -60,20 +62,7 @@ impl RotationalSpring {
             f64::MAX,
             "a finite number >= 0 (N·m/rad)",
         )?;
-        let ei = EigenError::check_range(
-            "pipe.ei",
-            ei,
-            f64::MIN_POSITIVE,
-            f64::MAX,
-            "a finite number > 0",
-        )?;
-        let length = EigenError::check_range(
-            "pipe.length",
-            length,
-            f64::MIN_POSITIVE,
-            f64::MAX,
-            "a finite number > 0",
-        )?;
+        let (ei, length) = pipe_scales(ei, length)?;
         Self::from_lambda(k * length / ei).map_err(|_| EigenError::OutOfRange {
             field: "stiffness".into(),
             value: k,

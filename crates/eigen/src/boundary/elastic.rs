@@ -30,7 +30,9 @@
 //! [`Clamped`](super::classic::Clamped) and [`Guided`], row for row after the
 //! solver's row scaling, with no infinities.
 
-use super::{BoundaryCondition, BoundaryModelEntry, BuildContext, fixed_end, parse_params};
+use super::{
+    BoundaryCondition, BoundaryModelEntry, BuildContext, fixed_end, parse_params, pipe_scales,
+};
 use crate::error::EigenError;
 use pipedyn_params::{Alternatives, Params, RangeError};
 use serde::Deserialize;
@@ -213,20 +215,7 @@ fn spring_factor(
                 )));
             };
             let k = EigenError::check_range(keys.si, k, 0.0, f64::MAX, "a finite number >= 0")?;
-            let ei = EigenError::check_range(
-                "pipe.ei",
-                ei,
-                f64::MIN_POSITIVE,
-                f64::MAX,
-                "a finite number > 0",
-            )?;
-            let length = EigenError::check_range(
-                "pipe.length",
-                length,
-                f64::MIN_POSITIVE,
-                f64::MAX,
-                "a finite number > 0",
-            )?;
+            let (ei, length) = pipe_scales(ei, length)?;
             let s = k * length.powi(keys.length_power) / ei;
             if !s.is_finite() {
                 return Err(EigenError::OutOfRange {

@@ -67,6 +67,18 @@ pub struct BuildContext {
     pub length: Option<f64>,
 }
 
+/// The pipe's EI (N·m²) and length L (m) that a dimensional spring
+/// stiffness is converted with, each checked finite and > 0 (keys
+/// `pipe.ei`, `pipe.length`).
+pub(crate) fn pipe_scales(ei: f64, length: f64) -> Result<(f64, f64), EigenError> {
+    use pipedyn_params::RangeError as _;
+    let positive = "a finite number > 0";
+    let ei = EigenError::check_range("pipe.ei", ei, f64::MIN_POSITIVE, f64::MAX, positive)?;
+    let length =
+        EigenError::check_range("pipe.length", length, f64::MIN_POSITIVE, f64::MAX, positive)?;
+    Ok((ei, length))
+}
+
 /// A registered boundary model.
 ///
 /// Register with `inventory::submit!` from any crate (through the
