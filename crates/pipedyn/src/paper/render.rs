@@ -110,6 +110,47 @@ pub(crate) struct Layout<'a> {
     pub notes: String,
 }
 
+/// Per column value: its Markdown heading `{name}={value}` and its CSV
+/// value, e.g. `("ε_g=0.5", "0.5")`.
+pub(crate) fn groups<T: std::fmt::Display>(name: &str, values: &[T]) -> Vec<(String, String)> {
+    values
+        .iter()
+        .map(|v| (format!("{name}={v}"), v.to_string()))
+        .collect()
+}
+
+impl<'a> Layout<'a> {
+    /// What Tables 1 and 2 share: one row per item whose key cells (the
+    /// first part of `row`) read the same in Markdown and CSV, the
+    /// [`COMPARED_FIELDS`], 3 decimals, an absolute Δ and no notes. The
+    /// caller names its title, key headers and groups with struct update
+    /// syntax (`Layout { title, …, ..Layout::compared(rows, row) }`); the
+    /// empty ones here are never rendered.
+    pub(crate) fn compared<R>(
+        items: &'a [R],
+        row: impl Fn(&'a R) -> (Vec<String>, &'a [Cell]),
+    ) -> Self {
+        Self {
+            title: "",
+            markdown_keys: &[],
+            csv_keys: &[],
+            group_key: "",
+            groups: Vec::new(),
+            digits: 3,
+            delta: ("Δ", Delta::Absolute),
+            csv_fields: COMPARED_FIELDS,
+            rows: items
+                .iter()
+                .map(|item| {
+                    let (keys, cells) = row(item);
+                    LayoutRow::same_keys(keys, cells)
+                })
+                .collect(),
+            notes: String::new(),
+        }
+    }
+}
+
 impl Layout<'_> {
     /// Aligned Markdown: title, header, rows, notes.
     pub fn markdown(&self) -> String {

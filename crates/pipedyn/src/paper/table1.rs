@@ -3,7 +3,7 @@
 
 use super::cell::{Cell, failures, worst};
 use super::model::{BoundaryRow, boundary_rows, paper_model};
-use super::render::{COMPARED_FIELDS, Delta, Layout, LayoutRow};
+use super::render::{Layout, groups};
 use super::{PAPER_MODES, PaperError, TABLE1_GAMMA_MAX, tolerance};
 use pipedyn_stability::critical_gamma;
 use rayon::prelude::*;
@@ -75,27 +75,12 @@ impl Table1 {
             markdown_keys: &["BC", "λ1", "λ2"],
             csv_keys: &["bc", "lambda1", "lambda2"],
             group_key: "eps_g",
-            groups: self
-                .eps_g
-                .iter()
-                .map(|e| (format!("ε_g={e}"), e.to_string()))
-                .collect(),
-            digits: 3,
-            delta: ("Δ", Delta::Absolute),
-            csv_fields: COMPARED_FIELDS,
-            rows: self
-                .rows
-                .iter()
-                .map(|r| {
-                    let keys = vec![
-                        r.boundary.bc.clone(),
-                        r.boundary.lambda1.clone(),
-                        r.boundary.lambda2.clone(),
-                    ];
-                    LayoutRow::same_keys(keys, &r.cells)
-                })
-                .collect(),
-            notes: String::new(),
+            groups: groups("ε_g", &self.eps_g),
+            ..Layout::compared(&self.rows, |r| {
+                let b = &r.boundary;
+                let keys = vec![b.bc.clone(), b.lambda1.clone(), b.lambda2.clone()];
+                (keys, &r.cells)
+            })
         }
     }
 

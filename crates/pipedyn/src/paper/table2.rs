@@ -4,7 +4,7 @@
 use super::cell::{Cell, failures, worst};
 use super::fixtures::{Fixture, TABLE2_CSV};
 use super::model::{boundary_rows, paper_model};
-use super::render::{COMPARED_FIELDS, Delta, Layout, LayoutRow};
+use super::render::{Delta, Layout, groups};
 use super::{PaperError, TABLE2_GAMMA_L, tolerance};
 use pipedyn_stability::StabilityAnalyzer;
 use rayon::prelude::*;
@@ -123,23 +123,12 @@ impl Table2 {
             markdown_keys: &["order", "BC", "ε_g"],
             csv_keys: &["order", "bc", "eps_g"],
             group_key: "n_w",
-            groups: self
-                .modes
-                .iter()
-                .map(|n| (format!("N_W={n}"), n.to_string()))
-                .collect(),
-            digits: 3,
+            groups: groups("N_W", &self.modes),
             delta: ("Δ%", Delta::RelativePercent),
-            csv_fields: COMPARED_FIELDS,
-            rows: self
-                .rows
-                .iter()
-                .map(|r| {
-                    let keys = vec![r.order.to_string(), r.bc.clone(), r.eps_g.to_string()];
-                    LayoutRow::same_keys(keys, &r.cells)
-                })
-                .collect(),
-            notes: String::new(),
+            ..Layout::compared(&self.rows, |r| {
+                let keys = vec![r.order.to_string(), r.bc.clone(), r.eps_g.to_string()];
+                (keys, &r.cells)
+            })
         }
     }
 

@@ -6,7 +6,7 @@ use super::cell::{Cell, failures, worst};
 use super::fixtures::{Fixture, TABLE5_CSV, TABLE5_ERRATA_CSV};
 use super::labels::{EventLabel, StabilityEvent, find_label, label_events};
 use super::model::paper_model;
-use super::render::{CsvField, Delta, Layout, LayoutRow, fmt_dev, fmt_opt};
+use super::render::{CsvField, Delta, Layout, LayoutRow, fmt_dev, fmt_opt, groups};
 use super::{PAPER_MODES, PaperError, TABLE5_EPS_G, TABLE5_GAMMA_MAX, tolerance};
 use pipedyn_eigen::RotationalSpring;
 use pipedyn_stability::{EventOptions, StabilityAnalyzer};
@@ -212,11 +212,7 @@ impl Table5 {
             markdown_keys: &["r2", "event"],
             csv_keys: &["r2", "event", "compared_with"],
             group_key: "r1",
-            groups: self
-                .r1
-                .iter()
-                .map(|a| (format!("r1={a}"), a.to_string()))
-                .collect(),
+            groups: groups("r1", &self.r1),
             digits: 2,
             delta: ("Δ", Delta::Absolute),
             csv_fields: &[
