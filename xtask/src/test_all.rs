@@ -24,6 +24,15 @@ const PY_TOOLS: &[&str] = &[
     "matplotlib>=3.5",
 ];
 
+/// `python -m pip install`, quietly and without the version check.
+const PIP_INSTALL: &[&str] = &[
+    "-m",
+    "pip",
+    "install",
+    "--quiet",
+    "--disable-pip-version-check",
+];
+
 /// PNGs the example notebook must write.
 const NOTEBOOK_PNGS: &[&str] = &["fig05.png", "map-r1-r2.png"];
 
@@ -88,15 +97,7 @@ fn python_tests(root: &Path, venv: &Path) -> Result<(), String> {
     }
     step(
         "pip install maturin pytest numpy matplotlib",
-        Command::new(&py)
-            .args([
-                "-m",
-                "pip",
-                "install",
-                "--quiet",
-                "--disable-pip-version-check",
-            ])
-            .args(PY_TOOLS),
+        Command::new(&py).args(PIP_INSTALL).args(PY_TOOLS),
     )?;
     // The README's install command; without build isolation so that the
     // maturin just installed is used (no second download). Timed: issue 14
@@ -107,13 +108,7 @@ fn python_tests(root: &Path, venv: &Path) -> Result<(), String> {
         Command::new(&py)
             .env("PATH", &path)
             .env("VIRTUAL_ENV", venv)
-            .args([
-                "-m",
-                "pip",
-                "install",
-                "--quiet",
-                "--disable-pip-version-check",
-            ])
+            .args(PIP_INSTALL)
             .args(["--no-build-isolation", "--force-reinstall", "--no-deps"])
             .arg("./crates/python")
             .current_dir(root),

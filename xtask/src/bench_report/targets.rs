@@ -9,6 +9,19 @@ pub(super) struct Target {
     pub(super) pass: Option<bool>,
 }
 
+impl Target {
+    /// A time target: the median `ns` (if measured) must be below
+    /// `limit_ns`.
+    fn time(name: &str, threshold: &str, ns: Option<f64>, limit_ns: f64) -> Self {
+        Self {
+            name: name.into(),
+            threshold: threshold.into(),
+            measured: opt_ns(ns),
+            pass: ns.map(|t| t < limit_ns),
+        }
+    }
+}
+
 pub(super) fn targets(
     bench: &BTreeMap<String, BenchResult>,
     baseline: &Baseline,
@@ -37,13 +50,12 @@ pub(super) fn targets(
             pass: ratio.map(|r| r >= need),
         });
     }
-    let t5 = get("tables/table5");
-    out.push(Target {
-        name: "Table 5, every event of all 25 boundary pairs".into(),
-        threshold: "< 100 ms".into(),
-        measured: opt_ns(t5),
-        pass: t5.map(|t| t < 100e6),
-    });
+    out.push(Target::time(
+        "Table 5, every event of all 25 boundary pairs",
+        "< 100 ms",
+        get("tables/table5"),
+        100e6,
+    ));
     let rep = reproduce.median_s();
     out.push(Target {
         name: "`pipedyn reproduce --no-figures`, whole process".into(),
@@ -58,13 +70,12 @@ pub(super) fn targets(
         },
         pass: rep.map(|t| t < 0.5),
     });
-    let sw = get("sweep/sweep_1500/10");
-    out.push(Target {
-        name: "1500-point sweep, N_W = 10 (`sweep`, 2 threads)".into(),
-        threshold: "< 50 ms".into(),
-        measured: opt_ns(sw),
-        pass: sw.map(|t| t < 50e6),
-    });
+    out.push(Target::time(
+        "1500-point sweep, N_W = 10 (`sweep`, 2 threads)",
+        "< 50 ms",
+        get("sweep/sweep_1500/10"),
+        50e6,
+    ));
     let (m1, m2) = (get("sweep/map_50x50/1"), get("sweep/map_50x50/2"));
     let speedup = m1.zip(m2).map(|(a, b)| a / b);
     let spin = get("sweep/spin/1")
