@@ -20,8 +20,8 @@
 //!   the basis is checked orthonormal ([`ORTHONORMALITY_TOL`]).
 //! - Registry: [`BoundaryModelEntry`] (via `inventory`), [`boundary_model`]
 //!   builds a model by name from its [`Params`], [`boundary_models`] lists them.
-//! - Quadrature and root finding come from `pipedyn-numeric` (re-exported
-//!   as [`numeric`]).
+//! - Quadrature and root finding come from `pipedyn-numeric` (use that
+//!   crate directly; this one does not re-export it).
 //!
 //! ## Method
 //!
@@ -73,9 +73,6 @@
 mod boundary;
 mod error;
 mod modes;
-/// The numerical kernels, now the crate `pipedyn-numeric`; re-exported here
-/// so that code written against `pipedyn_eigen::numeric` keeps compiling.
-pub use pipedyn_numeric as numeric;
 mod small;
 
 pub use boundary::classic::{Clamped, RotationalSpring, SimplySupported};

@@ -1,8 +1,7 @@
 //! Eigenvalues against closed forms and published roots.
 
-use pipedyn_eigen::{
-    BoundaryCondition, Clamped, RotationalSpring, SimplySupported, numeric::CompositeRule, solve,
-};
+use pipedyn_eigen::{BoundaryCondition, Clamped, RotationalSpring, SimplySupported, solve};
+use pipedyn_numeric::CompositeRule;
 use std::f64::consts::PI;
 
 #[test]

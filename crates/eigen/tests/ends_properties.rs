@@ -7,8 +7,9 @@
 
 use pipedyn_eigen::{
     BoundaryCondition, BuildContext, Clamped, EigenError, Elastic, Free, Guided, Linear,
-    ORTHONORMALITY_TOL, SimplySupported, boundary_model, numeric::gauss_legendre, solve,
+    ORTHONORMALITY_TOL, SimplySupported, boundary_model, solve,
 };
+use pipedyn_numeric::gauss_legendre;
 
 /// Every new model, with stiff, soft and intermediate springs, and a
 /// self-adjoint `linear` end with a coupled spring (X_sss = 2X + X_s,

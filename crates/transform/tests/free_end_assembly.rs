@@ -8,15 +8,16 @@
 #![allow(clippy::needless_range_loop)]
 
 use faer::c64;
-use pipedyn_eigen::{BeamModes, BoundaryCondition, Clamped, Free, SimplySupported, numeric, solve};
+use pipedyn_eigen::{BeamModes, BoundaryCondition, Clamped, Free, SimplySupported, solve};
 use pipedyn_flow::TwoPhaseState;
+use pipedyn_numeric::gauss_legendre;
 use pipedyn_stability::QepSolver;
 use pipedyn_transform::GittOperators;
 
 /// An independent rule: 131 panels of 11 Gauss–Legendre nodes (the
 /// assembly uses 20-node panels, one per half-wave).
 fn rule() -> (Vec<f64>, Vec<f64>) {
-    let (xi, wi) = numeric::gauss_legendre(11);
+    let (xi, wi) = gauss_legendre(11);
     let panels = 131;
     let h = 1.0 / panels as f64;
     let mut nodes = Vec::new();

@@ -87,10 +87,8 @@ fn operators_converge_with_quadrature() {
     let s = RotationalSpring::from_factor(0.3).unwrap();
     let modes = solve(&s, &SimplySupported, 12).unwrap();
     let coarse = GittOperators::assemble(&modes);
-    let fine = GittOperators::assemble_with_rule(
-        &modes,
-        pipedyn_eigen::numeric::CompositeRule::new(80, 30),
-    );
+    let fine =
+        GittOperators::assemble_with_rule(&modes, pipedyn_numeric::CompositeRule::new(80, 30));
     let scale = coarse.a().norm_max();
     for (x, y) in [
         (coarse.a(), fine.a()),
