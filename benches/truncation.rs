@@ -109,7 +109,7 @@ fn truncation(c: &mut Criterion) {
         );
         g.bench_with_input(BenchmarkId::new("frequencies", n), &case, |b, case| {
             b.iter(|| {
-                let modes = solve(case.top(), case.bottom(), case.modes_count()).expect("modes");
+                let modes = solve(case.top(), case.bottom(), case.n_w()).expect("modes");
                 let model = GittOperators::assemble(&modes).bind(case.state().clone());
                 let mut an = StabilityAnalyzer::new(&model);
                 an.frequencies(black_box(GAMMA_L)).expect("QEP solves")[0]

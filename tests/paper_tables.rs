@@ -67,10 +67,10 @@ fn table1_snapshot() {
 #[test]
 fn table2_within_tolerance() {
     let t = table2();
-    assert_eq!(t.modes, vec![6, 8, 10, 12]);
+    assert_eq!(t.n_w, vec![6, 8, 10, 12]);
     assert_eq!(t.rows.len(), 84);
     for r in &t.rows {
-        for (n, c) in t.modes.iter().zip(&r.cells) {
+        for (n, c) in t.n_w.iter().zip(&r.cells) {
             let (computed, paper) = (c.computed.unwrap(), c.paper.unwrap());
             let rel = (computed - paper) / paper;
             assert!(
@@ -90,7 +90,7 @@ fn table2_within_tolerance() {
 fn table2_snapshot() {
     let t = table2();
     let mut s = String::from("order bc eps_g");
-    for n in &t.modes {
+    for n in &t.n_w {
         let _ = write!(s, " N_W={n}");
     }
     for r in &t.rows {

@@ -205,10 +205,10 @@ pub fn sweep_flat(
     let case = &loaded.case;
     let k = orders.unwrap_or(case.orders());
     // The limits of `sweep --orders` (common::order_count, then solver.modes).
-    if !(1..=200).contains(&k) || k > case.modes_count() {
+    if !(1..=200).contains(&k) || k > case.n_w() {
         return Err(input(format!(
             "--orders = {k} is out of range: must be an integer in [1, {}] (solver.modes)",
-            case.modes_count().min(200)
+            case.n_w().min(200)
         )));
     }
     let model = Discretization::of(case).map_err(CliError::from)?;

@@ -30,7 +30,7 @@
 //!
 //! // Table 3 of the paper: ε_g = 0.5, r1 = r2 = 0.5, N_W = 10.
 //! let case = Case::default_case();
-//! assert_eq!(case.modes_count(), 10);
+//! assert_eq!(case.n_w(), 10);
 //!
 //! // The truncated GITT model, and its matrices at Γ_l = 4.
 //! let model = case.model()?;

@@ -75,7 +75,7 @@ fn default_case_parses_and_matches_table_3() {
         [[1.0, 0.0, 0.0, 0.0], [0.0, 1.5, 0.5, 0.0]]
     );
     assert_eq!(case.bottom().relations(1.0), case.top().relations(1.0));
-    assert_eq!(case.modes_count(), 10);
+    assert_eq!(case.n_w(), 10);
     assert_eq!(case.gamma_max(), 30.0);
     assert_eq!(case.orders(), 4);
     // docs/model.md §4: K = 1, α = 0.5, β_l ≈ 0.3382, β_g ≈ 4.06e-4, γ ≈ 53.17.
@@ -105,7 +105,7 @@ fn fixture_file_is_the_default_case_and_round_trips() {
     assert_eq!(slip_name(&again), slip_name(&case));
     assert_eq!(again.top().relations(2.0), case.top().relations(2.0));
     assert_eq!(again.bottom().relations(2.0), case.bottom().relations(2.0));
-    assert_eq!(again.modes_count(), case.modes_count());
+    assert_eq!(again.n_w(), case.n_w());
     assert_eq!(again.gamma_max(), case.gamma_max());
     assert_eq!(again.orders(), case.orders());
     // The effective case shows the solver defaults, sections in schema order.
@@ -150,10 +150,7 @@ fn optional_solver_keys_and_defaults() {
         .replace("[solver]", "")
         .replace("modes = 10 ", "");
     let case = Case::from_toml_str(&minimal).unwrap();
-    assert_eq!(
-        (case.modes_count(), case.gamma_max(), case.orders()),
-        (10, 30.0, 4)
-    );
+    assert_eq!((case.n_w(), case.gamma_max(), case.orders()), (10, 30.0, 4));
     let case = Case::from_toml_str(&format!("{FU2025_CASE}gamma_max = 15\norders = 3\n")).unwrap();
     assert_eq!((case.gamma_max(), case.orders()), (15.0, 3));
     // The default number of orders is capped at the number of modes.
@@ -185,7 +182,7 @@ fn override_spring_factor() {
 #[test]
 fn override_modes() {
     let case = with("solver.modes", "12").unwrap();
-    assert_eq!(case.modes_count(), 12);
+    assert_eq!(case.n_w(), 12);
     assert_eq!(case.beam_modes().unwrap().len(), 12);
 }
 
@@ -264,7 +261,7 @@ fn overrides_show_in_the_effective_case() {
     assert!(text.contains("lambda = 10"), "{text}");
     let again = Case::from_toml_str(&text).unwrap();
     assert_eq!(again.to_toml_string(), text);
-    assert_eq!(again.modes_count(), 12);
+    assert_eq!(again.n_w(), 12);
 }
 
 #[test]
@@ -742,7 +739,7 @@ fn hostile_documents_never_panic() {
         match Case::from_toml_str(doc) {
             Ok(case) => {
                 let _ = case.to_toml_string();
-                if case.modes_count() <= 10
+                if case.n_w() <= 10
                     && let Ok(model) = case.model()
                 {
                     let _ = model.system(4.0);

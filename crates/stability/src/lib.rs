@@ -96,7 +96,7 @@ pub use events::{InstabilityEvent, Transition, instability_events};
 pub use hamiltonian::GyroscopicEigen;
 pub use instability::{Instability, InstabilityKind, first_instability};
 pub use pattern::{CLASSIFY_RTOL, OrderFrequency, Slot, SlotPattern, orders, pattern};
-pub use qep::{ComplexFrequency, QepMode, QepSolver, scaled_residual, sort_frequencies};
+pub use qep::{ComplexFrequency, Eigenpair, QepSolver, scaled_residual, sort_frequencies};
 pub use small_eig::{SMALL_EIG_MAX, SmallEigen};
 pub use structure::{STRUCTURE_RTOL, Structure, is_symmetric};
 pub use sweep::{SweepPoint, linspace, sweep, sweep_serial};

@@ -268,7 +268,7 @@ impl QepSolver {
 
     /// Frequencies with their modal vectors a (length N, unit 2-norm), in
     /// the same order as [`Self::frequencies`].
-    pub fn eigenpairs(&mut self, sys: &TruncatedSystem) -> Result<Vec<QepMode>, StabilityError> {
+    pub fn eigenpairs(&mut self, sys: &TruncatedSystem) -> Result<Vec<Eigenpair>, StabilityError> {
         let alpha = self.linearize(sys)?;
         if self.structure.is_gyroscopic() {
             self.fill_companion_from_scaled();
@@ -276,34 +276,34 @@ impl QepSolver {
         let eig = faer_call(|| self.companion.eigen());
         let eig = eig.map_err(|_| StabilityError::NoConvergence)?;
         let n = self.n;
-        let modes: Vec<QepMode> = (0..2 * n)
+        let pairs: Vec<Eigenpair> = (0..2 * n)
             .map(|k| {
                 let l = eig.S()[k];
                 let col = eig.U().col(k);
                 let norm = (0..n).map(|i| col[i].norm().powi(2)).sum::<f64>().sqrt();
                 let scale = if norm > 0.0 { 1.0 / norm } else { 1.0 };
-                QepMode {
+                Eigenpair {
                     omega: ComplexFrequency::from_lambda(alpha * l.re, alpha * l.im),
                     vector: (0..n).map(|i| col[i] * scale).collect(),
                     state_vector: (0..2 * n).map(|i| col[i]).collect(),
                 }
             })
             .collect();
-        let mut omegas: Vec<ComplexFrequency> = modes.iter().map(|m| m.omega).collect();
+        let mut omegas: Vec<ComplexFrequency> = pairs.iter().map(|m| m.omega).collect();
         sort_frequencies(&mut omegas);
-        // Reorder the modes like the sorted frequencies (matched by value;
-        // a NaN never equals, so fall back to the next unused mode).
-        let mut used = vec![false; modes.len()];
-        let mut order = Vec::with_capacity(modes.len());
+        // Reorder the eigenpairs like the sorted frequencies (matched by
+        // value; a NaN never equals, so fall back to the next unused pair).
+        let mut used = vec![false; pairs.len()];
+        let mut order = Vec::with_capacity(pairs.len());
         for w in &omegas {
-            let k = (0..modes.len())
-                .find(|&k| !used[k] && modes[k].omega == *w)
-                .or_else(|| (0..modes.len()).find(|&k| !used[k]))
+            let k = (0..pairs.len())
+                .find(|&k| !used[k] && pairs[k].omega == *w)
+                .or_else(|| (0..pairs.len()).find(|&k| !used[k]))
                 .unwrap_or(0);
             used[k] = true;
             order.push(k);
         }
-        let sorted: Vec<QepMode> = order.into_iter().map(|k| modes[k].clone()).collect();
+        let sorted: Vec<Eigenpair> = order.into_iter().map(|k| pairs[k].clone()).collect();
         Ok(sorted)
     }
 }
@@ -323,7 +323,7 @@ fn fill_companion(a: &mut Mat<f64>, k: &Mat<f64>, c: &Mat<f64>, sk: f64, sc: f64
 
 /// One eigenpair of the QEP.
 #[derive(Clone, Debug)]
-pub struct QepMode {
+pub struct Eigenpair {
     /// The complex frequency.
     pub omega: ComplexFrequency,
     /// Modal amplitudes a (generalized coordinates w̄), unit 2-norm.

@@ -205,7 +205,7 @@ fn to_svg(rows: &[ModelRow], eps: &[f64], case: &Case, gamma_max: f64) -> Result
         "First divergence velocity Γ_l,cr by slip model ({}, {}; N_W = {}, Γ_l ≤ {gamma_max})",
         case.top().describe(),
         case.bottom().describe(),
-        case.modes_count()
+        case.n_w()
     );
     figure(&title, &[panel], 900, 560).map_err(CliError::Compute)
 }

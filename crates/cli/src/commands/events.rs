@@ -88,10 +88,10 @@ pub fn run(args: &EventsArgs) -> Result<u8, CliError> {
     let loaded = args.case.load()?;
     let gamma_max = args.search.gamma_max.unwrap_or(loaded.case.gamma_max());
     let orders = args.orders.unwrap_or(loaded.case.orders());
-    if orders > loaded.case.modes_count() {
+    if orders > loaded.case.n_w() {
         return Err(CliError::Input(format!(
             "--orders = {orders} is out of range: must be an integer in [1, {}] (solver.modes)",
-            loaded.case.modes_count()
+            loaded.case.n_w()
         )));
     }
     if gamma_max / args.step > MAX_SAMPLES {

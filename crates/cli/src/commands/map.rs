@@ -117,7 +117,7 @@ pub fn map_title(map: &CriticalMap, case: &Case) -> String {
         context.push(format!("ε_g = {e}"));
     }
     if map.x.key != "solver.modes" && map.y.key != "solver.modes" {
-        context.push(format!("N_W = {}", case.modes_count()));
+        context.push(format!("N_W = {}", case.n_w()));
     }
     context.push(format!("Γ_l ≤ {}", map.gamma_max));
     format!(

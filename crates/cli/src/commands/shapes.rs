@@ -155,10 +155,10 @@ pub fn run(args: &ShapesArgs) -> Result<u8, CliError> {
     let case = &loaded.case;
     let units = Units::of(case);
     let count = args.orders.unwrap_or(case.orders());
-    if count > case.modes_count() {
+    if count > case.n_w() {
         return Err(CliError::Input(format!(
             "--orders = {count} is out of range: must be an integer in [1, solver.modes = {}]",
-            case.modes_count()
+            case.n_w()
         )));
     }
     let shapes =

@@ -126,7 +126,7 @@ pub fn case_label(case: &Case) -> String {
         .state()
         .eps_g()
         .map_or(String::new(), |e| format!("ε_g = {e}, "));
-    format!("{eps}{}, N_W = {}", ends_label(case), case.modes_count())
+    format!("{eps}{}, N_W = {}", ends_label(case), case.n_w())
 }
 
 /// The legend name of order `k` (0-based): `1st order`, `2nd order`, …,
@@ -326,10 +326,10 @@ pub fn run(args: &SweepArgs) -> Result<u8, CliError> {
     let argand = check_out_file("--argand", &args.argand, Some("svg"))?;
     let case = &loaded.case;
     let k = args.orders.unwrap_or(case.orders());
-    if k > case.modes_count() {
+    if k > case.n_w() {
         return Err(CliError::Input(format!(
             "--orders = {k} is out of range: must be an integer in [1, {}] (solver.modes)",
-            case.modes_count()
+            case.n_w()
         )));
     }
     let model = Discretization::of(case)?;

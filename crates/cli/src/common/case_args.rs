@@ -106,7 +106,7 @@ pub fn case_json(loaded: &Loaded) -> Value {
         "flow": flow_json(c),
         "top": c.top().describe(),
         "bottom": c.bottom().describe(),
-        "modes": c.modes_count(),
+        "modes": c.n_w(),
         "orders": c.orders(),
         "gamma_max": c.gamma_max(),
     })
@@ -141,7 +141,7 @@ pub fn case_header(loaded: &Loaded) -> String {
         "  top (x = 0): {}; bottom (x = L): {}; N_W = {}",
         c.top().describe(),
         c.bottom().describe(),
-        c.modes_count()
+        c.n_w()
     );
     if let Ok(ts) = s.time_scale() {
         let per = s.liquid_velocity(1.0).ok();

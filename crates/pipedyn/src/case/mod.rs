@@ -386,8 +386,8 @@ impl Case {
         &self.state
     }
 
-    /// Truncation order N_W (`solver.modes`).
-    pub fn modes_count(&self) -> usize {
+    /// Truncation order N_W (case key `solver.modes`).
+    pub fn n_w(&self) -> usize {
         self.modes
     }
 
@@ -428,7 +428,7 @@ impl Case {
         self.points
     }
 
-    /// True for `solver.modes = "auto"`: [`Case::modes_count`] is then only
+    /// True for `solver.modes = "auto"`: [`Case::n_w`] is then only
     /// a default, and [`crate::accuracy::auto_truncation`] picks N_W
     /// ([`crate::accuracy::Discretization::of`] does so).
     pub fn auto_modes(&self) -> bool {

@@ -179,7 +179,7 @@ impl Reproduction {
                 s,
                 "\n{} of {} entries outside tolerance; largest |Δ|/paper = {:.4} %\n",
                 t.failures(),
-                t.rows.len() * t.modes.len(),
+                t.rows.len() * t.n_w.len(),
                 100.0 * t.worst_relative_deviation()
             );
         }

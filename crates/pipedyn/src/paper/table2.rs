@@ -13,8 +13,9 @@ use serde::Serialize;
 /// Table 2: Re ω of the first four orders at Γ_l = 4 against N_W.
 #[derive(Clone, Debug, Serialize)]
 pub struct Table2 {
-    /// The truncation orders of the columns.
-    pub modes: Vec<usize>,
+    /// The truncation orders N_W of the columns (serialized as `modes`).
+    #[serde(rename = "modes")]
+    pub n_w: Vec<usize>,
     /// Rows in the paper's order.
     pub rows: Vec<Table2Row>,
 }
@@ -38,7 +39,7 @@ impl Table2 {
         let (_, bcs) = boundary_rows()?;
         let csv = Fixture::parse("table2.csv", TABLE2_CSV)?;
         let columns = csv.prefixed::<usize>("nw")?;
-        let modes: Vec<usize> = columns.iter().map(|&(_, n)| n).collect();
+        let n_w: Vec<usize> = columns.iter().map(|&(_, n)| n).collect();
         let (order_col, bc_col, eps_col) = (
             csv.column("order")?,
             csv.column("bc")?,
@@ -53,7 +54,7 @@ impl Table2 {
             }
         }
         let jobs: Vec<(usize, usize)> = (0..keys.len())
-            .flat_map(|k| (0..modes.len()).map(move |m| (k, m)))
+            .flat_map(|k| (0..n_w.len()).map(move |m| (k, m)))
             .collect();
         let spectra: Vec<Result<Vec<f64>, PaperError>> = jobs
             .par_iter()
@@ -63,7 +64,7 @@ impl Table2 {
                     .iter()
                     .find(|b| &b.bc == bc)
                     .ok_or_else(|| csv.error(format!("boundary row {bc} is not in Table 1")))?;
-                let model = paper_model(b.top.as_ref(), b.bottom.as_ref(), modes[m], *eps)?;
+                let model = paper_model(b.top.as_ref(), b.bottom.as_ref(), n_w[m], *eps)?;
                 let mut an = StabilityAnalyzer::new(&model);
                 Ok(an
                     .orders(TABLE2_GAMMA_L)?
@@ -85,10 +86,10 @@ impl Table2 {
                 .iter()
                 .position(|(b, e)| b == bc && *e == eps_g)
                 .expect("keys were collected from these rows");
-            let mut cells = Vec::with_capacity(modes.len());
+            let mut cells = Vec::with_capacity(n_w.len());
             for (m, &(col, _)) in columns.iter().enumerate() {
                 let paper = csv.number(r, col)?;
-                let computed = spectra[k * modes.len() + m]
+                let computed = spectra[k * n_w.len() + m]
                     .get(order - 1)
                     .copied()
                     .unwrap_or(f64::NAN);
@@ -101,7 +102,7 @@ impl Table2 {
                 cells,
             });
         }
-        Ok(Self { modes, rows })
+        Ok(Self { n_w, rows })
     }
 
     /// Entries outside tolerance.
@@ -123,7 +124,7 @@ impl Table2 {
             markdown_keys: &["order", "BC", "ε_g"],
             csv_keys: &["order", "bc", "eps_g"],
             group_key: "n_w",
-            groups: groups("N_W", &self.modes),
+            groups: groups("N_W", &self.n_w),
             delta: ("Δ%", Delta::RelativePercent),
             ..Layout::compared(&self.rows, |r| {
                 let keys = vec![r.order.to_string(), r.bc.clone(), r.eps_g.to_string()];
