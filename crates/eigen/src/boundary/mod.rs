@@ -67,6 +67,18 @@ pub struct BuildContext {
     pub length: Option<f64>,
 }
 
+/// The pipe's EI (N·m²) and length L (m) that a dimensional spring
+/// stiffness is converted with, each checked finite and > 0 (keys
+/// `pipe.ei`, `pipe.length`).
+pub(crate) fn pipe_scales(ei: f64, length: f64) -> Result<(f64, f64), EigenError> {
+    use pipedyn_params::RangeError as _;
+    let positive = "a finite number > 0";
+    let ei = EigenError::check_range("pipe.ei", ei, f64::MIN_POSITIVE, f64::MAX, positive)?;
+    let length =
+        EigenError::check_range("pipe.length", length, f64::MIN_POSITIVE, f64::MAX, positive)?;
+    Ok((ei, length))
+}
+
 /// A registered boundary model.
 ///
 /// Register with `inventory::submit!` from any crate (through the
@@ -233,22 +245,40 @@ pub fn boundary_alternatives(name: &str) -> &'static [Alternatives] {
 #[serde(deny_unknown_fields)]
 pub(crate) struct NoParams {}
 
-/// Registers an end condition that takes no parameters (a unit struct):
-/// its entry refuses any key and builds the one value of the type.
-macro_rules! register_fixed_end {
-    ($name:literal, $summary:literal, $end:expr) => {
+/// Defines and registers an end condition that takes no parameters: a unit
+/// struct (with the given doc comment) whose two relations are constant
+/// rows, and a registry entry that refuses any key and builds the one value
+/// of the type.
+macro_rules! fixed_end {
+    (
+        $(#[$doc:meta])*
+        $end:ident, $name:literal, $summary:literal, $rows:expr
+    ) => {
+        $(#[$doc])*
+        #[derive(Clone, Copy, Debug, Default, PartialEq)]
+        pub struct $end;
+
+        impl $crate::boundary::BoundaryCondition for $end {
+            fn name(&self) -> &'static str {
+                $name
+            }
+            fn relations(&self, _mu: f64) -> [[f64; 4]; 2] {
+                $rows
+            }
+        }
+
         inventory::submit! {
-            BoundaryModelEntry {
+            $crate::boundary::BoundaryModelEntry {
                 name: $name,
                 summary: $summary,
                 params: &[],
                 alternatives: &[],
                 build: |params, _| {
-                    parse_params::<NoParams>($name, params)?;
+                    $crate::boundary::parse_params::<$crate::boundary::NoParams>($name, params)?;
                     Ok(Box::new($end))
                 },
             }
         }
     };
 }
-pub(crate) use register_fixed_end;
+pub(crate) use fixed_end;
