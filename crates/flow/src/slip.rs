@@ -104,9 +104,8 @@ pub trait SlipModel: Send + Sync + std::fmt::Debug {
         eps_g: f64,
         rho_gas: f64,
         rho_liquid: f64,
-        flow: &FlowConditions,
+        _flow: &FlowConditions,
     ) -> Result<f64, FlowError> {
-        let _ = flow;
         self.slip_ratio(eps_g, rho_gas, rho_liquid)
     }
 }
