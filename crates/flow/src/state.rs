@@ -548,6 +548,20 @@ impl TwoPhaseState {
         Ok(dims.time_scale)
     }
 
+    /// `value` (finite; key `field`) converted by `f(value, t)` with the
+    /// constant state's time scale t (s per unit τ); the result is checked
+    /// finite. The one recipe of every time and frequency conversion.
+    fn time_scaled(
+        &self,
+        field: &str,
+        value: f64,
+        f: impl FnOnce(f64, f64) -> f64,
+    ) -> Result<f64, FlowError> {
+        let t = self.time_scale()?;
+        finite(field, value)?;
+        converted(field, value, f(value, t))
+    }
+
     /// The time scale t / τ in seconds of the operating point at Γ_l =
     /// `gamma_l`: a frequency ω computed at that Γ_l is ω / (2π
     /// `time_scale_at(gamma_l)`) Hz. Equal to [`time_scale`](Self::time_scale)
@@ -578,10 +592,7 @@ impl TwoPhaseState {
     ///
     /// [`FlowError::NoPipe`] for a dimensionless state; `OutOfRange` for `omega`.
     pub fn omega_to_rad_per_s(&self, omega: f64) -> Result<f64, FlowError> {
-        let dims = self.dims()?;
-        self.fixed("the time scale")?;
-        finite("omega", omega)?;
-        converted("omega", omega, omega / dims.time_scale)
+        self.time_scaled("omega", omega, |w, t| w / t)
     }
 
     /// A dimensionless frequency ω (finite, any sign) in Hz: ω / (2π time
@@ -593,10 +604,7 @@ impl TwoPhaseState {
     ///
     /// [`FlowError::NoPipe`] for a dimensionless state; `OutOfRange` for `omega`.
     pub fn omega_to_hz(&self, omega: f64) -> Result<f64, FlowError> {
-        let dims = self.dims()?;
-        self.fixed("the time scale")?;
-        finite("omega", omega)?;
-        converted("omega", omega, omega / (TAU * dims.time_scale))
+        self.time_scaled("omega", omega, |w, t| w / (TAU * t))
     }
 
     /// A dimensionless time τ (finite, any sign) in seconds: τ × time scale
@@ -608,10 +616,7 @@ impl TwoPhaseState {
     /// [`FlowError::VelocityDependent`] for a velocity-dependent one;
     /// `OutOfRange` for `tau`.
     pub fn tau_to_seconds(&self, tau: f64) -> Result<f64, FlowError> {
-        let dims = self.dims()?;
-        self.fixed("the time scale")?;
-        finite("tau", tau)?;
-        converted("tau", tau, tau * dims.time_scale)
+        self.time_scaled("tau", tau, |tau, t| tau * t)
     }
 
     /// The dimensionless frequency of an angular frequency `w` in rad/s
@@ -621,10 +626,7 @@ impl TwoPhaseState {
     ///
     /// [`FlowError::NoPipe`] for a dimensionless state; `OutOfRange` for `w`.
     pub fn rad_per_s_to_omega(&self, w: f64) -> Result<f64, FlowError> {
-        let dims = self.dims()?;
-        self.fixed("the time scale")?;
-        finite("w", w)?;
-        converted("w", w, w * dims.time_scale)
+        self.time_scaled("w", w, |w, t| w * t)
     }
 
     /// The dimensionless frequency of a frequency `hz` in Hz (finite, any
@@ -634,10 +636,7 @@ impl TwoPhaseState {
     ///
     /// [`FlowError::NoPipe`] for a dimensionless state; `OutOfRange` for `hz`.
     pub fn hz_to_omega(&self, hz: f64) -> Result<f64, FlowError> {
-        let dims = self.dims()?;
-        self.fixed("the time scale")?;
-        finite("hz", hz)?;
-        converted("hz", hz, TAU * hz * dims.time_scale)
+        self.time_scaled("hz", hz, |hz, t| TAU * hz * t)
     }
 }
 
