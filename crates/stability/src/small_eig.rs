@@ -1,15 +1,27 @@
 //! Eigenvalues of small dense real matrices, without eigenvectors.
 //!
-//! Householder reduction to Hessenberg form (EISPACK `orthes`) followed by
-//! the Francis double-shift QR iteration restricted to the active block
-//! (EISPACK `hqr`; Wilkinson & Reinsch, *Handbook for Automatic
-//! Computation* II, 1971). For the 2N × 2N companion matrices of N_W ≤ 20
-//! this is several times faster than faer's general eigensolver, whose cost
-//! at that size is dominated by per-reflector overhead (see
-//! docs/benchmarks.md, docs/benchmarks-by-hand.md); it stays faster up to order 188 at least (the
-//! collocation companion at 96 points: 7.0 ms against faer's 8.5 ms of
-//! CPU time, 0.96 against 1.69 ms at 48 points). Larger matrices, and any
-//! case where the iteration does not converge, go to faer.
+//! Reduction to Hessenberg form, then the Francis double-shift QR
+//! iteration restricted to the active block (EISPACK `hqr`; Wilkinson &
+//! Reinsch, *Handbook for Automatic Computation* II, 1971).
+//!
+//! The reduction is by stabilized elementary similarities (EISPACK
+//! `elmhes`: Gaussian elimination with row and column interchanges,
+//! multipliers |y| ≤ 1), which takes 5n³/3 flops against Householder's
+//! 10n³/3. Its backward error is that of Householder times the growth of
+//! the entries (Wilkinson, *The Algebraic Eigenvalue Problem*, 1965, §6.8);
+//! growth is rare but possible, so it is measured on every reduction. If
+//! the largest entry met exceeds [`ELMHES_MAX_GROWTH`] times the input's
+//! Frobenius norm (which bounds every entry that Householder can produce),
+//! the reduction is redone from a saved copy by Householder reflections
+//! (EISPACK `orthes`), whose backward error is bounded without condition.
+//!
+//! For the 2N × 2N companion matrices of N_W ≤ 20 this is several times
+//! faster than faer's general eigensolver, whose cost at that size is
+//! dominated by per-reflector overhead (see docs/benchmarks.md,
+//! docs/benchmarks-by-hand.md); it stays faster up to order 188 at least
+//! (the collocation companion at 48 points, order 88: 0.79 against faer's
+//! 1.66 ms of CPU time). Larger matrices, and any case where the iteration
+//! does not converge, go to faer.
 
 /// Largest order handled here (2 × 96 collocation points, 2 × 100 modes);
 /// faer's blocked algorithms take larger matrices.
@@ -19,6 +31,7 @@ pub const SMALL_EIG_MAX: usize = 200;
 #[derive(Clone, Debug, Default)]
 pub struct SmallEigen {
     a: Vec<f64>,
+    backup: Vec<f64>,
     ort: Vec<f64>,
     acc: Vec<f64>,
 }
@@ -44,8 +57,25 @@ impl SmallEigen {
                 self.a[i * n + j] = entry(i, j);
             }
         }
-        orthes(n, &mut self.a, &mut self.ort, &mut self.acc);
+        self.reduce(n, ELMHES_MAX_GROWTH);
         hqr(n, &mut self.a, wr, wi)
+    }
+
+    /// Reduces the stored matrix to Hessenberg form: elimination first
+    /// (half the flops of Householder); if it grew the entries past
+    /// `max_growth`, again from the saved copy by Householder. Returns
+    /// true if Householder was used.
+    fn reduce(&mut self, n: usize, max_growth: f64) -> bool {
+        self.backup.clone_from(&self.a);
+        let growth = elmhes(n, &mut self.a, &mut self.acc);
+        if growth <= max_growth {
+            return false;
+        }
+        // Also taken for NaN: a non-finite input goes to Householder and
+        // then to hqr, which reports non-convergence as before.
+        self.a.clone_from(&self.backup);
+        orthes(n, &mut self.a, &mut self.ort, &mut self.acc);
+        true
     }
 }
 
@@ -53,6 +83,98 @@ impl SmallEigen {
 /// Returns `false` on non-convergence.
 pub fn hessenberg_eigenvalues(n: usize, a: &mut [f64], wr: &mut [f64], wi: &mut [f64]) -> bool {
     hqr(n, a, wr, wi)
+}
+
+/// Largest accepted growth of the elimination: the largest entry it meets
+/// over the input's Frobenius norm (at most 1 for Householder). Its
+/// backward error is then at most about 16 times Householder's bound, one
+/// digit; past it the reduction is redone by Householder.
+pub const ELMHES_MAX_GROWTH: f64 = 16.0;
+
+/// Reduction to upper Hessenberg form by stabilized elementary
+/// similarity transformations (EISPACK `elmhes`: Gaussian elimination
+/// with partial pivoting, L⁻¹AL), in place (row-major `a`), the entries
+/// below the subdiagonal set to zero. `y` is workspace (resized to n).
+///
+/// Returns the growth: the largest |entry| met (the pivots and the
+/// result) over the Frobenius norm of the input, which bounds every entry
+/// of every orthogonally similar matrix (so Householder's growth is at most
+/// 1); 0 for a zero matrix, NaN if an entry is not finite.
+fn elmhes(n: usize, a: &mut [f64], y: &mut Vec<f64>) -> f64 {
+    let a0 = a.iter().map(|v| v * v).sum::<f64>().sqrt();
+    if !a0.is_finite() {
+        return f64::NAN;
+    }
+    if a0 == 0.0 {
+        return 0.0;
+    }
+    let mut big = a.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+    if n < 3 {
+        return big / a0;
+    }
+    y.clear();
+    y.resize(n, 0.0);
+    for m in 1..n - 1 {
+        // Pivot: the largest |a[i][m − 1]|, i ≥ m.
+        let mut piv = m;
+        let mut x = 0.0_f64;
+        for i in m..n {
+            let v = a[i * n + m - 1];
+            if v.abs() > x.abs() {
+                x = v;
+                piv = i;
+            }
+        }
+        big = big.max(x.abs());
+        if piv != m {
+            for j in m - 1..n {
+                a.swap(piv * n + j, m * n + j);
+            }
+            for j in 0..n {
+                a.swap(j * n + piv, j * n + m);
+            }
+        }
+        if x == 0.0 {
+            continue;
+        }
+        // L⁻¹A: row i −= y_i row m (i > m), y_i = a[i][m − 1]/x, |y_i| ≤ 1.
+        let (upper, lower) = a.split_at_mut((m + 1) * n);
+        let pivot_row = &upper[m * n + m..(m + 1) * n];
+        for (i, row) in lower.chunks_exact_mut(n).enumerate() {
+            let yi = row[m - 1] / x;
+            y[m + 1 + i] = yi;
+            row[m - 1] = 0.0;
+            if yi != 0.0 {
+                for (v, p) in row[m..].iter_mut().zip(pivot_row) {
+                    *v -= yi * p;
+                }
+            }
+        }
+        // (L⁻¹A)L: column m += Σ_i y_i column i, a dot product per row.
+        let yv = &y[m + 1..n];
+        for row in a.chunks_exact_mut(n) {
+            let seg = &row[m + 1..n];
+            let mut acc = [0.0_f64; 4];
+            let mut chunks = seg.chunks_exact(4);
+            let mut ys = yv.chunks_exact(4);
+            for (c, w) in (&mut chunks).zip(&mut ys) {
+                acc[0] += w[0] * c[0];
+                acc[1] += w[1] * c[1];
+                acc[2] += w[2] * c[2];
+                acc[3] += w[3] * c[3];
+            }
+            let mut tail = 0.0;
+            for (c, w) in chunks.remainder().iter().zip(ys.remainder()) {
+                tail += w * c;
+            }
+            row[m] += ((acc[0] + acc[1]) + (acc[2] + acc[3])) + tail;
+        }
+    }
+    let h = a.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+    if !h.is_finite() {
+        return f64::NAN;
+    }
+    big.max(h) / a0
 }
 
 /// Householder similarity reduction to upper Hessenberg form, in place
@@ -415,6 +537,64 @@ mod tests {
                 }
             }
         }
+    }
+
+    /// Householder (the fallback) and elimination give the same spectrum
+    /// (to rounding) on random matrices; the fallback is forced by a zero
+    /// growth limit.
+    #[test]
+    fn householder_fallback_agrees_with_elimination() {
+        let mut seed = 11;
+        let mut solver = SmallEigen::default();
+        for n in [3, 7, 20, 61] {
+            let m = Mat::from_fn(n, n, |_, _| lcg(&mut seed));
+            let mut run = |limit: f64| {
+                solver.a = (0..n * n).map(|k| m[(k / n, k % n)]).collect();
+                solver.ort = vec![0.0; n];
+                let householder = solver.reduce(n, limit);
+                // Hessenberg either way: nothing below the subdiagonal.
+                for i in 2..n {
+                    for j in 0..i - 1 {
+                        assert_eq!(solver.a[i * n + j], 0.0, "n={n} ({i},{j})");
+                    }
+                }
+                let (mut wr, mut wi) = (vec![0.0; n], vec![0.0; n]);
+                assert!(hqr(n, &mut solver.a, &mut wr, &mut wi));
+                (householder, sorted(wr.into_iter().zip(wi).collect()))
+            };
+            let (h0, by_elimination) = run(ELMHES_MAX_GROWTH);
+            let (h1, by_householder) = run(0.0);
+            assert!(!h0 && h1, "n={n}: paths {h0} {h1}");
+            for (a, b) in &by_elimination {
+                let d = by_householder
+                    .iter()
+                    .map(|(c, e)| (a - c).hypot(b - e))
+                    .fold(f64::INFINITY, f64::min);
+                assert!(d < 1e-11 * n as f64, "n={n}: {a}+{b}i off by {d:e}");
+            }
+        }
+    }
+
+    /// The growth measure on a matrix with a closed form: column 0 all ones
+    /// below row 0 (every multiplier is 1) and row 0 = (0, c, …, c). The
+    /// first step adds all later columns into column 1, so a₀₁ becomes
+    /// (n − 1)c, against ‖A‖_F = √((n − 1)(1 + c²)).
+    #[test]
+    fn elimination_growth_has_the_closed_form() {
+        let (n, c) = (30, 3.0);
+        let mut a = vec![0.0; n * n];
+        for i in 1..n {
+            a[i * n] = 1.0;
+        }
+        for j in 1..n {
+            a[j] = c;
+        }
+        let fro = ((n - 1) as f64 * (1.0 + c * c)).sqrt();
+        let mut y = Vec::new();
+        let g = elmhes(n, &mut a, &mut y);
+        let expected = (n - 1) as f64 * c / fro;
+        assert!((g - expected).abs() < 1e-12 * expected, "{g} vs {expected}");
+        assert!(elmhes(2, &mut [f64::NAN, 0.0, 0.0, 1.0], &mut y).is_nan());
     }
 
     #[test]
