@@ -586,9 +586,7 @@ mod tests {
         for i in 1..n {
             a[i * n] = 1.0;
         }
-        for j in 1..n {
-            a[j] = c;
-        }
+        a[1..n].fill(c);
         let fro = ((n - 1) as f64 * (1.0 + c * c)).sqrt();
         let mut y = Vec::new();
         let g = elmhes(n, &mut a, &mut y);
