@@ -28,7 +28,7 @@
 //!   gyroscopic systems ([`GyroscopicEigen`]: stable roots exactly real,
 //!   divergent exactly imaginary); otherwise the scaled companion
 //!   [[0, I], [−K, −C]] by a small dense Francis QR ([`SmallEigen`],
-//!   2N ≤ 48) or faer's eigensolver. [`QepSolver::eigenpairs`] adds
+//!   2N ≤ [`SMALL_EIG_MAX`]) or faer's eigensolver. [`QepSolver::eigenpairs`] adds
 //!   eigenvectors (faer). [`scaled_residual`] checks an eigenpair.
 //! - [`RootTolerance`] / [`RootKind`]: one root is stable, divergent,
 //!   fluttering or undecided, with scale-aware tolerances
