@@ -27,10 +27,19 @@ pub fn nodes(n: usize) -> Vec<f64> {
 pub fn differentiation(n: usize) -> [Mat<f64>; 4] {
     let np = n + 1;
     let half = PI / (2 * n) as f64;
-    // t_i − t_j with t_k = cos(πk/N) = 2 sin(π(j + i)/2N) sin(π(j − i)/2N).
-    let dt = |i: usize, j: usize| {
-        2.0 * (half * (i + j) as f64).sin() * (half * (j as f64 - i as f64)).sin()
-    };
+    // t_i − t_j with t_k = cos(πk/N) = 2 sin(π(j + i)/2N) sin(π(j − i)/2N),
+    // tabulated once (the same values as computed in place: the sines took
+    // a sixth of the model's build time when evaluated for each m).
+    let sin_half = |k: f64| (half * k).sin();
+    let sum: Vec<f64> = (0..2 * np).map(|k| sin_half(k as f64)).collect();
+    let diff: Vec<f64> = (0..2 * np).map(|k| sin_half(k as f64 - n as f64)).collect();
+    let table: Vec<f64> = (0..np * np)
+        .map(|k| {
+            let (i, j) = (k / np, k % np);
+            2.0 * sum[i + j] * diff[j + n - i]
+        })
+        .collect();
+    let dt = |i: usize, j: usize| table[i * np + j];
     let c = |k: usize| {
         let w = if k == 0 || k == n { 2.0 } else { 1.0 };
         if k.is_multiple_of(2) { w } else { -w }

@@ -379,14 +379,18 @@ fn modal_basis(k0: &Mat<f64>) -> Result<(Mat<f64>, Mat<f64>), CollocationError> 
             basis[(i, j)] /= norm;
         }
     }
-    let condition = condition_estimate(&basis);
-    if col != n || condition.is_nan() || condition > MAX_BASIS_CONDITION {
+    if col != n {
         return Ok(identity());
     }
+    // One inverse serves both the condition number and the similarity
+    // (a separate Gauss–Jordan estimate took an eighth of the build). A
+    // singular S gives a non-finite inverse, hence a NaN or infinite
+    // condition number, and the nodal coordinates.
     let id = Mat::<f64>::identity(n, n);
     let inverse = faer_call(|| basis.partial_piv_lu().solve(&id));
-    if !inverse.is_all_finite() {
-        return Err(CollocationError::NotFinite);
+    let condition = norm1(&basis) * norm1(&inverse);
+    if !inverse.is_all_finite() || condition.is_nan() || condition > MAX_BASIS_CONDITION {
+        return Ok(identity());
     }
     Ok((basis, inverse))
 }
@@ -479,10 +483,20 @@ fn condition_estimate(a: &Mat<f64>) -> f64 {
             }
         }
     }
-    let norm1 = |x: &Mat<f64>| {
-        (0..n)
-            .map(|j| (0..n).map(|i| x[(i, j)].abs()).sum::<f64>())
-            .fold(0.0_f64, f64::max)
-    };
     norm1(a) * norm1(&inv)
+}
+
+/// The 1-norm (largest column sum of |entries|) of a square matrix; NaN
+/// if an entry is NaN.
+fn norm1(x: &Mat<f64>) -> f64 {
+    let n = x.ncols();
+    (0..n)
+        .map(|j| (0..x.nrows()).map(|i| x[(i, j)].abs()).sum::<f64>())
+        .fold(0.0_f64, |m, v| {
+            if v.is_nan() || m.is_nan() {
+                f64::NAN
+            } else {
+                m.max(v)
+            }
+        })
 }
