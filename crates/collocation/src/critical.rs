@@ -2,9 +2,11 @@
 
 use crate::error::CollocationError;
 use crate::model::CollocationModel;
+use faer::Mat;
+use faer::c64;
 use faer::linalg::solvers::Solve;
 use pipedyn_numeric::{brent, faer_call};
-use pipedyn_stability::{ComplexFrequency, MAX_GAMMA_L};
+use pipedyn_stability::{ComplexFrequency, MAX_GAMMA_L, SMALL_EIG_MAX, SmallEigen};
 
 /// Relative size of Im ν below which an eigenvalue ν of −K₀⁻¹D̂₂ counts as
 /// real (a real simple eigenvalue is returned exactly real by the real
@@ -34,8 +36,7 @@ pub fn critical_gamma(
     }
     let k0 = model.base_stiffness();
     let n = k0.nrows();
-    let k0_eig = faer_call(|| k0.eigenvalues());
-    let k0_eig = k0_eig.map_err(|_| CollocationError::NoConvergence)?;
+    let k0_eig = eigenvalues(k0)?;
     let scale = k0_eig.iter().fold(0.0_f64, |m, z| m.max(z.norm()));
     if k0_eig
         .iter()
@@ -52,8 +53,7 @@ pub fn critical_gamma(
     if !p.is_all_finite() {
         return Err(CollocationError::NotFinite);
     }
-    let nu = faer_call(|| p.eigenvalues());
-    let nu = nu.map_err(|_| CollocationError::NoConvergence)?;
+    let nu = eigenvalues(&p)?;
     let nu_scale = nu.iter().fold(0.0_f64, |m, z| m.max(z.norm()));
     let nu_max = nu
         .iter()
@@ -73,6 +73,25 @@ pub fn critical_gamma(
     brent(s, 0.0, gamma_max, f_lo, f_hi, 1e-13)
         .map(Some)
         .map_err(|_| CollocationError::NoConvergence)
+}
+
+/// The eigenvalues of a square matrix: `SmallEigen` (Hessenberg reduction
+/// and Francis QR, several times faster than faer's general solver at
+/// these orders) up to [`SMALL_EIG_MAX`], faer above that or if the QR
+/// does not converge.
+fn eigenvalues(a: &Mat<f64>) -> Result<Vec<c64>, CollocationError> {
+    let n = a.nrows();
+    if n <= SMALL_EIG_MAX {
+        let (mut wr, mut wi) = (vec![0.0; n], vec![0.0; n]);
+        if SmallEigen::default().eigenvalues(n, |i, j| a[(i, j)], &mut wr, &mut wi) {
+            return Ok(wr
+                .into_iter()
+                .zip(wi)
+                .map(|(re, im)| c64::new(re, im))
+                .collect());
+        }
+    }
+    faer_call(|| a.eigenvalues()).map_err(|_| CollocationError::NoConvergence)
 }
 
 /// The spurious-root rule: the largest |ω| resolved with `points`
