@@ -8,7 +8,8 @@ use serde_json::json;
 
 use crate::common::GammaMaxArg;
 use crate::common::{
-    CaseArgs, CliError, EXIT_OK, Table, Units, case_header, case_json, fmt_opt, print_json, warn,
+    CaseArgs, CliError, EXIT_OK, Table, Units, auto_json, case_header, case_json, fmt_opt,
+    print_json, warn,
 };
 
 /// The long help of the subcommand.
@@ -36,7 +37,9 @@ pub struct CriticalArgs {
 pub fn run(args: &CriticalArgs) -> Result<u8, CliError> {
     let loaded = args.case.load()?;
     let gamma_max = args.search.gamma_max.unwrap_or(loaded.case.gamma_max());
-    let (model, auto) = Discretization::resolve(&loaded.case)?;
+    // `solver.modes = "auto"` was resolved when the case was loaded.
+    let model = Discretization::of(&loaded.case)?;
+    let auto = loaded.auto.as_ref();
     let units = Units::of(&loaded.case);
     let (first, decided) = match first_instability(&model, gamma_max) {
         Ok(first) => (first, true),
@@ -72,10 +75,7 @@ pub fn run(args: &CriticalArgs) -> Result<u8, CliError> {
             "omega": first.as_ref().map(|i| json!({"re": i.omega.re, "im": i.omega.im})),
             "gamma_l_divergence": divergence,
             "discretization": model.describe(),
-            "auto_modes": auto.as_ref().map(|a| json!({
-                "n_w": a.n_w, "estimate": a.estimate, "quantity": a.quantity,
-                "reference_error": a.reference_error,
-            })),
+            "auto_modes": auto.map(auto_json),
         }));
         return Ok(EXIT_OK);
     }
@@ -107,7 +107,7 @@ pub fn run(args: &CriticalArgs) -> Result<u8, CliError> {
     ]);
     t.row(vec!["searched Γ_l (–)".into(), format!("[0, {gamma_max}]")]);
     t.row(vec!["discretization".into(), model.describe()]);
-    if let Some(a) = &auto {
+    if let Some(a) = auto {
         t.row(vec![
             "solver.modes = \"auto\"".into(),
             format!(

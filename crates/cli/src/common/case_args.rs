@@ -6,6 +6,8 @@ use std::fmt::Write as _;
 use std::path::PathBuf;
 
 use clap::Args;
+use pipedyn::accuracy::{AutoTruncation, auto_truncation};
+use pipedyn::case::Method;
 use pipedyn::flow::FlowSpec;
 use pipedyn::stability::MAX_GAMMA_L;
 use pipedyn::{Case, FU2025_CASE};
@@ -40,10 +42,15 @@ pub struct CaseArgs {
 
 /// A validated case and where it came from.
 pub struct Loaded {
-    /// The case.
+    /// The case. With `solver.modes = "auto"` (GITT) it is the case with
+    /// the N_W that the adaptive truncation picked, so every subcommand
+    /// runs, checks and reports that N_W.
     pub case: Case,
     /// `built-in paper case` or the file name.
     pub source: String,
+    /// What `solver.modes = "auto"` picked, and its estimated error
+    /// (`None` otherwise).
+    pub auto: Option<AutoTruncation>,
 }
 
 impl CaseArgs {
@@ -86,7 +93,15 @@ impl CaseArgs {
                 num(f.rho_liquid)
             ));
         }
-        Ok(Loaded { case, source })
+        // Resolved once here, so that no subcommand can show or check the
+        // fallback N_W instead of the one it computes with.
+        let (case, auto) = if case.auto_modes() && case.method() == Method::Gitt {
+            let pick = auto_truncation(&case).map_err(CliError::from)?;
+            (pick.case.clone(), Some(pick))
+        } else {
+            (case, None)
+        };
+        Ok(Loaded { case, source, auto })
     }
 }
 
@@ -94,7 +109,7 @@ impl CaseArgs {
 pub fn case_json(loaded: &Loaded) -> Value {
     let c = &loaded.case;
     let s = c.state();
-    json!({
+    let mut out = json!({
         "source": loaded.source,
         "eps_g": s.eps_g(),
         "slip_ratio": s.slip_ratio(),
@@ -109,7 +124,39 @@ pub fn case_json(loaded: &Loaded) -> Value {
         "modes": c.n_w(),
         "orders": c.orders(),
         "gamma_max": c.gamma_max(),
+    });
+    if let (Some(a), Some(obj)) = (&loaded.auto, out.as_object_mut()) {
+        obj.insert("auto_modes".into(), auto_json(a));
+    }
+    out
+}
+
+/// What `solver.modes = "auto"` picked, as JSON.
+pub fn auto_json(a: &AutoTruncation) -> Value {
+    json!({
+        "n_w": a.n_w,
+        "estimate": a.estimate,
+        "quantity": a.quantity,
+        "reference_error": a.reference_error,
     })
+}
+
+/// The discretization, as the header says it: `N_W = 10`; with
+/// `solver.modes = "auto"` the N_W picked and its estimated error; for
+/// collocation its points (it has no N_W).
+fn solver_summary(loaded: &Loaded) -> String {
+    let c = &loaded.case;
+    match (c.method(), &loaded.auto) {
+        (Method::Collocation, _) => format!("collocation, {} points", c.points()),
+        (Method::Gitt, Some(a)) => format!(
+            "N_W = {} (solver.modes = \"auto\": estimated error {:.2e} on {}, solver.tolerance = {:e})",
+            a.n_w,
+            a.estimate,
+            a.quantity,
+            c.tolerance()
+        ),
+        (Method::Gitt, None) => format!("N_W = {}", c.n_w()),
+    }
 }
 
 /// The case's main parameters, as lines for the human-readable output.
@@ -138,10 +185,10 @@ pub fn case_header(loaded: &Loaded) -> String {
     out.push_str(&flow_line(c));
     let _ = writeln!(
         out,
-        "  top (x = 0): {}; bottom (x = L): {}; N_W = {}",
+        "  top (x = 0): {}; bottom (x = L): {}; {}",
         c.top().describe(),
         c.bottom().describe(),
-        c.n_w()
+        solver_summary(loaded)
     );
     if let Ok(ts) = s.time_scale() {
         let per = s.liquid_velocity_per_gamma_l().ok();
