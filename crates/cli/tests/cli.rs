@@ -661,7 +661,12 @@ fn review_findings_are_bad_input() {
 /// collocation case's header names its points, not an N_W it does not use.
 #[test]
 fn auto_truncation_is_reported_by_every_subcommand() {
-    let set = ["--set", "solver.modes=auto", "--set", "solver.tolerance=1e-6"];
+    let set = [
+        "--set",
+        "solver.modes=auto",
+        "--set",
+        "solver.tolerance=1e-6",
+    ];
     let with = |cmd: &'static str| [&[cmd][..], &set[..]].concat();
     let critical = json(&with("critical"));
     let n = critical["auto_modes"]["n_w"].as_u64().unwrap();
@@ -673,8 +678,9 @@ fn auto_truncation_is_reported_by_every_subcommand() {
         assert_eq!(v["case"]["auto_modes"]["n_w"].as_u64(), Some(n), "{cmd}");
         let text = ok(&with(cmd)).stdout;
         assert!(
-            text.contains(&format!("N_W = {n} (solver.modes = \"auto\": estimated error"))
-                && !text.contains("N_W = 10"),
+            text.contains(&format!(
+                "N_W = {n} (solver.modes = \"auto\": estimated error"
+            )) && !text.contains("N_W = 10"),
             "{cmd}: {text}"
         );
     }

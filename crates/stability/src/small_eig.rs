@@ -101,14 +101,15 @@ pub const ELMHES_MAX_GROWTH: f64 = 16.0;
 /// of every orthogonally similar matrix (so Householder's growth is at most
 /// 1); 0 for a zero matrix, NaN if an entry is not finite.
 fn elmhes(n: usize, a: &mut [f64], y: &mut Vec<f64>) -> f64 {
-    let a0 = a.iter().map(|v| v * v).sum::<f64>().sqrt();
-    if !a0.is_finite() {
+    let mut big = a.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+    if !(big.is_finite() && a.iter().all(|v| v.is_finite())) {
         return f64::NAN;
     }
-    if a0 == 0.0 {
+    if big == 0.0 {
         return 0.0;
     }
-    let mut big = a.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+    // ‖A‖_F scaled by the largest entry, so that it cannot overflow.
+    let a0 = big * a.iter().map(|v| (v / big).powi(2)).sum::<f64>().sqrt();
     if n < 3 {
         return big / a0;
     }
@@ -588,11 +589,19 @@ mod tests {
         }
         a[1..n].fill(c);
         let fro = ((n - 1) as f64 * (1.0 + c * c)).sqrt();
+        let a_copy = a.clone();
         let mut y = Vec::new();
         let g = elmhes(n, &mut a, &mut y);
         let expected = (n - 1) as f64 * c / fro;
         assert!((g - expected).abs() < 1e-12 * expected, "{g} vs {expected}");
         assert!(elmhes(2, &mut [f64::NAN, 0.0, 0.0, 1.0], &mut y).is_nan());
+        // Entries near the top of the range: the norm must not overflow.
+        let mut huge = vec![0.0; n * n];
+        for (k, v) in a_copy.iter().enumerate() {
+            huge[k] = v * 1e300;
+        }
+        let g_huge = elmhes(n, &mut huge, &mut y);
+        assert!((g_huge - expected).abs() < 1e-12 * expected, "{g_huge}");
     }
 
     #[test]
