@@ -7,7 +7,7 @@ use std::fs;
 use serde_json::Value;
 
 mod common;
-use common::{assert_bad, json, listing, num, ok, run};
+use common::{assert_bad, json, listing, num, run};
 
 // ------------------------------------------------------------- help
 
@@ -653,41 +653,4 @@ fn review_findings_are_bad_input() {
         "same parameter",
     );
     assert!(listing(dir.path()).is_empty());
-}
-
-/// Issue 11: `solver.modes = "auto"` is resolved once, when the case is
-/// loaded, so every subcommand computes with, checks against and reports
-/// the N_W it picked (header and case JSON), never the fallback N_W = 10; a
-/// collocation case's header names its points, not an N_W it does not use.
-#[test]
-fn auto_truncation_is_reported_by_every_subcommand() {
-    let set = [
-        "--set",
-        "solver.modes=auto",
-        "--set",
-        "solver.tolerance=1e-6",
-    ];
-    let with = |cmd: &'static str| [&[cmd][..], &set[..]].concat();
-    let critical = json(&with("critical"));
-    let n = critical["auto_modes"]["n_w"].as_u64().unwrap();
-    assert!((4..=16).contains(&n), "picked N_W = {n}");
-    assert!(critical["auto_modes"]["estimate"].as_f64().unwrap() < 1e-6);
-    for cmd in ["critical", "frequencies", "events", "sweep"] {
-        let v = json(&with(cmd));
-        assert_eq!(v["case"]["modes"].as_u64(), Some(n), "{cmd}");
-        assert_eq!(v["case"]["auto_modes"]["n_w"].as_u64(), Some(n), "{cmd}");
-        let text = ok(&with(cmd)).stdout;
-        assert!(
-            text.contains(&format!(
-                "N_W = {n} (solver.modes = \"auto\": estimated error"
-            )) && !text.contains("N_W = 10"),
-            "{cmd}: {text}"
-        );
-    }
-    assert!(json(&["critical"])["case"].get("auto_modes").is_none());
-    let text = ok(&["critical", "--set", "solver.method=collocation"]).stdout;
-    assert!(
-        text.contains("collocation, 32 points") && !text.contains("N_W = 10"),
-        "{text}"
-    );
 }

@@ -1,0 +1,43 @@
+//! The `pipedyn` binary, end to end: how each subcommand names the
+//! discretization it computes with (`solver.modes = "auto"`,
+//! `solver.method = "collocation"`).
+
+mod common;
+use common::{json, ok};
+
+/// Issue 11: `solver.modes = "auto"` is resolved once, when the case is
+/// loaded, so every subcommand computes with, checks against and reports
+/// the N_W it picked (header and case JSON), never the fallback N_W = 10; a
+/// collocation case's header names its points, not an N_W it does not use.
+#[test]
+fn auto_truncation_is_reported_by_every_subcommand() {
+    let set = [
+        "--set",
+        "solver.modes=auto",
+        "--set",
+        "solver.tolerance=1e-6",
+    ];
+    let with = |cmd: &'static str| [&[cmd][..], &set[..]].concat();
+    let critical = json(&with("critical"));
+    let n = critical["auto_modes"]["n_w"].as_u64().unwrap();
+    assert!((4..=16).contains(&n), "picked N_W = {n}");
+    assert!(critical["auto_modes"]["estimate"].as_f64().unwrap() < 1e-6);
+    for cmd in ["critical", "frequencies", "events", "sweep"] {
+        let v = json(&with(cmd));
+        assert_eq!(v["case"]["modes"].as_u64(), Some(n), "{cmd}");
+        assert_eq!(v["case"]["auto_modes"]["n_w"].as_u64(), Some(n), "{cmd}");
+        let text = ok(&with(cmd)).stdout;
+        assert!(
+            text.contains(&format!(
+                "N_W = {n} (solver.modes = \"auto\": estimated error"
+            )) && !text.contains("N_W = 10"),
+            "{cmd}: {text}"
+        );
+    }
+    assert!(json(&["critical"])["case"].get("auto_modes").is_none());
+    let text = ok(&["critical", "--set", "solver.method=collocation"]).stdout;
+    assert!(
+        text.contains("collocation, 32 points") && !text.contains("N_W = 10"),
+        "{text}"
+    );
+}
