@@ -37,7 +37,6 @@ pub const SMALL_EIG_MAX: usize = 200;
 #[derive(Clone, Debug, Default)]
 pub struct SmallEigen {
     a: Vec<f64>,
-    backup: Vec<f64>,
     ort: Vec<f64>,
     acc: Vec<f64>,
 }
@@ -54,34 +53,38 @@ impl SmallEigen {
         wr: &mut [f64],
         wi: &mut [f64],
     ) -> bool {
-        self.a.clear();
-        self.a.resize(n * n, 0.0);
-        self.ort.clear();
-        self.ort.resize(n, 0.0);
-        for i in 0..n {
-            for j in 0..n {
-                self.a[i * n + j] = entry(i, j);
-            }
-        }
-        self.reduce(n, ELMHES_MAX_GROWTH);
+        self.reduce(n, &entry, ELMHES_MAX_GROWTH);
         hqr(n, &mut self.a, wr, wi)
     }
 
-    /// Reduces the stored matrix to Hessenberg form: elimination first
-    /// (half the flops of Householder); if it grew the entries past
-    /// `max_growth`, again from the saved copy by Householder. Returns
-    /// true if Householder was used.
-    fn reduce(&mut self, n: usize, max_growth: f64) -> bool {
-        self.backup.clone_from(&self.a);
+    /// Stores the matrix row-major and reduces it to Hessenberg form:
+    /// elimination first (half the flops of Householder); if it grew the
+    /// entries past `max_growth`, the matrix is stored again from `entry`
+    /// and reduced by Householder. Returns true if Householder was used.
+    fn reduce(&mut self, n: usize, entry: &impl Fn(usize, usize) -> f64, max_growth: f64) -> bool {
+        self.store(n, entry);
         let growth = elmhes(n, &mut self.a, &mut self.acc);
         if growth <= max_growth {
             return false;
         }
         // Also taken for NaN: a non-finite input goes to Householder and
         // then to hqr, which reports non-convergence as before.
-        self.a.clone_from(&self.backup);
+        self.store(n, entry);
+        self.ort.clear();
+        self.ort.resize(n, 0.0);
         orthes(n, &mut self.a, &mut self.ort, &mut self.acc);
         true
+    }
+
+    /// The n × n matrix of `entry`, row-major, into the workspace.
+    fn store(&mut self, n: usize, entry: &impl Fn(usize, usize) -> f64) {
+        self.a.clear();
+        self.a.resize(n * n, 0.0);
+        for i in 0..n {
+            for j in 0..n {
+                self.a[i * n + j] = entry(i, j);
+            }
+        }
     }
 }
 
@@ -165,9 +168,7 @@ mod tests {
         for n in [3, 7, 20, 61] {
             let m = Mat::from_fn(n, n, |_, _| lcg(&mut seed));
             let mut run = |limit: f64| {
-                solver.a = (0..n * n).map(|k| m[(k / n, k % n)]).collect();
-                solver.ort = vec![0.0; n];
-                let householder = solver.reduce(n, limit);
+                let householder = solver.reduce(n, &|i, j| m[(i, j)], limit);
                 // Hessenberg either way: nothing below the subdiagonal.
                 for i in 2..n {
                     for j in 0..i - 1 {

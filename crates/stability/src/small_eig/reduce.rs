@@ -12,10 +12,10 @@
 /// of every orthogonally similar matrix (so Householder's growth is at most
 /// 1); 0 for a zero matrix, NaN if an entry is not finite.
 pub(super) fn elmhes(n: usize, a: &mut [f64], y: &mut Vec<f64>) -> f64 {
-    let mut big = a.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
-    if !(big.is_finite() && a.iter().all(|v| v.is_finite())) {
+    if !a.iter().all(|v| v.is_finite()) {
         return f64::NAN;
     }
+    let mut big = a.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
     if big == 0.0 {
         return 0.0;
     }
