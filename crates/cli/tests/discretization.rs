@@ -41,3 +41,31 @@ fn auto_truncation_is_reported_by_every_subcommand() {
         "{text}"
     );
 }
+
+/// The figures' labels name the discretization the same way as the header:
+/// a collocation sweep's title says its points, a GITT one its N_W.
+#[test]
+fn figure_labels_name_the_discretization() {
+    let dir = tempfile::tempdir().unwrap();
+    for (method, label, wrong) in [
+        ("collocation", "collocation, 32 points", "N_W ="),
+        ("gitt", "N_W = 10", "collocation,"),
+    ] {
+        let svg = dir.path().join(format!("{method}.svg"));
+        let set = format!("solver.method={method}");
+        ok(&[
+            "sweep",
+            "--set",
+            &set,
+            "--gamma-l",
+            "0:2:0.5",
+            "--plot",
+            svg.to_str().unwrap(),
+        ]);
+        let text = std::fs::read_to_string(&svg).unwrap();
+        assert!(
+            text.contains(label) && !text.contains(wrong),
+            "{method}: title lacks {label:?}"
+        );
+    }
+}

@@ -222,7 +222,7 @@ impl CollocationModel {
         }
         // Discrete modal coordinates q = S⁻¹ w_i (see `modal_basis`): the
         // same roots, better conditioned.
-        let (basis, inverse) = modal_basis(&base_stiffness)?;
+        let (basis, inverse) = modal_basis(&base_stiffness);
         let similar = |m: &Mat<f64>| faer_call(|| &inverse * &(m * &basis));
         Ok(Self {
             points,
@@ -338,12 +338,12 @@ const MAX_BASIS_CONDITION: f64 = 1e8;
 /// low roots are as well conditioned as GITT's. If S is ill-conditioned
 /// (condition number above 1e8, e.g. a defective K₀), the nodal
 /// coordinates are kept (S = I).
-fn modal_basis(k0: &Mat<f64>) -> Result<(Mat<f64>, Mat<f64>), CollocationError> {
+fn modal_basis(k0: &Mat<f64>) -> (Mat<f64>, Mat<f64>) {
     let n = k0.nrows();
     let identity = || (Mat::<f64>::identity(n, n), Mat::<f64>::identity(n, n));
     let evd = faer_call(|| k0.eigen());
     let Ok(evd) = evd else {
-        return Ok(identity());
+        return identity();
     };
     let (u, lambda) = (evd.U(), evd.S());
     let mut basis = Mat::<f64>::zeros(n, n);
@@ -373,14 +373,14 @@ fn modal_basis(k0: &Mat<f64>) -> Result<(Mat<f64>, Mat<f64>), CollocationError> 
     for j in 0..n {
         let norm = (0..n).map(|i| basis[(i, j)].powi(2)).sum::<f64>().sqrt();
         if !(norm.is_finite() && norm > 0.0) {
-            return Ok(identity());
+            return identity();
         }
         for i in 0..n {
             basis[(i, j)] /= norm;
         }
     }
     if col != n {
-        return Ok(identity());
+        return identity();
     }
     // One inverse serves both the condition number and the similarity
     // (a separate Gauss–Jordan estimate took an eighth of the build). A
@@ -390,9 +390,9 @@ fn modal_basis(k0: &Mat<f64>) -> Result<(Mat<f64>, Mat<f64>), CollocationError> 
     let inverse = faer_call(|| basis.partial_piv_lu().solve(&id));
     let condition = norm1(&basis) * norm1(&inverse);
     if !inverse.is_all_finite() || condition.is_nan() || condition > MAX_BASIS_CONDITION {
-        return Ok(identity());
+        return identity();
     }
-    Ok((basis, inverse))
+    (basis, inverse)
 }
 
 /// True if an end's two relations force X = 0 there: (1, 0, 0, 0) lies in

@@ -4,6 +4,7 @@ use std::fmt::Write as _;
 
 use clap::Args;
 use pipedyn::Case;
+use pipedyn::case::Method;
 use pipedyn::map::{Axis, CriticalMap, MAX_MAP_POINTS, critical_map_with, override_text};
 use serde_json::json;
 
@@ -11,7 +12,9 @@ use crate::common::{
     CliError, EXIT_OK, Table, Units, case_header, case_json, csv_field, csv_num, num, print_json,
     warn,
 };
-use crate::common::{CriticalSearchArgs, OutputFiles, files_json, report_written};
+use crate::common::{
+    CriticalSearchArgs, OutputFiles, discretization_label, files_json, report_written,
+};
 use crate::outputs::Outputs;
 use crate::plot::{Cell, HeatMap, heat_map};
 use crate::progress::{announce, estimate, progress, threads, timed};
@@ -110,8 +113,13 @@ pub fn map_title(map: &CriticalMap, case: &Case) -> String {
     {
         context.push(format!("ε_g = {e}"));
     }
-    if map.x.key != "solver.modes" && map.y.key != "solver.modes" {
-        context.push(format!("N_W = {}", case.n_w()));
+    // The discretization, unless an axis varies the key it names.
+    let named = match case.method() {
+        Method::Gitt => "solver.modes",
+        Method::Collocation => "solver.points",
+    };
+    if map.x.key != named && map.y.key != named {
+        context.push(discretization_label(case));
     }
     context.push(format!("Γ_l ≤ {}", map.gamma_max));
     format!(

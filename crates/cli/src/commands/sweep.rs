@@ -18,7 +18,7 @@ use crate::common::{
     CaseArgs, CliError, EXIT_OK, Table, Units, Values, case_header, case_json, check_out_file,
     csv_field, csv_num, fmt, fmt_opt, gamma_values, order_count, print_json, warn,
 };
-use crate::common::{OutputArgs, OutputFiles, files_json, report_written};
+use crate::common::{OutputArgs, OutputFiles, discretization_label, files_json, report_written};
 use crate::outputs::Outputs;
 use crate::plot::{Panel, Secondary, Series, Style, VLine, figure, order_color};
 use crate::progress::{Progress, announce, estimate, progress, threads, timed};
@@ -120,13 +120,14 @@ pub fn ends_label(case: &Case) -> String {
     )
 }
 
-/// `ε_g = 0.5, r1 = 0.5, r2 = 0.5, N_W = 10`.
+/// `ε_g = 0.5, r1 = 0.5, r2 = 0.5, N_W = 10` (the discretization by
+/// [`discretization_label`]).
 pub fn case_label(case: &Case) -> String {
     let eps = case
         .state()
         .eps_g()
         .map_or(String::new(), |e| format!("ε_g = {e}, "));
-    format!("{eps}{}, N_W = {}", ends_label(case), case.n_w())
+    format!("{eps}{}, {}", ends_label(case), discretization_label(case))
 }
 
 /// The legend name of order `k` (0-based): `1st order`, `2nd order`, …,

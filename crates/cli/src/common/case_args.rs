@@ -141,13 +141,21 @@ pub fn auto_json(a: &AutoTruncation) -> Value {
     })
 }
 
-/// The discretization, as the header says it: `N_W = 10`; with
-/// `solver.modes = "auto"` the N_W picked and its estimated error; for
-/// collocation its points (it has no N_W).
+/// The discretization a case computes with, as labels say it:
+/// `N_W = 10` for GITT, `collocation, 32 points` for collocation (which has
+/// no N_W).
+pub fn discretization_label(c: &Case) -> String {
+    match c.method() {
+        Method::Collocation => format!("collocation, {} points", c.points()),
+        Method::Gitt => format!("N_W = {}", c.n_w()),
+    }
+}
+
+/// The discretization, as the header says it: [`discretization_label`],
+/// and with `solver.modes = "auto"` the N_W picked and its estimated error.
 fn solver_summary(loaded: &Loaded) -> String {
     let c = &loaded.case;
     match (c.method(), &loaded.auto) {
-        (Method::Collocation, _) => format!("collocation, {} points", c.points()),
         (Method::Gitt, Some(a)) => format!(
             "N_W = {} (solver.modes = \"auto\": estimated error {:.2e} on {}, solver.tolerance = {:e})",
             a.n_w,
@@ -155,7 +163,7 @@ fn solver_summary(loaded: &Loaded) -> String {
             a.quantity,
             c.tolerance()
         ),
-        (Method::Gitt, None) => format!("N_W = {}", c.n_w()),
+        _ => discretization_label(c),
     }
 }
 

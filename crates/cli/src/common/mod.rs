@@ -18,7 +18,7 @@ pub mod parse;
 pub mod table;
 pub mod units;
 
-pub use case_args::{CaseArgs, auto_json, case_header, case_json};
+pub use case_args::{CaseArgs, auto_json, case_header, case_json, discretization_label};
 pub use error::{CliError, EXIT_COMPUTE, EXIT_INPUT, EXIT_OK, EXIT_TOLERANCE};
 pub use flags::{
     CriticalSearchArgs, GammaLArg, GammaMaxArg, OutputArgs, OutputFiles, files_json, report_written,
