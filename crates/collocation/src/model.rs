@@ -8,7 +8,7 @@ use faer::linalg::solvers::Solve;
 use pipedyn_eigen::BoundaryCondition;
 use pipedyn_flow::{FlowLoading, TwoPhaseState};
 use pipedyn_numeric::faer_call;
-use pipedyn_transform::{Coefficient, SystemFamily, Target, Term, TruncatedSystem};
+use pipedyn_transform::{Coefficient, End, SystemFamily, Target, Term, TruncatedSystem};
 use std::sync::Arc;
 
 /// Fewest collocation points accepted (N + 1 nodes, ends included).
@@ -180,27 +180,38 @@ impl CollocationModel {
                 term: term.name().to_string(),
                 reason: reason.to_string(),
             };
-            let parts = term
+            let form = term
                 .strong_form()
                 .ok_or_else(|| refuse("it has no strong (pointwise) form"))?;
-            for part in parts {
+            if !term.constraints().is_empty() || !form.points.is_empty() {
+                return Err(refuse(
+                    "a point term (this formulation has no interior points)",
+                ));
+            }
+            for end in &form.ends {
+                let rows = match end.end {
+                    End::Top => &top_rows,
+                    End::Bottom => &bottom_rows,
+                };
+                if !fixes_value(rows) {
+                    return Err(refuse(
+                        "a part of an end relation at an end that lets w move (this formulation keeps the end's own relations)",
+                    ));
+                }
+            }
+            for part in form.interior {
                 if !matches!(part.coefficient, Coefficient::Constant) {
                     return Err(refuse("a part with a flow-dependent coefficient"));
                 }
                 if part.derivative > 4 {
                     return Err(refuse("a derivative of order above 4"));
                 }
-                if part.needs_fixed_ends && !(fixes_value(&top_rows) && fixes_value(&bottom_rows)) {
-                    return Err(refuse(
-                        "its strong form needs w = 0 at both ends, and an end here lets w move",
-                    ));
-                }
                 let dm = match part.derivative {
                     0 => Mat::<f64>::identity(ni, ni),
                     m => reduce(&d[m - 1]),
                 };
                 let op = Mat::from_fn(ni, ni, |r, c| {
-                    part.factor * (part.profile)(xi[r]) * dm[(r, c)]
+                    part.factor * part.profile.at(xi[r]) * dm[(r, c)]
                 });
                 match part.target {
                     Target::Stiffness => base_stiffness += &op,

@@ -4,11 +4,9 @@
 
 use crate::GittOperators;
 use crate::error::TransformError;
+use crate::strong::{End, EndPart, EndRelation, Profile, StrongForm, StrongPart};
 use crate::structure::Symmetry;
-use crate::term::{
-    Block, Coefficient, StrongPart, Target, Term, TermContext, TermEntry, parse_params,
-    unit_profile,
-};
+use crate::term::{Block, Coefficient, Target, Term, TermContext, TermEntry, parse_params};
 use faer::Mat;
 use pipedyn_params::RangeError;
 use pipedyn_params::{Alternatives, Params};
@@ -55,15 +53,14 @@ impl Term for ElasticFoundation {
     }
 
     // k* w: pointwise as it is.
-    fn strong_form(&self) -> Option<Vec<StrongPart>> {
-        Some(vec![StrongPart {
+    fn strong_form(&self) -> Option<StrongForm> {
+        Some(StrongForm::interior(vec![StrongPart {
             target: Target::Stiffness,
             coefficient: Coefficient::Constant,
             factor: self.k_star,
             derivative: 0,
-            profile: unit_profile,
-            needs_fixed_ends: false,
-        }])
+            profile: Profile::uniform(),
+        }]))
     }
 }
 
@@ -106,16 +103,28 @@ impl Term for AxialTension {
         }])
     }
 
-    // −T* w''; equal to the energy block only where w = 0 at both ends.
-    fn strong_form(&self) -> Option<Vec<StrongPart>> {
-        Some(vec![StrongPart {
+    // −T* w'' inside; at an end whose shear relation is free the energy
+    // block's boundary term [X̃_i T* X̃_j'] is the relation X''' − T* X' = 0.
+    fn strong_form(&self) -> Option<StrongForm> {
+        let shear = |end| EndPart {
+            end,
+            relation: EndRelation::Shear,
             target: Target::Stiffness,
             coefficient: Coefficient::Constant,
             factor: -self.t_star,
-            derivative: 2,
-            profile: unit_profile,
-            needs_fixed_ends: true,
-        }])
+            derivative: 1,
+        };
+        Some(StrongForm {
+            interior: vec![StrongPart {
+                target: Target::Stiffness,
+                coefficient: Coefficient::Constant,
+                factor: -self.t_star,
+                derivative: 2,
+                profile: Profile::uniform(),
+            }],
+            ends: vec![shear(End::Top), shear(End::Bottom)],
+            points: Vec::new(),
+        })
     }
 }
 
@@ -158,15 +167,14 @@ impl Term for InternalDamping {
     }
 
     // α* ∂⁵w/∂x⁴∂τ: the block α* μ⁴ δ_ij is ∫ X̃_i α* X̃_j''''.
-    fn strong_form(&self) -> Option<Vec<StrongPart>> {
-        Some(vec![StrongPart {
+    fn strong_form(&self) -> Option<StrongForm> {
+        Some(StrongForm::interior(vec![StrongPart {
             target: Target::Damping,
             coefficient: Coefficient::Constant,
             factor: self.alpha_star,
             derivative: 4,
-            profile: unit_profile,
-            needs_fixed_ends: false,
-        }])
+            profile: Profile::uniform(),
+        }]))
     }
 }
 
@@ -208,15 +216,14 @@ impl Term for ExternalDamping {
     }
 
     // σ* ∂w/∂τ.
-    fn strong_form(&self) -> Option<Vec<StrongPart>> {
-        Some(vec![StrongPart {
+    fn strong_form(&self) -> Option<StrongForm> {
+        Some(StrongForm::interior(vec![StrongPart {
             target: Target::Damping,
             coefficient: Coefficient::Constant,
             factor: self.sigma_star,
             derivative: 0,
-            profile: unit_profile,
-            needs_fixed_ends: false,
-        }])
+            profile: Profile::uniform(),
+        }]))
     }
 }
 
@@ -279,6 +286,35 @@ impl Term for TipMass {
                 symmetry: Symmetry::Symmetric,
             },
         ])
+    }
+
+    // Inside, the tension of the mass's weight, −χγ w''; at the bottom,
+    // X''' − χ ∂²X/∂τ² − χγ X' = 0 (its inertia and that tension at the
+    // end), what the blocks' boundary terms stand for. A bottom end that
+    // holds X absorbs both end parts.
+    fn strong_form(&self) -> Option<StrongForm> {
+        let shear = |target, coefficient, derivative| EndPart {
+            end: End::Bottom,
+            relation: EndRelation::Shear,
+            target,
+            coefficient,
+            factor: -self.chi,
+            derivative,
+        };
+        Some(StrongForm {
+            interior: vec![StrongPart {
+                target: Target::Stiffness,
+                coefficient: Coefficient::Gravity,
+                factor: -self.chi,
+                derivative: 2,
+                profile: Profile::uniform(),
+            }],
+            ends: vec![
+                shear(Target::Mass, Coefficient::Constant, 0),
+                shear(Target::Stiffness, Coefficient::Gravity, 1),
+            ],
+            points: Vec::new(),
+        })
     }
 }
 

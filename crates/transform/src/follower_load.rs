@@ -4,11 +4,9 @@
 use crate::GittOperators;
 use crate::builtin_terms::one_of;
 use crate::error::TransformError;
+use crate::strong::{Profile, StrongForm, StrongPart};
 use crate::structure::Symmetry;
-use crate::term::{
-    Block, Coefficient, StrongPart, Target, Term, TermContext, TermEntry, parse_params,
-    unit_profile,
-};
+use crate::term::{Block, Coefficient, Target, Term, TermContext, TermEntry, parse_params};
 use pipedyn_params::{Alternatives, Params, RangeError};
 use serde::Deserialize;
 
@@ -86,15 +84,14 @@ impl Term for FollowerLoad {
 
     // + p w'' pointwise; the end relations are the basis's own (a follower
     // load keeps w''' = 0 at the free end), so it needs no fixed ends.
-    fn strong_form(&self) -> Option<Vec<StrongPart>> {
-        Some(vec![StrongPart {
+    fn strong_form(&self) -> Option<StrongForm> {
+        Some(StrongForm::interior(vec![StrongPart {
             target: Target::Stiffness,
             coefficient: Coefficient::Constant,
             factor: self.p,
             derivative: 2,
-            profile: unit_profile,
-            needs_fixed_ends: false,
-        }])
+            profile: Profile::uniform(),
+        }]))
     }
 }
 

@@ -48,6 +48,7 @@ mod error;
 mod follower_load;
 mod model;
 mod paper_terms;
+mod strong;
 mod structure;
 mod term;
 
@@ -59,10 +60,13 @@ pub use follower_load::FollowerLoad;
 pub use model::{SystemFamily, TruncatedModel, TruncatedSystem};
 pub use paper_terms::{Bending, Centrifugal, Coriolis, GravityTension, Inertia, paper_terms};
 pub use pipedyn_params::{Alternatives, ParamError, Params, Value as ParamValue};
+pub use strong::{
+    End, EndPart, EndRelation, PointConstraint, PointPart, Profile, StrongForm, StrongPart,
+};
 pub use structure::{STRUCTURE_TOL, Structure, Symmetry};
 pub use term::{
-    Block, Coefficient, StrongPart, Target, Term, TermBuildFn, TermContext, TermEntry,
-    parse_params, term_alternatives, term_model, term_models, unit_profile,
+    Block, Coefficient, Target, Term, TermBuildFn, TermContext, TermEntry, parse_params,
+    term_alternatives, term_model, term_models,
 };
 
 use faer::linalg::matmul::matmul;

@@ -4,6 +4,7 @@
 
 use crate::GittOperators;
 use crate::error::TransformError;
+use crate::strong::{PointConstraint, StrongForm};
 use crate::structure::Symmetry;
 use faer::Mat;
 use pipedyn_flow::{FlowLoading, TwoPhaseState};
@@ -77,35 +78,6 @@ pub struct Block {
     pub symmetry: Symmetry,
 }
 
-/// One pointwise part of a term's strong form, for discretizations that
-/// act on the equation itself (Chebyshev collocation, docs/model.md §15):
-/// `factor × coefficient(Γ_l) × profile(x) × ∂ᵐw/∂xᵐ` (m = `derivative`)
-/// added to the operator that multiplies ∂²w/∂τ² (`Mass`), ∂w/∂τ
-/// (`Damping`) or w (`Stiffness`), x = x*/L ∈ [0, 1] from the top.
-#[derive(Clone, Copy, Debug)]
-pub struct StrongPart {
-    /// The operator it is added to.
-    pub target: Target,
-    /// The flow dependence of its coefficient.
-    pub coefficient: Coefficient,
-    /// A constant multiplier (the term's parameter, e.g. k*).
-    pub factor: f64,
-    /// Order m of the x-derivative, 0 … 4.
-    pub derivative: usize,
-    /// The profile a(x) (dimensionless; [`unit_profile`] for a uniform term).
-    pub profile: fn(f64) -> f64,
-    /// True if the strong form equals the term's Galerkin blocks only
-    /// where w = 0 at both ends (e.g. −T* w'', whose energy form
-    /// ∫ X̃_i' X̃_j' drops the boundary term [X̃_i X̃_j']₀¹ only then):
-    /// a discretization must refuse the term at an end where w ≠ 0.
-    pub needs_fixed_ends: bool,
-}
-
-/// The uniform profile a(x) = 1 of [`StrongPart::profile`].
-pub fn unit_profile(_x: f64) -> f64 {
-    1.0
-}
-
 /// A term of the dimensionless equation of motion (docs/model.md §13),
 /// e.g. a Winkler foundation k* w.
 ///
@@ -130,14 +102,22 @@ pub trait Term: Send + Sync + Debug {
     /// basis (e.g. a tip mass at an end that does not move).
     fn blocks(&self, basis: &GittOperators) -> Result<Vec<Block>, TransformError>;
 
-    /// The term's strong form, its pointwise parts a(x) ∂ᵐw/∂xᵐ
-    /// ([`StrongPart`]), for discretizations of the equation itself
-    /// (Chebyshev collocation). `None`, the default, means the term has no
-    /// pointwise form (e.g. a concentrated tip mass, which belongs in the
-    /// end's relations): such a discretization must then refuse the case,
-    /// naming the term, never drop it.
-    fn strong_form(&self) -> Option<Vec<StrongPart>> {
+    /// The term's strong form ([`StrongForm`]: interior parts
+    /// a(x) ∂ᵐw/∂xᵐ, contributions to the end relations, concentrated
+    /// parts), for discretizations of the equation itself (Chebyshev
+    /// collocation, docs/model.md §15). `None`, the default, means the term
+    /// gives none: such a discretization must then refuse the case, naming
+    /// the term, never drop it.
+    fn strong_form(&self) -> Option<StrongForm> {
         None
+    }
+
+    /// Rigid point supports w(x0) = 0 the term imposes (empty, the default,
+    /// for all but a point support). Every discretization honours them:
+    /// GITT as a constraint on the coordinates, collocation by splitting the
+    /// domain at x0.
+    fn constraints(&self) -> Vec<PointConstraint> {
+        Vec::new()
     }
 }
 

@@ -305,11 +305,12 @@ fn follower_load_is_the_strong_projection_and_declares_its_symmetry() {
         }
         // The strong form is + p w'' on K, valid at a free end.
         let strong = follower.strong_form().unwrap();
-        assert_eq!(strong.len(), 1);
-        let s = &strong[0];
+        assert_eq!(strong.interior.len(), 1);
+        assert!(strong.ends.is_empty() && strong.points.is_empty());
+        let s = &strong.interior[0];
         assert_eq!(
-            (s.target, s.factor, s.derivative, s.needs_fixed_ends),
-            (Target::Stiffness, p, 2, false)
+            (s.target, s.factor, s.derivative),
+            (Target::Stiffness, p, 2)
         );
     }
 }
