@@ -61,6 +61,7 @@
 pub mod accuracy;
 pub mod case;
 pub mod curve;
+pub mod estimate;
 pub mod map;
 pub mod paper;
 pub mod response;

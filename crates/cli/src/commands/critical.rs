@@ -8,8 +8,8 @@ use serde_json::json;
 
 use crate::common::GammaMaxArg;
 use crate::common::{
-    CaseArgs, CliError, EXIT_OK, Table, Units, auto_json, case_header, case_json, fmt_opt,
-    print_json,
+    CaseArgs, CliError, EXIT_OK, Table, Units, auto_json, case_header, case_json, check_estimate,
+    estimate_json, fmt_opt, ladder_json, pm, print_json,
 };
 
 /// The long help of the subcommand.
@@ -55,7 +55,26 @@ pub fn run(args: &CriticalArgs) -> Result<u8, CliError> {
     };
     let decided = true;
     let divergence = model.critical_gamma(gamma_max)?;
+    let errors = if loaded.estimate {
+        Some(pipedyn::estimate::critical_errors(
+            &loaded.case,
+            gamma_max,
+            first.as_ref(),
+            divergence,
+        )?)
+    } else {
+        None
+    };
+    let (e_cr, e_omega, e_div) = errors.map_or((None, None, None), |e| {
+        (e.gamma_l_cr, e.omega, e.gamma_l_divergence)
+    });
     let cr = first.as_ref().map(|i| i.gamma_l);
+    check_estimate(&loaded, "Γ_l,cr", e_cr, cr.is_some());
+    let flutter = first
+        .as_ref()
+        .is_some_and(|i| i.kind == InstabilityKind::Flutter);
+    check_estimate(&loaded, "ω at onset", e_omega, flutter);
+    check_estimate(&loaded, "the first divergence", e_div, divergence.is_some());
     let u = cr.and_then(|g| units.u_l(g));
     let kind = first.as_ref().map(|i| match i.kind {
         InstabilityKind::Divergence => "divergence",
@@ -77,6 +96,12 @@ pub fn run(args: &CriticalArgs) -> Result<u8, CliError> {
             "gamma_l_divergence": divergence,
             "discretization": model.describe(),
             "auto_modes": auto.map(auto_json),
+            "error_estimate": json!({
+                "gamma_l_cr": estimate_json(e_cr),
+                "omega": estimate_json(e_omega),
+                "gamma_l_divergence": estimate_json(e_div),
+            }),
+            "estimate": ladder_json(&loaded, errors.as_ref().map(|e| &e.ladder)),
         }));
         return Ok(EXIT_OK);
     }
@@ -86,7 +111,7 @@ pub fn run(args: &CriticalArgs) -> Result<u8, CliError> {
     t.row(vec![
         "Γ_l,cr (–)".into(),
         match (cr, decided) {
-            (Some(g), _) => format!("{g:.6}"),
+            (Some(g), _) => format!("{g:.6}{}", pm(&loaded, e_cr)),
             (None, true) => format!("none up to {gamma_max}"),
             (None, false) => "undecided (see the warning)".into(),
         },
@@ -113,15 +138,29 @@ pub fn run(args: &CriticalArgs) -> Result<u8, CliError> {
         ]);
         t.row(vec![
             "ω at onset (–)".into(),
-            format!("{:.6} {:+.3e}i", i.omega.re, i.omega.im),
+            format!(
+                "{:.6} {:+.3e}i{}",
+                i.omega.re,
+                i.omega.im,
+                if flutter {
+                    pm(&loaded, e_omega)
+                } else {
+                    String::new()
+                }
+            ),
         ]);
     }
     t.row(vec![
         "first divergence Γ_l (–)".into(),
-        divergence.map_or(format!("none up to {gamma_max}"), |g| format!("{g:.6}")),
+        divergence.map_or(format!("none up to {gamma_max}"), |g| {
+            format!("{g:.6}{}", pm(&loaded, e_div))
+        }),
     ]);
     t.row(vec!["searched Γ_l (–)".into(), format!("[0, {gamma_max}]")]);
     t.row(vec!["discretization".into(), model.describe()]);
+    if let Some(e) = &errors {
+        t.row(vec!["error estimate from".into(), e.ladder.describe()]);
+    }
     if let Some(a) = auto {
         t.row(vec![
             "solver.modes = \"auto\"".into(),

@@ -9,7 +9,8 @@ use serde_json::{Value, json};
 
 use crate::common::GammaLArg;
 use crate::common::{
-    CaseArgs, CliError, EXIT_OK, Table, Units, case_header, case_json, fmt, fmt_opt, print_json,
+    CaseArgs, CliError, EXIT_OK, Table, Units, case_header, case_json, check_worst, estimate_json,
+    fmt, fmt_opt, ladder_json, print_json,
 };
 
 /// The long help of the subcommand.
@@ -116,6 +117,28 @@ pub fn run(args: &FrequenciesArgs) -> Result<u8, CliError> {
     let ords = orders_within(&all, &tol);
     let k = loaded.case.orders().min(ords.len());
     let pattern: String = ords.iter().take(k).map(|o| o.slot.code()).collect();
+    // Every listed order gets its estimate where the ladder's companions,
+    // which have fewer modes, have it too; the reported ones
+    // (solver.orders) are checked against solver.tolerance.
+    let (ladder, errors) = if loaded.estimate {
+        let (l, e) =
+            pipedyn::estimate::order_errors(&loaded.case, args.velocity.gamma_l, &ords, k)?;
+        (Some(l), e)
+    } else {
+        (None, Vec::new())
+    };
+    let error_of = |i: usize| errors.get(i).copied().flatten();
+    check_worst(
+        &loaded,
+        &(0..k)
+            .map(|i| {
+                (
+                    format!("ω of order {} at Γ_l = {}", i + 1, args.velocity.gamma_l),
+                    error_of(i),
+                )
+            })
+            .collect::<Vec<_>>(),
+    );
     if args.case.json {
         print_json(json!({
             "command": "frequencies",
@@ -123,8 +146,13 @@ pub fn run(args: &FrequenciesArgs) -> Result<u8, CliError> {
             "gamma_l": args.velocity.gamma_l,
             "u_l_m_per_s": units.u_l(args.velocity.gamma_l),
             "omega": half.iter().map(|w| omega_json(w, &units)).collect::<Vec<_>>(),
-            "orders": ords.iter().enumerate().map(|(i, o)| order_json(i, o, &units)).collect::<Vec<_>>(),
+            "orders": ords.iter().enumerate().map(|(i, o)| {
+                let mut j = order_json(i, o, &units);
+                j["error_estimate"] = estimate_json(error_of(i));
+                j
+            }).collect::<Vec<_>>(),
             "pattern": pattern,
+            "estimate": ladder_json(&loaded, ladder.as_ref()),
         }));
         return Ok(EXIT_OK);
     }
@@ -136,17 +164,35 @@ pub fn run(args: &FrequenciesArgs) -> Result<u8, CliError> {
     );
     outln!("Mode orders (S stable, D divergence, F f flutter pair):");
     let mut t = order_table("Im ω (1/s)");
+    if loaded.estimate {
+        t = Table::new(&[
+            "order",
+            "slot",
+            "Re ω (–)",
+            "Im ω (–)",
+            "Re ω (Hz)",
+            "Im ω (1/s)",
+            "± |Δω| (–)",
+        ]);
+    }
     for (i, o) in ords.iter().enumerate() {
         let w = o.omega;
-        t.row(order_row(
-            i + 1,
-            o.slot,
-            w,
-            &units,
-            fmt_opt(units.per_s(w.im), 4),
-        ));
+        let mut row = order_row(i + 1, o.slot, w, &units, fmt_opt(units.per_s(w.im), 4));
+        if loaded.estimate {
+            // "?": not estimable for a reported order (warned); "–": an
+            // order above the companions' own.
+            let none = if i < k { "?" } else { "–" };
+            row.push(error_of(i).map_or(none.into(), |e| format!("{:.1e}", e.error)));
+        }
+        t.row(row);
     }
     out!("{}", t.render());
+    if let Some(l) = &ladder {
+        outln!(
+            "Errors estimated from {} (docs/model.md §16).",
+            l.describe()
+        );
+    }
     outln!("\nEigenvalues with Re ω >= 0 (ascending Re ω, ties by Im ω):");
     let mut t = Table::new(&["#", "Re ω (–)", "Im ω (–)", "Re ω (Hz)", "Im ω (1/s)"]);
     for (i, w) in half.iter().enumerate() {

@@ -38,6 +38,11 @@ pub struct CaseArgs {
     /// the table.
     #[arg(long)]
     pub json: bool,
+
+    /// Skip the error estimates (for benchmarks): no coarser companion
+    /// solves, `error_estimate` is null in JSON and no ± in the text.
+    #[arg(long)]
+    pub no_estimate: bool,
 }
 
 /// A validated case and where it came from.
@@ -51,6 +56,8 @@ pub struct Loaded {
     /// What `solver.modes = "auto"` picked, and its estimated error
     /// (`None` otherwise).
     pub auto: Option<AutoTruncation>,
+    /// False with `--no-estimate`: results carry no error estimate.
+    pub estimate: bool,
 }
 
 impl CaseArgs {
@@ -101,7 +108,12 @@ impl CaseArgs {
         } else {
             (case, None)
         };
-        Ok(Loaded { case, source, auto })
+        Ok(Loaded {
+            case,
+            source,
+            auto,
+            estimate: !self.no_estimate,
+        })
     }
 }
 

@@ -83,6 +83,7 @@ pub(super) fn build(raw: Table) -> Result<Case, CaseError> {
     )?
     .unwrap_or(pipedyn_collocation::DEFAULT_POINTS);
     let tolerance = match solver.tolerance {
+        None if auto_modes => DEFAULT_AUTO_TOLERANCE,
         None => DEFAULT_TOLERANCE,
         Some(t) if (1e-12..=1e-1).contains(&t) => t,
         Some(t) => {

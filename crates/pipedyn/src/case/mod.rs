@@ -30,7 +30,7 @@
 //! | `solver.method` | string | no ("gitt") | discretization: `"gitt"` (N_W = `solver.modes` terms) or `"collocation"` (Chebyshev, `solver.points` nodes) |
 //! | `solver.points` | integer | no (32) | collocation nodes N + 1, ends included, in [16, 96] |
 //! | `solver.modes = "auto"` | string | no | GITT picks the smallest N_W whose error against a collocation reference is below `solver.tolerance` ([`crate::accuracy`]) |
-//! | `solver.tolerance` | number | no (1e-8) | target of `modes = "auto"`, in [1e-12, 1e-1] |
+//! | `solver.tolerance` | number | no (1e-4; 1e-6 with `modes = "auto"`) | the error every result should meet: a larger estimated error is warned of ([`crate::estimate`]); the target of `modes = "auto"`; in [1e-12, 1e-1] |
 //! | `[[terms]]` | array of tables | no (none) | extra terms of the equation: `model = "…"` plus the term's parameters |
 //!
 //! # SI or dimensionless
@@ -210,8 +210,12 @@ const SOLVER_KEYS: &[&str] = &[
     "points",
     "tolerance",
 ];
-/// Default of `solver.tolerance` (the target of `solver.modes = "auto"`).
-pub const DEFAULT_TOLERANCE: f64 = 1e-8;
+/// Default of `solver.tolerance` for a fixed `solver.modes`: an estimated
+/// error above it is warned of ([`crate::estimate`]).
+pub const DEFAULT_TOLERANCE: f64 = 1e-4;
+/// Default of `solver.tolerance` with `solver.modes = "auto"`: the error
+/// the chosen discretization must be estimated to meet.
+pub const DEFAULT_AUTO_TOLERANCE: f64 = 1e-6;
 /// Largest N_W `solver.modes = "auto"` may choose.
 pub const MAX_AUTO_MODES: usize = 60;
 
@@ -435,7 +439,9 @@ impl Case {
         self.auto_modes
     }
 
-    /// Target error of `solver.modes = "auto"` (`solver.tolerance`).
+    /// The error results should meet (`solver.tolerance`; the target of
+    /// `solver.modes = "auto"`): [`DEFAULT_TOLERANCE`] for a fixed N_W,
+    /// [`DEFAULT_AUTO_TOLERANCE`] with `"auto"`, unless given.
     pub fn tolerance(&self) -> f64 {
         self.tolerance
     }

@@ -1,0 +1,417 @@
+//! Error estimates: every reported number with its error bar
+//! (docs/model.md §16).
+//!
+//! A result computed with GITT at N_W terms (or collocation with P points)
+//! is computed again on a **ladder** of two coarser discretizations of the
+//! same method, N_W − 4 and N_W − 2 (P − 16 and P − 8): three values
+//! r₀, r₁, r₂ of the same quantity. With d₀ = |r₁ − r₀| and d₁ = |r₂ − r₁|
+//! and ρ = d₁/d₀, the error of r₂ is extrapolated two ways,
+//!
+//! - geometric (spectral convergence, e ∝ qⁿ): e_g = d₁ ρ / (1 − ρ);
+//! - algebraic (e ∝ n⁻ᵖ, what GITT shows at a free end with a tip mass or
+//!   tension, p ≈ 2, or with the Coriolis term, p ≈ 4): p from
+//!   (n₁⁻ᵖ − n₂⁻ᵖ)/(n₀⁻ᵖ − n₁⁻ᵖ) = ρ, then e_a = d₀ n₂⁻ᵖ/(n₀⁻ᵖ − n₁⁻ᵖ);
+//!
+//! and the estimate is their geometric mean √(e_g e_a), which is within a
+//! factor 1.7 of the true error for either law (p ≥ 1, or any q), where
+//! one law alone is off by up to 3 for the other. A ladder that is not
+//! converging (ρ ≥ 1) gives max(d₀, d₁) and says so
+//! ([`ErrorEstimate::converging`]).
+//!
+//! Why coarser and not finer: the coarser solves cost (8/10)³ + (6/10)³ ≈
+//! 0.73 of the run at N_W = 10, so the estimate stays within 2× the run;
+//! one finer solve at 1.5 N_W alone costs 3.4×. A case too small to go
+//! down (N_W − 4 below the orders reported, or P − 16 below the fewest
+//! points) climbs instead: N_W, N_W + 2, N_W + 4, and the error of the
+//! lowest rung is extrapolated the same way.
+//!
+//! Everything is dimensionless, in the unit of the quantity (Γ_l, ω).
+
+use crate::accuracy::{Discretization, SolveError};
+use crate::case::{Case, Method};
+use pipedyn_collocation::{MAX_POINTS, MIN_POINTS};
+use pipedyn_eigen::MAX_MODES;
+use pipedyn_stability::{
+    ComplexFrequency, Instability, InstabilityKind, OrderFrequency, StabilityAnalyzer,
+    StabilityError, first_instability, orders_within,
+};
+use serde::Serialize;
+
+/// Step of the GITT ladder in N_W (2 keeps the parity of the modes: a
+/// symmetric problem's even and odd modes converge separately).
+pub const MODES_STEP: usize = 2;
+/// Step of the collocation ladder in points.
+pub const POINTS_STEP: usize = 8;
+
+/// Three discretizations of one method: `levels[primary]` is the case's
+/// own, the two others its companions.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+pub struct Ladder {
+    /// The method of all three.
+    #[serde(serialize_with = "method_name")]
+    pub method: Method,
+    /// N_W (GITT) or points (collocation), ascending.
+    pub levels: [usize; 3],
+    /// Index of the case's own level in `levels` (2 going down, 0 going up).
+    pub primary: usize,
+}
+
+fn method_name<S: serde::Serializer>(m: &Method, s: S) -> Result<S::Ok, S::Error> {
+    s.serialize_str(match m {
+        Method::Gitt => "gitt",
+        Method::Collocation => "collocation",
+    })
+}
+
+impl Ladder {
+    /// The ladder of `case` for a result that needs `orders` mode orders:
+    /// down (n − 2s, n − s, n) where the lowest rung still has `orders` + 2
+    /// modes (GITT) or [`MIN_POINTS`] points (collocation), up (n, n + s,
+    /// n + 2s) otherwise.
+    pub fn of(case: &Case, orders: usize) -> Self {
+        let (method, n, step, floor, cap) = match case.method() {
+            Method::Gitt => (
+                Method::Gitt,
+                case.n_w(),
+                MODES_STEP,
+                (orders + 2).max(2),
+                MAX_MODES,
+            ),
+            Method::Collocation => (
+                Method::Collocation,
+                case.points(),
+                POINTS_STEP,
+                MIN_POINTS,
+                MAX_POINTS,
+            ),
+        };
+        if n >= floor + 2 * step || n + 2 * step > cap {
+            Self {
+                method,
+                levels: [n.saturating_sub(2 * step).max(1), n - step.min(n - 1), n],
+                primary: 2,
+            }
+        } else {
+            Self {
+                method,
+                levels: [n, n + step, n + 2 * step],
+                primary: 0,
+            }
+        }
+    }
+
+    /// The two companion levels (the ones that are not the case's own).
+    pub fn companions(&self) -> [usize; 2] {
+        if self.primary == 2 {
+            [self.levels[0], self.levels[1]]
+        } else {
+            [self.levels[1], self.levels[2]]
+        }
+    }
+
+    /// `case` at `level` of this ladder (its other settings kept; a GITT
+    /// `"auto"` case is fixed at the level).
+    pub fn case_at(&self, case: &Case, level: usize) -> Result<Case, SolveError> {
+        let (key, method) = match self.method {
+            Method::Gitt => ("solver.modes", "gitt"),
+            Method::Collocation => ("solver.points", "collocation"),
+        };
+        let mut overrides = vec![
+            (key.to_string(), level.to_string()),
+            ("solver.method".to_string(), method.to_string()),
+        ];
+        if self.method == Method::Gitt {
+            // `solver.orders` may not exceed `solver.modes`.
+            overrides.push((
+                "solver.orders".to_string(),
+                case.orders().min(level).to_string(),
+            ));
+        }
+        Ok(case.with_overrides(&overrides)?)
+    }
+
+    /// The companion discretizations, built.
+    pub fn companion_models(&self, case: &Case) -> Result<[Discretization; 2], SolveError> {
+        let [a, b] = self.companions();
+        Ok([
+            Discretization::of(&self.case_at(case, a)?)?,
+            Discretization::of(&self.case_at(case, b)?)?,
+        ])
+    }
+
+    /// `gitt N_W = 6, 8, 10` or `collocation 16, 24, 32 points`.
+    pub fn describe(&self) -> String {
+        let [a, b, c] = self.levels;
+        match self.method {
+            Method::Gitt => format!("gitt N_W = {a}, {b}, {c}"),
+            Method::Collocation => format!("collocation {a}, {b}, {c} points"),
+        }
+    }
+
+    /// The error estimate of the primary rung's value from the three
+    /// values in ladder order, given as their two successive distances
+    /// d₀ = |r₁ − r₀|, d₁ = |r₂ − r₁| (see the module's docs).
+    pub fn error(&self, d0: f64, d1: f64) -> ErrorEstimate {
+        extrapolate(self.levels, self.primary, d0, d1)
+    }
+
+    /// The estimate for values given at the primary and the two
+    /// companions (`primary`, `[companion 0, companion 1]`), in any unit,
+    /// with `distance` between two of them.
+    pub fn error_of<T>(
+        &self,
+        primary: &T,
+        companions: &[T; 2],
+        distance: impl Fn(&T, &T) -> f64,
+    ) -> ErrorEstimate {
+        let [a, b] = companions;
+        let (r0, r1, r2) = if self.primary == 2 {
+            (a, b, primary)
+        } else {
+            (primary, a, b)
+        };
+        self.error(distance(r0, r1), distance(r1, r2))
+    }
+}
+
+/// An estimated absolute error.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct ErrorEstimate {
+    /// The estimate (≥ 0, finite).
+    pub error: f64,
+    /// False if the ladder's differences do not shrink (ρ ≥ 1): the
+    /// estimate is then only max(d₀, d₁), and the result is not in the
+    /// asymptotic range of its discretization.
+    pub converging: bool,
+}
+
+/// Largest p tried when fitting the algebraic law.
+const MAX_RATE: f64 = 60.0;
+
+/// See [`Ladder::error`].
+pub fn extrapolate(levels: [usize; 3], primary: usize, d0: f64, d1: f64) -> ErrorEstimate {
+    let not_converging = ErrorEstimate {
+        error: d0.max(d1),
+        converging: false,
+    };
+    if !(d0.is_finite() && d1.is_finite()) {
+        return ErrorEstimate {
+            error: f64::INFINITY,
+            converging: false,
+        };
+    }
+    if d1 == 0.0 {
+        // Converged to the last digit between the two upper rungs.
+        return ErrorEstimate {
+            error: if primary == 2 { 0.0 } else { d0 },
+            converging: true,
+        };
+    }
+    let rho = d1 / d0;
+    if !(rho < 1.0) {
+        return not_converging;
+    }
+    let [n0, n1, n2] = levels.map(|n| n as f64);
+    // Geometric: increments shrink by ρ per rung.
+    let geometric = if primary == 2 {
+        d1 * rho / (1.0 - rho)
+    } else {
+        d0 + d1 / (1.0 - rho)
+    };
+    // Algebraic: f(p) = (n1^-p − n2^-p)/(n0^-p − n1^-p) falls from
+    // ln(n2/n1)/ln(n1/n0) at p → 0 to 0; bisection on ln p.
+    let f = |p: f64| (n1.powf(-p) - n2.powf(-p)) / (n0.powf(-p) - n1.powf(-p));
+    let f0 = (n2 / n1).ln() / (n1 / n0).ln();
+    let algebraic = if rho < f0 && rho > f(MAX_RATE) {
+        let (mut lo, mut hi) = (1e-3_f64.ln(), MAX_RATE.ln());
+        for _ in 0..80 {
+            let mid = 0.5 * (lo + hi);
+            if f(mid.exp()) > rho {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        let p = (0.5 * (lo + hi)).exp();
+        let c = d0 / (n0.powf(-p) - n1.powf(-p));
+        let target = [n0, n1, n2][primary];
+        c * target.powf(-p)
+    } else {
+        geometric
+    };
+    ErrorEstimate {
+        error: (geometric * algebraic).sqrt(),
+        converging: true,
+    }
+}
+
+/// |a − b| of two complex frequencies.
+pub fn omega_distance(a: &ComplexFrequency, b: &ComplexFrequency) -> f64 {
+    (a.re - b.re).hypot(a.im - b.im)
+}
+
+/// The lowest orders at Γ_l as `frequencies` reports them: each root's own
+/// tolerance, then the orders ([`orders_within`]).
+pub fn orders_at(model: &Discretization, gamma_l: f64) -> Result<Vec<OrderFrequency>, SolveError> {
+    let mut an = StabilityAnalyzer::new(model);
+    let (all, tol) = an.frequencies_with_tolerance(gamma_l)?;
+    let all = all.to_vec();
+    Ok(orders_within(&all, &tol))
+}
+
+/// Per-order error estimates of the orders `primary` (computed on `case`'s
+/// own discretization at `gamma_l`), on the ladder for `reported` orders
+/// (`solver.orders`): `None` where a companion lacks the order or gives it
+/// another slot kind (the ladder does not describe one state there).
+pub fn order_errors(
+    case: &Case,
+    gamma_l: f64,
+    primary: &[OrderFrequency],
+    reported: usize,
+) -> Result<(Ladder, Vec<Option<ErrorEstimate>>), SolveError> {
+    let ladder = Ladder::of(case, reported);
+    let [a, b] = ladder.companion_models(case)?;
+    let (oa, ob) = rayon::join(|| orders_at(&a, gamma_l), || orders_at(&b, gamma_l));
+    let (oa, ob) = (oa?, ob?);
+    let errors = primary
+        .iter()
+        .enumerate()
+        .map(|(k, p)| {
+            let (x, y) = (oa.get(k)?, ob.get(k)?);
+            (x.slot == p.slot && y.slot == p.slot)
+                .then(|| ladder.error_of(&p.omega, &[x.omega, y.omega], omega_distance))
+        })
+        .collect();
+    Ok((ladder, errors))
+}
+
+/// The estimate of an optional scalar on the ladder: `None` unless the
+/// primary and both companions have a value.
+pub fn scalar_error(
+    ladder: &Ladder,
+    primary: Option<f64>,
+    companions: [Option<f64>; 2],
+) -> Option<ErrorEstimate> {
+    let p = primary?;
+    let [a, b] = companions;
+    Some(ladder.error_of(&p, &[a?, b?], |x, y| (x - y).abs()))
+}
+
+/// The estimates of a `critical` result.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct CriticalErrors {
+    /// The ladder they come from.
+    pub ladder: Ladder,
+    /// Of Γ_l,cr, the first loss of stability (`None`: no value, or a
+    /// companion finds another kind or mode first).
+    pub gamma_l_cr: Option<ErrorEstimate>,
+    /// Of ω at that onset.
+    pub omega: Option<ErrorEstimate>,
+    /// Of the first divergence Γ_l.
+    pub gamma_l_divergence: Option<ErrorEstimate>,
+}
+
+/// Error estimates of the first instability `first` and first divergence
+/// `divergence` that `case`'s own discretization found on [0, `gamma_max`]:
+/// both computed again on the ladder's companions. A companion that finds
+/// another kind or mode first, or cannot decide, leaves the estimate
+/// `None` (the ladder does not describe one onset).
+pub fn critical_errors(
+    case: &Case,
+    gamma_max: f64,
+    first: Option<&Instability>,
+    divergence: Option<f64>,
+) -> Result<CriticalErrors, SolveError> {
+    let ladder = Ladder::of(case, case.orders());
+    let [a, b] = ladder.companion_models(case)?;
+    let solve = |m: &Discretization| -> Result<(Option<Instability>, Option<f64>), SolveError> {
+        let first = match first_instability(m, gamma_max) {
+            Ok(f) => f,
+            Err(StabilityError::Undecided { .. }) => None,
+            Err(e) => return Err(e.into()),
+        };
+        Ok((first, m.critical_gamma(gamma_max)?))
+    };
+    let (ra, rb) = rayon::join(|| solve(&a), || solve(&b));
+    let (ra, rb) = (ra?, rb?);
+    let same = |c: &Option<Instability>| -> Option<Instability> {
+        let (c, p) = (c.as_ref()?, first?);
+        (c.kind == p.kind && c.mode == p.mode).then(|| c.clone())
+    };
+    let (fa, fb) = (same(&ra.0), same(&rb.0));
+    let gamma_l_cr = match (first, &fa, &fb) {
+        (Some(p), Some(x), Some(y)) => {
+            Some(ladder.error_of(&p.gamma_l, &[x.gamma_l, y.gamma_l], |u, v| (u - v).abs()))
+        }
+        _ => None,
+    };
+    // A divergence's ω at onset is 0 by definition (what is computed is
+    // the locator's residual): no estimate.
+    let omega = match (first, &fa, &fb) {
+        (Some(p), _, _) if p.kind == InstabilityKind::Divergence => None,
+        (Some(p), Some(x), Some(y)) => {
+            Some(ladder.error_of(&p.omega, &[x.omega, y.omega], omega_distance))
+        }
+        _ => None,
+    };
+    Ok(CriticalErrors {
+        ladder,
+        gamma_l_cr,
+        omega,
+        gamma_l_divergence: scalar_error(&ladder, divergence, [ra.1, rb.1]),
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn ladder_of(law: impl Fn(f64) -> f64, levels: [usize; 3]) -> (f64, ErrorEstimate) {
+        let r = levels.map(|n| law(n as f64));
+        let e = extrapolate(levels, 2, (r[1] - r[0]).abs(), (r[2] - r[1]).abs());
+        (law(levels[2] as f64), e)
+    }
+
+    // The estimator against the two laws it is built for: within a factor
+    // 1.8 of the true error for p = 1 … 8 and q = 0.05 … 0.8 per rung.
+    #[test]
+    fn algebraic_and_geometric_laws_are_estimated_within_a_factor_two() {
+        for n in [10, 20, 40] {
+            let levels = [n - 4, n - 2, n];
+            for p in [1.0, 2.0, 3.0, 4.0, 6.0, 8.0] {
+                let (truth, e) = ladder_of(|x| 3.0 * x.powf(-p), levels);
+                let ratio = e.error / truth;
+                assert!(
+                    e.converging && (1.0 / 1.8..1.8).contains(&ratio),
+                    "n {n} p {p}: {ratio}"
+                );
+            }
+            for q in [0.05_f64, 0.2, 0.5, 0.8] {
+                let (truth, e) = ladder_of(|x| 2.0 * q.powf(x / 2.0), levels);
+                let ratio = e.error / truth;
+                assert!(
+                    e.converging && (1.0 / 1.8..1.8).contains(&ratio),
+                    "n {n} q {q}: {ratio}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn a_ladder_that_does_not_converge_says_so() {
+        let e = extrapolate([6, 8, 10], 2, 1e-3, 2e-3);
+        assert!(!e.converging);
+        assert_eq!(e.error, 2e-3);
+        let e = extrapolate([6, 8, 10], 2, 0.0, 0.0);
+        assert!(e.converging && e.error == 0.0);
+    }
+
+    #[test]
+    fn going_up_estimates_the_lowest_rung() {
+        let levels = [4, 6, 8];
+        let r = levels.map(|n| (n as f64).powf(-2.0));
+        let e = extrapolate(levels, 0, (r[1] - r[0]).abs(), (r[2] - r[1]).abs());
+        let ratio = e.error / r[0];
+        assert!((1.0 / 1.8..1.8).contains(&ratio), "{ratio}");
+    }
+}
