@@ -73,17 +73,22 @@ pub struct CurvePoint {
     pub value: f64,
     /// The changes on [0, `gamma_max`], or why the point failed.
     pub result: Result<StabilityChanges, SolveError>,
+    /// The estimated error of each change's Γ_l, in the order of
+    /// `result`'s changes (empty if not estimated;
+    /// [`crate::estimate::estimate_curve`]).
+    pub errors: Vec<Option<f64>>,
 }
 
 impl Serialize for CurvePoint {
     /// `{ value, at_zero, changes, error }` (`at_zero` null and `changes`
     /// empty where the point failed; `error` null otherwise).
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        let mut st = s.serialize_struct("CurvePoint", 4)?;
+        let mut st = s.serialize_struct("CurvePoint", 5)?;
         st.serialize_field("value", &self.value)?;
         let ok = self.result.as_ref().ok();
         st.serialize_field("at_zero", &ok.map(|r| r.at_zero))?;
         st.serialize_field("changes", &ok.map_or(&[][..], |r| &r.changes[..]))?;
+        st.serialize_field("error_estimates", &self.errors)?;
         let err = self.result.as_ref().err().map(|e| e.to_string());
         st.serialize_field("error", &err)?;
         st.end()
@@ -111,6 +116,11 @@ pub struct CurveChange {
     /// Its 1-based mode (branch followed from Γ_l = 0); `None` at a fixed
     /// Γ_l ([`key_changes`]), where no continuation names it.
     pub mode: Option<usize>,
+    /// The estimated error of where it is: of `gamma_l` on a curve, of
+    /// `value` at a fixed Γ_l ([`crate::estimate::estimate_curve`],
+    /// [`crate::estimate::estimate_key_scan`]); `None` if not estimated or
+    /// if the estimate could not be made.
+    pub error_estimate: Option<f64>,
 }
 
 /// [`stability_curve`]'s result.
@@ -129,9 +139,9 @@ impl StabilityCurve {
     pub fn changes(&self) -> Vec<CurveChange> {
         self.points
             .iter()
-            .filter_map(|p| p.result.as_ref().ok().map(|r| (p.value, r)))
-            .flat_map(|(value, r)| {
-                r.changes.iter().map(move |c| CurveChange {
+            .filter_map(|p| p.result.as_ref().ok().map(|r| (p.value, r, &p.errors)))
+            .flat_map(|(value, r, errors)| {
+                r.changes.iter().enumerate().map(move |(i, c)| CurveChange {
                     value,
                     gamma_l: c.gamma_l,
                     transition: c.transition,
@@ -140,6 +150,7 @@ impl StabilityCurve {
                     to: c.to,
                     omega: c.omega,
                     mode: c.mode,
+                    error_estimate: errors.get(i).copied().flatten(),
                 })
             })
             .collect()
@@ -234,7 +245,11 @@ pub fn stability_curve_with(
             let result = variant(case, key, value)
                 .and_then(|m| stability_changes(&m, gamma_max).map_err(SolveError::from));
             on_point();
-            CurvePoint { value, result }
+            CurvePoint {
+                value,
+                result,
+                errors: Vec::new(),
+            }
         })
         .collect();
     Ok(StabilityCurve {
@@ -507,6 +522,7 @@ fn bisect_key(
                 to: c.to,
                 omega,
                 mode: None,
+                error_estimate: None,
             });
         }
         return Ok(());

@@ -48,10 +48,11 @@ use rayon::prelude::*;
 use serde::Serialize;
 
 use crate::case::{Case, CaseError, Method};
+use crate::estimate::ErrorEstimate;
 use crate::stability::Instability;
 
 mod onset;
-pub use onset::{MapPointError, Onset, Search};
+pub use onset::{MapPointError, Onset, Search, onset_error};
 
 /// Largest number of values one [`parse_values`] list may hold.
 pub const MAX_VALUES: usize = 100_000;
@@ -276,6 +277,10 @@ pub struct MapPoint {
     /// The onset the map's [`Search`] found (`None`: stable up to
     /// `gamma_max`), or why the point failed.
     pub onset: Result<Option<Onset>, MapPointError>,
+    /// The estimated error of Γ_l,cr ([`onset_error`]; `None`
+    /// without an onset, where it could not be made, or when the map was
+    /// computed without estimates).
+    pub error_estimate: Option<ErrorEstimate>,
 }
 
 impl MapPoint {
@@ -348,6 +353,32 @@ pub fn critical_map_with(
     search: Search,
     on_point: impl Fn() + Sync,
 ) -> Result<CriticalMap, MapError> {
+    map_points(case, x, y, gamma_max, search, false, on_point)
+}
+
+/// [`critical_map_with`], and each point's onset with its error estimate
+/// ([`MapPoint::error_estimate`], from the ladder's two coarser
+/// companions: about 0.7× more work at N_W = 10).
+pub fn critical_map_estimated(
+    case: &Case,
+    x: &Axis,
+    y: &Axis,
+    gamma_max: f64,
+    search: Search,
+    on_point: impl Fn() + Sync,
+) -> Result<CriticalMap, MapError> {
+    map_points(case, x, y, gamma_max, search, true, on_point)
+}
+
+fn map_points(
+    case: &Case,
+    x: &Axis,
+    y: &Axis,
+    gamma_max: f64,
+    search: Search,
+    estimate: bool,
+    on_point: impl Fn() + Sync,
+) -> Result<CriticalMap, MapError> {
     if !(gamma_max.is_finite() && gamma_max > 0.0) {
         return Err(MapError::GammaMax(gamma_max));
     }
@@ -386,6 +417,16 @@ pub fn critical_map_with(
             let (ix, iy) = (k % x.len(), k / x.len());
             let (xv, yv) = (x.values[ix], y.values[iy]);
             let onset = onset::point(case, x, y, xv, yv, gamma_max, search);
+            let error_estimate = match (&onset, estimate) {
+                (Ok(Some(o)), true) => case
+                    .with_overrides(&[
+                        (x.key.clone(), override_text(xv)),
+                        (y.key.clone(), override_text(yv)),
+                    ])
+                    .ok()
+                    .and_then(|v| onset::onset_error(&v, gamma_max, search, Some(o))),
+                _ => None,
+            };
             on_point();
             MapPoint {
                 ix,
@@ -393,6 +434,7 @@ pub fn critical_map_with(
                 x: xv,
                 y: yv,
                 onset,
+                error_estimate,
             }
         })
         .collect();

@@ -12,10 +12,11 @@ use pipedyn::stability::{StabilityState, StabilityTransition, stability_changes}
 use serde_json::Value;
 
 use crate::commands::map::{key_label, key_symbol};
+use crate::common::csv_num;
 use crate::common::parse::{gamma_l_value, gamma_max_value};
 use crate::common::{
-    CaseArgs, CliError, EXIT_OK, OutputArgs, Table, case_header, case_json, csv_field, files_json,
-    num, positive, print_json, report_written, to_json,
+    CaseArgs, CliError, EXIT_OK, OutputArgs, Table, case_header, case_json, check_worst, csv_field,
+    files_json, num, positive, print_json, report_written, to_json,
 };
 use crate::outputs::Outputs;
 use crate::plot::chart::{Fill, Mark, Region, StabilityChart, stability_chart};
@@ -145,7 +146,11 @@ pub fn run(args: &CurveArgs) -> Result<u8, CliError> {
             let bar = progress(count, json, "curve values");
             let r = key_changes(case, key, &args.x.values, g, args.resolution, || bar.inc(1));
             bar.finish_and_clear();
-            Computed::Fixed(r.map_err(|e| CliError::Input(format!("--x: {e}")))?)
+            let mut r = r.map_err(|e| CliError::Input(format!("--x: {e}")))?;
+            if loaded.estimate {
+                pipedyn::estimate::estimate_key_scan(case, &mut r, &args.x.values);
+            }
+            Computed::Fixed(r)
         }
         None => {
             let gamma_max = args.gamma_max.unwrap_or(case.gamma_max());
@@ -153,9 +158,38 @@ pub fn run(args: &CurveArgs) -> Result<u8, CliError> {
             let bar = progress(count, json, "curve values");
             let r = stability_curve_with(case, key, &args.x.values, gamma_max, || bar.inc(1));
             bar.finish_and_clear();
-            Computed::Curve(r.map_err(|e| CliError::Input(format!("--x: {e}")))?)
+            let mut r = r.map_err(|e| CliError::Input(format!("--x: {e}")))?;
+            if loaded.estimate {
+                pipedyn::estimate::estimate_curve(case, &mut r);
+            }
+            Computed::Curve(r)
         }
     };
+    if loaded.estimate {
+        let as_estimate = |e: Option<f64>| {
+            e.map(|error| pipedyn::estimate::ErrorEstimate {
+                error,
+                converging: true,
+            })
+        };
+        let items: Vec<_> = computed
+            .changes()
+            .iter()
+            .map(|c| {
+                (
+                    format!(
+                        "the {} at {} = {}, Γ_l = {:.4}",
+                        c.transition.name(),
+                        key,
+                        num(c.value),
+                        c.gamma_l
+                    ),
+                    as_estimate(c.error_estimate),
+                )
+            })
+            .collect();
+        check_worst(&loaded, &items);
+    }
     let title = title(&computed, case);
     let svg = plot
         .as_ref()
@@ -224,6 +258,15 @@ fn change_cells(c: &CurveChange) -> Vec<String> {
     ]
 }
 
+/// ` ± 1.2e-5` (`?` where not estimable) when the run made estimates.
+fn pm_of(e: Option<f64>, estimated: bool) -> String {
+    match (e, estimated) {
+        (Some(e), _) => format!(" ± {e:.1e}"),
+        (None, true) => " ± ?".into(),
+        (None, false) => String::new(),
+    }
+}
+
 /// The readable table.
 fn text(c: &Computed) -> String {
     let mut s = String::new();
@@ -256,8 +299,12 @@ fn text(c: &Computed) -> String {
                         t.row(row);
                     }
                     Ok(res) => {
-                        for ch in &res.changes {
-                            let mut row = vec![num(p.value), format!("{:.6}", ch.gamma_l)];
+                        for (i, ch) in res.changes.iter().enumerate() {
+                            let e = p.errors.get(i).copied().flatten();
+                            let mut row = vec![
+                                num(p.value),
+                                format!("{:.6}{}", ch.gamma_l, pm_of(e, !p.errors.is_empty())),
+                            ];
                             let flat = CurveChange {
                                 value: p.value,
                                 gamma_l: ch.gamma_l,
@@ -267,6 +314,7 @@ fn text(c: &Computed) -> String {
                                 to: ch.to,
                                 omega: ch.omega,
                                 mode: ch.mode,
+                                error_estimate: e,
                             };
                             row.extend(change_cells(&flat));
                             t.row(row);
@@ -298,8 +346,13 @@ fn text(c: &Computed) -> String {
                 .left(1)
                 .left(2)
                 .left(3);
+            let estimated = r.changes.iter().any(|c| c.error_estimate.is_some());
             for ch in &r.changes {
-                let mut row = vec![format!("{:.9}", ch.value)];
+                let mut row = vec![format!(
+                    "{:.9}{}",
+                    ch.value,
+                    pm_of(ch.error_estimate, estimated)
+                )];
                 row.extend(change_cells(ch));
                 t.row(row);
             }
@@ -340,13 +393,13 @@ fn to_csv(c: &Computed) -> String {
         Computed::Fixed(r) => (&r.key, Some(r.gamma_l)),
     };
     let mut s = format!(
-        "{},gamma_l,transition,kind,from,to,re_omega,im_omega,error\n",
+        "{},gamma_l,transition,kind,from,to,re_omega,im_omega,error_estimate,error\n",
         csv_field(key)
     );
     let change_row = |s: &mut String, ch: &CurveChange| {
         let _ = writeln!(
             s,
-            "{},{},{},{},{},{},{},{},",
+            "{},{},{},{},{},{},{},{},{},",
             ch.value,
             ch.gamma_l,
             ch.transition.name(),
@@ -354,7 +407,8 @@ fn to_csv(c: &Computed) -> String {
             ch.from,
             ch.to,
             ch.omega.re,
-            ch.omega.im
+            ch.omega.im,
+            csv_num(ch.error_estimate)
         );
     };
     match c {
@@ -364,11 +418,11 @@ fn to_csv(c: &Computed) -> String {
                 match &p.result {
                     Ok(res) if res.changes.is_empty() => {
                         let z = res.at_zero;
-                        let _ = writeln!(s, "{},,none,,{z},{z},,,", p.value);
+                        let _ = writeln!(s, "{},,none,,{z},{z},,,,", p.value);
                     }
                     Ok(_) => {}
                     Err(e) => {
-                        let _ = writeln!(s, "{},,,,,,,,{}", p.value, csv_field(&e.to_string()));
+                        let _ = writeln!(s, "{},,,,,,,,,{}", p.value, csv_field(&e.to_string()));
                     }
                 }
                 for ch in all.iter().filter(|ch| ch.value == p.value) {
@@ -387,16 +441,16 @@ fn to_csv(c: &Computed) -> String {
                     .iter()
                     .find_map(|p| p.state.as_ref().ok().map(|st| (p.value, *st)))
             {
-                let _ = writeln!(s, "{v},{g},none,,{st},{st},,,");
+                let _ = writeln!(s, "{v},{g},none,,{st},{st},,,,");
             }
             for p in &r.points {
                 if let Err(e) = &p.state {
-                    let _ = writeln!(s, "{},{g},,,,,,,{}", p.value, csv_field(&e.to_string()));
+                    let _ = writeln!(s, "{},{g},,,,,,,,{}", p.value, csv_field(&e.to_string()));
                 }
             }
             for b in &r.failed_brackets {
                 let text = format!("between {} and {}: {}", b.lo, b.hi, b.error);
-                let _ = writeln!(s, "{},{g},,,,,,,{}", b.lo, csv_field(&text));
+                let _ = writeln!(s, "{},{g},,,,,,,,{}", b.lo, csv_field(&text));
             }
         }
     }

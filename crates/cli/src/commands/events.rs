@@ -12,10 +12,12 @@ use serde_json::{Value, json};
 use crate::progress::{announce, estimate, timed};
 
 use crate::common::GammaMaxArg;
+use crate::common::case_args::Loaded;
 use crate::common::{
-    CaseArgs, CliError, EXIT_OK, Table, Units, case_header, case_json, fmt, fmt_opt, num,
-    order_count, positive, print_json, to_json,
+    CaseArgs, CliError, EXIT_OK, Table, Units, case_header, case_json, check_worst, estimate_json,
+    fmt, fmt_opt, ladder_json, num, order_count, pm, positive, print_json, to_json,
 };
+use pipedyn::estimate::{ErrorEstimate, Ladder, matched_errors};
 
 /// The long help of the subcommand.
 pub const LONG_ABOUT: &str = "Every change of the slot pattern of the lowest orders on [0, --gamma-max]\n\
@@ -98,6 +100,59 @@ pub fn event_json(e: &StabilityEvent, units: &Units) -> Value {
     })
 }
 
+/// The error estimates of `events` and `generic` (found on the case's own
+/// discretization): the same search on the ladder's two coarser
+/// companions, each event matched with the nearest one of the same kind
+/// there. Empty with `--no-estimate`.
+pub fn event_estimates(
+    loaded: &Loaded,
+    gamma_max: f64,
+    orders: usize,
+    (step, resolution): (f64, f64),
+    events: &[StabilityEvent],
+    generic: &[InstabilityEvent],
+) -> Result<EventEstimates, CliError> {
+    if !loaded.estimate {
+        return Ok((None, Vec::new(), Vec::new()));
+    }
+    let ladder = Ladder::of(&loaded.case, orders);
+    let [a, b] = ladder.companion_models(&loaded.case)?;
+    let search = |m: &Discretization| -> Result<_, CliError> {
+        let (ev, _) = find_events(m, gamma_max, orders, step, resolution)?;
+        let ch: Vec<_> = ev.iter().map(|e| e.change.clone()).collect();
+        let mut g = instability_events(&ch);
+        name_event_modes(m, &mut g)?;
+        Ok((ev, g))
+    };
+    let (ra, rb) = rayon::join(|| search(&a), || search(&b));
+    let ((ea, ga), (eb, gb)) = (ra?, rb?);
+    let slot_key = |e: &StabilityEvent| {
+        (
+            (e.change.from.to_string(), e.change.to.to_string()),
+            e.change.gamma_l,
+        )
+    };
+    let generic_key = |g: &InstabilityEvent| {
+        (
+            (g.mode, to_json(&g.transition), to_json(&g.kind)),
+            g.gamma_l,
+        )
+    };
+    let keyed = |v: &[StabilityEvent]| v.iter().map(slot_key).collect::<Vec<_>>();
+    let gkeyed = |v: &[InstabilityEvent]| v.iter().map(generic_key).collect::<Vec<_>>();
+    let e_err = matched_errors(&ladder, &keyed(events), [&keyed(&ea), &keyed(&eb)]);
+    let g_err = matched_errors(&ladder, &gkeyed(generic), [&gkeyed(&ga), &gkeyed(&gb)]);
+    Ok((Some(ladder), e_err, g_err))
+}
+
+/// What [`event_estimates`] returns: the ladder, and one estimate per slot
+/// event and per instability event.
+pub type EventEstimates = (
+    Option<Ladder>,
+    Vec<Option<ErrorEstimate>>,
+    Vec<Option<ErrorEstimate>>,
+);
+
 /// Runs the subcommand.
 pub fn run(args: &EventsArgs) -> Result<u8, CliError> {
     let loaded = args.case.load()?;
@@ -136,14 +191,51 @@ pub fn run(args: &EventsArgs) -> Result<u8, CliError> {
     let changes: Vec<_> = events.iter().map(|e| e.change.clone()).collect();
     let mut generic: Vec<InstabilityEvent> = instability_events(&changes);
     name_event_modes(&model, &mut generic)?;
+    let (ladder, event_errors, generic_errors) = event_estimates(
+        &loaded,
+        gamma_max,
+        orders,
+        (args.step, args.resolution),
+        &events,
+        &generic,
+    )?;
+    let e_of = |i: usize| event_errors.get(i).copied().flatten();
+    let g_of = |i: usize| generic_errors.get(i).copied().flatten();
+    check_worst(
+        &loaded,
+        &generic
+            .iter()
+            .enumerate()
+            .map(|(i, g)| {
+                (
+                    format!("the {} at Γ_l = {:.4}", g.label, g.gamma_l),
+                    g_of(i),
+                )
+            })
+            .chain(events.iter().enumerate().map(|(i, e)| {
+                (
+                    format!(
+                        "the change {} → {} at Γ_l = {:.4}",
+                        e.change.from, e.change.to, e.change.gamma_l
+                    ),
+                    e_of(i),
+                )
+            }))
+            .collect::<Vec<_>>(),
+    );
     if args.case.json {
         print_json(json!({
             "command": "events",
             "case": case_json(&loaded),
             "gamma_max": gamma_max,
             "orders": orders,
-            "events": events.iter().map(|e| event_json(e, &units)).collect::<Vec<_>>(),
-            "instabilities": generic.iter().map(|g| json!({
+            "events": events.iter().enumerate().map(|(i, e)| {
+                let mut j = event_json(e, &units);
+                j["error_estimate"] = estimate_json(e_of(i));
+                j
+            }).collect::<Vec<_>>(),
+            "estimate": ladder_json(&loaded, ladder.as_ref()),
+            "instabilities": generic.iter().enumerate().map(|(i, g)| json!({
                 "gamma_l": g.gamma_l,
                 "u_l_m_per_s": units.u_l(g.gamma_l),
                 "order": g.order,
@@ -151,6 +243,7 @@ pub fn run(args: &EventsArgs) -> Result<u8, CliError> {
                 "transition": to_json(&g.transition),
                 "kind": to_json(&g.kind),
                 "label": g.label,
+                "error_estimate": estimate_json(g_of(i)),
             })).collect::<Vec<_>>(),
         }));
         return Ok(EXIT_OK);
@@ -161,7 +254,7 @@ pub fn run(args: &EventsArgs) -> Result<u8, CliError> {
 (S stable, D divergence, F f flutter pair):"
     );
     let mut t = Table::new(&["Γ_l (–)", "U_l (m/s)", "from", "to", "label"]).left(4);
-    for e in &events {
+    for (i, e) in events.iter().enumerate() {
         let labels: Vec<&str> = e.labels.iter().map(|l| l.name()).collect();
         // Outside the paper's gyroscopic patterns a change that only
         // renumbers the orders (two roots crossing in Re ω) is no event.
@@ -169,7 +262,7 @@ pub fn run(args: &EventsArgs) -> Result<u8, CliError> {
             continue;
         }
         t.row(vec![
-            fmt(e.change.gamma_l, 4),
+            format!("{}{}", fmt(e.change.gamma_l, 4), pm(&loaded, e_of(i))),
             fmt_opt(units.u_l(e.change.gamma_l), 4),
             e.change.from.to_string(),
             e.change.to.to_string(),
@@ -193,6 +286,12 @@ pub fn run(args: &EventsArgs) -> Result<u8, CliError> {
         outln!("  none: the pattern does not change.");
     } else {
         out!("{}", t.render());
+        if let Some(l) = &ladder {
+            outln!(
+                "Errors estimated from {} (docs/model.md §16).",
+                l.describe()
+            );
+        }
     }
     Ok(EXIT_OK)
 }

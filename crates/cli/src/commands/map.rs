@@ -8,7 +8,8 @@ use pipedyn::Case;
 use pipedyn::accuracy::Discretization;
 use pipedyn::case::Method;
 use pipedyn::map::{
-    Axis, CriticalMap, MAX_MAP_POINTS, MapPoint, Search, critical_map_with, override_text,
+    Axis, CriticalMap, MAX_MAP_POINTS, MapPoint, Search, critical_map_estimated, critical_map_with,
+    override_text,
 };
 use pipedyn::stability::InstabilityKind;
 use serde_json::json;
@@ -16,7 +17,7 @@ use serde_json::json;
 use crate::common::onset::short;
 use crate::common::{
     CliError, EXIT_COMPUTE, EXIT_OK, OnsetColumns, Table, Units, add_onset, case_header, case_json,
-    csv_field, csv_num, num, print_json, warn,
+    check_worst, csv_field, csv_num, estimate_json, ladder_json, num, print_json, warn,
 };
 use crate::common::{
     CriticalSearchArgs, OutputFiles, discretization_label, files_json, report_written,
@@ -196,6 +197,7 @@ pub fn compute(
     gamma_max: f64,
     search: Search,
     json: bool,
+    with_estimates: bool,
 ) -> Result<CriticalMap, CliError> {
     // Name the flag of a bad axis value before the library checks the grid.
     for (flag, a) in [("--x", x), ("--y", y)] {
@@ -228,8 +230,12 @@ pub fn compute(
         }
     }
     let bar = progress(count.min(MAX_MAP_POINTS), json, "map grid points");
-    let map = critical_map_with(case, x, y, gamma_max, search, || bar.inc(1))
-        .map_err(|e| CliError::Input(format!("--x/--y: {e}")));
+    let map = if with_estimates {
+        critical_map_estimated(case, x, y, gamma_max, search, || bar.inc(1))
+    } else {
+        critical_map_with(case, x, y, gamma_max, search, || bar.inc(1))
+    }
+    .map_err(|e| CliError::Input(format!("--x/--y: {e}")));
     bar.finish_and_clear();
     map
 }
@@ -252,7 +258,7 @@ pub fn to_csv(case: &Case, map: &CriticalMap) -> String {
     let onset = (map.search == Search::FirstInstability)
         .then(|| OnsetColumns::of(map.points.iter().filter_map(MapPoint::instability)));
     let mut s = format!(
-        "{},{},gamma_l_cr,u_l_cr_m_per_s,{}error\n",
+        "{},{},gamma_l_cr,error_estimate,u_l_cr_m_per_s,{}error\n",
         csv_field(&map.x.key),
         csv_field(&map.y.key),
         onset.as_ref().map_or(String::new(), |c| c.header() + ",")
@@ -265,15 +271,16 @@ pub fn to_csv(case: &Case, map: &CriticalMap) -> String {
             Ok(g) => {
                 let _ = writeln!(
                     s,
-                    "{},{},{},{},{onset}",
+                    "{},{},{},{},{},{onset}",
                     p.x,
                     p.y,
                     csv_num(g),
+                    csv_num(p.error_estimate.map(|e| e.error)),
                     csv_num(u_cr(case, map, p.x, p.y, g))
                 );
             }
             Err(e) => {
-                let _ = writeln!(s, "{},{},,,{onset}{}", p.x, p.y, csv_field(&e.to_string()));
+                let _ = writeln!(s, "{},{},,,,{onset}{}", p.x, p.y, csv_field(&e.to_string()));
             }
         }
     }
@@ -296,7 +303,22 @@ pub fn run(args: &MapArgs) -> Result<u8, CliError> {
         gamma_max,
         search,
         args.common.case.json,
+        loaded.estimate,
     )?;
+    // One warning for the worst cell (or the first one without an estimate).
+    check_worst(
+        &loaded,
+        &map.points
+            .iter()
+            .filter(|p| matches!(p.gamma_l_cr(), Ok(Some(_))))
+            .map(|p| {
+                (
+                    format!("Γ_l,cr at {} = {}, {} = {}", map.x.key, p.x, map.y.key, p.y),
+                    p.error_estimate,
+                )
+            })
+            .collect::<Vec<_>>(),
+    );
     if map.failures() > 0 {
         warn(&format!(
             "{} of {} grid points failed (marked in the output; exit 3)",
@@ -311,6 +333,11 @@ pub fn run(args: &MapArgs) -> Result<u8, CliError> {
     } else {
         EXIT_OK
     };
+    // The ladder of the base case; each cell has its own (the same rungs
+    // unless an axis is solver.modes).
+    let ladder = loaded
+        .estimate
+        .then(|| pipedyn::estimate::Ladder::of(case, case.orders()));
     let title = map_title(&map, case);
     let svg = plot
         .as_ref()
@@ -341,6 +368,7 @@ pub fn run(args: &MapArgs) -> Result<u8, CliError> {
                     "x": p.x,
                     "y": p.y,
                     "gamma_l_cr": g,
+                    "error_estimate": estimate_json(p.error_estimate),
                     "u_l_cr_m_per_s": u_cr(case, &map, p.x, p.y, g),
                     "error": p.gamma_l_cr().err().map(|e| e.to_string()),
                 });
@@ -359,6 +387,7 @@ pub fn run(args: &MapArgs) -> Result<u8, CliError> {
             "gamma_l_cr": grid,
             "points": points,
             "failed": map.failures(),
+            "estimate": ladder_json(&loaded, ladder.as_ref()),
             "files": files_json(&[("csv", &out), ("plot", &plot)]),
         });
         // --divergence-only prints exactly what earlier versions printed.
@@ -420,6 +449,23 @@ pub fn run(args: &MapArgs) -> Result<u8, CliError> {
     for p in &map.points {
         if let Err(e) = p.gamma_l_cr() {
             outln!("  failed at x = {}, y = {}: {e}", p.x, p.y);
+        }
+    }
+    if let Some(l) = &ladder {
+        let worst = map
+            .points
+            .iter()
+            .filter_map(|p| p.error_estimate.map(|e| (e.error, p.x, p.y)))
+            .max_by(|a, b| a.0.total_cmp(&b.0));
+        if let Some((e, xv, yv)) = worst {
+            outln!(
+                "Largest estimated error of Γ_l,cr: {e:.1e} (at {} = {}, {} = {}); from {} (docs/model.md §16).",
+                map.x.key,
+                num(xv),
+                map.y.key,
+                num(yv),
+                l.describe()
+            );
         }
     }
     report_written(&[("CSV", &out), ("heat map", &plot)]);

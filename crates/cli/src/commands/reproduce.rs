@@ -214,6 +214,9 @@ fn critical_map(dir: &Path, bar: &Progress, outs: &mut Outputs) -> Result<Vec<Pa
         // The paper's quantity (Table 1), and the figure it has always been.
         Search::FirstDivergence,
         true,
+        // The paper's figure: its cells are compared with Table 1, not
+        // estimated.
+        false,
     )?;
     let svg = map::map_figure(&m, &map::map_title(&m, &case))?;
     let p = dir.join("map-r1-r2.svg");

@@ -13,15 +13,17 @@ use pipedyn::stability::{
 use pipedyn::transform::SystemFamily;
 use serde_json::json;
 
-use super::events::{event_json, find_events};
+use super::events::{event_estimates, event_json, find_events};
 use super::frequencies::{omega_json, order_json};
 use crate::common::{
     CaseArgs, CliError, EXIT_OK, Table, Units, Values, case_header, case_json, check_out_file,
-    csv_field, csv_num, fmt, fmt_opt, gamma_values, order_count, print_json, warn,
+    check_worst, csv_field, csv_num, estimate_json, fmt, fmt_opt, gamma_values, ladder_json,
+    order_count, pm, print_json, warn,
 };
 use crate::common::{OutputArgs, OutputFiles, discretization_label, files_json, report_written};
 use crate::outputs::Outputs;
 use crate::progress::{Progress, announce, estimate, progress, threads, timed};
+use pipedyn::estimate::ErrorEstimate;
 
 /// The long help of the subcommand.
 pub const LONG_ABOUT: &str = "Re ω and Im ω (–) of the lowest orders (docs/model.md §8) at each Γ_l of a range,\n\
@@ -77,12 +79,20 @@ pub struct SweepData {
     pub modes: Vec<Vec<Option<(ComplexFrequency, RootKind)>>>,
     /// Number of orders.
     pub k: usize,
+    /// The error estimate of each listed order at each point (empty rows
+    /// with `--no-estimate`; `None` where it could not be made).
+    pub errors: Vec<Vec<Option<ErrorEstimate>>>,
 }
 
 impl SweepData {
     /// Number of failed points.
     pub fn failures(&self) -> usize {
         self.points.iter().filter(|p| p.is_err()).count()
+    }
+
+    /// The estimate of order `i` (0-based) at point `p`.
+    pub fn error(&self, p: usize, i: usize) -> Option<ErrorEstimate> {
+        self.errors.get(p).and_then(|r| r.get(i)).copied().flatten()
     }
 }
 
@@ -128,6 +138,7 @@ pub fn compute(model: &dyn SystemFamily, grid: &[f64], k: usize, bar: &Progress)
         branch,
         modes,
         k,
+        errors: Vec::new(),
     }
 }
 
@@ -167,11 +178,17 @@ pub fn to_csv(data: &SweepData, units: &Units) -> String {
     for k in 1..=data.k {
         let _ = write!(
             s,
-            ",slot_{k},branch_{k},re_{k},im_{k},re_hz_{k},im_per_s_{k}"
+            ",slot_{k},branch_{k},re_{k},im_{k},re_hz_{k},im_per_s_{k},error_estimate_{k}"
         );
     }
     s.push_str(",error\n");
-    for ((g, p), b) in data.gamma.iter().zip(&data.points).zip(&data.branch) {
+    for (row, ((g, p), b)) in data
+        .gamma
+        .iter()
+        .zip(&data.points)
+        .zip(&data.branch)
+        .enumerate()
+    {
         let _ = write!(s, "{g},{}", csv_num(units.u_l(*g)));
         match p {
             Ok(o) => {
@@ -183,7 +200,7 @@ pub fn to_csv(data: &SweepData, units: &Units) -> String {
                             let w = x.omega;
                             let _ = write!(
                                 s,
-                                ",{},{},{},{},{},{}",
+                                ",{},{},{},{},{},{},{}",
                                 x.slot.code(),
                                 b.get(k)
                                     .copied()
@@ -192,17 +209,18 @@ pub fn to_csv(data: &SweepData, units: &Units) -> String {
                                 w.re,
                                 w.im,
                                 csv_num(units.hz(w.re)),
-                                csv_num(units.per_s(w.im))
+                                csv_num(units.per_s(w.im)),
+                                csv_num(data.error(row, k).map(|e| e.error))
                             );
                         }
-                        None => s.push_str(",,,,,,"),
+                        None => s.push_str(",,,,,,,"),
                     }
                 }
                 s.push_str(",\n");
             }
             Err(e) => {
                 s.push(',');
-                s.push_str(&",,,,,,".repeat(data.k));
+                s.push_str(&",,,,,,,".repeat(data.k));
                 let _ = writeln!(s, ",{}", csv_field(e));
             }
         }
@@ -240,20 +258,51 @@ pub fn run(args: &SweepArgs) -> Result<u8, CliError> {
         args.case.json,
     );
     let bar = progress(grid.len(), args.case.json, "sweep points");
-    let data = compute(&model, grid, k, &bar);
+    let mut data = compute(&model, grid, k, &bar);
     bar.finish_and_clear();
+    let ladder = if loaded.estimate {
+        let primary: Vec<Option<&[OrderFrequency]>> =
+            data.points.iter().map(|p| p.as_deref().ok()).collect();
+        let (ladder, errors) = pipedyn::estimate::sweep_errors(case, grid, &primary, k)?;
+        data.errors = errors;
+        Some(ladder)
+    } else {
+        None
+    };
+    check_worst(
+        &loaded,
+        &(0..grid.len())
+            .flat_map(|p| {
+                let data = &data;
+                let n = data.points[p].as_ref().map_or(0, |o| o.len());
+                (0..n).map(move |i| {
+                    (
+                        format!("ω of order {} at Γ_l = {}", i + 1, data.gamma[p]),
+                        data.error(p, i),
+                    )
+                })
+            })
+            .collect::<Vec<_>>(),
+    );
     let hi = grid.iter().copied().fold(0.0_f64, f64::max);
     let lo = grid.iter().copied().fold(f64::INFINITY, f64::min);
-    let events = if args.no_events {
+    // The coarse step grows for very long ranges (at most 2e5 samples).
+    let search = ((hi / 2e5).max(0.05), 2e-5);
+    let events: Vec<_> = if args.no_events {
         Vec::new()
     } else {
-        // The coarse step grows for very long ranges (at most 2e5 samples).
-        find_events(&model, hi, k, (hi / 2e5).max(0.05), 2e-5)?
+        find_events(&model, hi, k, search.0, search.1)?
             .0
             .into_iter()
             .filter(|e| e.change.gamma_l >= lo)
             .collect()
     };
+    let (_, event_errors, _) = if args.no_events {
+        (None, Vec::new(), Vec::new())
+    } else {
+        event_estimates(&loaded, hi, k, search, &events, &[])?
+    };
+    let event_error = |i: usize| event_errors.get(i).copied().flatten();
     if data.failures() > 0 {
         warn(&format!(
             "{} of {} points failed (marked in the output)",
@@ -296,7 +345,8 @@ pub fn run(args: &SweepArgs) -> Result<u8, CliError> {
             .iter()
             .zip(&data.points)
             .zip(data.branch.iter().zip(&data.modes))
-            .map(|((g, p), (b, modes))| match p {
+            .enumerate()
+            .map(|(row, ((g, p), (b, modes)))| match p {
                 Ok(o) => json!({
                     "gamma_l": g,
                     "u_l_m_per_s": units.u_l(*g),
@@ -304,6 +354,7 @@ pub fn run(args: &SweepArgs) -> Result<u8, CliError> {
                     "orders": o.iter().enumerate().map(|(i, x)| {
                         let mut j = order_json(i, x, &units);
                         j["branch"] = json!(b.get(i).copied().flatten());
+                        j["error_estimate"] = estimate_json(data.error(row, i));
                         j
                     }).collect::<Vec<_>>(),
                     "modes": modes.iter().enumerate().map(|(m, r)| match r {
@@ -334,7 +385,12 @@ pub fn run(args: &SweepArgs) -> Result<u8, CliError> {
             "gamma_l": data.gamma,
             "points": points,
             "failed": data.failures(),
-            "events": events.iter().map(|e| event_json(e, &units)).collect::<Vec<_>>(),
+            "events": events.iter().enumerate().map(|(i, e)| {
+                let mut j = event_json(e, &units);
+                j["error_estimate"] = estimate_json(event_error(i));
+                j
+            }).collect::<Vec<_>>(),
+            "estimate": ladder_json(&loaded, ladder.as_ref()),
             "files": files_json(&[("csv", &out), ("plot", &plot), ("argand", &argand)]),
         }));
         return Ok(EXIT_OK);
@@ -346,8 +402,11 @@ pub fn run(args: &SweepArgs) -> Result<u8, CliError> {
         headers.push(format!("Re ω{i} (–)"));
         headers.push(format!("Im ω{i} (–)"));
     }
+    if ladder.is_some() {
+        headers.push("± max |Δω| (–)".into());
+    }
     let mut t = Table::new(&headers).left(2);
-    for (g, p) in data.gamma.iter().zip(&data.points) {
+    for (row_index, (g, p)) in data.gamma.iter().zip(&data.points).enumerate() {
         let mut row = vec![fmt(*g, 4), fmt_opt(units.u_l(*g), 4)];
         match p {
             Ok(o) => {
@@ -356,6 +415,16 @@ pub fn run(args: &SweepArgs) -> Result<u8, CliError> {
                     let w = x.omega;
                     row.push(fmt(w.re, 4));
                     row.push(fmt(w.im, 4));
+                }
+                if ladder.is_some() {
+                    // The worst order's estimate; "?" if one could not be made.
+                    let errs: Vec<_> = (0..o.len()).map(|i| data.error(row_index, i)).collect();
+                    row.push(if errs.iter().any(Option::is_none) {
+                        "?".into()
+                    } else {
+                        let worst = errs.iter().flatten().map(|e| e.error).fold(0.0, f64::max);
+                        format!("{worst:.1e}")
+                    });
                 }
             }
             Err(e) => row.push(format!("failed: {e}")),
@@ -368,16 +437,23 @@ pub fn run(args: &SweepArgs) -> Result<u8, CliError> {
         if events.is_empty() {
             outln!("  none");
         }
-        for e in &events {
+        for (i, e) in events.iter().enumerate() {
             let labels: Vec<&str> = e.labels.iter().map(|l| l.name()).collect();
             outln!(
-                "  Γ_l = {:.4}  {} → {}  {}",
+                "  Γ_l = {:.4}{}  {} → {}  {}",
                 e.change.gamma_l,
+                pm(&loaded, event_error(i)),
                 e.change.from,
                 e.change.to,
                 labels.join(", ")
             );
         }
+    }
+    if let Some(l) = &ladder {
+        outln!(
+            "\nErrors estimated from {} (docs/model.md §16).",
+            l.describe()
+        );
     }
     report_written(&[
         ("CSV", &out),
@@ -409,6 +485,16 @@ mod tests {
                 vec![None, None],
             ],
             k: 2,
+            errors: vec![
+                vec![
+                    Some(ErrorEstimate {
+                        error: 1e-6,
+                        converging: true,
+                    }),
+                    None,
+                ],
+                Vec::new(),
+            ],
         }
     }
 
@@ -427,6 +513,9 @@ mod tests {
         assert!(lines.iter().all(|l| l.split(',').count() == cols), "{csv}");
         // slot, branch, Re ω, Im ω (as computed: damping is kept).
         assert!(lines[1].starts_with("0,0,SS,S,1,1,0.25,"), "{csv}");
+        // Each order's estimate, empty where none could be made.
+        let first: Vec<&str> = lines[1].split(',').collect();
+        assert_eq!((first[9], first[16]), ("0.000001", ""), "{csv}");
         assert!(
             lines[2].starts_with(&format!("1,{u1},,")) && lines[2].ends_with(",did not converge")
         );

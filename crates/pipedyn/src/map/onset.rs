@@ -4,6 +4,7 @@
 use super::{Axis, override_text};
 use crate::accuracy::{Discretization, SolveError};
 use crate::case::{Case, CaseError, Method};
+use crate::estimate::{ErrorEstimate, Ladder};
 use crate::stability::{Instability, StabilityError, critical_gamma, first_instability};
 
 /// What each point of a map searches for on [0, `gamma_max`].
@@ -99,15 +100,56 @@ pub(super) fn point(
         (x.key.clone(), override_text(xv)),
         (y.key.clone(), override_text(yv)),
     ])?;
+    search_case(&variant, gamma_max, search)
+}
+
+/// `search` on one case (its own solver.method and solver.modes).
+pub(super) fn search_case(
+    case: &Case,
+    gamma_max: f64,
+    search: Search,
+) -> Result<Option<Onset>, MapPointError> {
     match search {
         // As `pipedyn critical`: the case's own discretization
         // (solver.method, solver.modes), every root's growth.
         Search::FirstInstability => {
-            let model = Discretization::of(&variant)?;
+            let model = Discretization::of(case)?;
             Ok(first_instability(&model, gamma_max)?.map(Onset::Instability))
         }
-        Search::FirstDivergence => divergence(&variant, gamma_max),
+        Search::FirstDivergence => divergence(case, gamma_max),
     }
+}
+
+/// The error estimate of the onset `primary` that `search` found on
+/// `variant` (a map point or a compare-slip cell): the same search on the
+/// ladder's two coarser companions ([`crate::estimate`]). `None` if there
+/// is no onset, or a companion finds none, another kind or another mode
+/// first, or fails.
+pub fn onset_error(
+    variant: &Case,
+    gamma_max: f64,
+    search: Search,
+    primary: Option<&Onset>,
+) -> Option<ErrorEstimate> {
+    let primary = primary?;
+    let ladder = Ladder::of(variant, variant.orders());
+    let [a, b] = ladder.companions();
+    let at = |level: usize| -> Option<Onset> {
+        let c = ladder.case_at(variant, level).ok()?;
+        search_case(&c, gamma_max, search).ok()?
+    };
+    let (oa, ob) = rayon::join(|| at(a), || at(b));
+    let (oa, ob) = (oa?, ob?);
+    let same = |o: &Onset| match (o.instability(), primary.instability()) {
+        (Some(x), Some(p)) => x.kind == p.kind && x.mode == p.mode,
+        (None, None) => true,
+        _ => false,
+    };
+    (same(&oa) && same(&ob)).then(|| {
+        ladder.error_of(&primary.gamma_l(), &[oa.gamma_l(), ob.gamma_l()], |x, y| {
+            (x - y).abs()
+        })
+    })
 }
 
 /// The first det K = 0 by the case's own method (solver.method):

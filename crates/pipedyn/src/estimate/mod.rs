@@ -27,13 +27,16 @@
 //!
 //! Everything is dimensionless, in the unit of the quantity (Γ_l, ω).
 
+mod curve;
+pub use curve::{curve_errors, estimate_curve, estimate_key_scan, key_scan_errors};
+
 use crate::accuracy::{Discretization, SolveError};
 use crate::case::{Case, Method};
 use pipedyn_collocation::{MAX_POINTS, MIN_POINTS};
 use pipedyn_eigen::MAX_MODES;
 use pipedyn_stability::{
     ComplexFrequency, Instability, InstabilityKind, OrderFrequency, StabilityAnalyzer,
-    StabilityError, first_instability, orders_within,
+    StabilityError, first_instability, orders_within, spectra,
 };
 use serde::Serialize;
 
@@ -360,6 +363,65 @@ pub fn critical_errors(
         omega,
         gamma_l_divergence: scalar_error(&ladder, divergence, [ra.1, rb.1]),
     })
+}
+
+/// Error estimates of located values (events, stability changes): each
+/// primary `(key, value)` is matched with the companion value of the same
+/// key nearest to it, in each companion; `None` where a companion has no
+/// value with that key.
+pub fn matched_errors<K: PartialEq>(
+    ladder: &Ladder,
+    primary: &[(K, f64)],
+    companions: [&[(K, f64)]; 2],
+) -> Vec<Option<ErrorEstimate>> {
+    let nearest = |set: &[(K, f64)], key: &K, v: f64| -> Option<f64> {
+        set.iter()
+            .filter(|(k, _)| k == key)
+            .map(|&(_, x)| x)
+            .min_by(|a, b| (a - v).abs().total_cmp(&(b - v).abs()))
+    };
+    primary
+        .iter()
+        .map(|(key, v)| {
+            let a = nearest(companions[0], key, *v)?;
+            let b = nearest(companions[1], key, *v)?;
+            Some(ladder.error_of(v, &[a, b], |x, y| (x - y).abs()))
+        })
+        .collect()
+}
+
+/// Per-point, per-order estimates of a sweep: `primary[i]` are the lowest
+/// orders at `grid[i]` on `case`'s own discretization (a failed point is
+/// `None`), compared order by order with the ladder's companions at the
+/// same Γ_l ([`pipedyn_stability::spectra`], in parallel). `None` where a
+/// companion fails, lacks the order or gives it another slot kind.
+pub fn sweep_errors(
+    case: &Case,
+    grid: &[f64],
+    primary: &[Option<&[OrderFrequency]>],
+    reported: usize,
+) -> Result<(Ladder, Vec<Vec<Option<ErrorEstimate>>>), SolveError> {
+    let ladder = Ladder::of(case, reported);
+    let [a, b] = ladder.companion_models(case)?;
+    let (sa, sb) = rayon::join(|| spectra(&a, grid), || spectra(&b, grid));
+    let errors = primary
+        .iter()
+        .zip(sa.iter().zip(&sb))
+        .map(|(p, (x, y))| {
+            let (Some(p), Ok(x), Ok(y)) = (p, x, y) else {
+                return vec![None; p.map_or(0, |p| p.len())];
+            };
+            p.iter()
+                .enumerate()
+                .map(|(k, o)| {
+                    let (u, v) = (x.orders.get(k)?, y.orders.get(k)?);
+                    (u.slot == o.slot && v.slot == o.slot)
+                        .then(|| ladder.error_of(&o.omega, &[u.omega, v.omega], omega_distance))
+                })
+                .collect()
+        })
+        .collect();
+    Ok((ladder, errors))
 }
 
 #[cfg(test)]
