@@ -7,8 +7,9 @@ use std::fmt::Write as _;
 use clap::Args;
 use pipedyn::Case;
 use pipedyn::accuracy::Discretization;
+use pipedyn::estimate::ErrorEstimate;
 use pipedyn::flow::slip_models;
-use pipedyn::map::{Onset, parse_values};
+use pipedyn::map::{Onset, Search, onset_error, parse_values};
 use pipedyn::stability::{
     Instability, critical_gamma, first_instability, is_symmetric, min_stiffness_eigenvalue,
 };
@@ -19,8 +20,8 @@ use toml::Value;
 
 use crate::common::onset::short;
 use crate::common::{
-    CliError, EXIT_COMPUTE, EXIT_OK, OnsetColumns, Table, case_header, case_json, csv_field,
-    csv_num, onset_json, print_json, warn,
+    CliError, EXIT_COMPUTE, EXIT_OK, OnsetColumns, Table, case_header, case_json, check_worst,
+    csv_field, csv_num, estimate_json, ladder_json, onset_json, print_json, warn,
 };
 use crate::common::{CriticalSearchArgs, OutputFiles, files_json, report_written};
 use crate::plot::{Panel, Series, Style, figure, order_color};
@@ -81,6 +82,9 @@ struct ModelRow {
     constant: Option<bool>,
     skipped: Option<String>,
     points: Vec<Result<Option<Onset>, String>>,
+    /// The estimated error of each point's Γ_l,cr (empty without
+    /// estimates).
+    errors: Vec<Option<ErrorEstimate>>,
 }
 
 /// Γ_l,cr of a point's result.
@@ -179,6 +183,7 @@ fn compute(
     eps: &[f64],
     gamma_max: f64,
     divergence_only: bool,
+    with_estimates: bool,
 ) -> Result<Vec<ModelRow>, CliError> {
     let operators = GittOperators::assemble(&case.beam_modes()?);
     let rows: Vec<ModelRow> = slip_models()
@@ -194,24 +199,39 @@ fn compute(
                     constant: None,
                     skipped: Some(e.clone()),
                     points: Vec::new(),
+                    errors: Vec::new(),
                 };
             }
             let constant = probe.as_ref().ok().map(|c| c.state().is_constant());
-            let points = eps
+            let search = if divergence_only {
+                Search::FirstDivergence
+            } else {
+                Search::FirstInstability
+            };
+            let (points, errors): (Vec<_>, Vec<_>) = eps
                 .par_iter()
                 .map(|&e| {
-                    if divergence_only {
+                    let p = if divergence_only {
                         divergence(case, &operators, entry.name, e, gamma_max)
                     } else {
                         first_onset(case, entry.name, e, gamma_max)
-                    }
+                    };
+                    // The same search on the ladder's coarser companions.
+                    let err = match (&p, with_estimates) {
+                        (Ok(Some(o)), true) => variant(case, entry.name, e)
+                            .ok()
+                            .and_then(|v| onset_error(&v, gamma_max, search, Some(o))),
+                        _ => None,
+                    };
+                    (p, err)
                 })
-                .collect();
+                .unzip();
             ModelRow {
                 name: entry.name,
                 constant,
                 skipped: None,
                 points,
+                errors: if with_estimates { errors } else { Vec::new() },
             }
         })
         .collect();
@@ -226,16 +246,23 @@ fn to_csv(rows: &[ModelRow], eps: &[f64], divergence_only: bool) -> String {
         )
     });
     let mut s = format!(
-        "model,eps_g,gamma_l_cr,{}error\n",
+        "model,eps_g,gamma_l_cr,error_estimate,{}error\n",
         onset.as_ref().map_or(String::new(), |c| c.header() + ",")
     );
     for row in rows.iter().filter(|r| r.skipped.is_none()) {
-        for (e, p) in eps.iter().zip(&row.points) {
+        for (i, (e, p)) in eps.iter().zip(&row.points).enumerate() {
+            let estimate = row.errors.get(i).copied().flatten().map(|e| e.error);
             let cells = onset
                 .as_ref()
                 .map_or(String::new(), |c| c.row(instability(p)) + ",");
             let error = p.as_ref().err().map_or(String::new(), |e| csv_field(e));
-            let _ = writeln!(s, "{},{e},{},{cells}{error}", row.name, csv_num(gamma(p)));
+            let _ = writeln!(
+                s,
+                "{},{e},{},{},{cells}{error}",
+                row.name,
+                csv_num(gamma(p)),
+                csv_num(estimate)
+            );
         }
     }
     s
@@ -296,7 +323,22 @@ pub fn run(args: &CompareSlipArgs) -> Result<u8, CliError> {
     }
     let eps = &args.eps_g.0;
     let only = args.divergence_only;
-    let rows = compute(case, eps, gamma_max, only)?;
+    let rows = compute(case, eps, gamma_max, only, loaded.estimate)?;
+    check_worst(
+        &loaded,
+        &rows
+            .iter()
+            .flat_map(|r| {
+                eps.iter().enumerate().filter_map(move |(i, e)| {
+                    gamma(r.points.get(i)?)?;
+                    Some((
+                        format!("Γ_l,cr of {} at ε_g = {e}", r.name),
+                        r.errors.get(i).copied().flatten(),
+                    ))
+                })
+            })
+            .collect::<Vec<_>>(),
+    );
     let failed: usize = rows
         .iter()
         .map(|r| r.points.iter().filter(|p| p.is_err()).count())
@@ -304,6 +346,9 @@ pub fn run(args: &CompareSlipArgs) -> Result<u8, CliError> {
     if failed > 0 {
         warn(&format!("{failed} points failed (marked in the output)"));
     }
+    let ladder = loaded
+        .estimate
+        .then(|| pipedyn::estimate::Ladder::of(case, case.orders()));
     let svg = plot
         .as_ref()
         .map(|_| to_svg(&rows, eps, case, gamma_max, only))
@@ -329,6 +374,9 @@ pub fn run(args: &CompareSlipArgs) -> Result<u8, CliError> {
                     "skipped": r.skipped,
                     "gamma_l_cr": r.points.iter().map(gamma).collect::<Vec<_>>(),
                     "errors": r.points.iter().map(|p| p.clone().err()).collect::<Vec<_>>(),
+                    "error_estimate": (0..r.points.len())
+                        .map(|i| estimate_json(r.errors.get(i).copied().flatten()))
+                        .collect::<Vec<_>>(),
                 });
                 if !only && let Some(obj) = m.as_object_mut() {
                     // One object per ε_g: kind, order, ω and every other
@@ -357,6 +405,7 @@ pub fn run(args: &CompareSlipArgs) -> Result<u8, CliError> {
             "eps_g": eps,
             "models": models,
             "failed": failed,
+            "estimate": ladder_json(&loaded, ladder.as_ref()),
             "files": files_json(&[("csv", &out), ("plot", &plot)]),
         }));
         return Ok(code);
@@ -400,6 +449,16 @@ pub fn run(args: &CompareSlipArgs) -> Result<u8, CliError> {
                 outln!("  {} failed at ε_g = {e}: {err}", r.name);
             }
         }
+    }
+    if let Some(l) = &ladder {
+        let worst = rows
+            .iter()
+            .flat_map(|r| r.errors.iter().flatten().map(|e| e.error))
+            .fold(0.0, f64::max);
+        outln!(
+            "Largest estimated error of Γ_l,cr: {worst:.1e}; from {} (docs/model.md §16).",
+            l.describe()
+        );
     }
     report_written(&[("CSV", &out), ("figure", &plot)]);
     Ok(code)

@@ -7,6 +7,7 @@ use std::path::PathBuf;
 use clap::Args;
 use pipedyn::accuracy::{Reference, SolveError, TruncationError, reference, truncation_errors};
 use pipedyn::collocation::CollocationError;
+use pipedyn::estimate::{ErrorEstimate, TruncationEstimate, truncation_estimate};
 use pipedyn::stability::{OrderFrequency, StabilityError};
 use serde_json::json;
 
@@ -14,7 +15,7 @@ use super::frequencies::order_json;
 use crate::common::GammaLArg;
 use crate::common::{
     CaseArgs, CliError, EXIT_OK, ModeList, OutFile, Table, Units, case_header, case_json,
-    check_out_file, fmt, fmt_opt, mode_list, order_count, print_json, warn,
+    check_out_file, estimate_json, fmt, fmt_opt, mode_list, order_count, print_json, warn,
 };
 use crate::plot::{Panel, Series, Style, figure, order_color};
 
@@ -98,6 +99,27 @@ pub fn run(args: &ConvergenceArgs) -> Result<u8, CliError> {
         .into_iter()
         .map(|r| r.map(|t| t.against(&reference)).map_err(|e| e.to_string()))
         .collect();
+    // Each row's own estimate (its ladder N_W − 4, N_W − 2), beside the
+    // error measured against the reference: the estimator's check.
+    let estimates: Vec<Option<TruncationEstimate>> = if loaded.estimate {
+        use rayon::prelude::*;
+        list.par_iter()
+            .zip(&rows)
+            .map(|(n, r)| {
+                let t = r.as_ref().ok()?;
+                truncation_estimate(
+                    &loaded.case,
+                    *n,
+                    args.velocity.gamma_l,
+                    &t.orders,
+                    t.gamma_l_cr,
+                )
+                .ok()
+            })
+            .collect()
+    } else {
+        vec![None; list.len()]
+    };
     let failed = rows.iter().filter(|r| r.is_err()).count();
     if failed > 0 {
         warn(&format!(
@@ -137,10 +159,14 @@ pub fn run(args: &ConvergenceArgs) -> Result<u8, CliError> {
     if args.case.json {
         let out: Vec<_> = list
             .iter()
-            .zip(&rows)
-            .map(|(n, r)| match r {
+            .zip(rows.iter().zip(&estimates))
+            .map(|(n, (r, est))| match r {
                 Ok(t) => json!({
                     "modes": n,
+                    "error_estimate": {
+                        "omega": estimate_json(est.and_then(|e| e.omega)),
+                        "gamma_l_cr": estimate_json(est.and_then(|e| e.gamma_l_cr)),
+                    },
                     "orders": t.orders.iter().enumerate().map(|(i, x)| order_json(i, x, &units)).collect::<Vec<_>>(),
                     "re": t.orders.iter().map(|x| x.omega.re).collect::<Vec<_>>(),
                     "im": t.orders.iter().map(|x| x.omega.im).collect::<Vec<_>>(),
@@ -151,7 +177,7 @@ pub fn run(args: &ConvergenceArgs) -> Result<u8, CliError> {
                     "gamma_l_cr_error": t.gamma_l_cr_error,
                     "failure": null,
                 }),
-                Err(e) => json!({ "modes": n, "orders": [], "re": [], "im": [], "re_hz": [],
+                Err(e) => json!({ "modes": n, "error_estimate": null, "orders": [], "re": [], "im": [], "re_hz": [],
                                   "relative_change": [], "gamma_l_cr": null, "error": null,
                                   "gamma_l_cr_error": null, "failure": e }),
             })
@@ -187,10 +213,16 @@ pub fn run(args: &ConvergenceArgs) -> Result<u8, CliError> {
         headers.push(format!("Δ{i} (%)"));
     }
     headers.push("max |Δω| (–)".into());
+    if loaded.estimate {
+        headers.push("estimated".into());
+    }
     headers.push("Γ_l,cr (–)".into());
     headers.push("|ΔΓ_l,cr| (–)".into());
+    if loaded.estimate {
+        headers.push("estimated".into());
+    }
     let mut t = Table::new(&headers);
-    for (n, r) in list.iter().zip(&rows) {
+    for ((n, r), est) in list.iter().zip(&rows).zip(&estimates) {
         let mut row = vec![n.to_string()];
         match r {
             Ok(x) => {
@@ -201,8 +233,15 @@ pub fn run(args: &ConvergenceArgs) -> Result<u8, CliError> {
                     row.push(fmt_opt(d[i].map(|v| 100.0 * v), 4));
                 }
                 row.push(sci(x.error));
+                let shown = |e: Option<ErrorEstimate>| e.map_or("–".into(), |e| sci(e.error));
+                if loaded.estimate {
+                    row.push(shown(est.and_then(|e| e.omega)));
+                }
                 row.push(x.gamma_l_cr.map_or("none".into(), |g| format!("{g:.7}")));
                 row.push(x.gamma_l_cr_error.map_or("–".into(), sci));
+                if loaded.estimate {
+                    row.push(shown(est.and_then(|e| e.gamma_l_cr)));
+                }
             }
             Err(e) => row.push(format!("failed: {e}")),
         }
@@ -210,7 +249,8 @@ pub fn run(args: &ConvergenceArgs) -> Result<u8, CliError> {
     }
     out!("{}", t.render());
     outln!(
-        "\nErrors are absolute, against Chebyshev collocation ({} nodes); its own change with {} nodes: {}.",
+        "\nErrors are absolute, against Chebyshev collocation ({} nodes); its own change with {} nodes: {}. \
+         \"estimated\": each row's own estimate from N_W − 4 and N_W − 2 (docs/model.md §16).",
         reference.main.points,
         reference.check.points,
         sci(reference.self_error())

@@ -10,8 +10,8 @@ use serde_json::json;
 use crate::commands::frequencies::{order_row, order_table};
 use crate::commands::response::response_error;
 use crate::common::{
-    CaseArgs, CliError, EXIT_OK, Table, Units, case_header, case_json, fmt, fmt_opt, order_count,
-    print_json,
+    CaseArgs, CliError, EXIT_OK, Table, Units, case_header, case_json, check_worst, estimate_json,
+    fmt, fmt_opt, ladder_json, order_count, pm, print_json,
 };
 use crate::common::{GammaLArg, OutputArgs, OutputFiles, files_json, report_written};
 use crate::plot::{Panel, Series, Style, figure};
@@ -164,6 +164,32 @@ pub fn run(args: &ShapesArgs) -> Result<u8, CliError> {
     }
     let shapes =
         mode_shapes(case, args.velocity.gamma_l, count, args.points).map_err(response_error)?;
+    let (ladder, errors) = if loaded.estimate {
+        let (l, e) =
+            pipedyn::estimate::shape_errors(case, args.velocity.gamma_l, &shapes, args.points)?;
+        (Some(l), e)
+    } else {
+        (None, Vec::new())
+    };
+    let error_of = |k: usize| errors.get(k).copied();
+    check_worst(
+        &loaded,
+        &shapes
+            .shapes
+            .iter()
+            .enumerate()
+            .flat_map(|(k, s)| {
+                let e = error_of(k);
+                [
+                    (format!("ω of order {}", s.order), e.and_then(|e| e.omega)),
+                    (
+                        format!("the shape of order {}", s.order),
+                        e.and_then(|e| e.shape),
+                    ),
+                ]
+            })
+            .collect::<Vec<_>>(),
+    );
     // Build every output before writing any, so a failure leaves no file.
     let csv = out.as_ref().map(|f| {
         let mut s = String::from("x");
@@ -203,9 +229,15 @@ pub fn run(args: &ShapesArgs) -> Result<u8, CliError> {
         let list: Vec<_> = shapes
             .shapes
             .iter()
-            .map(|s| {
+            .enumerate()
+            .map(|(k, s)| {
+                let e = error_of(k);
                 json!({
                     "order": s.order,
+                    "error_estimate": {
+                        "omega": estimate_json(e.and_then(|e| e.omega)),
+                        "shape": estimate_json(e.and_then(|e| e.shape)),
+                    },
                     "slot": s.slot.code().to_string(),
                     "omega": {"re": s.omega.re, "im": s.omega.im},
                     "hz": units.hz(s.omega.re),
@@ -222,6 +254,7 @@ pub fn run(args: &ShapesArgs) -> Result<u8, CliError> {
             "u_l_m_per_s": units.u_l(args.velocity.gamma_l),
             "x": shapes.x,
             "shapes": list,
+            "estimate": ladder_json(&loaded, ladder.as_ref()),
             "files": files_json(&[("csv", &out), ("plot", &plot)]),
         }));
         return Ok(EXIT_OK);
@@ -238,6 +271,21 @@ maximum\n",
         t.row(order_row(s.order, s.slot, s.omega, &units, fmt(s.x_max, 4)));
     }
     out!("{}", t.render());
+    if let Some(l) = &ladder {
+        for (k, s) in shapes.shapes.iter().enumerate() {
+            let e = error_of(k);
+            outln!(
+                "  order {}: ω{}, w(x){}",
+                s.order,
+                pm(&loaded, e.and_then(|e| e.omega)),
+                pm(&loaded, e.and_then(|e| e.shape))
+            );
+        }
+        outln!(
+            "Errors estimated from {} (docs/model.md §16).",
+            l.describe()
+        );
+    }
     outln!();
     let mut headers = vec!["x (–)".to_string()];
     for s in &shapes.shapes {

@@ -424,6 +424,122 @@ pub fn sweep_errors(
     Ok((ladder, errors))
 }
 
+/// The estimates of one mode shape: of its ω and of its shape (max over
+/// the grid of |Δw|, with w normalized to max |w| = 1, real there).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct ShapeErrors {
+    /// Of ω.
+    pub omega: Option<ErrorEstimate>,
+    /// Of w(x), in the max norm.
+    pub shape: Option<ErrorEstimate>,
+}
+
+/// Estimates of `primary` (the mode shapes of `case` at `gamma_l` on
+/// `points` grid points, [`crate::shapes::mode_shapes`]): the same shapes
+/// on the ladder's companions, order by order; `None` where a companion
+/// lacks the order or gives it another slot.
+pub fn shape_errors(
+    case: &Case,
+    gamma_l: f64,
+    primary: &crate::shapes::ModeShapes,
+    points: usize,
+) -> Result<(Ladder, Vec<ShapeErrors>), SolveError> {
+    let count = primary.shapes.len();
+    let ladder = Ladder::of(case, count);
+    let [a, b] = ladder.companions();
+    let at = |level: usize| -> Option<crate::shapes::ModeShapes> {
+        let c = ladder.case_at(case, level).ok()?;
+        crate::shapes::mode_shapes(&c, gamma_l, count.min(c.n_w()), points).ok()
+    };
+    let (sa, sb) = rayon::join(|| at(a), || at(b));
+    let errors = primary
+        .shapes
+        .iter()
+        .enumerate()
+        .map(|(k, p)| {
+            let pair = sa
+                .as_ref()
+                .and_then(|s| s.shapes.get(k))
+                .zip(sb.as_ref().and_then(|s| s.shapes.get(k)))
+                .filter(|(x, y)| x.slot == p.slot && y.slot == p.slot);
+            let Some((x, y)) = pair else {
+                return ShapeErrors {
+                    omega: None,
+                    shape: None,
+                };
+            };
+            let shape_distance = |u: &Vec<faer::c64>, v: &Vec<faer::c64>| {
+                u.iter()
+                    .zip(v)
+                    .map(|(a, b)| (a.re - b.re).hypot(a.im - b.im))
+                    .fold(0.0, f64::max)
+            };
+            ShapeErrors {
+                omega: Some(ladder.error_of(&p.omega, &[x.omega, y.omega], omega_distance)),
+                shape: Some(ladder.error_of(
+                    &p.values,
+                    &[x.values.clone(), y.values.clone()],
+                    shape_distance,
+                )),
+            }
+        })
+        .collect();
+    Ok((ladder, errors))
+}
+
+/// The estimates of one row of a truncation study
+/// ([`crate::accuracy::truncation_errors`]): the largest over the orders
+/// of ω's estimate, and Γ_l,cr's (the first divergence).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct TruncationEstimate {
+    /// max over the orders of the estimate of |Δω| (`None` if one order
+    /// has none).
+    pub omega: Option<ErrorEstimate>,
+    /// Of Γ_l,cr (`None` without a divergence, or if a companion has none).
+    pub gamma_l_cr: Option<ErrorEstimate>,
+}
+
+/// Estimates of a truncation study's row: `case` at `n_w` terms (GITT),
+/// whose lowest orders at `gamma_l` are `orders` and first divergence
+/// `gamma_l_cr`, on that row's own ladder. This is what `convergence`
+/// shows beside the error measured against the collocation reference.
+pub fn truncation_estimate(
+    case: &Case,
+    n_w: usize,
+    gamma_l: f64,
+    orders: &[OrderFrequency],
+    gamma_l_cr: Option<f64>,
+) -> Result<TruncationEstimate, SolveError> {
+    let row = case.with_overrides(&[
+        ("solver.modes".into(), n_w.to_string()),
+        ("solver.method".into(), "gitt".into()),
+        (
+            "solver.orders".into(),
+            orders.len().clamp(1, n_w).to_string(),
+        ),
+    ])?;
+    let (ladder, errs) = order_errors(&row, gamma_l, orders, orders.len())?;
+    let omega = errs.iter().try_fold(
+        ErrorEstimate {
+            error: 0.0,
+            converging: true,
+        },
+        |acc, e| {
+            e.map(|e| ErrorEstimate {
+                error: acc.error.max(e.error),
+                converging: acc.converging && e.converging,
+            })
+        },
+    );
+    let [a, b] = ladder.companion_models(&row)?;
+    let gmax = case.gamma_max();
+    let (ga, gb) = rayon::join(|| a.critical_gamma(gmax), || b.critical_gamma(gmax));
+    Ok(TruncationEstimate {
+        omega,
+        gamma_l_cr: scalar_error(&ladder, gamma_l_cr, [ga?, gb?]),
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
