@@ -8,8 +8,9 @@
 //! - [`reference()`]: Γ_l,cr and the lowest orders by collocation at two
 //!   numbers of points, the second showing the first's own convergence.
 //! - [`truncation_errors`]: each N_W's absolute error against the reference.
-//! - [`auto_truncation`]: `solver.modes = "auto"`, the smallest N_W whose
-//!   error against the reference is below `solver.tolerance`.
+//! - [`auto_truncation`]: `solver.modes = "auto"`, the cheapest
+//!   discretization (GITT, then collocation) whose estimated error
+//!   ([`crate::estimate`]) is below `solver.tolerance`.
 //!
 //! Everything is dimensionless (docs/model.md §2).
 
@@ -86,7 +87,11 @@ impl Discretization {
         Ok(match case.method() {
             Method::Gitt if case.auto_modes() => {
                 let pick = auto_truncation(case)?;
-                (Self::Gitt(pick.case.model()?), Some(pick))
+                let model = match pick.method {
+                    Method::Gitt => Self::Gitt(pick.case.model()?),
+                    Method::Collocation => Self::Collocation(pick.case.collocation_model()?),
+                };
+                (model, Some(pick))
             }
             Method::Gitt => (Self::Gitt(case.model()?), None),
             Method::Collocation => (Self::Collocation(case.collocation_model()?), None),
@@ -283,74 +288,225 @@ pub fn truncation_errors(
 /// What `solver.modes = "auto"` chose.
 #[derive(Clone, Debug)]
 pub struct AutoTruncation {
-    /// The chosen N_W.
+    /// The method chosen (GITT first; collocation if GITT cannot meet the
+    /// tolerance up to [`MAX_AUTO_MODES`]).
+    pub method: Method,
+    /// The chosen N_W (GITT) or number of points (collocation).
     pub n_w: usize,
-    /// Its error against the collocation reference (the estimate).
+    /// The chosen discretization's estimated error ([`crate::estimate`]),
+    /// the largest over the quantities measured.
     pub estimate: f64,
-    /// What was measured: `"gamma_l_cr"`, or `"frequencies"` (the lowest
-    /// orders at Γ_l = 0) when there is no divergence up to `gamma_max`.
+    /// What was measured: `"gamma_l_cr"` (the first instability, with ω at
+    /// a flutter onset) and the lowest orders at Γ_l = 0, or
+    /// `"frequencies"` alone when the case is stable up to `gamma_max`.
     pub quantity: &'static str,
-    /// The reference's own error estimate.
-    pub reference_error: f64,
-    /// The case with `solver.modes` set to the chosen N_W.
+    /// True if `estimate` ≤ [`AUTO_MARGIN`] × `solver.tolerance`; false:
+    /// no discretization tried met it, and this is the most accurate one
+    /// (the command warns).
+    pub met: bool,
+    /// `solver.tolerance`.
+    pub tolerance: f64,
+    /// The case with `solver.method` and `solver.modes` (or
+    /// `solver.points`) set to the choice, and `solver.tolerance` kept.
     pub case: Case,
 }
 
-/// `solver.modes = "auto"`: the smallest N_W (from `solver.orders` up to
-/// [`MAX_AUTO_MODES`]) whose GITT Γ_l,cr differs from the collocation
-/// reference by less than `solver.tolerance` (absolute; the lowest orders'
-/// max |Δω| at Γ_l = 0 when there is no divergence up to `solver.gamma_max`).
-///
-/// Refuses if the reference's own error estimate (collocation at
-/// `solver.points` against 8 more) exceeds a tenth of the tolerance: the
-/// estimate would then measure the reference, not GITT.
-pub fn auto_truncation(case: &Case) -> Result<AutoTruncation, SolveError> {
-    let k = case.orders();
-    let reference = reference(case, 0.0, k)?;
-    let reference_error = reference.self_error();
-    let tolerance = case.tolerance();
-    if reference_error > 0.1 * tolerance {
-        return Err(SolveError::ReferenceNotConverged {
-            estimate: reference_error,
-            limit: 0.1 * tolerance,
-        });
-    }
-    let quantity = if reference.main.gamma_l_cr.is_some() {
-        "gamma_l_cr"
-    } else {
-        "frequencies"
+/// The fraction of `solver.tolerance` an estimate must be below for
+/// `"auto"` to accept it: the estimator may be low by up to 1.8×
+/// (docs/model.md §17), so 0.5 keeps the true error below the tolerance.
+pub const AUTO_MARGIN: f64 = 0.5;
+
+/// The GITT truncation orders `"auto"` tries, ascending (each with its
+/// ladder N_W − 4, N_W − 2).
+fn gitt_candidates(orders: usize) -> Vec<usize> {
+    let start = (orders + 6).max(10);
+    let mut v: Vec<usize> = (start..=40).step_by(2).collect();
+    v.extend((44..=MAX_AUTO_MODES).step_by(4));
+    v
+}
+
+/// The collocation point counts `"auto"` tries after GITT.
+const POINT_CANDIDATES: [usize; 6] = [32, 40, 48, 64, 80, 96];
+
+/// What `"auto"` measures at one discretization.
+#[derive(Clone, Debug)]
+struct Probe {
+    first: Option<pipedyn_stability::Instability>,
+    orders: Vec<OrderFrequency>,
+}
+
+fn probe(case: &Case) -> Result<Probe, SolveError> {
+    let model = Discretization::of(case)?;
+    let first = match pipedyn_stability::first_instability(&model, case.gamma_max()) {
+        Ok(f) => f,
+        Err(StabilityError::Undecided { .. }) => None,
+        Err(e) => return Err(e.into()),
     };
-    let mut best = (f64::INFINITY, 0);
-    for n_w in k.max(2)..=MAX_AUTO_MODES {
-        let c = case.with_overrides(&[
-            ("solver.modes".into(), n_w.to_string()),
-            ("solver.method".into(), "gitt".into()),
-        ])?;
-        let model = Discretization::Gitt(c.model()?);
-        let estimate = match reference.main.gamma_l_cr {
-            Some(r) => match model.critical_gamma(case.gamma_max())? {
-                Some(g) => (g - r).abs(),
-                None => f64::INFINITY,
-            },
-            None => max_order_error(&model.orders(0.0, k)?, &reference.main.orders),
-        };
-        if estimate < best.0 {
-            best = (estimate, n_w);
+    let mut orders = crate::estimate::orders_at(&model, 0.0)?;
+    orders.truncate(case.orders());
+    Ok(Probe { first, orders })
+}
+
+/// The ladder estimate of the probes at three rungs (ascending), the
+/// primary the last: the largest over Γ_l,cr, ω at a flutter onset and
+/// the lowest orders at Γ_l = 0; infinite if the rungs disagree on the
+/// kind or mode of the onset, or on an order's slot.
+fn probe_error(ladder: &crate::estimate::Ladder, p: [&Probe; 3]) -> f64 {
+    use crate::estimate::omega_distance;
+    let mut worst = 0.0_f64;
+    let mut take = |e: crate::estimate::ErrorEstimate| {
+        worst = worst.max(if e.converging { e.error } else { f64::INFINITY });
+    };
+    match (&p[0].first, &p[1].first, &p[2].first) {
+        (None, None, None) => {}
+        (Some(a), Some(b), Some(c))
+            if a.kind == c.kind && b.kind == c.kind && a.mode == c.mode && b.mode == c.mode =>
+        {
+            take(ladder.error(
+                (b.gamma_l - a.gamma_l).abs(),
+                (c.gamma_l - b.gamma_l).abs(),
+                c.gamma_l,
+            ));
+            if c.kind == pipedyn_stability::InstabilityKind::Flutter {
+                take(ladder.error(
+                    omega_distance(&a.omega, &b.omega),
+                    omega_distance(&b.omega, &c.omega),
+                    c.omega.abs(),
+                ));
+            }
         }
-        if estimate < tolerance {
-            return Ok(AutoTruncation {
-                n_w,
-                estimate,
-                quantity,
-                reference_error,
-                case: c,
-            });
+        _ => return f64::INFINITY,
+    }
+    for (k, o) in p[2].orders.iter().enumerate() {
+        let (Some(a), Some(b)) = (p[0].orders.get(k), p[1].orders.get(k)) else {
+            return f64::INFINITY;
+        };
+        if a.slot != o.slot || b.slot != o.slot {
+            return f64::INFINITY;
+        }
+        take(ladder.error(
+            omega_distance(&a.omega, &b.omega),
+            omega_distance(&b.omega, &o.omega),
+            o.omega.abs(),
+        ));
+    }
+    worst
+}
+
+/// `solver.modes = "auto"`: the cheapest discretization whose estimated
+/// error ([`crate::estimate`]: the ladder N_W − 4, N_W − 2, N_W) is below
+/// [`AUTO_MARGIN`] × `solver.tolerance` on the first instability (Γ_l,cr,
+/// ω at a flutter onset) and the lowest `solver.orders` orders at
+/// Γ_l = 0: GITT at N_W = max(orders + 6, 10), 12, … 40, 44, … 60, then
+/// collocation at 32 … 96 points (its ladder P − 16, P − 8, P). A
+/// discretization collocation refuses is skipped. If none meets the
+/// tolerance, the most accurate one tried is returned with `met = false`
+/// (it never fails for want of accuracy; the commands warn).
+///
+/// # Errors
+///
+/// Only if no discretization could be computed at all.
+pub fn auto_truncation(case: &Case) -> Result<AutoTruncation, SolveError> {
+    use crate::estimate::Ladder;
+    let tolerance = case.tolerance();
+    let tol_text = format!("{tolerance:e}");
+    let fixed = |method: &str, key: &str, n: usize| -> Result<Case, SolveError> {
+        Ok(case.with_overrides(&[
+            ("solver.method".into(), method.into()),
+            (key.into(), n.to_string()),
+            ("solver.orders".into(), case.orders().to_string()),
+            ("solver.tolerance".into(), tol_text.clone()),
+        ])?)
+    };
+    let mut best: Option<AutoTruncation> = None;
+    let mut last_error = None;
+    let mut consider = |method: Method, n: usize, estimate: f64, quantity, c: Case| {
+        let met = estimate <= AUTO_MARGIN * tolerance;
+        let pick = AutoTruncation {
+            method,
+            n_w: n,
+            estimate,
+            quantity,
+            met,
+            tolerance,
+            case: c,
+        };
+        if best.as_ref().is_none_or(|b| estimate < b.estimate) {
+            best = Some(pick);
+        }
+        met
+    };
+    // GITT: probes cached by N_W, each candidate's ladder reusing them.
+    let mut cache: std::collections::BTreeMap<usize, Probe> = Default::default();
+    for n in gitt_candidates(case.orders()) {
+        let c = fixed("gitt", "solver.modes", n)?;
+        let ladder = Ladder::of(&c, case.orders());
+        let mut rungs = Vec::with_capacity(3);
+        for level in ladder.levels {
+            if let Some(p) = cache.get(&level) {
+                rungs.push(p.clone());
+                continue;
+            }
+            match fixed("gitt", "solver.modes", level).and_then(|c| probe(&c)) {
+                Ok(p) => {
+                    cache.insert(level, p.clone());
+                    rungs.push(p);
+                }
+                Err(e) => {
+                    last_error = Some(e);
+                    break;
+                }
+            }
+        }
+        if rungs.len() < 3 {
+            continue;
+        }
+        let quantity = if rungs[2].first.is_some() {
+            "gamma_l_cr"
+        } else {
+            "frequencies"
+        };
+        let e = probe_error(&ladder, [&rungs[0], &rungs[1], &rungs[2]]);
+        if consider(Method::Gitt, n, e, quantity, c) {
+            return Ok(best.expect("just set"));
         }
     }
-    Err(SolveError::ToleranceNotMet {
-        max: MAX_AUTO_MODES,
-        tolerance,
-        best: best.0,
-        best_n_w: best.1,
-    })
+    for p in POINT_CANDIDATES {
+        let Ok(c) = fixed("collocation", "solver.points", p) else {
+            continue;
+        };
+        let ladder = Ladder::of(&c, case.orders());
+        let rungs: Result<Vec<Probe>, SolveError> = ladder
+            .levels
+            .iter()
+            .map(|&level| fixed("collocation", "solver.points", level).and_then(|c| probe(&c)))
+            .collect();
+        let rungs = match rungs {
+            Ok(r) => r,
+            Err(e) => {
+                // Collocation refuses this case (or failed): GITT's best stands.
+                last_error = Some(e);
+                break;
+            }
+        };
+        let quantity = if rungs[2].first.is_some() {
+            "gamma_l_cr"
+        } else {
+            "frequencies"
+        };
+        let e = probe_error(&ladder, [&rungs[0], &rungs[1], &rungs[2]]);
+        if consider(Method::Collocation, p, e, quantity, c) {
+            return Ok(best.expect("just set"));
+        }
+    }
+    match (best, last_error) {
+        (Some(b), _) => Ok(b),
+        (None, Some(e)) => Err(e),
+        (None, None) => Err(SolveError::ToleranceNotMet {
+            max: MAX_AUTO_MODES,
+            tolerance,
+            best: f64::INFINITY,
+            best_n_w: 0,
+        }),
+    }
 }

@@ -456,7 +456,7 @@ pub fn run(args: &CompareSlipArgs) -> Result<u8, CliError> {
             .flat_map(|r| r.errors.iter().flatten().map(|e| e.error))
             .fold(0.0, f64::max);
         outln!(
-            "Largest estimated error of Γ_l,cr: {worst:.1e}; from {} (docs/model.md §16).",
+            "Largest estimated error of Γ_l,cr: {worst:.1e}; from {} (docs/model.md §17).",
             l.describe()
         );
     }

@@ -250,7 +250,7 @@ pub fn run(args: &ConvergenceArgs) -> Result<u8, CliError> {
     out!("{}", t.render());
     outln!(
         "\nErrors are absolute, against Chebyshev collocation ({} nodes); its own change with {} nodes: {}. \
-         \"estimated\": each row's own estimate from N_W − 4 and N_W − 2 (docs/model.md §16).",
+         \"estimated\": each row's own estimate from N_W − 4 and N_W − 2 (docs/model.md §17).",
         reference.main.points,
         reference.check.points,
         sci(reference.self_error())

@@ -189,7 +189,7 @@ pub fn run(args: &FrequenciesArgs) -> Result<u8, CliError> {
     out!("{}", t.render());
     if let Some(l) = &ladder {
         outln!(
-            "Errors estimated from {} (docs/model.md §16).",
+            "Errors estimated from {} (docs/model.md §17).",
             l.describe()
         );
     }

@@ -459,7 +459,7 @@ pub fn run(args: &MapArgs) -> Result<u8, CliError> {
             .max_by(|a, b| a.0.total_cmp(&b.0));
         if let Some((e, xv, yv)) = worst {
             outln!(
-                "Largest estimated error of Γ_l,cr: {e:.1e} (at {} = {}, {} = {}); from {} (docs/model.md §16).",
+                "Largest estimated error of Γ_l,cr: {e:.1e} (at {} = {}, {} = {}); from {} (docs/model.md §17).",
                 map.x.key,
                 num(xv),
                 map.y.key,

@@ -27,6 +27,11 @@ pub fn run(args: &ModesArgs) -> Result<u8, CliError> {
     let mu = modes.mu().to_vec();
     let beam: Vec<f64> = mu.iter().map(|m| m * m).collect();
     let hz: Vec<Option<f64>> = beam.iter().map(|w| units.hz(*w)).collect();
+    let errors = if loaded.estimate {
+        pipedyn::estimate::mode_errors(&loaded.case, &mu)
+    } else {
+        vec![None; mu.len()]
+    };
     if args.case.json {
         print_json(json!({
             "command": "modes",
@@ -35,6 +40,8 @@ pub fn run(args: &ModesArgs) -> Result<u8, CliError> {
             "mu_over_pi": mu.iter().map(|m| m / std::f64::consts::PI).collect::<Vec<_>>(),
             "beam_omega": beam,
             "beam_hz": hz,
+            "error_estimate": errors,
+            "estimate": loaded.estimate.then(|| json!({"method": "newton step on the characteristic determinant"})),
         }));
         return Ok(EXIT_OK);
     }
@@ -46,6 +53,7 @@ pub fn run(args: &ModesArgs) -> Result<u8, CliError> {
         "μ_i/π (–)",
         "μ_i² (–)",
         "μ_i² in Hz (no flow, no gravity)",
+        "± μ_i (–)",
     ]);
     for (i, m) in mu.iter().enumerate() {
         t.row(vec![
@@ -54,6 +62,11 @@ pub fn run(args: &ModesArgs) -> Result<u8, CliError> {
             fmt(m / std::f64::consts::PI, 6),
             fmt(beam[i], 4),
             fmt_opt(hz[i], 3),
+            match (loaded.estimate, errors[i]) {
+                (false, _) => "–".into(),
+                (true, Some(e)) => format!("{e:.1e}"),
+                (true, None) => "?".into(),
+            },
         ]);
     }
     out!("{}", t.render());

@@ -12,7 +12,8 @@ use serde_json::json;
 use crate::animate::{Animation, animated_svg};
 use crate::common::{
     CaseArgs, CliError, EXIT_OK, OutFile, Table, Units, Values, case_header, case_json,
-    check_out_file, csv_num, finite, fmt_opt, non_negative_values, num, print_json, unit_interval,
+    check_estimate, check_out_file, csv_num, estimate_json, finite, fmt_opt, ladder_json,
+    non_negative_values, num, pm, print_json, unit_interval,
 };
 use crate::common::{GammaLArg, OutputArgs, OutputFiles, files_json, report_written};
 use crate::outputs::Outputs;
@@ -298,6 +299,20 @@ pub fn run(args: &ResponseArgs) -> Result<u8, CliError> {
         }
         e => response_error(e),
     })?;
+    let error = loaded
+        .estimate
+        .then(|| {
+            pipedyn::estimate::trace_error(
+                case,
+                args.velocity.gamma_l,
+                (&w0, &v0),
+                args.at,
+                taus,
+                &w,
+            )
+        })
+        .flatten();
+    check_estimate(&loaded, "the response w(X, τ)", error, !w.is_empty());
     let energy: Option<Vec<Energy>> = if args.energy {
         Some(response.energies(taus).map_err(response_error)?)
     } else {
@@ -445,6 +460,8 @@ pub fn run(args: &ResponseArgs) -> Result<u8, CliError> {
             "w_m": w.iter().map(|x| length.map(|l| x * l)).collect::<Vec<_>>(),
             "residual": response.residual(),
             "cancellation": response.cancellation(),
+            "error_estimate": estimate_json(error),
+            "estimate": ladder_json(&loaded, loaded.estimate.then(|| pipedyn::estimate::Ladder::of(case, case.orders())).as_ref()),
             "files": files_json(&[("csv", &out), ("plot", &plot)]),
         });
         // Keys of the newer options appear only when they are used, so the
@@ -484,6 +501,12 @@ modal solve residual {:.1e}, cancellation factor {:.1e}\n",
         outln!(
             "projection on the {} beam modes: relative L² error {err_w0:.1e} (w0), {err_v0:.1e} (v0)\n",
             response.order()
+        );
+    }
+    if loaded.estimate {
+        outln!(
+            "estimated error of w (max over τ){} (docs/model.md §17)\n",
+            pm(&loaded, error)
         );
     }
     let mut headers = vec!["τ (–)", "t (s)", "w (–)", "w·L (m)"];

@@ -282,7 +282,7 @@ maximum\n",
             );
         }
         outln!(
-            "Errors estimated from {} (docs/model.md §16).",
+            "Errors estimated from {} (docs/model.md §17).",
             l.describe()
         );
     }

@@ -451,7 +451,7 @@ pub fn run(args: &SweepArgs) -> Result<u8, CliError> {
     }
     if let Some(l) = &ladder {
         outln!(
-            "\nErrors estimated from {} (docs/model.md §16).",
+            "\nErrors estimated from {} (docs/model.md §17).",
             l.describe()
         );
     }

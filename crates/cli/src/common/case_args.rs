@@ -104,6 +104,18 @@ impl CaseArgs {
         // fallback N_W instead of the one it computes with.
         let (case, auto) = if case.auto_modes() && case.method() == Method::Gitt {
             let pick = auto_truncation(&case).map_err(CliError::from)?;
+            if !pick.met {
+                warn(&format!(
+                    "solver.modes = \"auto\" reached an estimated error of {:.1e}, not solver.tolerance = {:e} \
+                     (best: {}); results carry their own estimates",
+                    pick.estimate,
+                    pick.tolerance,
+                    match pick.method {
+                        Method::Gitt => format!("gitt N_W = {}", pick.n_w),
+                        Method::Collocation => format!("collocation {} points", pick.n_w),
+                    }
+                ));
+            }
             (pick.case.clone(), Some(pick))
         } else {
             (case, None)
@@ -149,7 +161,12 @@ pub fn auto_json(a: &AutoTruncation) -> Value {
         "n_w": a.n_w,
         "estimate": a.estimate,
         "quantity": a.quantity,
-        "reference_error": a.reference_error,
+        "method": match a.method {
+            Method::Gitt => "gitt",
+            Method::Collocation => "collocation",
+        },
+        "met": a.met,
+        "tolerance": a.tolerance,
     })
 }
 
@@ -170,6 +187,13 @@ fn solver_summary(loaded: &Loaded) -> String {
     match (c.method(), &loaded.auto) {
         (Method::Gitt, Some(a)) => format!(
             "N_W = {} (solver.modes = \"auto\": estimated error {:.2e} on {}, solver.tolerance = {:e})",
+            a.n_w,
+            a.estimate,
+            a.quantity,
+            c.tolerance()
+        ),
+        (Method::Collocation, Some(a)) => format!(
+            "collocation, {} points (solver.modes = \"auto\": GITT did not meet the tolerance; estimated error {:.2e} on {}, solver.tolerance = {:e})",
             a.n_w,
             a.estimate,
             a.quantity,

@@ -1,5 +1,5 @@
 //! Error estimates: every reported number with its error bar
-//! (docs/model.md §16).
+//! (docs/model.md §17).
 //!
 //! A result computed with GITT at N_W terms (or collocation with P points)
 //! is computed again on a **ladder** of two coarser discretizations of the
@@ -32,6 +32,7 @@ pub use curve::{curve_errors, estimate_curve, estimate_key_scan, key_scan_errors
 
 use crate::accuracy::{Discretization, SolveError};
 use crate::case::{Case, Method};
+use crate::response::{InitialShape, free_response_from};
 use pipedyn_collocation::{MAX_POINTS, MIN_POINTS};
 use pipedyn_eigen::MAX_MODES;
 use pipedyn_stability::{
@@ -44,7 +45,11 @@ use serde::Serialize;
 /// symmetric problem's even and odd modes converge separately).
 pub const MODES_STEP: usize = 2;
 /// Step of the collocation ladder in points.
-pub const POINTS_STEP: usize = 8;
+pub const POINTS_STEP: usize = 4;
+/// Differences between rungs below this fraction of max(1, |value|) are
+/// rounding (GITT's roots carry about 1e-13 relative; collocation's
+/// rounding_rtol is 1e-9 of the spectral scale, smaller at the low roots).
+pub const ROUNDING_RTOL: f64 = 1e-10;
 
 /// Three discretizations of one method: `levels[primary]` is the case's
 /// own, the two others its companions.
@@ -153,19 +158,32 @@ impl Ladder {
 
     /// The error estimate of the primary rung's value from the three
     /// values in ladder order, given as their two successive distances
-    /// d₀ = |r₁ − r₀|, d₁ = |r₂ − r₁| (see the module's docs).
-    pub fn error(&self, d0: f64, d1: f64) -> ErrorEstimate {
-        extrapolate(self.levels, self.primary, d0, d1)
+    /// d₀ = |r₁ − r₀|, d₁ = |r₂ − r₁| (see the module's docs), for a value
+    /// of magnitude `scale`: differences below [`ROUNDING_RTOL`] ×
+    /// max(1, `scale`) are rounding, and a ladder made of them is
+    /// converged, whatever its ratio.
+    pub fn error(&self, d0: f64, d1: f64, scale: f64) -> ErrorEstimate {
+        let e = extrapolate(self.levels, self.primary, d0, d1);
+        let floor = ROUNDING_RTOL * scale.abs().max(1.0);
+        if !e.converging && d0.max(d1) <= floor {
+            return ErrorEstimate {
+                error: d0.max(d1),
+                converging: true,
+            };
+        }
+        e
     }
 
     /// The estimate for values given at the primary and the two
     /// companions (`primary`, `[companion 0, companion 1]`), in any unit,
-    /// with `distance` between two of them.
+    /// with `distance` between two of them; `scale` is the value's
+    /// magnitude (for the rounding floor of [`Self::error`]).
     pub fn error_of<T>(
         &self,
         primary: &T,
         companions: &[T; 2],
         distance: impl Fn(&T, &T) -> f64,
+        scale: f64,
     ) -> ErrorEstimate {
         let [a, b] = companions;
         let (r0, r1, r2) = if self.primary == 2 {
@@ -173,7 +191,7 @@ impl Ladder {
         } else {
             (primary, a, b)
         };
-        self.error(distance(r0, r1), distance(r1, r2))
+        self.error(distance(r0, r1), distance(r1, r2), scale)
     }
 }
 
@@ -281,8 +299,9 @@ pub fn order_errors(
         .enumerate()
         .map(|(k, p)| {
             let (x, y) = (oa.get(k)?, ob.get(k)?);
-            (x.slot == p.slot && y.slot == p.slot)
-                .then(|| ladder.error_of(&p.omega, &[x.omega, y.omega], omega_distance))
+            (x.slot == p.slot && y.slot == p.slot).then(|| {
+                ladder.error_of(&p.omega, &[x.omega, y.omega], omega_distance, p.omega.abs())
+            })
         })
         .collect();
     Ok((ladder, errors))
@@ -297,7 +316,7 @@ pub fn scalar_error(
 ) -> Option<ErrorEstimate> {
     let p = primary?;
     let [a, b] = companions;
-    Some(ladder.error_of(&p, &[a?, b?], |x, y| (x - y).abs()))
+    Some(ladder.error_of(&p, &[a?, b?], |x, y| (x - y).abs(), p))
 }
 
 /// The estimates of a `critical` result.
@@ -343,9 +362,12 @@ pub fn critical_errors(
     };
     let (fa, fb) = (same(&ra.0), same(&rb.0));
     let gamma_l_cr = match (first, &fa, &fb) {
-        (Some(p), Some(x), Some(y)) => {
-            Some(ladder.error_of(&p.gamma_l, &[x.gamma_l, y.gamma_l], |u, v| (u - v).abs()))
-        }
+        (Some(p), Some(x), Some(y)) => Some(ladder.error_of(
+            &p.gamma_l,
+            &[x.gamma_l, y.gamma_l],
+            |u, v| (u - v).abs(),
+            p.gamma_l,
+        )),
         _ => None,
     };
     // A divergence's ω at onset is 0 by definition (what is computed is
@@ -353,7 +375,7 @@ pub fn critical_errors(
     let omega = match (first, &fa, &fb) {
         (Some(p), _, _) if p.kind == InstabilityKind::Divergence => None,
         (Some(p), Some(x), Some(y)) => {
-            Some(ladder.error_of(&p.omega, &[x.omega, y.omega], omega_distance))
+            Some(ladder.error_of(&p.omega, &[x.omega, y.omega], omega_distance, p.omega.abs()))
         }
         _ => None,
     };
@@ -385,7 +407,7 @@ pub fn matched_errors<K: PartialEq>(
         .map(|(key, v)| {
             let a = nearest(companions[0], key, *v)?;
             let b = nearest(companions[1], key, *v)?;
-            Some(ladder.error_of(v, &[a, b], |x, y| (x - y).abs()))
+            Some(ladder.error_of(v, &[a, b], |x, y| (x - y).abs(), *v))
         })
         .collect()
 }
@@ -415,8 +437,14 @@ pub fn sweep_errors(
                 .enumerate()
                 .map(|(k, o)| {
                     let (u, v) = (x.orders.get(k)?, y.orders.get(k)?);
-                    (u.slot == o.slot && v.slot == o.slot)
-                        .then(|| ladder.error_of(&o.omega, &[u.omega, v.omega], omega_distance))
+                    (u.slot == o.slot && v.slot == o.slot).then(|| {
+                        ladder.error_of(
+                            &o.omega,
+                            &[u.omega, v.omega],
+                            omega_distance,
+                            o.omega.abs(),
+                        )
+                    })
                 })
                 .collect()
         })
@@ -475,11 +503,17 @@ pub fn shape_errors(
                     .fold(0.0, f64::max)
             };
             ShapeErrors {
-                omega: Some(ladder.error_of(&p.omega, &[x.omega, y.omega], omega_distance)),
+                omega: Some(ladder.error_of(
+                    &p.omega,
+                    &[x.omega, y.omega],
+                    omega_distance,
+                    p.omega.abs(),
+                )),
                 shape: Some(ladder.error_of(
                     &p.values,
                     &[x.values.clone(), y.values.clone()],
                     shape_distance,
+                    1.0,
                 )),
             }
         })
@@ -538,6 +572,60 @@ pub fn truncation_estimate(
         omega,
         gamma_l_cr: scalar_error(&ladder, gamma_l_cr, [ga?, gb?]),
     })
+}
+
+/// The error estimate of each beam eigenvalue μ_i of `case`'s end
+/// conditions (`pipedyn modes`): one Newton step on the characteristic
+/// determinant, |D(μ)/D'(μ)| (D' by a central difference), which is the
+/// distance to the root to first order. The eigenvalues are not truncated
+/// (no ladder applies); this measures the root finder. `None` where D' is
+/// zero or not finite (a rigid-body mode at μ = 0 is exact: 0).
+pub fn mode_errors(case: &Case, mu: &[f64]) -> Vec<Option<f64>> {
+    let d = |m: f64| pipedyn_eigen::characteristic_determinant(case.top(), case.bottom(), m).ok();
+    mu.iter()
+        .map(|&m| {
+            if m == 0.0 {
+                return Some(0.0);
+            }
+            let h = 1e-6 * m.max(1.0);
+            let (f, fp, fm) = (d(m)?, d(m + h)?, d(m - h)?);
+            let slope = (fp - fm) / (2.0 * h);
+            let step = (f / slope).abs();
+            (slope != 0.0 && step.is_finite()).then_some(step)
+        })
+        .collect()
+}
+
+/// The error estimate of a free-response trace w(`at`, τ) (`primary`, on
+/// `case`'s own N_W, [`crate::response::free_response_from`]): the same
+/// response on the ladder's companions, distance the max over the τ
+/// samples of |Δw|. `None` if a companion fails.
+pub fn trace_error(
+    case: &Case,
+    gamma_l: f64,
+    (w0, v0): (&InitialShape, &InitialShape),
+    at: f64,
+    taus: &[f64],
+    primary: &[f64],
+) -> Option<ErrorEstimate> {
+    let ladder = Ladder::of(case, case.orders());
+    let [a, b] = ladder.companions();
+    let trace = |level: usize| -> Option<Vec<f64>> {
+        let c = ladder.case_at(case, level).ok()?;
+        free_response_from(&c, gamma_l, w0, v0)
+            .ok()?
+            .trace(at, taus)
+            .ok()
+    };
+    let (ta, tb) = rayon::join(|| trace(a), || trace(b));
+    let distance = |u: &Vec<f64>, v: &Vec<f64>| {
+        u.iter()
+            .zip(v)
+            .map(|(x, y)| (x - y).abs())
+            .fold(0.0, f64::max)
+    };
+    let scale = primary.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+    Some(ladder.error_of(&primary.to_vec(), &[ta?, tb?], distance, scale))
 }
 
 #[cfg(test)]

@@ -146,9 +146,12 @@ pub fn onset_error(
         _ => false,
     };
     (same(&oa) && same(&ob)).then(|| {
-        ladder.error_of(&primary.gamma_l(), &[oa.gamma_l(), ob.gamma_l()], |x, y| {
-            (x - y).abs()
-        })
+        ladder.error_of(
+            &primary.gamma_l(),
+            &[oa.gamma_l(), ob.gamma_l()],
+            |x, y| (x - y).abs(),
+            primary.gamma_l(),
+        )
     })
 }
 
