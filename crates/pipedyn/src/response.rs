@@ -16,6 +16,10 @@
 //! the initial state w̄_i(0) = ∫ X̃_i w(x, 0) dx, w̄_i'(0) = ∫ X̃_i ∂w/∂τ(x, 0) dx
 //! (projections, [`initial::project`], with their truncation error), and
 //! s = max |λ_k| balances the two halves. Then w(x, τ) = Σ_i X̃_i(x) w̄_i(τ).
+//! With point supports the system's coordinates are q, w̄ = Z q
+//! ([`TruncatedModel::coordinates`]): the initial state is projected on
+//! them, q(0) = Zᵀ w̄(0) (the L² projection on the shapes with w(x0) = 0),
+//! and every w̄(τ) is Z q(τ), so w(x0, τ) = 0 at all times.
 //! No time stepping: any τ costs O(N²) and is as accurate at τ = 300 as at
 //! τ = 1. [`FreeResponse::energies`] gives the kinetic, strain and gravity
 //! energies and the work the flow does on the pipe ([`energy`]).
@@ -137,8 +141,11 @@ pub struct FreeResponse {
     initial_velocity: Projection,
     residual: f64,
     cancellation: f64,
-    /// M, C, K at Γ_l (for the energies).
+    /// M, C, K at Γ_l, in the system's coordinates.
     system: TruncatedSystem,
+    /// M, C, K acting on the amplitudes w̄ (Z S Zᵀ with point supports;
+    /// `system` itself without), for the energies.
+    lifted: TruncatedSystem,
     /// μ_i⁴: the strain-energy stiffness.
     mu4: Vec<f64>,
     /// γ · sym(B + G): the gravity-potential stiffness.
@@ -214,14 +221,16 @@ pub fn free_response_from_of(
     v0: &InitialShape,
 ) -> Result<FreeResponse, ResponseError> {
     check_args(gamma_l, 0.0)?;
-    if modes.len() != model.order() {
+    if modes.len() != model.operators().order() {
         return Err(ResponseError::OutOfRange {
             field: "modes",
             value: modes.len() as f64,
             expected: "the mode set the model was assembled from (same N_W)",
         });
     }
-    let n = model.order();
+    // n: the system's coordinates q (N_W less the point supports); n_w: the
+    // amplitudes w̄ = Z q.
+    let (n, n_w) = (model.order(), model.operators().order());
     let system = model.system(gamma_l);
     let eig = QepSolver::new(n).eigenpairs(&system)?;
     // Range errors of a shape name the argument it came from.
@@ -261,11 +270,13 @@ pub fn free_response_from_of(
             lambda[k] * a * (1.0 / scale)
         }
     });
+    let q0 = model.coordinates_of(&initial_displacement.coefficients);
+    let dq0 = model.coordinates_of(&initial_velocity.coefficients);
     let y0 = Mat::<c64>::from_fn(m, 1, |r, _| {
         if r < n {
-            c64::new(initial_displacement.coefficients[r], 0.0)
+            c64::new(q0[r], 0.0)
         } else {
-            c64::new(initial_velocity.coefficients[r - n] / scale, 0.0)
+            c64::new(dq0[r - n] / scale, 0.0)
         }
     });
     let y0_norm = y0.norm_l2();
@@ -298,12 +309,25 @@ pub fn free_response_from_of(
         });
     }
     let weighted = (0..m)
-        .map(|k| (0..n).map(|i| v[(i, k)] * coeffs[k]).collect())
+        .map(|k| model.amplitudes(&(0..n).map(|i| v[(i, k)] * coeffs[k]).collect::<Vec<_>>()))
         .collect();
+    // The energies' quadratic forms act on w̄ = Z q: Z S Zᵀ gives qᵀ S q.
+    let lifted = match model.coordinates() {
+        None => system.clone(),
+        Some(z) => {
+            let lift = |a: &Mat<f64>| faer_call(|| z * a * z.transpose());
+            TruncatedSystem {
+                mass: lift(&system.mass),
+                damping: lift(&system.damping),
+                stiffness: lift(&system.stiffness),
+                structure: system.structure,
+            }
+        }
+    };
     let ops = model.operators();
     let gamma = model.state().gamma();
     let (b, g) = (ops.b(), ops.g());
-    let gravity = Mat::from_fn(n, n, |i, j| {
+    let gravity = Mat::from_fn(n_w, n_w, |i, j| {
         0.5 * gamma * (b[(i, j)] + g[(i, j)] + b[(j, i)] + g[(j, i)])
     });
     Ok(FreeResponse {
@@ -317,6 +341,7 @@ pub fn free_response_from_of(
         residual,
         cancellation,
         system,
+        lifted,
         mu4: ops.mu4().to_vec(),
         gravity,
     })
@@ -359,7 +384,8 @@ impl FreeResponse {
         (self.initial_displacement.error, self.initial_velocity.error)
     }
 
-    /// The matrices M, C, K of the system at Γ_l.
+    /// The matrices M, C, K of the system at Γ_l, in its coordinates (q,
+    /// order N_W less the point supports, when there are any).
     pub fn system(&self) -> &TruncatedSystem {
         &self.system
     }

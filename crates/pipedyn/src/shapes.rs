@@ -9,7 +9,9 @@
 //! ```
 //!
 //! X̃_i the beam eigenfunctions of the case's end conditions (any ends: the
-//! shapes come from the [`BeamModes`]). Orders are those of
+//! shapes come from the [`BeamModes`]). With point supports the eigenvector
+//! holds the constrained coordinates q and a_k = Z q
+//! ([`TruncatedModel::amplitudes`]), so w_k(x0) = 0 at every support. Orders are those of
 //! [`crate::stability::orders`] (the slot numbering of every other result).
 //! Each shape is normalized so that max over x ∈ [0, 1] of |w_k| is 1 and
 //! w_k is real and positive where |w_k| is largest; the maximum is located
@@ -140,7 +142,7 @@ pub fn mode_shapes_of(
             expected: "a finite number >= 0",
         });
     }
-    let n = model.order();
+    let n = model.operators().order();
     if modes.len() != n {
         return Err(ResponseError::OutOfRange {
             field: "modes",
@@ -159,7 +161,7 @@ pub fn mode_shapes_of(
         });
     }
     let system = model.system(gamma_l);
-    let eig = QepSolver::new(n).eigenpairs(&system)?;
+    let eig = QepSolver::new(model.order()).eigenpairs(&system)?;
     let omegas: Vec<ComplexFrequency> = eig.iter().map(|m| m.omega).collect();
     let slots = orders(&omegas);
     if count == 0 || count > slots.len() {
@@ -187,7 +189,7 @@ pub fn mode_shapes_of(
                 expected: "at most the number of eigenpairs",
             })?;
         used[pick] = true;
-        let a = &eig[pick].vector;
+        let a = model.amplitudes(&eig[pick].vector);
         let shape = |xv: f64| -> c64 {
             (0..n).fold(c64::new(0.0, 0.0), |acc, i| acc + a[i] * modes.value(i, xv))
         };

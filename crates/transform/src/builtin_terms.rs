@@ -1,6 +1,6 @@
 //! Built-in extra terms (docs/model.md §13): elastic foundation, axial
-//! tension, internal and external damping, tip mass. Each is registered
-//! under its case-file name.
+//! tension, internal and external damping, tip mass (the point terms are in
+//! `point_terms.rs`). Each is registered under its case-file name.
 
 use crate::GittOperators;
 use crate::error::TransformError;
@@ -128,22 +128,49 @@ impl Term for AxialTension {
     }
 }
 
-/// Kelvin–Voigt internal damping α* ∂w''''/∂τ: C += α* diag(μ⁴).
+/// Kelvin–Voigt internal damping α* ∂w''''/∂τ of the beam (docs/model.md
+/// §13): the bending moment is w'' + α* ∂w''/∂τ.
+///
+/// By default only the beam is damped (Païdoussis's form): C += α* E with
+/// E_ij = ∫ X̃_i'' X̃_j'' ([`GittOperators::curvature_product`]), so the
+/// end springs stay elastic. With `damp_springs` the block is
+/// C += α* diag(μ⁴) = α* ∫ X̃_i X̃_j'''', which also damps the end springs
+/// (the boundary terms of the integration by parts are their energy). The
+/// two coincide at pinned, clamped, free and guided ends.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct InternalDamping {
     alpha_star: f64,
+    damp_springs: bool,
 }
 
 impl InternalDamping {
-    /// From α* (finite, ≥ 0; key `alpha_star`).
+    /// From α* (finite, ≥ 0; key `alpha_star`), damping the beam only.
     pub fn new(alpha_star: f64) -> Result<Self, TransformError> {
-        TransformError::check_range("alpha_star", alpha_star, 0.0, f64::MAX, NON_NEGATIVE)
-            .map(|alpha_star| Self { alpha_star })
+        TransformError::check_range("alpha_star", alpha_star, 0.0, f64::MAX, NON_NEGATIVE).map(
+            |alpha_star| Self {
+                alpha_star,
+                damp_springs: false,
+            },
+        )
+    }
+
+    /// The same α*, damping the end springs too (`true`: C += α* diag(μ⁴),
+    /// key `damp_springs`) or the beam only (`false`, the default).
+    pub fn with_damp_springs(self, damp_springs: bool) -> Self {
+        Self {
+            damp_springs,
+            ..self
+        }
     }
 
     /// α*.
     pub fn alpha_star(&self) -> f64 {
         self.alpha_star
+    }
+
+    /// Whether the end springs are damped too.
+    pub fn damp_springs(&self) -> bool {
+        self.damp_springs
     }
 }
 
@@ -152,29 +179,61 @@ impl Term for InternalDamping {
         "internal-damping"
     }
     fn describe(&self) -> String {
-        format!("internal-damping (alpha* = {})", self.alpha_star)
+        if self.damp_springs {
+            format!(
+                "internal-damping (alpha* = {}, end springs damped)",
+                self.alpha_star
+            )
+        } else {
+            format!("internal-damping (alpha* = {})", self.alpha_star)
+        }
     }
     fn blocks(&self, basis: &GittOperators) -> Result<Vec<Block>, TransformError> {
         let n = basis.order();
-        let mu4 = basis.mu4();
+        let matrix = if self.damp_springs {
+            let mu4 = basis.mu4();
+            Mat::from_fn(n, n, |i, j| if i == j { mu4[i] } else { 0.0 })
+        } else {
+            basis.curvature_product()
+        };
         Ok(vec![Block {
             target: Target::Damping,
             coefficient: Coefficient::Constant,
             factor: self.alpha_star,
-            matrix: Mat::from_fn(n, n, |i, j| if i == j { mu4[i] } else { 0.0 }),
+            matrix,
             symmetry: Symmetry::Symmetric,
         }])
     }
 
-    // α* ∂⁵w/∂x⁴∂τ: the block α* μ⁴ δ_ij is ∫ X̃_i α* X̃_j''''.
+    // Inside, α* ∂⁵w/∂x⁴∂τ either way. Beam only, the moment in the end
+    // relations is that of the damped beam, X'' + α* ∂X''/∂τ + … = 0 (the
+    // boundary terms of ∫ X̃_i X̃_j'''' that E leaves out); with the springs
+    // damped, the block α* μ⁴ δ_ij is ∫ X̃_i α* X̃_j'''' with the basis's own
+    // end relations.
     fn strong_form(&self) -> Option<StrongForm> {
-        Some(StrongForm::interior(vec![StrongPart {
+        let interior = vec![StrongPart {
             target: Target::Damping,
             coefficient: Coefficient::Constant,
             factor: self.alpha_star,
             derivative: 4,
             profile: Profile::uniform(),
-        }]))
+        }];
+        if self.damp_springs {
+            return Some(StrongForm::interior(interior));
+        }
+        let moment = |end| EndPart {
+            end,
+            relation: EndRelation::Moment,
+            target: Target::Damping,
+            coefficient: Coefficient::Constant,
+            factor: self.alpha_star,
+            derivative: 2,
+        };
+        Some(StrongForm {
+            interior,
+            ends: vec![moment(End::Top), moment(End::Bottom)],
+            points: Vec::new(),
+        })
     }
 }
 
@@ -402,6 +461,8 @@ fn build_tension(params: &Params, ctx: &TermContext) -> Result<Box<dyn Term>, Tr
 #[serde(deny_unknown_fields)]
 struct InternalParams {
     alpha_star: f64,
+    #[serde(default)]
+    damp_springs: bool,
 }
 
 #[derive(Deserialize)]
@@ -469,12 +530,17 @@ inventory::submit! {
 inventory::submit! {
     TermEntry {
         name: "internal-damping",
-        summary: "Kelvin-Voigt damping alpha* dw''''/dtau: alpha_star >= 0",
-        params: &[("alpha_star", "dimensionless Kelvin-Voigt coefficient alpha*, >= 0")],
+        summary: "Kelvin-Voigt damping alpha* dw''''/dtau of the beam (end springs elastic unless damp_springs)",
+        params: &[
+            ("alpha_star", "dimensionless Kelvin-Voigt coefficient alpha*, >= 0"),
+            ("damp_springs", "boolean, default false: true damps the end springs too (C += alpha* diag(mu^4))"),
+        ],
         alternatives: &[],
         build: |params, _| {
             let p: InternalParams = parse_params("internal-damping", params)?;
-            Ok(Box::new(InternalDamping::new(p.alpha_star)?))
+            Ok(Box::new(
+                InternalDamping::new(p.alpha_star)?.with_damp_springs(p.damp_springs),
+            ))
         },
     }
 }

@@ -48,6 +48,7 @@ mod error;
 mod follower_load;
 mod model;
 mod paper_terms;
+mod point_terms;
 mod strong;
 mod structure;
 mod term;
@@ -59,6 +60,7 @@ pub use error::TransformError;
 pub use follower_load::FollowerLoad;
 pub use model::{SystemFamily, TruncatedModel, TruncatedSystem};
 pub use paper_terms::{Bending, Centrifugal, Coriolis, GravityTension, Inertia, paper_terms};
+pub use point_terms::{PointMass, PointSpring, PointSupport};
 pub use pipedyn_params::{Alternatives, ParamError, Params, Value as ParamValue};
 pub use strong::{
     End, EndPart, EndRelation, PointConstraint, PointPart, Profile, StrongForm, StrongPart,
@@ -192,19 +194,53 @@ impl GittOperators {
     /// −A when the modes vanish at both ends). Computed on demand by the
     /// operators' rule and symmetrized, so it is exactly symmetric.
     pub fn slope_product(&self) -> Mat<f64> {
+        self.derivative_product(1, &self.rule)
+    }
+
+    /// E_ij = ∫ X̃_i'' X̃_j'' dx, the bending energy of the beam alone (the
+    /// Kelvin–Voigt damping of the beam, docs/model.md §13). Integrating by
+    /// parts, ∫ X̃_i X̃_j'''' = E_ij + [X̃_i X̃_j''' − X̃_i' X̃_j'']₀¹, and the
+    /// boundary terms are the end springs' energy: they vanish at pinned,
+    /// clamped, free and guided ends, where E = diag(μ⁴). Computed on
+    /// demand by the operators' rule and symmetrized, so it is exactly
+    /// symmetric.
+    pub fn curvature_product(&self) -> Mat<f64> {
+        self.derivative_product(2, &self.rule)
+    }
+
+    /// ∫₀^{x0} X̃_i' X̃_j' dx for 0 ≤ x0 ≤ 1 (clamped to it):
+    /// [`Self::slope_product`] over the part of the pipe between the support
+    /// end x = 0 and x0 (the tension of a point mass's weight). The
+    /// integrand stops at x0, which would spoil the operators' own rule, so
+    /// the integral is taken by a composite Gauss–Legendre rule on [0, x0]
+    /// with as many 20-node panels as the operators' rule has on [0, 1]
+    /// (exact to rounding, like it). Symmetrized.
+    pub fn slope_product_to(&self, x0: f64) -> Mat<f64> {
+        let x0 = x0.clamp(0.0, 1.0);
+        let panels = (self.rule.len() / 20).max(4);
+        let unit = CompositeRule::new(panels, 20);
+        let rule = CompositeRule {
+            nodes: unit.nodes.iter().map(|x| x * x0).collect(),
+            weights: unit.weights.iter().map(|w| w * x0).collect(),
+        };
+        self.derivative_product(1, &rule)
+    }
+
+    /// ∫ X̃_i⁽ᵐ⁾ X̃_j⁽ᵐ⁾ dx by `rule`, symmetrized.
+    fn derivative_product(&self, m: usize, rule: &CompositeRule) -> Mat<f64> {
         let n = self.order();
-        let q = self.rule.len();
-        let mut wd1 = Mat::<f64>::zeros(n, q);
-        let mut d1 = Mat::<f64>::zeros(q, n);
+        let q = rule.len();
+        let mut wd = Mat::<f64>::zeros(n, q);
+        let mut d = Mat::<f64>::zeros(q, n);
         for i in 0..n {
-            for (k, (&x, &w)) in self.rule.nodes.iter().zip(&self.rule.weights).enumerate() {
-                let d = self.modes.derivatives(i, x)[1];
-                wd1[(i, k)] = w * d;
-                d1[(k, i)] = d;
+            for (k, (&x, &w)) in rule.nodes.iter().zip(&rule.weights).enumerate() {
+                let v = self.modes.derivatives(i, x)[m];
+                wd[(i, k)] = w * v;
+                d[(k, i)] = v;
             }
         }
         let mut raw = Mat::<f64>::zeros(n, n);
-        faer_call(|| matmul(&mut raw, Accum::Replace, &wd1, &d1, 1.0, Par::Seq));
+        faer_call(|| matmul(&mut raw, Accum::Replace, &wd, &d, 1.0, Par::Seq));
         Mat::from_fn(n, n, |i, j| 0.5 * (raw[(i, j)] + raw[(j, i)]))
     }
 

@@ -5,8 +5,10 @@ use crate::error::TransformError;
 use crate::paper_terms::{paper_blocks, paper_terms};
 use crate::structure::{STRUCTURE_TOL, Structure, Symmetry};
 use crate::term::{Block, Coefficient, Target, Term};
-use faer::Mat;
+use faer::linalg::matmul::matmul;
+use faer::{Accum, Mat, Par};
 use pipedyn_flow::{FlowLoading, TwoPhaseState};
+use pipedyn_numeric::faer_call;
 use std::sync::Arc;
 
 /// Mass, damping and stiffness of the truncated system at one Γ_l:
@@ -212,6 +214,15 @@ impl Assembly {
 }
 
 /// GITT operators and terms bound to a two-phase flow state.
+///
+/// Without point supports the coordinates of its systems are the modal
+/// amplitudes w̄ (w = Σ_j X̃_j(x) w̄_j), N = N_W of them. A term's rigid
+/// point supports w(x0_k) = 0 ([`Term::constraints`]) are kept exactly: with
+/// the rows R_kj = X̃_j(x0_k) (c × N), the amplitudes are w̄ = Z q with Z
+/// an orthonormal basis of null(R) (N × (N − c), Zᵀ Z = I,
+/// [`Self::coordinates`]), and every system is the projection
+/// Zᵀ M Z q'' + Zᵀ C Z q' + Zᵀ K Z q = 0 of order N − c
+/// ([`Self::order`]), whose eigenvectors and initial conditions are q's.
 #[derive(Clone, Debug)]
 pub struct TruncatedModel {
     operators: GittOperators,
@@ -221,6 +232,93 @@ pub struct TruncatedModel {
     damping: Assembly,
     stiffness: Assembly,
     structure: Structure,
+    coordinates: Option<Mat<f64>>,
+}
+
+/// Smallest singular value of the constraint rows R, relative to the
+/// largest, for which the supports count as independent.
+const CONSTRAINT_RANK_TOL: f64 = 1e-8;
+
+/// The orthonormal basis Z of null(R) for the point supports of `terms`
+/// (`None` without any).
+fn constraint_basis(
+    operators: &GittOperators,
+    terms: &[Arc<dyn Term>],
+) -> Result<Option<Mat<f64>>, TransformError> {
+    let n = operators.order();
+    let mut rows: Vec<Vec<f64>> = Vec::new();
+    for term in terms {
+        for c in term.constraints() {
+            let fail = |message: String| TransformError::InvalidParameters {
+                model: term.name().into(),
+                key: Some("x0".into()),
+                message,
+            };
+            if !(c.x0.is_finite() && c.x0 > 0.0 && c.x0 < 1.0) {
+                return Err(fail(format!(
+                    "a point support at x0 = {} is not an interior point (0 < x0 < 1)",
+                    c.x0
+                )));
+            }
+            if rows.len() + 1 >= n {
+                return Err(fail(format!(
+                    "{} point supports leave no coordinate free with N_W = {n} modes; \
+                     raise solver.modes above the number of supports",
+                    rows.len() + 1
+                )));
+            }
+            rows.push(operators.values_at(c.x0));
+            let r = Mat::from_fn(rows.len(), n, |k, j| rows[k][j]);
+            let s = faer_call(|| r.singular_values())
+                .map_err(|e| fail(format!("the constraint rows' SVD failed ({e:?})")))?;
+            let (max, min) = (s[0], s[s.len() - 1]);
+            if !(max > 0.0 && min > CONSTRAINT_RANK_TOL * max) {
+                return Err(fail(format!(
+                    "the point support at x0 = {} is not independent of the others on the \
+                     N_W = {n} modes (the rows X̃_j(x0) are rank-deficient: a repeated x0, or \
+                     a point where every mode vanishes)",
+                    c.x0
+                )));
+            }
+        }
+    }
+    if rows.is_empty() {
+        return Ok(None);
+    }
+    let c = rows.len();
+    let r = Mat::from_fn(c, n, |k, j| rows[k][j]);
+    let svd = faer_call(|| r.svd()).map_err(|e| TransformError::InvalidBlock {
+        term: "point-support".into(),
+        message: format!("the constraint rows' SVD failed ({e:?})"),
+    })?;
+    let v = svd.V();
+    Ok(Some(Mat::from_fn(n, n - c, |i, j| v[(i, c + j)])))
+}
+
+/// Zᵀ B Z, with the block's declared symmetry restored exactly (an exact
+/// identity stays exactly the identity: Zᵀ Z = I).
+fn project_block(z: &Mat<f64>, b: &Block) -> Block {
+    let (n, m) = (z.nrows(), z.ncols());
+    let identity = (0..n).all(|j| (0..n).all(|i| b.matrix[(i, j)] == f64::from(i == j)));
+    let matrix = if identity {
+        Mat::identity(m, m)
+    } else {
+        let mut bz = Mat::<f64>::zeros(n, m);
+        let mut p = Mat::<f64>::zeros(m, m);
+        faer_call(|| {
+            matmul(&mut bz, Accum::Replace, &b.matrix, z, 1.0, Par::Seq);
+            matmul(&mut p, Accum::Replace, z.transpose(), &bz, 1.0, Par::Seq);
+        });
+        match b.symmetry {
+            Symmetry::Symmetric => Mat::from_fn(m, m, |i, j| 0.5 * (p[(i, j)] + p[(j, i)])),
+            Symmetry::Skew => Mat::from_fn(m, m, |i, j| 0.5 * (p[(i, j)] - p[(j, i)])),
+            Symmetry::General => p,
+        }
+    };
+    Block {
+        matrix,
+        ..b.clone()
+    }
 }
 
 /// Checks one block of `term` against the basis and its declaration.
@@ -253,7 +351,7 @@ impl TruncatedModel {
     /// The paper's model (infallible: its blocks are measured, not declared).
     pub(crate) fn paper(operators: GittOperators, state: TwoPhaseState) -> Self {
         let blocks = paper_blocks(&operators);
-        Self::from_blocks(operators, state, paper_terms(), blocks)
+        Self::from_blocks(operators, state, paper_terms(), blocks, None)
     }
 
     /// The paper's terms, then `extra`, with every extra block checked.
@@ -276,7 +374,13 @@ impl TruncatedModel {
             }
             terms.push(Arc::clone(term));
         }
-        Ok(Self::from_blocks(operators, state, terms, blocks))
+        let coordinates = constraint_basis(&operators, extra)?;
+        if let Some(z) = &coordinates {
+            blocks = blocks.iter().map(|b| project_block(z, b)).collect();
+        }
+        let mut model = Self::from_blocks(operators, state, terms, blocks, coordinates.as_ref());
+        model.coordinates = coordinates;
+        Ok(model)
     }
 
     fn from_blocks(
@@ -284,8 +388,9 @@ impl TruncatedModel {
         state: TwoPhaseState,
         terms: Vec<Arc<dyn Term>>,
         blocks: Vec<Block>,
+        coordinates: Option<&Mat<f64>>,
     ) -> Self {
-        let n = operators.order();
+        let n = coordinates.map_or(operators.order(), |z| z.ncols());
         let gravity = state.gamma();
         let of = |t: Target| -> Vec<Block> {
             blocks.iter().filter(|b| b.target == t).cloned().collect()
@@ -315,6 +420,7 @@ impl TruncatedModel {
             state,
             terms,
             structure,
+            coordinates: None,
         }
     }
 
@@ -339,9 +445,48 @@ impl TruncatedModel {
         self.structure
     }
 
-    /// Truncation order N_W.
+    /// Order of the systems: N_W, less one for each point support (the
+    /// number of coordinates q; see [`Self::coordinates`]).
     pub fn order(&self) -> usize {
-        self.operators.order()
+        self.coordinates
+            .as_ref()
+            .map_or(self.operators.order(), |z| z.ncols())
+    }
+
+    /// The basis of the coordinates when point supports constrain them:
+    /// Z (N_W × (N_W − c), orthonormal columns spanning the amplitudes w̄
+    /// with Σ_j X̃_j(x0_k) w̄_j = 0 for every support k), so that w̄ = Z q
+    /// and w(x) = Σ_j X̃_j(x) (Z q)_j. `None` without a support: then
+    /// q = w̄ (Z = I).
+    pub fn coordinates(&self) -> Option<&Mat<f64>> {
+        self.coordinates.as_ref()
+    }
+
+    /// The modal amplitudes w̄ = Z q of coordinates `q` (length
+    /// [`Self::order`]; complex, as a QEP eigenvector is), N_W of them; `q`
+    /// itself without a support.
+    pub fn amplitudes(&self, q: &[faer::c64]) -> Vec<faer::c64> {
+        match &self.coordinates {
+            None => q.to_vec(),
+            Some(z) => (0..z.nrows())
+                .map(|i| {
+                    (0..z.ncols()).fold(faer::c64::new(0.0, 0.0), |acc, j| acc + q[j] * z[(i, j)])
+                })
+                .collect(),
+        }
+    }
+
+    /// The coordinates q = Zᵀ w̄ of real amplitudes `w` (length N_W): the
+    /// orthogonal projection of w̄ on the supported amplitudes (since the
+    /// X̃_j are orthonormal, the L² projection of w on the shapes with
+    /// w(x0_k) = 0); `w` itself without a support.
+    pub fn coordinates_of(&self, w: &[f64]) -> Vec<f64> {
+        match &self.coordinates {
+            None => w.to_vec(),
+            Some(z) => (0..z.ncols())
+                .map(|j| (0..z.nrows()).map(|i| z[(i, j)] * w[i]).sum())
+                .collect(),
+        }
     }
 
     /// The equation's coefficients at Γ_l.

@@ -113,8 +113,15 @@ pub(super) fn term_error(err: TransformError, prefix: &str) -> CaseError {
 }
 
 /// An error of binding the terms to the basis (raised by `Case::model`),
-/// keyed by the first `[[terms]]` entry of that name.
+/// keyed by the first `[[terms]]` entry of that name (a parameter's error,
+/// e.g. a point support's `x0` that repeats another's, as `terms[i].x0`;
+/// its message gives the value).
 pub(super) fn bind_error(err: TransformError, terms: &[Arc<dyn Term>]) -> CaseError {
+    if let TransformError::InvalidParameters { model, .. } = &err
+        && let Some(i) = terms.iter().position(|t| t.name() == model)
+    {
+        return term_error(err, &item_key(i));
+    }
     let key = match &err {
         TransformError::InvalidBlock { term, .. } => terms
             .iter()

@@ -71,7 +71,7 @@ impl FreeResponse {
     /// T, V_s, V_g at τ from the modal state.
     fn energy_parts(&self, tau: f64) -> (f64, f64, f64) {
         let (w, dw) = self.modal_state(tau);
-        let kinetic = Self::form(&self.system.mass, &dw, &dw);
+        let kinetic = Self::form(&self.lifted.mass, &dw, &dw);
         let strain = 0.5 * self.mu4.iter().zip(&w).map(|(m, q)| m * q * q).sum::<f64>();
         let gravity = Self::form(&self.gravity, &w, &w);
         (kinetic, strain, gravity)
@@ -88,12 +88,12 @@ impl FreeResponse {
         let n = self.order();
         let m = self.lambda.len();
         // R = K − diag(μ⁴) − γ sym(B + G).
-        let k = &self.system.stiffness;
+        let k = &self.lifted.stiffness;
         let r = faer::Mat::from_fn(n, n, |i, j| {
             let d = if i == j { self.mu4[i] } else { 0.0 };
             k[(i, j)] - d - self.gravity[(i, j)]
         });
-        let c = &self.system.damping;
+        let c = &self.lifted.damping;
         let mul = |a: &faer::Mat<f64>, u: &[c64]| -> Vec<c64> {
             (0..n)
                 .map(|i| (0..n).fold(c64::new(0.0, 0.0), |acc, j| acc + u[j] * a[(i, j)]))
