@@ -60,8 +60,8 @@ pub use error::TransformError;
 pub use follower_load::FollowerLoad;
 pub use model::{SystemFamily, TruncatedModel, TruncatedSystem};
 pub use paper_terms::{Bending, Centrifugal, Coriolis, GravityTension, Inertia, paper_terms};
-pub use point_terms::{PointMass, PointSpring, PointSupport};
 pub use pipedyn_params::{Alternatives, ParamError, Params, Value as ParamValue};
+pub use point_terms::{PointMass, PointSpring, PointSupport};
 pub use strong::{
     End, EndPart, EndRelation, PointConstraint, PointPart, Profile, StrongForm, StrongPart,
 };
