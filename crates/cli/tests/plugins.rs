@@ -91,6 +91,9 @@ fn json_lists_every_registered_model_with_its_parameters() {
             "external-damping",
             "follower-load",
             "internal-damping",
+            "point-mass",
+            "point-spring",
+            "point-support",
             "tip-mass"
         ]
     );
@@ -100,10 +103,16 @@ fn json_lists_every_registered_model_with_its_parameters() {
     };
     assert_eq!(term_keys("elastic-foundation"), ["k", "k_star"]);
     assert_eq!(term_keys("axial-tension"), ["tension", "t_star"]);
-    assert_eq!(term_keys("internal-damping"), ["alpha_star"]);
+    assert_eq!(
+        term_keys("internal-damping"),
+        ["alpha_star", "damp_springs"]
+    );
     assert_eq!(term_keys("external-damping"), ["sigma_star"]);
     assert_eq!(term_keys("tip-mass"), ["mass", "chi"]);
     assert_eq!(term_keys("follower-load"), ["force", "p"]);
+    assert_eq!(term_keys("point-spring"), ["x0", "stiffness", "k_star"]);
+    assert_eq!(term_keys("point-mass"), ["x0", "mass", "chi"]);
+    assert_eq!(term_keys("point-support"), ["x0"]);
 
     // The built-ins, sorted by name, with the spring's three alternatives.
     let names: Vec<&str> = boundary.iter().map(|e| e.0.as_str()).collect();

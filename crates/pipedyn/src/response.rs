@@ -120,6 +120,34 @@ pub enum ResponseError {
     },
 }
 
+/// The projection `p` on the modes, restricted to the shapes the model's
+/// point supports allow: amplitudes Z Zᵀ c (the L² projection on them,
+/// the X̃_i being orthonormal) and the relative error of that projection,
+/// from Pythagoras: ‖f‖² = |c|²/(1 − e²), so e'² = 1 − |Zᵀc|²/‖f‖².
+/// Unchanged without a support.
+fn constrained(model: &TruncatedModel, p: Projection) -> Projection {
+    let Some(z) = model.coordinates() else {
+        return p;
+    };
+    let q = model.coordinates_of(&p.coefficients);
+    let (c2, q2) = (
+        p.coefficients.iter().map(|c| c * c).sum::<f64>(),
+        q.iter().map(|v| v * v).sum::<f64>(),
+    );
+    let error = if c2 > 0.0 {
+        (1.0 - (1.0 - p.error * p.error) * q2 / c2).max(0.0).sqrt()
+    } else {
+        p.error
+    };
+    let coefficients = (0..z.nrows())
+        .map(|i| (0..z.ncols()).map(|j| z[(i, j)] * q[j]).sum())
+        .collect();
+    Projection {
+        coefficients,
+        error,
+    }
+}
+
 /// e^(λτ).
 fn exp_times(l: c64, tau: f64) -> c64 {
     let m = (l.re * tau).exp();
@@ -246,9 +274,14 @@ pub fn free_response_from_of(
             other => other,
         }
     };
-    let initial_displacement =
-        initial::project(w0, modes, model.operators()).map_err(named("w0"))?;
-    let initial_velocity = initial::project(v0, modes, model.operators()).map_err(named("v0"))?;
+    let initial_displacement = constrained(
+        model,
+        initial::project(w0, modes, model.operators()).map_err(named("w0"))?,
+    );
+    let initial_velocity = constrained(
+        model,
+        initial::project(v0, modes, model.operators()).map_err(named("v0"))?,
+    );
 
     // λ = iω; eigenvector v_k = (a_k, λ_k a_k / s).
     let lambda: Vec<c64> = eig
@@ -272,6 +305,7 @@ pub fn free_response_from_of(
     });
     let q0 = model.coordinates_of(&initial_displacement.coefficients);
     let dq0 = model.coordinates_of(&initial_velocity.coefficients);
+    // (Without a support, q = w̄; with one, q = Zᵀ w̄ of w̄ = Z Zᵀ c.)
     let y0 = Mat::<c64>::from_fn(m, 1, |r, _| {
         if r < n {
             c64::new(q0[r], 0.0)
@@ -368,18 +402,22 @@ impl FreeResponse {
         &self.modes
     }
 
-    /// w̄'(0) = ∫ X̃_i ∂w/∂τ(x, 0) dx (v0 ∫ X̃_i sin(πx) dx by default).
+    /// w̄'(0) = ∫ X̃_i ∂w/∂τ(x, 0) dx (v0 ∫ X̃_i sin(πx) dx by default);
+    /// with point supports, its projection Z Zᵀ w̄'(0) on the supported
+    /// shapes.
     pub fn initial_velocity(&self) -> &[f64] {
         &self.initial_velocity.coefficients
     }
 
-    /// w̄(0) = ∫ X̃_i w(x, 0) dx.
+    /// w̄(0) = ∫ X̃_i w(x, 0) dx; with point supports, its projection
+    /// Z Zᵀ w̄(0) on the supported shapes.
     pub fn initial_displacement(&self) -> &[f64] {
         &self.initial_displacement.coefficients
     }
 
     /// Relative L² projection errors ‖f − Σ c_i X̃_i‖ / ‖f‖ of the initial
-    /// displacement and velocity: what the truncated basis cannot represent.
+    /// displacement and velocity: what the truncated basis (with point
+    /// supports, its supported shapes) cannot represent.
     pub fn projection_errors(&self) -> (f64, f64) {
         (self.initial_displacement.error, self.initial_velocity.error)
     }
