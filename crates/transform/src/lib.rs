@@ -20,7 +20,10 @@
 //! ```
 //!
 //! Extra terms (elastic foundation, axial tension, damping, tip mass, a
-//! follower load, or a plugin's) add their own blocks (docs/model.md §13).
+//! follower load, a point spring, a point mass, or a plugin's) add their
+//! own blocks (docs/model.md §13). A point support adds none: it
+//! constrains the coordinates, and every system is projected on the
+//! amplitudes it allows ([`TruncatedModel::coordinates`]).
 //!
 //! ## Principal types
 //!

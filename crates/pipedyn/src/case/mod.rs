@@ -71,8 +71,11 @@
 //! A `[[terms]]` table's keys other than `model` go to the term's builder
 //! ([`pipedyn_transform::term_model`]); built-in terms: `elastic-foundation`
 //! (`k` in N/m² or `k_star`), `axial-tension` (`tension` in N or `t_star`),
-//! `internal-damping` (`alpha_star`), `external-damping` (`sigma_star`),
-//! `tip-mass` (`mass` in kg or `chi`). Their errors name the key as
+//! `internal-damping` (`alpha_star`, `damp_springs`), `external-damping`
+//! (`sigma_star`), `tip-mass` (`mass` in kg or `chi`), `follower-load`
+//! (`force` in N or `p`), and at an interior point `x0`: `point-spring`
+//! (`stiffness` in N/m or `k_star`), `point-mass` (`mass` in kg or `chi`),
+//! `point-support` (w(x0) = 0). Their errors name the key as
 //! `terms[i].key` (i from 0). Overrides reach the array by index (see
 //! below).
 //!
