@@ -263,7 +263,7 @@ fn bad_point_parameters_are_typed_errors() {
     let p = |pairs: &[(&str, f64)]| {
         pairs
             .iter()
-            .fold(Params::new(), |acc, (k, v)| acc.with(*k, *v))
+            .fold(Params::new(), |acc, (k, v)| acc.with(k, *v))
     };
     for model in ["point-spring", "point-mass", "point-support"] {
         let other: &[(&str, f64)] = match model {
