@@ -237,8 +237,13 @@ fn sweep_writes_csv_and_figures() {
 fn sweep_table_is_readable_and_stderr_quiet() {
     let r = run(&["sweep", "--gamma-l", "0:1:0.5", "--set", "solver.modes=5"]);
     assert_eq!(r.code, 0, "{}", r.stderr);
-    // No progress bar when stdout/stderr are not terminals.
-    assert!(r.stderr.is_empty(), "{}", r.stderr);
+    // No progress bar when stdout/stderr are not terminals (N_W = 5 is
+    // coarse: its estimates may exceed the tolerance, and say so).
+    assert!(
+        r.stderr.lines().all(common::is_tolerance_warning),
+        "{}",
+        r.stderr
+    );
     assert!(r.stdout.contains("Γ_l (–)") && r.stdout.contains("U_l (m/s)"));
     assert!(r.stdout.contains("SSSS"));
 }

@@ -54,7 +54,7 @@ fn compare_slip_json_covers_every_model() {
     }
     let text = std::fs::read_to_string(&csv).unwrap();
     assert!(
-        text.starts_with("model,eps_g,gamma_l_cr,kind,order,omega_re,omega_im,"),
+        text.starts_with("model,eps_g,gamma_l_cr,error_estimate,kind,order,omega_re,omega_im,"),
         "{text}"
     );
     assert!(std::fs::read_to_string(&svg).unwrap().contains("<svg"));

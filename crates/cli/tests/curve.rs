@@ -91,7 +91,7 @@ fn json_and_csv_have_one_entry_per_change() {
     let rows: Vec<&str> = text.lines().collect();
     assert_eq!(
         rows[0],
-        "dimensionless.beta,gamma_l,transition,kind,from,to,re_omega,im_omega,error"
+        "dimensionless.beta,gamma_l,transition,kind,from,to,re_omega,im_omega,error_estimate,error"
     );
     assert_eq!(rows.len(), 5, "{text}");
     assert!(rows[1].starts_with("0.2,") && rows[1].contains(",onset,flutter,stable,flutter,"));

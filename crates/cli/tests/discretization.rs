@@ -20,8 +20,12 @@ fn auto_truncation_is_reported_by_every_subcommand() {
     let with = |cmd: &'static str| [&[cmd][..], &set[..]].concat();
     let critical = json(&with("critical"));
     let n = critical["auto_modes"]["n_w"].as_u64().unwrap();
-    assert!((4..=16).contains(&n), "picked N_W = {n}");
-    assert!(critical["auto_modes"]["estimate"].as_f64().unwrap() < 1e-6);
+    // Issue 22: auto measures Γ_l,cr and the lowest orders at Γ_l = 0, to
+    // half the tolerance; the paper's pipe needs N_W of about 20 for that.
+    assert!((10..=60).contains(&n), "picked N_W = {n}");
+    assert!(critical["auto_modes"]["estimate"].as_f64().unwrap() <= 0.5e-6);
+    assert_eq!(critical["auto_modes"]["met"], true);
+    assert_eq!(critical["auto_modes"]["method"], "gitt");
     for cmd in ["critical", "frequencies", "events", "sweep"] {
         let v = json(&with(cmd));
         assert_eq!(v["case"]["modes"].as_u64(), Some(n), "{cmd}");

@@ -70,7 +70,9 @@ fn a_pipe_closed_early_ends_quietly() {
     assert!(first.starts_with("case: "), "{first}");
     assert_eq!(out_err.status.code(), Some(0), "{out_err:?}");
     assert!(
-        out_err.stderr.is_empty(),
+        String::from_utf8_lossy(&out_err.stderr)
+            .lines()
+            .all(common::is_tolerance_warning),
         "{}",
         String::from_utf8_lossy(&out_err.stderr)
     );
@@ -177,7 +179,11 @@ fn names_up_to_255_bytes_work_and_longer_ones_are_bad_input() {
         ok.to_str().unwrap(),
     ]);
     assert_eq!(r.code, 0, "{}", r.stderr);
-    assert!(r.stderr.is_empty(), "{}", r.stderr);
+    assert!(
+        r.stderr.lines().all(common::is_tolerance_warning),
+        "{}",
+        r.stderr
+    );
     assert_eq!(fs::read_to_string(&ok).unwrap().lines().count(), 4);
     fs::remove_file(&ok).unwrap();
     let long = dir.path().join(format!("{}.csv", "n".repeat(252)));
@@ -289,7 +295,15 @@ fn sigint_mid_write_removes_every_temporary_file_and_exits_130() {
     let out = child.wait_with_output().unwrap();
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(130), "{stderr}");
-    assert_eq!(stderr.lines().count(), 1, "{stderr}");
+    // One line besides the results' estimate warnings, which come first.
+    assert_eq!(
+        stderr
+            .lines()
+            .filter(|l| !common::is_tolerance_warning(l))
+            .count(),
+        1,
+        "{stderr}"
+    );
     assert!(stderr.contains("interrupted"), "{stderr}");
     assert!(out.stdout.is_empty());
     assert_eq!(listing(dir.path()), vec!["a.csv"]);
@@ -424,7 +438,11 @@ fn negative_numbers_parse_and_are_then_range_checked() {
         "solver.modes=4",
     ]);
     assert_eq!(r.code, 0, "{}", r.stderr);
-    assert!(r.stderr.is_empty());
+    assert!(
+        r.stderr.lines().all(common::is_tolerance_warning),
+        "{}",
+        r.stderr
+    );
 }
 
 // ---------------------------------------------------------------- messages

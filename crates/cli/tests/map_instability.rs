@@ -204,12 +204,22 @@ fn the_paper_map_first_instability_is_its_first_divergence() {
 }
 
 /// `--divergence-only` keeps the old meaning and output: the default map's
-/// JSON is byte-identical to what pipedyn printed before first
-/// instabilities were searched (`tests/golden/map_default_divergence.json`,
-/// written by `pipedyn map --json` at commit 58a8180, not by hand).
+/// JSON is what pipedyn printed before first instabilities were searched
+/// (`tests/golden/map_default_divergence.json`, written by `pipedyn map
+/// --json` at commit 58a8180, not by hand), value for value, plus the
+/// error estimates every JSON result has carried since issue 22 (each
+/// point's `error_estimate`, the top-level `estimate`), which are checked
+/// and then removed before the comparison.
 #[test]
-fn divergence_only_prints_the_old_default_map_byte_for_byte() {
-    let old = include_str!("golden/map_default_divergence.json");
-    let now = ok(&["map", "--divergence-only", "--json"]).stdout;
+fn divergence_only_prints_the_old_default_map_plus_its_estimates() {
+    let old: serde_json::Value =
+        serde_json::from_str(include_str!("golden/map_default_divergence.json")).unwrap();
+    let mut now = json(&["map", "--divergence-only"]);
+    let obj = now.as_object_mut().unwrap();
+    assert!(obj.remove("estimate").unwrap()["ladder"].is_string());
+    for p in obj["points"].as_array_mut().unwrap() {
+        let e = p.as_object_mut().unwrap().remove("error_estimate").unwrap();
+        assert!(e.as_f64().is_some_and(|e| e < 1e-3), "{e}");
+    }
     assert!(now == old, "the JSON changed:\n{now}");
 }

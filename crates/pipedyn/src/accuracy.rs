@@ -126,7 +126,9 @@ impl Discretization {
     /// A short name: `gitt N_W = 10` or `collocation 40 points`.
     pub fn describe(&self) -> String {
         match self {
-            Self::Gitt(m) => format!("gitt N_W = {}", m.order()),
+            // N_W, the basis size (the order is N_W − c with c point
+            // supports).
+            Self::Gitt(m) => format!("gitt N_W = {}", m.operators().order()),
             Self::Collocation(m) => format!("collocation {} points", m.points()),
         }
     }
@@ -420,83 +422,90 @@ pub fn auto_truncation(case: &Case) -> Result<AutoTruncation, SolveError> {
     };
     let mut best: Option<AutoTruncation> = None;
     let mut last_error = None;
-    let mut consider = |method: Method, n: usize, estimate: f64, quantity, c: Case| {
-        let met = estimate <= AUTO_MARGIN * tolerance;
-        let pick = AutoTruncation {
-            method,
-            n_w: n,
-            estimate,
-            quantity,
-            met,
-            tolerance,
-            case: c,
+    let mut consider =
+        |method: Method, n: usize, estimate: f64, quantity: &'static str, c: Case| {
+            let met = estimate <= AUTO_MARGIN * tolerance;
+            let pick = AutoTruncation {
+                method,
+                n_w: n,
+                estimate,
+                quantity,
+                met,
+                tolerance,
+                case: c,
+            };
+            if met {
+                return Some(pick);
+            }
+            if best.as_ref().is_none_or(|b| estimate < b.estimate) {
+                best = Some(pick);
+            }
+            None
         };
-        if best.as_ref().is_none_or(|b| estimate < b.estimate) {
-            best = Some(pick);
-        }
-        met
-    };
     // GITT: probes cached by N_W, each candidate's ladder reusing them.
     let mut cache: std::collections::BTreeMap<usize, Probe> = Default::default();
-    for n in gitt_candidates(case.orders()) {
-        let c = fixed("gitt", "solver.modes", n)?;
-        let ladder = Ladder::of(&c, case.orders());
-        let mut rungs = Vec::with_capacity(3);
-        for level in ladder.levels {
-            if let Some(p) = cache.get(&level) {
-                rungs.push(p.clone());
+    // Point terms: GITT's error changes sign from one N_W to the next, so
+    // its ladder cannot be trusted; collocation (split at x0, spectral) is
+    // tried first.
+    let points_first = crate::estimate::has_point_terms(case);
+    let gitt: Vec<usize> = if points_first {
+        Vec::new()
+    } else {
+        gitt_candidates(case.orders())
+    };
+    let mut phases: Vec<(Method, Vec<usize>)> = vec![
+        (Method::Gitt, gitt),
+        (Method::Collocation, POINT_CANDIDATES.to_vec()),
+    ];
+    if points_first {
+        phases.push((Method::Gitt, gitt_candidates(case.orders())));
+    }
+    for (method, candidates) in phases {
+        if method == Method::Collocation {
+            if let Some(pick) =
+                collocation_phase(case, &candidates, &fixed, &mut consider, &mut last_error)
+            {
+                return Ok(pick);
+            }
+            continue;
+        }
+        for n in candidates {
+            let c = fixed("gitt", "solver.modes", n)?;
+            let ladder = Ladder {
+                method: Method::Gitt,
+                levels: [n - 4, n - 2, n],
+                primary: 2,
+                reference: false,
+            };
+            let mut rungs = Vec::with_capacity(3);
+            for level in ladder.levels {
+                if let Some(p) = cache.get(&level) {
+                    rungs.push(p.clone());
+                    continue;
+                }
+                match fixed("gitt", "solver.modes", level).and_then(|c| probe(&c)) {
+                    Ok(p) => {
+                        cache.insert(level, p.clone());
+                        rungs.push(p);
+                    }
+                    Err(e) => {
+                        last_error = Some(e);
+                        break;
+                    }
+                }
+            }
+            if rungs.len() < 3 {
                 continue;
             }
-            match fixed("gitt", "solver.modes", level).and_then(|c| probe(&c)) {
-                Ok(p) => {
-                    cache.insert(level, p.clone());
-                    rungs.push(p);
-                }
-                Err(e) => {
-                    last_error = Some(e);
-                    break;
-                }
+            let quantity = if rungs[2].first.is_some() {
+                "gamma_l_cr"
+            } else {
+                "frequencies"
+            };
+            let e = probe_error(&ladder, [&rungs[0], &rungs[1], &rungs[2]]);
+            if let Some(pick) = consider(Method::Gitt, n, e, quantity, c) {
+                return Ok(pick);
             }
-        }
-        if rungs.len() < 3 {
-            continue;
-        }
-        let quantity = if rungs[2].first.is_some() {
-            "gamma_l_cr"
-        } else {
-            "frequencies"
-        };
-        let e = probe_error(&ladder, [&rungs[0], &rungs[1], &rungs[2]]);
-        if consider(Method::Gitt, n, e, quantity, c) {
-            return Ok(best.expect("just set"));
-        }
-    }
-    for p in POINT_CANDIDATES {
-        let Ok(c) = fixed("collocation", "solver.points", p) else {
-            continue;
-        };
-        let ladder = Ladder::of(&c, case.orders());
-        let rungs: Result<Vec<Probe>, SolveError> = ladder
-            .levels
-            .iter()
-            .map(|&level| fixed("collocation", "solver.points", level).and_then(|c| probe(&c)))
-            .collect();
-        let rungs = match rungs {
-            Ok(r) => r,
-            Err(e) => {
-                // Collocation refuses this case (or failed): GITT's best stands.
-                last_error = Some(e);
-                break;
-            }
-        };
-        let quantity = if rungs[2].first.is_some() {
-            "gamma_l_cr"
-        } else {
-            "frequencies"
-        };
-        let e = probe_error(&ladder, [&rungs[0], &rungs[1], &rungs[2]]);
-        if consider(Method::Collocation, p, e, quantity, c) {
-            return Ok(best.expect("just set"));
         }
     }
     match (best, last_error) {
@@ -509,4 +518,46 @@ pub fn auto_truncation(case: &Case) -> Result<AutoTruncation, SolveError> {
             best_n_w: 0,
         }),
     }
+}
+
+/// The collocation candidates of [`auto_truncation`]: the first whose
+/// ladder estimate `consider` accepts, or `None` (a refusal or failure is
+/// recorded in `last_error` and ends the phase).
+fn collocation_phase(
+    case: &Case,
+    candidates: &[usize],
+    fixed: &dyn Fn(&str, &str, usize) -> Result<Case, SolveError>,
+    consider: &mut dyn FnMut(Method, usize, f64, &'static str, Case) -> Option<AutoTruncation>,
+    last_error: &mut Option<SolveError>,
+) -> Option<AutoTruncation> {
+    use crate::estimate::Ladder;
+    for &p in candidates {
+        let Ok(c) = fixed("collocation", "solver.points", p) else {
+            continue;
+        };
+        let ladder = Ladder::of(&c, case.orders());
+        let rungs: Result<Vec<Probe>, SolveError> = ladder
+            .levels
+            .iter()
+            .map(|&level| fixed("collocation", "solver.points", level).and_then(|c| probe(&c)))
+            .collect();
+        let rungs = match rungs {
+            Ok(r) => r,
+            Err(e) => {
+                // Collocation refuses this case (or failed).
+                *last_error = Some(e);
+                return None;
+            }
+        };
+        let quantity = if rungs[2].first.is_some() {
+            "gamma_l_cr"
+        } else {
+            "frequencies"
+        };
+        let e = probe_error(&ladder, [&rungs[0], &rungs[1], &rungs[2]]);
+        if let Some(pick) = consider(Method::Collocation, p, e, quantity, c) {
+            return Some(pick);
+        }
+    }
+    None
 }

@@ -140,8 +140,18 @@ pub fn event_estimates(
     };
     let keyed = |v: &[StabilityEvent]| v.iter().map(slot_key).collect::<Vec<_>>();
     let gkeyed = |v: &[InstabilityEvent]| v.iter().map(generic_key).collect::<Vec<_>>();
-    let e_err = matched_errors(&ladder, &keyed(events), [&keyed(&ea), &keyed(&eb)]);
-    let g_err = matched_errors(&ladder, &gkeyed(generic), [&gkeyed(&ga), &gkeyed(&gb)]);
+    let e_err = matched_errors(
+        &ladder,
+        &keyed(events),
+        [&keyed(&ea), &keyed(&eb)],
+        resolution,
+    );
+    let g_err = matched_errors(
+        &ladder,
+        &gkeyed(generic),
+        [&gkeyed(&ga), &gkeyed(&gb)],
+        resolution,
+    );
     Ok((Some(ladder), e_err, g_err))
 }
 

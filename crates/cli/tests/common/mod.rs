@@ -65,11 +65,27 @@ pub fn run(args: &[&str]) -> Run {
     Run::of(pipedyn().args(args).output().expect("the binary runs"))
 }
 
-/// Runs the binary with `args`; checks exit 0 and an empty stderr.
+/// True for the stderr lines a correct run may print whatever the
+/// command: its error estimates' warnings (docs/model.md §17: above
+/// `solver.tolerance`, a ladder that does not converge, an estimate that
+/// could not be made), which say how accurate the case's discretization
+/// is, not that the command misbehaved. `estimates.rs` tests those lines.
+pub fn is_tolerance_warning(line: &str) -> bool {
+    line.starts_with("warning: the estimated error of ")
+        || line.starts_with("warning: the error of ")
+        || line.starts_with("warning: solver.modes = \"auto\" reached")
+}
+
+/// Runs the binary with `args`; checks exit 0 and a quiet stderr (nothing
+/// but [`is_tolerance_warning`] lines).
 pub fn ok(args: &[&str]) -> Run {
     let r = run(args);
     assert_eq!(r.code, 0, "{args:?}: stderr {}", r.stderr);
-    assert!(r.stderr.is_empty(), "{args:?}: stderr {}", r.stderr);
+    assert!(
+        r.stderr.lines().all(is_tolerance_warning),
+        "{args:?}: stderr {}",
+        r.stderr
+    );
     r
 }
 
@@ -110,7 +126,13 @@ pub fn assert_one_error(r: &Run, code: i32, needle: &str, what: &str) {
         r.stdout, r.stderr
     );
     assert!(r.stdout.is_empty(), "{what}: stdout {:?}", r.stdout);
-    let lines: Vec<&str> = r.stderr.lines().collect();
+    // Bad input (exit 2) is refused before any work: one line. A failure
+    // after the computation may follow its results' tolerance warnings.
+    let lines: Vec<&str> = r
+        .stderr
+        .lines()
+        .filter(|l| code == 2 || !is_tolerance_warning(l))
+        .collect();
     assert_eq!(lines.len(), 1, "{what}: stderr {:?}", r.stderr);
     assert!(lines[0].starts_with("error: "), "{what}: {}", lines[0]);
     assert!(

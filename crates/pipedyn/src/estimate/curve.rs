@@ -48,7 +48,7 @@ pub fn curve_errors(case: &Case, curve: &StabilityCurve) -> Vec<Vec<Option<Error
                 .iter()
                 .map(|c| ((c.transition, c.kind, c.mode), c.gamma_l))
                 .collect();
-            matched_errors(&ladder, &primary, [&ca, &cb])
+            matched_errors(&ladder, &primary, [&ca, &cb], 0.0)
         })
         .collect()
 }
@@ -87,7 +87,7 @@ pub fn key_scan_errors(case: &Case, scan: &KeyScan, values: &[f64]) -> Vec<Optio
         .iter()
         .map(|c| ((c.transition, c.kind), c.value))
         .collect();
-    matched_errors(&ladder, &primary, [&ca, &cb])
+    matched_errors(&ladder, &primary, [&ca, &cb], scan.resolution)
 }
 
 /// Fills [`crate::curve::CurvePoint::errors`] of every point of `curve`

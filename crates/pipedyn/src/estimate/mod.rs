@@ -62,6 +62,13 @@ pub struct Ladder {
     pub levels: [usize; 3],
     /// Index of the case's own level in `levels` (2 going down, 0 going up).
     pub primary: usize,
+    /// True when the estimate is the difference from the other
+    /// discretization rather than a ladder of one: a GITT case with point
+    /// terms, whose truncation error changes sign from one N_W to the next
+    /// (a mode's value at x0 does), is estimated against collocation at
+    /// `levels[0]` = `levels[1]` points, which splits the domain at x0 and
+    /// converges spectrally (docs/model.md §17).
+    pub reference: bool,
 }
 
 fn method_name<S: serde::Serializer>(m: &Method, s: S) -> Result<S::Ok, S::Error> {
@@ -77,6 +84,23 @@ impl Ladder {
     /// modes (GITT) or [`MIN_POINTS`] points (collocation), up (n, n + s,
     /// n + 2s) otherwise.
     pub fn of(case: &Case, orders: usize) -> Self {
+        if case.method() == Method::Gitt && has_point_terms(case) {
+            let p = case.points();
+            let reference = case
+                .with_overrides(&[
+                    ("solver.method".to_string(), "collocation".to_string()),
+                    ("solver.points".to_string(), p.to_string()),
+                ])
+                .is_ok_and(|c| c.collocation_model().is_ok());
+            if reference {
+                return Self {
+                    method: Method::Collocation,
+                    levels: [p, p, p],
+                    primary: 2,
+                    reference: true,
+                };
+            }
+        }
         let (method, n, step, floor, cap) = match case.method() {
             Method::Gitt => (
                 Method::Gitt,
@@ -98,12 +122,14 @@ impl Ladder {
                 method,
                 levels: [n.saturating_sub(2 * step).max(1), n - step.min(n - 1), n],
                 primary: 2,
+                reference: false,
             }
         } else {
             Self {
                 method,
                 levels: [n, n + step, n + 2 * step],
                 primary: 0,
+                reference: false,
             }
         }
     }
@@ -138,9 +164,14 @@ impl Ladder {
         Ok(case.with_overrides(&overrides)?)
     }
 
-    /// The companion discretizations, built.
+    /// The companion discretizations, built (one model, twice, for a
+    /// [`Self::reference`] estimate).
     pub fn companion_models(&self, case: &Case) -> Result<[Discretization; 2], SolveError> {
         let [a, b] = self.companions();
+        if self.reference {
+            let m = Discretization::of(&self.case_at(case, a)?)?;
+            return Ok([m.clone(), m]);
+        }
         Ok([
             Discretization::of(&self.case_at(case, a)?)?,
             Discretization::of(&self.case_at(case, b)?)?,
@@ -150,6 +181,11 @@ impl Ladder {
     /// `gitt N_W = 6, 8, 10` or `collocation 16, 24, 32 points`.
     pub fn describe(&self) -> String {
         let [a, b, c] = self.levels;
+        if self.reference {
+            return format!(
+                "collocation {a} points (the case has point terms: GITT's error there changes sign with N_W)"
+            );
+        }
         match self.method {
             Method::Gitt => format!("gitt N_W = {a}, {b}, {c}"),
             Method::Collocation => format!("collocation {a}, {b}, {c} points"),
@@ -163,8 +199,21 @@ impl Ladder {
     /// max(1, `scale`) are rounding, and a ladder made of them is
     /// converged, whatever its ratio.
     pub fn error(&self, d0: f64, d1: f64, scale: f64) -> ErrorEstimate {
+        self.error_above(d0, d1, ROUNDING_RTOL * scale.abs().max(1.0))
+    }
+
+    /// [`Self::error`] with an explicit noise floor: differences up to
+    /// `floor` (rounding, or a search's location tolerance) make a
+    /// converged ladder whatever their ratio, with error max(d₀, d₁).
+    pub fn error_above(&self, d0: f64, d1: f64, floor: f64) -> ErrorEstimate {
+        if self.reference {
+            // d₁ = |primary − reference|: the difference is the estimate.
+            return ErrorEstimate {
+                error: d1,
+                converging: true,
+            };
+        }
         let e = extrapolate(self.levels, self.primary, d0, d1);
-        let floor = ROUNDING_RTOL * scale.abs().max(1.0);
         if !e.converging && d0.max(d1) <= floor {
             return ErrorEstimate {
                 error: d0.max(d1),
@@ -193,6 +242,14 @@ impl Ladder {
         };
         self.error(distance(r0, r1), distance(r1, r2), scale)
     }
+}
+
+/// True if a term of `case` acts at an interior point (a concentrated
+/// part or a point support).
+pub fn has_point_terms(case: &Case) -> bool {
+    case.terms().iter().any(|t| {
+        !t.constraints().is_empty() || t.strong_form().is_some_and(|f| !f.points.is_empty())
+    })
 }
 
 /// An estimated absolute error.
@@ -390,11 +447,13 @@ pub fn critical_errors(
 /// Error estimates of located values (events, stability changes): each
 /// primary `(key, value)` is matched with the companion value of the same
 /// key nearest to it, in each companion; `None` where a companion has no
-/// value with that key.
+/// value with that key. `resolution` is the search's location tolerance:
+/// differences within it are noise ([`Ladder::error_above`]).
 pub fn matched_errors<K: PartialEq>(
     ladder: &Ladder,
     primary: &[(K, f64)],
     companions: [&[(K, f64)]; 2],
+    resolution: f64,
 ) -> Vec<Option<ErrorEstimate>> {
     let nearest = |set: &[(K, f64)], key: &K, v: f64| -> Option<f64> {
         set.iter()
@@ -407,7 +466,13 @@ pub fn matched_errors<K: PartialEq>(
         .map(|(key, v)| {
             let a = nearest(companions[0], key, *v)?;
             let b = nearest(companions[1], key, *v)?;
-            Some(ladder.error_of(v, &[a, b], |x, y| (x - y).abs(), *v))
+            let (r0, r1, r2) = if ladder.primary == 2 {
+                (a, b, *v)
+            } else {
+                (*v, a, b)
+            };
+            let floor = resolution.max(ROUNDING_RTOL * v.abs().max(1.0));
+            Some(ladder.error_above((r1 - r0).abs(), (r2 - r1).abs(), floor))
         })
         .collect()
 }
