@@ -1,32 +1,42 @@
-//! Γ_l,cr of a collocation model and the spurious-root rule.
+//! Divergences (zeros of det K(Γ_l)) of a collocation model and the
+//! spurious-root rule (docs/model.md §15).
 
 use crate::error::CollocationError;
 use crate::model::CollocationModel;
 use faer::Mat;
-use faer::c64;
-use faer::linalg::solvers::Solve;
-use pipedyn_numeric::{brent, faer_call};
-use pipedyn_stability::{ComplexFrequency, MAX_GAMMA_L, SMALL_EIG_MAX, SmallEigen};
-
-/// Relative size of Im ν below which an eigenvalue ν of −K₀⁻¹D̂₂ counts as
-/// real (a real simple eigenvalue is returned exactly real by the real
-/// Schur form; this only absorbs a close pair split into a complex one).
-const REAL_RTOL: f64 = 1e-9;
+use pipedyn_numeric::brent;
+use pipedyn_stability::{ComplexFrequency, MAX_GAMMA_L, MAX_SCAN_SAMPLES, SCAN_STEP};
+use pipedyn_transform::SystemFamily;
 
 /// Γ_l,cr: the smallest Γ_l in [0, `gamma_max`] at which K(Γ_l) becomes
 /// singular (the first divergence, ω = 0; docs/model.md §8), or `None` if
-/// it does not happen there. `Some(0.0)` if K(0) already has a real
-/// eigenvalue ≤ 0.
-///
-/// K(Γ_l) = K₀ + s D̂₂ with s = ΣΓ_k² increasing in Γ_l. For s > 0,
-/// det K = 0 exactly when 1/s is a real eigenvalue ν of −K₀⁻¹D̂₂, so the
-/// first divergence is s* = 1/ν_max over the real positive ν: no scan, and
-/// the largest ν is the best-resolved (spurious high-order modes give
-/// ν → 0). Γ_l,cr then solves s(Γ_l) = s* by Brent's method to 1e-13.
+/// it does not happen there; `Some(0.0)` if K(0) already has a resolved
+/// real eigenvalue ≤ 0 (e.g. a standing pipe past Greenhill's load). The
+/// first entry of [`divergences`].
 pub fn critical_gamma(
     model: &CollocationModel,
     gamma_max: f64,
 ) -> Result<Option<f64>, CollocationError> {
+    Ok(divergences(model, gamma_max)?.first().copied())
+}
+
+/// Every divergence on [0, `gamma_max`], increasing: 0 first if K(0) has a
+/// resolved real eigenvalue ≤ 0 (|Λ| within the model's frequency limit
+/// squared, Λ ≤ 1e-12 of the largest resolved |Λ|), then every Γ_l where
+/// det K(Γ_l) changes sign (an odd number of real eigenvalues of K through
+/// zero).
+///
+/// K need not be affine in anything: γ may vary with Γ_l (velocity-
+/// dependent slip) and terms may add any flow-dependent parts. det K is
+/// sampled every [`SCAN_STEP`] in Γ_l (the grid of
+/// `pipedyn_stability::critical_gamma`'s general path) as a sign and a
+/// logarithm (LU with partial pivoting of the modal K, which is M⁻¹K in
+/// the eigenvectors of the static pencil: the same zeros as det K); each
+/// sign change is located by Brent's method to 1e-13 on det K scaled by
+/// |det K| at the left end of its bracket (of order one there). Two zeros
+/// inside one step (no sign change) are missed, as is a zero where det K
+/// touches zero without changing sign.
+pub fn divergences(model: &CollocationModel, gamma_max: f64) -> Result<Vec<f64>, CollocationError> {
     if !(gamma_max.is_finite() && gamma_max > 0.0 && gamma_max <= MAX_GAMMA_L) {
         return Err(CollocationError::OutOfRange {
             field: "gamma_max".into(),
@@ -34,73 +44,66 @@ pub fn critical_gamma(
             expected: "a finite number in (0, 1e6]",
         });
     }
-    let k0 = model.base_stiffness();
-    let n = k0.nrows();
-    let k0_eig = eigenvalues(k0)?;
-    let scale = k0_eig.iter().fold(0.0_f64, |m, z| m.max(z.norm()));
-    if k0_eig
-        .iter()
-        .any(|z| z.im.abs() <= REAL_RTOL * scale && z.re <= 0.0)
-    {
-        return Ok(Some(0.0));
+    let steps = (gamma_max / SCAN_STEP).ceil().max(1.0);
+    if steps > MAX_SCAN_SAMPLES as f64 {
+        return Err(CollocationError::OutOfRange {
+            field: "gamma_max".into(),
+            value: gamma_max,
+            expected: "at most 5e4 (1e6 scan steps of 0.05)",
+        });
     }
-    let mut p = faer_call(|| k0.partial_piv_lu().solve(model.centrifugal()));
-    for j in 0..n {
-        for i in 0..n {
-            p[(i, j)] = -p[(i, j)];
+    let steps = steps as usize;
+    let mut out = Vec::new();
+    if model.has_nonpositive_static_root()? {
+        out.push(0.0);
+    }
+    let n = model.order();
+    let mut work = Mat::<f64>::zeros(n, n);
+    let mut lu = Vec::new();
+    let mut det = |g: f64| -> Result<(f64, f64), CollocationError> {
+        model.stiffness_into(g, &mut work);
+        pipedyn_stability::log_determinant(&work, &mut lu).map_err(|_| CollocationError::NotFinite)
+    };
+    let (mut a, (mut sign_a, mut log_a)) = (0.0, det(0.0)?);
+    for s in 1..=steps {
+        let b = (gamma_max * s as f64 / steps as f64).min(gamma_max);
+        let (sign_b, log_b) = det(b)?;
+        if sign_b == 0.0 {
+            out.push(b);
+        } else if sign_a != 0.0 && sign_b != sign_a {
+            let mut failure = None;
+            let f = |g: f64| -> f64 {
+                match det(g) {
+                    Ok((sg, lg)) if sg == 0.0 => {
+                        let _ = lg;
+                        0.0
+                    }
+                    Ok((sg, lg)) => sg * sign_a * (lg - log_a).clamp(-700.0, 700.0).exp(),
+                    Err(e) => {
+                        failure = Some(e);
+                        f64::NAN
+                    }
+                }
+            };
+            let fb = -(log_b - log_a).clamp(-700.0, 700.0).exp();
+            let root = brent(f, a, b, 1.0, fb, 1e-13);
+            if let Some(e) = failure {
+                return Err(e);
+            }
+            out.push(root.map_err(|_| CollocationError::NoConvergence)?);
         }
+        (a, sign_a, log_a) = (b, sign_b, log_b);
     }
-    if !p.is_all_finite() {
-        return Err(CollocationError::NotFinite);
-    }
-    let nu = eigenvalues(&p)?;
-    let nu_scale = nu.iter().fold(0.0_f64, |m, z| m.max(z.norm()));
-    let nu_max = nu
-        .iter()
-        .filter(|z| z.re > 0.0 && z.im.abs() <= REAL_RTOL * nu_scale)
-        .map(|z| z.re)
-        .fold(0.0_f64, f64::max);
-    if nu_max <= 0.0 {
-        return Ok(None);
-    }
-    let s_star = 1.0 / nu_max;
-    let s = |g: f64| model.loading(g).velocity_sq_sum - s_star;
-    let f_hi = s(gamma_max);
-    if f_hi < 0.0 {
-        return Ok(None);
-    }
-    let f_lo = s(0.0);
-    brent(s, 0.0, gamma_max, f_lo, f_hi, 1e-13)
-        .map(Some)
-        .map_err(|_| CollocationError::NoConvergence)
-}
-
-/// The eigenvalues of a square matrix: `SmallEigen` (Hessenberg reduction
-/// and Francis QR, several times faster than faer's general solver at
-/// these orders) up to [`SMALL_EIG_MAX`], faer above that or if the QR
-/// does not converge.
-fn eigenvalues(a: &Mat<f64>) -> Result<Vec<c64>, CollocationError> {
-    let n = a.nrows();
-    if n <= SMALL_EIG_MAX {
-        let (mut wr, mut wi) = (vec![0.0; n], vec![0.0; n]);
-        if SmallEigen::default().eigenvalues(n, |i, j| a[(i, j)], &mut wr, &mut wi) {
-            return Ok(wr
-                .into_iter()
-                .zip(wi)
-                .map(|(re, im)| c64::new(re, im))
-                .collect());
-        }
-    }
-    faer_call(|| a.eigenvalues()).map_err(|_| CollocationError::NoConvergence)
+    Ok(out)
 }
 
 /// The spurious-root rule: the largest |ω| resolved with `points`
-/// collocation points, Ω = (π (P − 8) / 4)², the beam frequency (nπ)² of
-/// n = (P − 8)/4 half-waves (docs/model.md §15).
+/// collocation points on an unsplit pipe, Ω = (π (P − 8) / 4)², the beam
+/// frequency (nπ)² of n = (P − 8)/4 half-waves (docs/model.md §15). A
+/// segment of length h with n nodes resolves Ω(n)/h²; a split pipe's limit
+/// is the smallest over its segments.
 ///
-/// Roots above Ω are dropped; none below it is, whatever it is. Measured
-/// against GITT at N_W = 60 on SS and CC, roots stay within 1e-6 relative
-/// up to 2.4 Ω (P = 16) … 3.7 Ω (P = 64).
+/// Roots above Ω are dropped; none below it is, whatever it is.
 pub fn resolution_limit(points: usize) -> f64 {
     let q = std::f64::consts::PI * (points as f64 - 8.0).max(0.0) / 4.0;
     q * q

@@ -25,13 +25,14 @@ pub enum CollocationError {
         /// The model's name.
         model: String,
     },
-    /// The four boundary rows do not determine the four eliminated nodal
-    /// values (dependent or degenerate relations).
+    /// The end and junction relations without a time derivative are
+    /// dependent or degenerate (their block has a condition number above
+    /// 1e12), so they do not determine the constants they eliminate.
     #[error(
         "the end conditions do not determine the boundary values (boundary block condition number {condition:.3e}); check that each end's two relations are independent"
     )]
     SingularBoundary {
-        /// Estimated condition number of the 4 × 4 boundary block.
+        /// Estimated condition number of the block of those relations.
         condition: f64,
     },
     /// A term of the equation that collocation cannot take: no strong
@@ -43,6 +44,32 @@ pub enum CollocationError {
         term: String,
         /// Why.
         reason: String,
+    },
+    /// A term puts a concentrated part or a point support outside the open
+    /// interval 0 < x0 < 1 (or at a non-finite x0).
+    #[error(
+        "the term `{term}` has a point at x0 = {}, which must lie strictly inside the pipe, in (0, 1)",
+        pipedyn_numeric::display_number(*x0)
+    )]
+    PointOutside {
+        /// The term's registered name.
+        term: String,
+        /// The rejected position.
+        x0: f64,
+    },
+    /// Two point supports at the same point (within 1e-12): the second
+    /// adds no condition, and the discretization would be singular.
+    #[error(
+        "two point supports at x0 = {} (terms `{first}` and `{second}`): give each support once",
+        pipedyn_numeric::display_number(*x0)
+    )]
+    DuplicateConstraint {
+        /// The position.
+        x0: f64,
+        /// The first term's name.
+        first: String,
+        /// The second term's name.
+        second: String,
     },
     /// The matrices contain NaN or infinities.
     #[error("the collocation matrices are not finite (check the inputs)")]

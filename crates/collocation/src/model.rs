@@ -1,24 +1,26 @@
-//! The collocation system M q'' + C q' + K q = 0 with the boundary values
-//! eliminated (docs/model.md §15).
+//! The collocation model: terms, segments, rows, pencil and its modal
+//! presentation bound to a flow state (docs/model.md §15).
 
-use crate::chebyshev::{differentiation, nodes};
 use crate::error::CollocationError;
-use faer::Mat;
-use faer::linalg::solvers::Solve;
+use crate::modal::{Modal, modal};
+use crate::pencil::{NamedPart, Pencil, assemble};
+use crate::rows::{Row, end_rows, junction_rows};
+use crate::segments::{junctions, segments};
 use pipedyn_eigen::BoundaryCondition;
 use pipedyn_flow::{FlowLoading, TwoPhaseState};
-use pipedyn_numeric::faer_call;
-use pipedyn_transform::{Coefficient, End, SystemFamily, Target, Term, TruncatedSystem};
+use pipedyn_transform::{
+    Coefficient, End, EndPart, PointConstraint, PointPart, SystemFamily, Target, Term,
+    TruncatedSystem,
+};
 use std::sync::Arc;
 
-/// Fewest collocation points accepted (N + 1 nodes, ends included).
+/// Fewest collocation points accepted (nodes of w'''' on an unsplit pipe).
 pub const MIN_POINTS: usize = 16;
-/// Most collocation points accepted: past ~100 the fourth-derivative
-/// matrix (norm ∝ N⁸) leaves too few digits for the lowest roots.
+/// Most collocation points accepted: 96 nodes keep the companion of an
+/// unsplit pipe within the small dense eigensolver (order ≤ 200).
 pub const MAX_POINTS: usize = 96;
-/// Default number of collocation points: Γ_l,cr of the paper's cases is
-/// converged to rounding (≈ 1e-10) from 24 points on, and 32 resolve the
-/// lowest five orders to 1e-7 (docs/benchmarks-by-hand.md).
+/// Default number of collocation points: the lowest roots of the paper's
+/// cases are converged to rounding at 32 (docs/model.md §15).
 pub const DEFAULT_POINTS: usize = 32;
 
 /// Wavenumbers at which an end's relations are compared; any difference
@@ -27,52 +29,104 @@ pub const DEFAULT_POINTS: usize = 32;
 const MU_PROBES: [f64; 2] = [1.0, 7.3];
 /// Relative difference above which two probes count as different.
 const MU_RTOL: f64 = 1e-12;
-/// Largest accepted condition number of the (row-scaled) 4 × 4 block that
-/// determines the four eliminated values.
-const MAX_BOUNDARY_CONDITION: f64 = 1e12;
 
-/// Chebyshev collocation of the dimensionless equation of motion
-/// (docs/model.md §2) bound to a flow state: a [`SystemFamily`] whose
-/// coordinates are discrete modal amplitudes q = S⁻¹ w_i of the deflections
-/// w_i at the interior nodes x_2 … x_{N−2} (S: eigenvectors of K₀, see
-/// below).
+/// Spectral integration of the dimensionless equation of motion
+/// (docs/model.md §2, §15) with every term's strong form, bound to a flow
+/// state: a [`SystemFamily`] with identity mass in discrete modal
+/// coordinates.
 ///
-/// With N + 1 Chebyshev–Gauss–Lobatto nodes, the four boundary relations
-/// replace the equation at x_0, x_1 (top) and x_{N−1}, x_N (bottom) and are
-/// solved for those four values, w_b = T w_i. On the remaining N − 3 nodes
-/// the equation reads
-///
-/// ```text
-///     w_i'' + C w_i' + K w_i = 0,   M = I,
-///     C = 2 (Σ Γ_k √β_k) D̂₁,
-///     K = D̂₄ + (Σ Γ_k²) D̂₂ + γ (diag(x − 1) D̂₂ + D̂₁),   D̂ₘ = Dₘ[i, i] + Dₘ[i, b] T,
-/// ```
-///
-/// an ordinary system with identity mass (no infinite roots). The model
-/// stores it in the coordinates q = S⁻¹ w_i, S the eigenvectors of
-/// K₀ = K(Γ_l = 0) (an exact similarity: the same roots, better
-/// conditioned). It is not symmetric, so the stability solver takes its
-/// general path. Units:
+/// The pipe is split at every interior point of the terms (point parts
+/// and supports). On each segment the unknowns are w'''' at its Chebyshev
+/// points and a cubic, w⁽ᵐ⁾ = J^{4−m} w'''' + cubic⁽ᵐ⁾; the equation is
+/// collocated at every node, the ends' relations (with the terms' end
+/// parts) and the junctions' continuity and jump conditions close it. The
+/// relations without a time derivative are eliminated exactly (an
+/// orthonormal basis of their null space); a relation with a mass part
+/// (tip mass, point mass) stays an equation with its λ² entry. The pencil
+/// λ²M + λC + K is then presented with M = I in the eigenvectors of the
+/// static pencil, computed from the bounded problem (K₀ + sM)⁻¹M. Units:
 /// dimensionless throughout (x = x*/L, τ of docs/model.md §2).
 #[derive(Clone, Debug)]
 pub struct CollocationModel {
     points: usize,
-    x: Vec<f64>,
-    d1: Mat<f64>,
-    d2: Mat<f64>,
-    base_stiffness: Mat<f64>,
-    /// Γ_l-independent damping of the extra terms (S⁻¹ΣS), if any.
-    extra_damping: Option<Mat<f64>>,
+    /// (nodes, length) of each segment.
+    segments: Vec<(usize, f64)>,
+    presentation: Presentation,
     state: TwoPhaseState,
 }
 
+/// How the pencil is handed to the stability analysis.
+#[derive(Clone, Debug)]
+enum Presentation {
+    /// Identity mass in modal coordinates (the normal case).
+    Modal(Modal),
+    /// The reduced pencil itself, M ≠ I (the solver factors M): taken only
+    /// if the modal basis is ill-conditioned.
+    Nodal(Pencil),
+}
+
+/// The terms' strong forms, sorted by kind, each part with its term.
+#[derive(Default)]
+struct Collected {
+    interior: Vec<NamedPart>,
+    ends: Vec<(&'static str, EndPart)>,
+    points: Vec<(&'static str, PointPart)>,
+    supports: Vec<(&'static str, PointConstraint)>,
+}
+
+/// Every term's strong form, checked for what this discretization takes.
+fn collect(terms: &[Arc<dyn Term>]) -> Result<Collected, CollocationError> {
+    let mut out = Collected::default();
+    for term in terms {
+        let name = term.name();
+        let refuse = |reason: &str| CollocationError::UnsupportedTerm {
+            term: name.to_string(),
+            reason: reason.to_string(),
+        };
+        let form = term
+            .strong_form()
+            .ok_or_else(|| refuse("it has no strong (pointwise) form"))?;
+        for part in form.interior {
+            if part.derivative > 4 {
+                return Err(refuse("an interior part with a derivative of order above 4"));
+            }
+            if !part.factor.is_finite() {
+                return Err(refuse("a part with a non-finite factor"));
+            }
+            if part.target == Target::Mass && !matches!(part.coefficient, Coefficient::Constant) {
+                return Err(refuse(
+                    "a mass part with a flow-dependent coefficient (the modal basis is that of one mass matrix)",
+                ));
+            }
+            if part.factor != 0.0 {
+                out.interior.push((name, part));
+            }
+        }
+        for part in form.ends {
+            if part.target == Target::Mass && !matches!(part.coefficient, Coefficient::Constant) {
+                return Err(refuse("an end mass part with a flow-dependent coefficient"));
+            }
+            out.ends.push((name, part));
+        }
+        for part in form.points {
+            if part.target == Target::Mass && !matches!(part.coefficient, Coefficient::Constant) {
+                return Err(refuse("a point mass part with a flow-dependent coefficient"));
+            }
+            out.points.push((name, part));
+        }
+        out.supports
+            .extend(term.constraints().into_iter().map(|c| (name, c)));
+    }
+    Ok(out)
+}
+
 impl CollocationModel {
-    /// Discretizes with `points` Chebyshev nodes (ends included,
-    /// between [`MIN_POINTS`] and [`MAX_POINTS`]) between the `top` (x = 0) and
-    /// `bottom` (x = 1) end conditions, bound to `state`.
+    /// Discretizes with `points` Chebyshev nodes (between [`MIN_POINTS`]
+    /// and [`MAX_POINTS`]) between the `top` (x = 0) and `bottom` (x = 1)
+    /// end conditions, bound to `state`, with the paper's terms only.
     ///
     /// Fails if `points` is out of range (field `solver.points`), if an end's
-    /// relations depend on μ, or if the boundary rows are degenerate.
+    /// relations depend on μ, or if the end relations are degenerate.
     pub fn new(
         top: &dyn BoundaryCondition,
         bottom: &dyn BoundaryCondition,
@@ -84,14 +138,22 @@ impl CollocationModel {
 
     /// [`Self::new`] with extra terms of the equation (docs/model.md §13)
     /// beside the paper's, each through its strong form
-    /// ([`Term::strong_form`]): a(x) ∂ᵐw/∂xᵐ on the interior nodes, with the
-    /// same boundary elimination.
+    /// ([`Term::strong_form`], [`Term::constraints`]): interior parts on
+    /// the collocated equation, end parts on the ends' relations, point
+    /// parts and supports as junctions where the pipe is split.
     ///
-    /// Fails with [`CollocationError::UnsupportedTerm`], naming the term, if
-    /// a term has no strong form, has a part with a Γ_l-dependent
-    /// coefficient or on the mass (collocation keeps M = I, and its Γ_l,cr
-    /// test needs K = K₀ + (ΣΓ_k²) D̂₂), a derivative above 4, or needs
-    /// w = 0 at an end whose relations do not fix it.
+    /// Points: an unsplit pipe gets `points` nodes; split at interior
+    /// points, a segment of length h gets max(12, round(points · h)).
+    ///
+    /// Fails with [`CollocationError::UnsupportedTerm`], naming the term,
+    /// if a term has no strong form or a part this discretization cannot
+    /// take (an interior derivative above 4, an end or point derivative
+    /// above 2, a flow-dependent mass part, a flow-dependent part on a
+    /// relation without a mass part, a damping part on a relation without a
+    /// mass part other than on X'' of an X'' = 0 end);
+    /// [`CollocationError::PointOutside`] for a point not in (0, 1);
+    /// [`CollocationError::DuplicateConstraint`] for two supports at one
+    /// point.
     pub fn with_terms(
         top: &dyn BoundaryCondition,
         bottom: &dyn BoundaryCondition,
@@ -106,159 +168,83 @@ impl CollocationModel {
                 expected: "an integer in [16, 96]",
             });
         }
-        let top_rows = fixed_relations(top, "top")?;
-        let bottom_rows = fixed_relations(bottom, "bottom")?;
-        let n = points - 1;
-        let np = points;
-        let x = nodes(n);
-        let d = differentiation(n);
-        // Row of the m-th derivative at node k in the outward coordinate s:
-        // s = −x at the top (odd derivatives flip sign), s = x − 1 at the bottom.
-        let derivative_row = |m: usize, k: usize, sign: f64| -> Vec<f64> {
-            (0..np)
-                .map(|j| match m {
-                    0 => f64::from(u8::from(j == k)),
-                    _ => sign.powi(m as i32) * d[m - 1][(k, j)],
-                })
+        let top_rel = fixed_relations(top, "top")?;
+        let bottom_rel = fixed_relations(bottom, "bottom")?;
+        let collected = collect(terms)?;
+        let junctions = junctions(collected.points, collected.supports)?;
+        let segments = segments(points, &junctions);
+        let last = segments.len() - 1;
+        let ends_at = |end: End| -> Vec<(&'static str, EndPart)> {
+            collected
+                .ends
+                .iter()
+                .filter(|(_, p)| p.end == end)
+                .cloned()
                 .collect()
         };
-        let mut rows: Vec<Vec<f64>> = Vec::with_capacity(4);
-        for (rel, k, sign) in [
-            (&top_rows[0], 0, -1.0),
-            (&top_rows[1], 0, -1.0),
-            (&bottom_rows[0], n, 1.0),
-            (&bottom_rows[1], n, 1.0),
-        ] {
-            let mut row = vec![0.0; np];
-            for (m, &cm) in rel.iter().enumerate() {
-                if cm != 0.0 {
-                    for (r, v) in row.iter_mut().zip(derivative_row(m, k, sign)) {
-                        *r += cm * v;
-                    }
-                }
-            }
-            // Scale each row to unit max norm: derivative rows grow like N^2m.
-            let s = row.iter().fold(0.0_f64, |a, v| a.max(v.abs()));
-            if s > 0.0 {
-                row.iter_mut().for_each(|v| *v /= s);
-            }
-            rows.push(row);
+        let mut rows: Vec<Row> = Vec::with_capacity(4 * segments.len());
+        rows.extend(end_rows(End::Top, top_rel, &ends_at(End::Top), 0)?);
+        for (j, junction) in junctions.iter().enumerate() {
+            rows.extend(junction_rows(j, junction)?);
         }
-        let boundary = [0, 1, n - 1, n];
-        let interior: Vec<usize> = (2..n - 1).collect();
-        let ni = interior.len();
-        let rb = Mat::from_fn(4, 4, |r, c| rows[r][boundary[c]]);
-        let ri = Mat::from_fn(4, ni, |r, c| rows[r][interior[c]]);
-        let condition = condition_estimate(&rb);
-        if !(condition.is_finite() && condition <= MAX_BOUNDARY_CONDITION) {
-            return Err(CollocationError::SingularBoundary { condition });
-        }
-        let t = faer_call(|| rb.partial_piv_lu().solve(&ri));
-        let t = Mat::from_fn(4, ni, |r, c| -t[(r, c)]);
-        // D̂ = D[i, i] + D[i, b] T.
-        let reduce = |dm: &Mat<f64>| {
-            Mat::from_fn(ni, ni, |r, c| {
-                let ir = interior[r];
-                let mut v = dm[(ir, interior[c])];
-                for (k, &b) in boundary.iter().enumerate() {
-                    v += dm[(ir, b)] * t[(k, c)];
-                }
-                v
-            })
-        };
-        let d1 = reduce(&d[0]);
-        let d2 = reduce(&d[1]);
-        let d4 = reduce(&d[3]);
-        let xi: Vec<f64> = interior.iter().map(|&k| x[k]).collect();
-        let gamma = state.gamma();
-        let mut base_stiffness = Mat::from_fn(ni, ni, |r, c| {
-            d4[(r, c)] + gamma * ((xi[r] - 1.0) * d2[(r, c)] + d1[(r, c)])
-        });
-        let mut extra_damping: Option<Mat<f64>> = None;
-        for term in terms {
-            let refuse = |reason: &str| CollocationError::UnsupportedTerm {
-                term: term.name().to_string(),
-                reason: reason.to_string(),
-            };
-            let form = term
-                .strong_form()
-                .ok_or_else(|| refuse("it has no strong (pointwise) form"))?;
-            if !term.constraints().is_empty() || !form.points.is_empty() {
-                return Err(refuse(
-                    "a point term (this formulation has no interior points)",
-                ));
-            }
-            for end in &form.ends {
-                let rows = match end.end {
-                    End::Top => &top_rows,
-                    End::Bottom => &bottom_rows,
-                };
-                if !fixes_value(rows) {
-                    return Err(refuse(
-                        "a part of an end relation at an end that lets w move (this formulation keeps the end's own relations)",
-                    ));
-                }
-            }
-            for part in form.interior {
-                if !matches!(part.coefficient, Coefficient::Constant) {
-                    return Err(refuse("a part with a flow-dependent coefficient"));
-                }
-                if part.derivative > 4 {
-                    return Err(refuse("a derivative of order above 4"));
-                }
-                let dm = match part.derivative {
-                    0 => Mat::<f64>::identity(ni, ni),
-                    m => reduce(&d[m - 1]),
-                };
-                let op = Mat::from_fn(ni, ni, |r, c| {
-                    part.factor * part.profile.at(xi[r]) * dm[(r, c)]
+        rows.extend(end_rows(End::Bottom, bottom_rel, &ends_at(End::Bottom), last)?);
+        for row in &rows {
+            if !row.has_mass() && !row.is_constant_static() {
+                let term = row
+                    .entries
+                    .iter()
+                    .find(|e| !matches!(e.coefficient, Coefficient::Constant))
+                    .map_or("", |e| e.term);
+                return Err(CollocationError::UnsupportedTerm {
+                    term: term.to_string(),
+                    reason: "a flow-dependent part on an end or junction relation without a mass \
+                             part (its elimination would change with the flow)"
+                        .into(),
                 });
-                match part.target {
-                    Target::Stiffness => base_stiffness += &op,
-                    Target::Damping => match extra_damping.as_mut() {
-                        Some(c) => *c += &op,
-                        None => extra_damping = Some(op),
-                    },
-                    Target::Mass => {
-                        return Err(refuse("a mass part (collocation keeps M = I)"));
-                    }
-                }
             }
         }
-        if extra_damping.as_ref().is_some_and(|c| !c.is_all_finite()) {
-            return Err(CollocationError::NotFinite);
-        }
-        if !(base_stiffness.is_all_finite() && d2.is_all_finite()) {
-            return Err(CollocationError::NotFinite);
-        }
-        // Discrete modal coordinates q = S⁻¹ w_i (see `modal_basis`): the
-        // same roots, better conditioned.
-        let (basis, inverse) = modal_basis(&base_stiffness);
-        let similar = |m: &Mat<f64>| faer_call(|| &inverse * &(m * &basis));
+        let pencil = assemble(&segments, &collected.interior, &rows)?;
+        let presentation = match modal(&pencil, &state.loading(0.0)) {
+            Some(m) => Presentation::Modal(m),
+            None => Presentation::Nodal(pencil),
+        };
         Ok(Self {
             points,
-            x: xi,
-            d1: similar(&d1),
-            d2: similar(&d2),
-            base_stiffness: similar(&base_stiffness),
-            extra_damping: extra_damping.as_ref().map(similar),
+            segments: segments
+                .iter()
+                .map(|s| (s.basis.len(), s.b - s.a))
+                .collect(),
+            presentation,
             state,
         })
     }
 
-    /// Number of collocation points N + 1 (ends included).
+    /// The number of collocation points asked for (`solver.points`).
     pub fn points(&self) -> usize {
         self.points
     }
 
-    /// Order of the system: N − 3 interior nodes.
+    /// Order of the system: the nodes of every segment plus one per
+    /// relation with a mass part.
     pub fn order(&self) -> usize {
-        self.x.len()
+        match &self.presentation {
+            Presentation::Modal(m) => m.base.nrows(),
+            Presentation::Nodal(p) => p.mass.nrows(),
+        }
     }
 
-    /// The interior nodes x_2 … x_{N−2} (the coordinates' positions).
-    pub fn interior_nodes(&self) -> &[f64] {
-        &self.x
+    /// The number of segments (interior points + 1).
+    pub fn segments(&self) -> usize {
+        self.segments.len()
+    }
+
+    /// The 1-norm condition number of the modal basis S, or `None` if the
+    /// model fell back to the reduced pencil with M ≠ I (S ill-conditioned).
+    pub fn modal_condition(&self) -> Option<f64> {
+        match &self.presentation {
+            Presentation::Modal(m) => Some(m.condition),
+            Presentation::Nodal(_) => None,
+        }
     }
 
     /// The flow state.
@@ -271,19 +257,43 @@ impl CollocationModel {
         self.state.loading(gamma_l)
     }
 
-    /// K₀ = S⁻¹(D̂₄ + γ(diag(x − 1)D̂₂ + D̂₁))S, the Γ_l-independent stiffness.
-    pub fn base_stiffness(&self) -> &Mat<f64> {
-        &self.base_stiffness
-    }
-
-    /// S⁻¹D̂₂S, the reduced second-derivative (centrifugal) operator.
-    pub fn centrifugal(&self) -> &Mat<f64> {
-        &self.d2
-    }
-
-    /// S⁻¹D̂₁S, the reduced first-derivative (Coriolis) operator.
-    pub fn coriolis(&self) -> &Mat<f64> {
-        &self.d1
+    /// Whether K(0) has a resolved real eigenvalue Λ ≤ 0 (Λ = ω² of a
+    /// root at Γ_l = 0; resolved: |Λ| within the frequency limit squared;
+    /// ≤ 0 within 1e-12 of the largest resolved |Λ|).
+    pub(crate) fn has_nonpositive_static_root(&self) -> Result<bool, CollocationError> {
+        let limit = SystemFamily::frequency_limit(self).powi(2);
+        let n = self.order();
+        let real: Vec<f64> = match &self.presentation {
+            Presentation::Modal(m) => {
+                let b = &m.base;
+                let mut out = Vec::with_capacity(n);
+                let mut c = 0;
+                while c < n {
+                    if c + 1 < n && (b[(c, c + 1)] != 0.0 || b[(c + 1, c)] != 0.0) {
+                        c += 2; // a complex pair: no real root
+                    } else {
+                        out.push(b[(c, c)]);
+                        c += 1;
+                    }
+                }
+                out
+            }
+            Presentation::Nodal(p) => {
+                use faer::linalg::solvers::Solve;
+                let k0 = p.stiffness.at(&self.loading(0.0), n, n);
+                let a = pipedyn_numeric::faer_call(|| p.mass.partial_piv_lu().solve(&k0));
+                let eig = pipedyn_numeric::faer_call(|| a.eigenvalues())
+                    .map_err(|_| CollocationError::NoConvergence)?;
+                let scale = eig.iter().fold(0.0_f64, |m, z| m.max(z.norm()));
+                eig.iter()
+                    .filter(|z| z.im.abs() <= 1e-9 * scale)
+                    .map(|z| z.re)
+                    .collect()
+            }
+        };
+        let resolved: Vec<f64> = real.into_iter().filter(|l| l.abs() <= limit).collect();
+        let scale = resolved.iter().fold(0.0_f64, |m, l| m.max(l.abs()));
+        Ok(resolved.iter().any(|&l| l <= 1e-12 * scale))
     }
 
     /// The system at Γ_l (allocates).
@@ -296,7 +306,7 @@ impl CollocationModel {
 
 impl SystemFamily for CollocationModel {
     fn order(&self) -> usize {
-        self.x.len()
+        CollocationModel::order(self)
     }
 
     fn system_into(&self, gamma_l: f64, out: &mut TruncatedSystem) {
@@ -304,138 +314,55 @@ impl SystemFamily for CollocationModel {
         if out.order() != n {
             *out = TruncatedSystem::zeros(n);
         }
-        let c = 2.0 * self.loading(gamma_l).coriolis_sum;
+        let load = self.loading(gamma_l);
         self.stiffness_into(gamma_l, &mut out.stiffness);
-        for j in 0..n {
-            for i in 0..n {
-                out.damping[(i, j)] = c * self.d1[(i, j)];
-                out.mass[(i, j)] = f64::from(u8::from(i == j));
+        match &self.presentation {
+            Presentation::Modal(m) => {
+                out.damping = m.damping.at(&load, n, n);
+                for j in 0..n {
+                    for i in 0..n {
+                        out.mass[(i, j)] = f64::from(u8::from(i == j));
+                    }
+                }
             }
-        }
-        if let Some(extra) = &self.extra_damping {
-            out.damping += extra;
+            Presentation::Nodal(p) => {
+                out.damping = p.damping.at(&load, n, n);
+                out.mass.copy_from(&p.mass);
+            }
         }
     }
 
     fn frequency_limit(&self) -> f64 {
-        crate::critical::resolution_limit(self.points)
+        self.segments
+            .iter()
+            .map(|&(n, h)| crate::critical::resolution_limit(n) / (h * h))
+            .fold(f64::INFINITY, f64::min)
     }
 
-    /// 1e-9 of the spectral scale: the differentiation matrices make the
-    /// companion far worse conditioned than GITT's; real roots of the
-    /// conservative cases were measured off the axis by up to 2e-11 s at
-    /// 48–64 points (docs/model.md §15), and 1e-9 keeps a margin of 50.
+    /// See docs/model.md §15, Rounding.
     fn rounding_rtol(&self) -> f64 {
-        1e-9
+        1e-11
     }
 
-    fn stiffness_into(&self, gamma_l: f64, out: &mut Mat<f64>) {
+    fn stiffness_into(&self, gamma_l: f64, out: &mut faer::Mat<f64>) {
         let n = self.order();
-        if out.nrows() != n || out.ncols() != n {
-            *out = Mat::zeros(n, n);
-        }
-        let s = self.loading(gamma_l).velocity_sq_sum;
-        for j in 0..n {
-            for i in 0..n {
-                out[(i, j)] = self.base_stiffness[(i, j)] + s * self.d2[(i, j)];
+        let load = self.loading(gamma_l);
+        match &self.presentation {
+            Presentation::Modal(m) => {
+                if out.nrows() != n || out.ncols() != n {
+                    *out = faer::Mat::zeros(n, n);
+                }
+                out.copy_from(&m.base);
+                for (c, k, at_zero) in &m.stiffness {
+                    let dv = c.value(&load) - at_zero;
+                    if dv != 0.0 {
+                        *out += faer::Scale(dv) * k;
+                    }
+                }
             }
+            Presentation::Nodal(p) => *out = p.stiffness.at(&load, n, n),
         }
     }
-}
-
-/// Largest accepted 1-norm condition number of the modal basis.
-const MAX_BASIS_CONDITION: f64 = 1e8;
-
-/// A real basis S of eigenvectors of K₀ (real ones as they are, a complex
-/// pair as its real and imaginary parts), columns of unit 2-norm, with S⁻¹.
-///
-/// Why: the nodal collocation matrices are far from normal, so the lowest
-/// roots of the companion matrix carry condition numbers of order 10³ and
-/// lose about three digits to rounding (ω₁ of a pinned beam off by 6e-9 at
-/// 32 points). In the coordinates q = S⁻¹ w the Γ_l-independent stiffness
-/// is (block) diagonal, the system is exactly similar (same roots), and the
-/// low roots are as well conditioned as GITT's. If S is ill-conditioned
-/// (condition number above 1e8, e.g. a defective K₀), the nodal
-/// coordinates are kept (S = I).
-fn modal_basis(k0: &Mat<f64>) -> (Mat<f64>, Mat<f64>) {
-    let n = k0.nrows();
-    let identity = || (Mat::<f64>::identity(n, n), Mat::<f64>::identity(n, n));
-    let evd = faer_call(|| k0.eigen());
-    let Ok(evd) = evd else {
-        return identity();
-    };
-    let (u, lambda) = (evd.U(), evd.S());
-    let mut basis = Mat::<f64>::zeros(n, n);
-    let mut col = 0;
-    let mut k = 0;
-    while k < n && col < n {
-        let l = lambda[k];
-        let v = u.col(k);
-        // The real Schur form returns real eigenvalues exactly real.
-        if l.im == 0.0 || col + 1 == n {
-            for i in 0..n {
-                basis[(i, col)] = v[i].re;
-            }
-            col += 1;
-            k += 1;
-        } else {
-            // A complex pair: faer returns both members; use the first's
-            // real and imaginary parts and skip its conjugate.
-            for i in 0..n {
-                basis[(i, col)] = v[i].re;
-                basis[(i, col + 1)] = v[i].im;
-            }
-            col += 2;
-            k += 2;
-        }
-    }
-    for j in 0..n {
-        let norm = (0..n).map(|i| basis[(i, j)].powi(2)).sum::<f64>().sqrt();
-        if !(norm.is_finite() && norm > 0.0) {
-            return identity();
-        }
-        for i in 0..n {
-            basis[(i, j)] /= norm;
-        }
-    }
-    if col != n {
-        return identity();
-    }
-    // One inverse serves both the condition number and the similarity
-    // (a separate Gauss–Jordan estimate took an eighth of the build). A
-    // singular S gives a non-finite inverse, hence a NaN or infinite
-    // condition number, and the nodal coordinates.
-    let id = Mat::<f64>::identity(n, n);
-    let inverse = faer_call(|| basis.partial_piv_lu().solve(&id));
-    let condition = norm1(&basis) * norm1(&inverse);
-    if !inverse.is_all_finite() || condition.is_nan() || condition > MAX_BASIS_CONDITION {
-        return identity();
-    }
-    (basis, inverse)
-}
-
-/// True if an end's two relations force X = 0 there: (1, 0, 0, 0) lies in
-/// their span, i.e. a combination of the rows has no derivative part and
-/// a non-zero X part (relative tolerance 1e-12).
-fn fixes_value(rows: &[[f64; 4]; 2]) -> bool {
-    let [a, b] = rows;
-    let scale = a.iter().chain(b).fold(0.0_f64, |m, v| m.max(v.abs()));
-    let tol = 1e-12 * scale * scale;
-    // The combination (b_k, −a_k) kills derivative k; it must kill all three.
-    let k = (1..4)
-        .max_by(|&i, &j| {
-            a[i].abs()
-                .max(b[i].abs())
-                .total_cmp(&a[j].abs().max(b[j].abs()))
-        })
-        .unwrap_or(1);
-    let (s, t) = if a[k] == 0.0 && b[k] == 0.0 {
-        // No derivative part at all: either row is a multiple of X.
-        return a[0] != 0.0 || b[0] != 0.0;
-    } else {
-        (b[k], -a[k])
-    };
-    (1..4).all(|m| (s * a[m] + t * b[m]).abs() <= tol) && (s * a[0] + t * b[0]).abs() > tol
 }
 
 /// The relations of an end, checked to be independent of μ.
@@ -462,60 +389,4 @@ fn fixed_relations(
         });
     }
     Ok(a)
-}
-
-/// 1-norm condition number of a small matrix, from its explicit inverse
-/// (Gauss–Jordan with partial pivoting); infinite if singular.
-fn condition_estimate(a: &Mat<f64>) -> f64 {
-    let n = a.nrows();
-    let mut m = a.clone();
-    let mut inv = Mat::<f64>::identity(n, n);
-    for col in 0..n {
-        let p = (col..n)
-            .max_by(|&i, &j| m[(i, col)].abs().total_cmp(&m[(j, col)].abs()))
-            .unwrap_or(col);
-        let piv = m[(p, col)];
-        if piv == 0.0 || !piv.is_finite() {
-            return f64::INFINITY;
-        }
-        for j in 0..n {
-            let (t1, t2) = (m[(col, j)], m[(p, j)]);
-            m[(col, j)] = t2;
-            m[(p, j)] = t1;
-            let (t1, t2) = (inv[(col, j)], inv[(p, j)]);
-            inv[(col, j)] = t2;
-            inv[(p, j)] = t1;
-        }
-        for j in 0..n {
-            m[(col, j)] /= piv;
-            inv[(col, j)] /= piv;
-        }
-        for i in 0..n {
-            if i != col {
-                let f = m[(i, col)];
-                if f != 0.0 {
-                    for j in 0..n {
-                        m[(i, j)] -= f * m[(col, j)];
-                        inv[(i, j)] -= f * inv[(col, j)];
-                    }
-                }
-            }
-        }
-    }
-    norm1(a) * norm1(&inv)
-}
-
-/// The 1-norm (largest column sum of |entries|) of a square matrix; NaN
-/// if an entry is NaN.
-fn norm1(x: &Mat<f64>) -> f64 {
-    let n = x.ncols();
-    (0..n)
-        .map(|j| (0..x.nrows()).map(|i| x[(i, j)].abs()).sum::<f64>())
-        .fold(0.0_f64, |m, v| {
-            if v.is_nan() || m.is_nan() {
-                f64::NAN
-            } else {
-                m.max(v)
-            }
-        })
 }
