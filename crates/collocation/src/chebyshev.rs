@@ -3,7 +3,7 @@
 //!
 //! On a segment [a, b] (length h, local variable t ∈ [−1, 1],
 //! x = a + h (1 + t)/2) the unknowns are the values v_k = w''''(x_k) at the
-//! n Chebyshev points of the first kind and four coefficients c_0 … c_3 of
+//! n Chebyshev points of the second kind (zeros of U_n) and four coefficients c_0 … c_3 of
 //! a cubic. v is interpolated by its polynomial of degree n − 1 and
 //! integrated exactly in Chebyshev coefficients (Clenshaw–Curtis), so
 //!
@@ -18,6 +18,8 @@
 //! for any h ≤ 1.
 
 use faer::Mat;
+use faer::linalg::solvers::Solve;
+use pipedyn_numeric::faer_call;
 use std::f64::consts::PI;
 
 /// The spectral-integration basis of one segment: the rows that give
@@ -40,7 +42,8 @@ impl SegmentBasis {
     pub fn new(a: f64, b: f64, n: usize) -> Self {
         let h = b - a;
         let half = 0.5 * h;
-        let theta: Vec<f64> = (0..n).map(|k| PI * (k as f64 + 0.5) / n as f64).collect();
+        // Chebyshev points of the second kind (zeros of U_n): θ_k = π(k + 1)/(n + 1).
+        let theta: Vec<f64> = (0..n).map(|k| PI * (k + 1) as f64 / (n + 1) as f64).collect();
         // x = a + h (1 − cos θ)/2 = a + h sin²(θ/2): no cancellation near a.
         let nodes: Vec<f64> = theta.iter().map(|&t| a + h * (0.5 * t).sin().powi(2)).collect();
         let t_nodes: Vec<f64> = theta.iter().map(|&t| -t.cos()).collect();
@@ -53,14 +56,10 @@ impl SegmentBasis {
             })
             .collect();
         let cheb = |j: usize, k: usize| table[j * n + k];
-        // Values → Chebyshev coefficients of the degree n − 1 interpolant.
-        let mut coef = Mat::<f64>::zeros(n, n);
-        for j in 0..n {
-            let w = if j == 0 { 1.0 } else { 2.0 } / n as f64;
-            for k in 0..n {
-                coef[(j, k)] = w * cheb(j, k);
-            }
-        }
+        // Values → Chebyshev coefficients of the degree n − 1 interpolant:
+        // the inverse of the (well-conditioned) matrix T_j(t_k).
+        let vandermonde = Mat::from_fn(n, n, |k, j| cheb(j, k));
+        let coef = faer_call(|| vandermonde.partial_piv_lu().solve(Mat::<f64>::identity(n, n)));
         // integrals[q]: coefficients (length n + q) of J^q v, J in x.
         let mut integrals = vec![coef];
         for _ in 0..4 {

@@ -5,7 +5,7 @@ use crate::error::CollocationError;
 use crate::modal::{Modal, modal};
 use crate::pencil::{NamedPart, Pencil, assemble};
 use crate::rows::{Row, end_rows, junction_rows};
-use crate::segments::{junctions, segments};
+use crate::segments::{Junction, MERGE_TOL, junctions, segments};
 use pipedyn_eigen::BoundaryCondition;
 use pipedyn_flow::{FlowLoading, TwoPhaseState};
 use pipedyn_transform::{
@@ -53,6 +53,7 @@ pub struct CollocationModel {
     segments: Vec<(usize, f64)>,
     presentation: Presentation,
     state: TwoPhaseState,
+    debug_pencil: Pencil,
 }
 
 /// How the pencil is handed to the stability analysis.
@@ -184,7 +185,19 @@ impl CollocationModel {
         };
         let mut rows: Vec<Row> = Vec::with_capacity(4 * segments.len());
         rows.extend(end_rows(End::Top, top_rel, &ends_at(End::Top), 0)?);
-        for (j, junction) in junctions.iter().enumerate() {
+        // Between segments j and j + 1: a term's junction, or plain
+        // continuity where a long segment was halved.
+        for j in 0..last {
+            let x = segments[j].b;
+            let plain = Junction {
+                x0: x,
+                support: None,
+                parts: Vec::new(),
+            };
+            let junction = junctions
+                .iter()
+                .find(|p| (p.x0 - x).abs() <= MERGE_TOL)
+                .unwrap_or(&plain);
             rows.extend(junction_rows(j, junction)?);
         }
         rows.extend(end_rows(End::Bottom, bottom_rel, &ends_at(End::Bottom), last)?);
@@ -204,6 +217,7 @@ impl CollocationModel {
             }
         }
         let pencil = assemble(&segments, &collected.interior, &rows)?;
+        let debug_pencil = pencil.clone();
         let presentation = match modal(&pencil, &state.loading(0.0)) {
             Some(m) => Presentation::Modal(m),
             None => Presentation::Nodal(pencil),
@@ -216,6 +230,7 @@ impl CollocationModel {
                 .collect(),
             presentation,
             state,
+            debug_pencil,
         })
     }
 
@@ -294,6 +309,29 @@ impl CollocationModel {
         let resolved: Vec<f64> = real.into_iter().filter(|l| l.abs() <= limit).collect();
         let scale = resolved.iter().fold(0.0_f64, |m, l| m.max(l.abs()));
         Ok(resolved.iter().any(|&l| l <= 1e-12 * scale))
+    }
+
+    /// DEBUG: roots λ of the pencil from the inverse companion (μ = 1/λ).
+    #[doc(hidden)]
+    pub fn debug_reference_roots(&self, gamma_l: f64) -> Vec<faer::c64> {
+        use faer::linalg::solvers::Solve;
+        let p = &self.debug_pencil;
+        let n = p.mass.nrows();
+        let load = self.loading(gamma_l);
+        let k = p.stiffness.at(&load, n, n);
+        let c = p.damping.at(&load, n, n);
+        let lu = k.partial_piv_lu();
+        let km = lu.solve(&p.mass);
+        let kc = lu.solve(&c);
+        let mut a = faer::Mat::<f64>::zeros(2 * n, 2 * n);
+        for i in 0..n {
+            a[(i, n + i)] = 1.0;
+            for j in 0..n {
+                a[(n + i, j)] = -km[(i, j)];
+                a[(n + i, n + j)] = -kc[(i, j)];
+            }
+        }
+        a.eigenvalues().unwrap().iter().map(|z| faer::c64::new(1.0, 0.0) / *z).collect()
     }
 
     /// The system at Γ_l (allocates).

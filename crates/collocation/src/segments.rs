@@ -9,7 +9,14 @@ use pipedyn_transform::{PointConstraint, PointPart};
 pub(crate) const MERGE_TOL: f64 = 1e-12;
 
 /// Fewest nodes a segment gets, whatever its length.
-pub(crate) const MIN_SEGMENT_POINTS: usize = 12;
+pub(crate) const MIN_SEGMENT_POINTS: usize = 6;
+
+/// Most nodes a segment gets: a longer one is halved. The largest
+/// eigenvalue of the collocated pencil grows like n⁸/h⁴ on a segment of n
+/// nodes and length h (its end modes), and the stability solver's
+/// companion loses |Λ_max|/|ω| · ε on a root ω; halving a 32-node pipe
+/// divides Λ_max by 16 at the same number of nodes (docs/model.md §15).
+pub(crate) const MAX_SEGMENT_POINTS: usize = 24;
 
 /// An interior point 0 < x0 < 1 where the domain is split: a rigid support
 /// (its term's name) and/or concentrated parts (each with its term's name).
@@ -95,28 +102,41 @@ pub(crate) fn junctions(
     Ok(out)
 }
 
-/// The segments between 0, the junctions' x0 and 1. Segment s of length
-/// h_s gets max([`MIN_SEGMENT_POINTS`], round(points · h_s)) nodes: the
-/// density of `points` nodes on the whole pipe, with a floor for short
-/// segments. One segment (no junctions) gets exactly `points`.
+/// Nodes of a segment of length `h`: the density of `points` nodes on
+/// the whole pipe, at least [`MIN_SEGMENT_POINTS`].
+fn nodes_for(points: usize, h: f64) -> usize {
+    ((points as f64 * h).round() as usize).max(MIN_SEGMENT_POINTS)
+}
+
+/// The segments between 0, the junctions' x0 and 1, each halved while it
+/// would get more than [`MAX_SEGMENT_POINTS`] nodes. A segment of length h
+/// gets max([`MIN_SEGMENT_POINTS`], round(points · h)) nodes: the density
+/// of `points` nodes on the whole pipe, with a floor for short segments.
 pub(crate) fn segments(points: usize, junctions: &[Junction]) -> Vec<Segment> {
     let mut breaks = vec![0.0];
     breaks.extend(junctions.iter().map(|j| j.x0));
     breaks.push(1.0);
-    let mut offset = 0;
-    breaks
-        .windows(2)
-        .map(|w| {
-            let (a, b) = (w[0], w[1]);
-            let n = if junctions.is_empty() {
-                points
+    let mut spans: Vec<(f64, f64)> = Vec::new();
+    for w in breaks.windows(2) {
+        let mut stack = vec![(w[0], w[1])];
+        while let Some((a, b)) = stack.pop() {
+            if nodes_for(points, b - a) > MAX_SEGMENT_POINTS {
+                let m = 0.5 * (a + b);
+                stack.push((m, b));
+                stack.push((a, m));
             } else {
-                ((points as f64 * (b - a)).round() as usize).max(MIN_SEGMENT_POINTS)
-            };
+                spans.push((a, b));
+            }
+        }
+    }
+    let mut offset = 0;
+    spans
+        .into_iter()
+        .map(|(a, b)| {
             let seg = Segment {
                 a,
                 b,
-                basis: SegmentBasis::new(a, b, n),
+                basis: SegmentBasis::new(a, b, nodes_for(points, b - a)),
                 offset,
             };
             offset += seg.width();
