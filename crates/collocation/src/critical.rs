@@ -98,15 +98,21 @@ pub fn divergences(model: &CollocationModel, gamma_max: f64) -> Result<Vec<f64>,
 }
 
 /// The spurious-root rule: the largest |ω| resolved with `points`
-/// collocation points on an unsplit pipe, Ω = (π (P − 8) / 4)², the beam
-/// frequency (nπ)² of n = (P − 8)/4 half-waves (docs/model.md §15). A
-/// segment of length h with n nodes resolves Ω(n)/h²; a split pipe's limit
-/// is the smallest over its segments.
+/// collocation points on a pipe without interior points. The pipe is
+/// split into segments of at most 24 nodes (docs/model.md §15); a segment
+/// of n nodes and length h resolves Ω = (π (n − 4) / (4h))², the beam
+/// frequency of (n − 4)/4 half-waves per unit of its length, and the
+/// pipe's limit is the smallest over its segments (also for a pipe split
+/// at a term's interior points: [`pipedyn_transform::SystemFamily::frequency_limit`]).
 ///
-/// Roots above Ω are dropped; none below it is, whatever it is.
+/// Roots above Ω are dropped; none below it is, whatever it is. Measured
+/// without flow (pinned–pinned and clamped–clamped, 16 … 96 points), every
+/// root is within 1e-6 relative of the closed form up to 2.8 Ω at least.
 pub fn resolution_limit(points: usize) -> f64 {
-    let q = std::f64::consts::PI * (points as f64 - 8.0).max(0.0) / 4.0;
-    q * q
+    crate::segments::spans(points, &[])
+        .iter()
+        .map(|&(a, b)| crate::segments::segment_limit(crate::segments::nodes_for(points, b - a), b - a))
+        .fold(f64::INFINITY, f64::min)
 }
 
 /// The roots of `freqs` with |ω| ≤ [`resolution_limit`]`(points)`, in their

@@ -373,13 +373,18 @@ impl SystemFamily for CollocationModel {
     fn frequency_limit(&self) -> f64 {
         self.segments
             .iter()
-            .map(|&(n, h)| crate::critical::resolution_limit(n) / (h * h))
+            .map(|&(n, h)| crate::segments::segment_limit(n, h))
             .fold(f64::INFINITY, f64::min)
     }
 
-    /// See docs/model.md §15, Rounding.
+    /// 1e-9 of the spectral scale. The neutral roots of the paper's
+    /// conservative default case (Γ_l ≤ 15, 24 … 96 points) were measured
+    /// off the real axis by at most 9e-11 of the scale (40 points; 3e-12 at
+    /// 32): the collocated pencil is not exactly Hamiltonian, so its
+    /// highest resolved roots carry a truncation error in Im ω beside the
+    /// rounding (docs/model.md §15). 1e-9 keeps a margin of ten.
     fn rounding_rtol(&self) -> f64 {
-        1e-11
+        1e-9
     }
 
     fn stiffness_into(&self, gamma_l: f64, out: &mut faer::Mat<f64>) {

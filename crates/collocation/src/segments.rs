@@ -16,7 +16,7 @@ pub(crate) const MIN_SEGMENT_POINTS: usize = 6;
 /// nodes and length h (its end modes), and the stability solver's
 /// companion loses |Λ_max|/|ω| · ε on a root ω; halving a 32-node pipe
 /// divides Λ_max by 16 at the same number of nodes (docs/model.md §15).
-pub(crate) const MAX_SEGMENT_POINTS: usize = 24;
+pub(crate) const MAX_SEGMENT_POINTS: usize = 32;
 
 /// An interior point 0 < x0 < 1 where the domain is split: a rigid support
 /// (its term's name) and/or concentrated parts (each with its term's name).
@@ -104,7 +104,7 @@ pub(crate) fn junctions(
 
 /// Nodes of a segment of length `h`: the density of `points` nodes on
 /// the whole pipe, at least [`MIN_SEGMENT_POINTS`].
-fn nodes_for(points: usize, h: f64) -> usize {
+pub(crate) fn nodes_for(points: usize, h: f64) -> usize {
     ((points as f64 * h).round() as usize).max(MIN_SEGMENT_POINTS)
 }
 
@@ -113,8 +113,29 @@ fn nodes_for(points: usize, h: f64) -> usize {
 /// gets max([`MIN_SEGMENT_POINTS`], round(points · h)) nodes: the density
 /// of `points` nodes on the whole pipe, with a floor for short segments.
 pub(crate) fn segments(points: usize, junctions: &[Junction]) -> Vec<Segment> {
+    let breaks: Vec<f64> = junctions.iter().map(|j| j.x0).collect();
+    let mut offset = 0;
+    spans(points, &breaks)
+        .into_iter()
+        .map(|(a, b)| {
+            let seg = Segment {
+                a,
+                b,
+                basis: SegmentBasis::new(a, b, nodes_for(points, b - a)),
+                offset,
+            };
+            offset += seg.width();
+            seg
+        })
+        .collect()
+}
+
+/// The (a, b) of every segment for `points` nodes and interior `breaks`
+/// (sorted): the spans between 0, the breaks and 1, each halved while it
+/// would get more than [`MAX_SEGMENT_POINTS`] nodes.
+pub(crate) fn spans(points: usize, interior: &[f64]) -> Vec<(f64, f64)> {
     let mut breaks = vec![0.0];
-    breaks.extend(junctions.iter().map(|j| j.x0));
+    breaks.extend_from_slice(interior);
     breaks.push(1.0);
     let mut spans: Vec<(f64, f64)> = Vec::new();
     for w in breaks.windows(2) {
@@ -129,18 +150,13 @@ pub(crate) fn segments(points: usize, junctions: &[Junction]) -> Vec<Segment> {
             }
         }
     }
-    let mut offset = 0;
     spans
-        .into_iter()
-        .map(|(a, b)| {
-            let seg = Segment {
-                a,
-                b,
-                basis: SegmentBasis::new(a, b, nodes_for(points, b - a)),
-                offset,
-            };
-            offset += seg.width();
-            seg
-        })
-        .collect()
+}
+
+/// The largest |ω| a segment of `n` nodes and length `h` resolves,
+/// (π (n − 4) / (4h))²: the beam frequency of (n − 4)/4 half-waves per
+/// unit of the segment's length (docs/model.md §15).
+pub(crate) fn segment_limit(n: usize, h: f64) -> f64 {
+    let q = std::f64::consts::PI * (n as f64 - 4.0).max(0.0) / (4.0 * h);
+    q * q
 }

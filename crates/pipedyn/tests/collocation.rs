@@ -128,10 +128,10 @@ fn lowest(model: &CollocationModel) -> f64 {
 /// Source: the classical cantilever root β₁ = 1.8751040687 (Blevins),
 /// ω₁ = β₁² with no flow and no gravity.
 ///
-/// With a free end the rounding error grows fast with the number of points
-/// (ω₁ off by 1.7e-9 at 20 points, 3e-8 at 32, 2e-6 at 64; the free end's
-/// X''' row is the worst conditioned), so this limit holds to 1e-9 only at
-/// 16 points, where ω₁ is already converged (docs/model.md §15).
+/// Spectral integration keeps every matrix bounded, so the free end's
+/// rows no longer cost digits: ω₁ holds to 1e-12 from 16 points on
+/// (docs/model.md §15; the former bordered differentiation matrices were
+/// off by 3e-8 at 32 points and 2e-6 at 64).
 #[test]
 fn clamped_free_beam_has_the_classical_first_frequency() {
     let still = TwoPhaseState::dimensionless(0.3, 0.0, 0.0, 0.0).unwrap();
@@ -140,24 +140,19 @@ fn clamped_free_beam_has_the_classical_first_frequency() {
     assert!((w - 3.5160152685).abs() < 1e-9, "{w}");
 }
 
-/// Source: the classical cantilever root β₁ = 1.8751040687 (Blevins).
-/// The convergence in points of clamped–free ω₁ (docs/model.md §15,
-/// Rounding): converged to 1e-9 at 16 points, then rounding (in the reduced
-/// K₀, whose entries grow like N⁸) takes over; at the default it stays
-/// below 1e-7, inside the 5e-7 that the reference needs.
+/// Source: the classical cantilever root β₁ = 1.8751040687119611
+/// (Blevins). The convergence in points of clamped–free ω₁
+/// (docs/model.md §15, Rounding): converged and at rounding from 16 to
+/// 64 points.
 #[test]
 fn clamped_free_first_frequency_against_points() {
     let still = TwoPhaseState::dimensionless(0.3, 0.0, 0.0, 0.0).unwrap();
-    let error = |p: usize| {
+    let exact = 1.875_104_068_711_961_1_f64.powi(2);
+    for p in [16, 20, 24, DEFAULT_POINTS, 40, 48, 64] {
         let m = CollocationModel::new(&Clamped, &Free, p, still.clone()).unwrap();
-        (lowest(&m) - 3.5160152685).abs()
-    };
-    let e16 = error(16);
-    assert!(e16 < 1e-9, "16 points: {e16:.2e}");
-    for p in [20, 24, DEFAULT_POINTS, 40] {
-        let e = error(p);
+        let e = (lowest(&m) - exact).abs();
         eprintln!("clamped-free, {p} points: |Δω₁| = {e:.2e}");
-        assert!(e < 1e-7, "{p} points: {e:.2e}");
+        assert!(e < 1e-12, "{p} points: {e:.2e}");
     }
 }
 
@@ -387,8 +382,8 @@ fn map_by_collocation_agrees_with_gitt() {
 
 /// The time response and mode shapes need GITT's eigenfunctions: with
 /// solver.method = "collocation" they refuse, naming the key, instead of
-/// silently using GITT; [[terms]] are refused by collocation, naming the
-/// term, instead of being dropped.
+/// silently using GITT; a term without a strong form is refused by
+/// collocation, naming the term, instead of being dropped.
 #[test]
 fn analyses_collocation_cannot_do_are_refused() {
     let case = Case::default_case()
@@ -405,18 +400,42 @@ fn analyses_collocation_cannot_do_are_refused() {
         err.to_string().contains("not supported by mode shapes"),
         "{err}"
     );
-    // A tip mass has no pointwise form (it belongs in the end's relations).
+    // A tip mass now collocates (its end parts enter the bottom's shear
+    // relation, kept with its λ² entry); a term without a strong form is
+    // refused by name, never dropped.
     let with_term = Case::from_toml_str(&format!(
         "{}\n[[terms]]\nmodel = \"tip-mass\"\nchi = 0.5\n",
         case.to_toml_string()
     ))
     .unwrap();
-    let err = with_term.collocation_model().unwrap_err().to_string();
+    assert!(with_term.collocation_model().is_ok());
+    #[derive(Debug)]
+    struct Opaque;
+    impl pipedyn::transform::Term for Opaque {
+        fn name(&self) -> &'static str {
+            "opaque"
+        }
+        fn blocks(
+            &self,
+            _: &pipedyn::transform::GittOperators,
+        ) -> Result<Vec<pipedyn::transform::Block>, pipedyn::transform::TransformError> {
+            Ok(Vec::new())
+        }
+    }
+    let terms: Vec<Arc<dyn pipedyn::transform::Term>> = vec![Arc::new(Opaque)];
+    let err = CollocationModel::with_terms(
+        &Clamped,
+        &Clamped,
+        DEFAULT_POINTS,
+        paper_state(0.5).unwrap(),
+        &terms,
+    )
+    .unwrap_err()
+    .to_string();
     assert!(
-        err.contains("the term `tip-mass` cannot be collocated: it has no strong"),
+        err.contains("the term `opaque` cannot be collocated: it has no strong"),
         "{err}"
     );
-    assert!(pipedyn::accuracy::Discretization::of(&with_term).is_err());
 }
 
 fn with_terms(terms: &str) -> Case {
