@@ -377,14 +377,15 @@ impl SystemFamily for CollocationModel {
             .fold(f64::INFINITY, f64::min)
     }
 
-    /// 1e-9 of the spectral scale. The neutral roots of the paper's
+    /// 5e-9 of the spectral scale. The neutral roots of the paper's
     /// conservative default case (Γ_l ≤ 15, 24 … 96 points) were measured
-    /// off the real axis by at most 9e-11 of the scale (40 points; 3e-12 at
-    /// 32): the collocated pencil is not exactly Hamiltonian, so its
-    /// highest resolved roots carry a truncation error in Im ω beside the
-    /// rounding (docs/model.md §15). 1e-9 keeps a margin of ten.
+    /// off the real axis by at most 8.9e-10 of the scale (32 points, two
+    /// segments of 16, at Γ_l = 15; below 6e-11 at 24, 40 … 96 points):
+    /// the collocated pencil is not exactly Hamiltonian, so its highest
+    /// resolved roots carry a truncation error in Im ω beside the rounding
+    /// (docs/model.md §15). 5e-9 keeps a margin of five.
     fn rounding_rtol(&self) -> f64 {
-        1e-9
+        5e-9
     }
 
     fn stiffness_into(&self, gamma_l: f64, out: &mut faer::Mat<f64>) {

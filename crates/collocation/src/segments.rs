@@ -16,7 +16,7 @@ pub(crate) const MIN_SEGMENT_POINTS: usize = 6;
 /// nodes and length h (its end modes), and the stability solver's
 /// companion loses |Λ_max|/|ω| · ε on a root ω; halving a 32-node pipe
 /// divides Λ_max by 16 at the same number of nodes (docs/model.md §15).
-pub(crate) const MAX_SEGMENT_POINTS: usize = 32;
+pub(crate) const MAX_SEGMENT_POINTS: usize = 24;
 
 /// An interior point 0 < x0 < 1 where the domain is split: a rigid support
 /// (its term's name) and/or concentrated parts (each with its term's name).
@@ -157,6 +157,6 @@ pub(crate) fn spans(points: usize, interior: &[f64]) -> Vec<(f64, f64)> {
 /// (π (n − 4) / (4h))²: the beam frequency of (n − 4)/4 half-waves per
 /// unit of the segment's length (docs/model.md §15).
 pub(crate) fn segment_limit(n: usize, h: f64) -> f64 {
-    let q = std::f64::consts::PI * (n as f64 - 4.0).max(0.0) / (4.0 * h);
+    let q = std::f64::consts::PI * (n as f64 - 6.0).max(0.0) / (4.0 * h);
     q * q
 }
