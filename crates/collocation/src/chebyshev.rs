@@ -43,9 +43,14 @@ impl SegmentBasis {
         let h = b - a;
         let half = 0.5 * h;
         // Chebyshev points of the second kind (zeros of U_n): θ_k = π(k + 1)/(n + 1).
-        let theta: Vec<f64> = (0..n).map(|k| PI * (k + 1) as f64 / (n + 1) as f64).collect();
+        let theta: Vec<f64> = (0..n)
+            .map(|k| PI * (k + 1) as f64 / (n + 1) as f64)
+            .collect();
         // x = a + h (1 − cos θ)/2 = a + h sin²(θ/2): no cancellation near a.
-        let nodes: Vec<f64> = theta.iter().map(|&t| a + h * (0.5 * t).sin().powi(2)).collect();
+        let nodes: Vec<f64> = theta
+            .iter()
+            .map(|&t| a + h * (0.5 * t).sin().powi(2))
+            .collect();
         let t_nodes: Vec<f64> = theta.iter().map(|&t| -t.cos()).collect();
         // T_j(t_k) = T_j(−cos θ_k) = (−1)^j cos(jθ_k), j ≤ n + 3, tabulated.
         let table: Vec<f64> = (0..(n + 4) * n)
@@ -59,7 +64,11 @@ impl SegmentBasis {
         // Values → Chebyshev coefficients of the degree n − 1 interpolant:
         // the inverse of the (well-conditioned) matrix T_j(t_k).
         let vandermonde = Mat::from_fn(n, n, |k, j| cheb(j, k));
-        let coef = faer_call(|| vandermonde.partial_piv_lu().solve(Mat::<f64>::identity(n, n)));
+        let coef = faer_call(|| {
+            vandermonde
+                .partial_piv_lu()
+                .solve(Mat::<f64>::identity(n, n))
+        });
         // integrals[q]: coefficients (length n + q) of J^q v, J in x.
         let mut integrals = vec![coef];
         for _ in 0..4 {
@@ -135,7 +144,13 @@ fn integrate(p: &Mat<f64>, half: f64) -> Mat<f64> {
         }
         // Value at t = −1: Σ_j b_j (−1)^j = 0.
         let at_minus_one: f64 = (1..=d)
-            .map(|j| if j % 2 == 0 { out[(j, c)] } else { -out[(j, c)] })
+            .map(|j| {
+                if j % 2 == 0 {
+                    out[(j, c)]
+                } else {
+                    -out[(j, c)]
+                }
+            })
             .sum();
         out[(0, c)] = -at_minus_one;
     }
@@ -201,12 +216,7 @@ mod tests {
             }
             c[k] = r / cubic_derivative(k, m, -1.0, half);
         }
-        let u: Vec<f64> = basis
-            .nodes
-            .iter()
-            .map(|&x| w(4, x))
-            .chain(c)
-            .collect();
+        let u: Vec<f64> = basis.nodes.iter().map(|&x| w(4, x)).chain(c).collect();
         for m in 0..5 {
             for (k, &x) in basis.nodes.iter().enumerate() {
                 let row = basis.at_nodes[m].row(k);

@@ -74,10 +74,7 @@ pub fn divergences(model: &CollocationModel, gamma_max: f64) -> Result<Vec<f64>,
             let mut failure = None;
             let f = |g: f64| -> f64 {
                 match det(g) {
-                    Ok((sg, lg)) if sg == 0.0 => {
-                        let _ = lg;
-                        0.0
-                    }
+                    Ok((0.0, _)) => 0.0,
                     Ok((sg, lg)) => sg * sign_a * (lg - log_a).clamp(-700.0, 700.0).exp(),
                     Err(e) => {
                         failure = Some(e);
@@ -100,18 +97,20 @@ pub fn divergences(model: &CollocationModel, gamma_max: f64) -> Result<Vec<f64>,
 /// The spurious-root rule: the largest |ω| resolved with `points`
 /// collocation points on a pipe without interior points. The pipe is
 /// split into segments of at most 24 nodes (docs/model.md §15); a segment
-/// of n nodes and length h resolves Ω = (π (n − 4) / (4h))², the beam
-/// frequency of (n − 4)/4 half-waves per unit of its length, and the
+/// of n nodes and length h resolves Ω = (π (n − 6) / (4h))², the beam
+/// frequency of (n − 6)/4 half-waves per unit of its length, and the
 /// pipe's limit is the smallest over its segments (also for a pipe split
 /// at a term's interior points: [`pipedyn_transform::SystemFamily::frequency_limit`]).
 ///
 /// Roots above Ω are dropped; none below it is, whatever it is. Measured
 /// without flow (pinned–pinned and clamped–clamped, 16 … 96 points), every
-/// root is within 1e-6 relative of the closed form up to 2.8 Ω at least.
+/// root is within 1e-6 relative of the closed form up to 3.4 Ω at least.
 pub fn resolution_limit(points: usize) -> f64 {
     crate::segments::spans(points, &[])
         .iter()
-        .map(|&(a, b)| crate::segments::segment_limit(crate::segments::nodes_for(points, b - a), b - a))
+        .map(|&(a, b)| {
+            crate::segments::segment_limit(crate::segments::nodes_for(points, b - a), b - a)
+        })
         .fold(f64::INFINITY, f64::min)
 }
 

@@ -13,7 +13,8 @@
 //!
 //! because M⁻¹ = (M⁻¹K₀ + s)(K₀ + sM)⁻¹ and S⁻¹(M⁻¹K₀ + s) = (Λ + s)S⁻¹.
 //! The large ν (the low, resolved roots) are computed to the accuracy of a
-//! bounded problem, and the error of each row scales with its own Λ.
+//! bounded problem, and the error of each row scales with its own Λ. The
+//! modes are ordered by decreasing |Λ|.
 
 use crate::pencil::{Operator, Pencil};
 use faer::Mat;
@@ -82,8 +83,8 @@ pub(crate) fn modal(pencil: &Pencil, at_zero: &FlowLoading) -> Option<Modal> {
             if k + 1 >= n || nu[k + 1].re != z.re || nu[k + 1].im != -z.im {
                 return None;
             }
-            let norm = (0..n).map(|i| u[(i, k)].norm_sqr()).sum::<f64>().sqrt()
-                / std::f64::consts::SQRT_2;
+            let norm =
+                (0..n).map(|i| u[(i, k)].norm_sqr()).sum::<f64>().sqrt() / std::f64::consts::SQRT_2;
             for i in 0..n {
                 basis[(i, k)] = u[(i, k)].re / norm;
                 basis[(i, k + 1)] = u[(i, k)].im / norm;
@@ -111,23 +112,22 @@ pub(crate) fn modal(pencil: &Pencil, at_zero: &FlowLoading) -> Option<Modal> {
     // in which its QR keeps the small roots accurate (measured: clamped–
     // free, γ = 10, Γ_l = 3, 48 points, 2e-8 relative in ascending order,
     // 1e-11 descending).
-    let mut blocks = blocks;
     blocks.sort_by(|x, y| lambda_of(y.1, y.2).total_cmp(&lambda_of(x.1, x.2)));
-    let mut kept_cols: Vec<usize> = Vec::with_capacity(n);
-    let mut kept: Vec<(usize, f64, f64)> = Vec::with_capacity(n);
+    let mut order_cols: Vec<usize> = Vec::with_capacity(n);
+    let mut ordered: Vec<(usize, f64, f64)> = Vec::with_capacity(n);
     for &(c, a, b) in &blocks {
-        kept.push((kept_cols.len(), a, b));
-        kept_cols.push(c);
+        ordered.push((order_cols.len(), a, b));
+        order_cols.push(c);
         if b != 0.0 {
-            kept_cols.push(c + 1);
+            order_cols.push(c + 1);
         }
     }
-    let nk = kept_cols.len();
-    let s_kept = Mat::from_fn(n, nk, |i, j| basis[(i, kept_cols[j])]);
-    let inv_kept = Mat::from_fn(nk, n, |i, j| inverse[(kept_cols[i], j)]);
+    let nk = order_cols.len();
+    let s_ordered = Mat::from_fn(n, nk, |i, j| basis[(i, order_cols[j])]);
+    let inv_ordered = Mat::from_fn(nk, n, |i, j| inverse[(order_cols[i], j)]);
     // Λ = ν⁻¹ − s, and (Λ + s) = ν⁻¹ applied to rows.
     let mut base = Mat::<f64>::zeros(nk, nk);
-    for &(c, a, b) in &kept {
+    for &(c, a, b) in &ordered {
         if b == 0.0 {
             base[(c, c)] = 1.0 / a - shift;
         } else {
@@ -140,7 +140,7 @@ pub(crate) fn modal(pencil: &Pencil, at_zero: &FlowLoading) -> Option<Modal> {
         }
     }
     let scale_rows = |y: &mut Mat<f64>| {
-        for &(c, a, b) in &kept {
+        for &(c, a, b) in &ordered {
             if b == 0.0 {
                 for j in 0..nk {
                     y[(c, j)] /= a;
@@ -156,9 +156,9 @@ pub(crate) fn modal(pencil: &Pencil, at_zero: &FlowLoading) -> Option<Modal> {
         }
     };
     let similar = |x: &Mat<f64>| -> Mat<f64> {
-        let xs = faer_call(|| x * &s_kept);
+        let xs = faer_call(|| x * &s_ordered);
         let y = faer_call(|| lu.solve(&xs));
-        let mut y = faer_call(|| &inv_kept * &y);
+        let mut y = faer_call(|| &inv_ordered * &y);
         scale_rows(&mut y);
         y
     };
@@ -193,5 +193,11 @@ pub(crate) fn modal(pencil: &Pencil, at_zero: &FlowLoading) -> Option<Modal> {
 pub(crate) fn norm1(x: &Mat<f64>) -> f64 {
     (0..x.ncols())
         .map(|j| (0..x.nrows()).map(|i| x[(i, j)].abs()).sum::<f64>())
-        .fold(0.0_f64, |m, v| if v.is_nan() || m.is_nan() { f64::NAN } else { m.max(v) })
+        .fold(0.0_f64, |m, v| {
+            if v.is_nan() || m.is_nan() {
+                f64::NAN
+            } else {
+                m.max(v)
+            }
+        })
 }

@@ -14,10 +14,10 @@ use pipedyn_transform::{
 };
 use std::sync::Arc;
 
-/// Fewest collocation points accepted (nodes of w'''' on an unsplit pipe).
+/// Fewest collocation points accepted (nodes of w'''' on the whole pipe).
 pub const MIN_POINTS: usize = 16;
-/// Most collocation points accepted: 96 nodes keep the companion of an
-/// unsplit pipe within the small dense eigensolver (order ≤ 200).
+/// Most collocation points accepted: 96 nodes keep the companion of a
+/// pipe without point masses within the small dense eigensolver (order ≤ 200).
 pub const MAX_POINTS: usize = 96;
 /// Default number of collocation points: the lowest roots of the paper's
 /// cases are converged to rounding at 32 (docs/model.md §15).
@@ -44,7 +44,8 @@ const MU_RTOL: f64 = 1e-12;
 /// orthonormal basis of their null space); a relation with a mass part
 /// (tip mass, point mass) stays an equation with its λ² entry. The pencil
 /// λ²M + λC + K is then presented with M = I in the eigenvectors of the
-/// static pencil, computed from the bounded problem (K₀ + sM)⁻¹M. Units:
+/// static pencil, computed from the bounded problem (K₀ + sM)⁻¹M, ordered
+/// by decreasing |Λ|. Units:
 /// dimensionless throughout (x = x*/L, τ of docs/model.md §2).
 #[derive(Clone, Debug)]
 pub struct CollocationModel {
@@ -53,7 +54,6 @@ pub struct CollocationModel {
     segments: Vec<(usize, f64)>,
     presentation: Presentation,
     state: TwoPhaseState,
-    debug_pencil: Pencil,
 }
 
 /// How the pencil is handed to the stability analysis.
@@ -89,7 +89,9 @@ fn collect(terms: &[Arc<dyn Term>]) -> Result<Collected, CollocationError> {
             .ok_or_else(|| refuse("it has no strong (pointwise) form"))?;
         for part in form.interior {
             if part.derivative > 4 {
-                return Err(refuse("an interior part with a derivative of order above 4"));
+                return Err(refuse(
+                    "an interior part with a derivative of order above 4",
+                ));
             }
             if !part.factor.is_finite() {
                 return Err(refuse("a part with a non-finite factor"));
@@ -111,7 +113,9 @@ fn collect(terms: &[Arc<dyn Term>]) -> Result<Collected, CollocationError> {
         }
         for part in form.points {
             if part.target == Target::Mass && !matches!(part.coefficient, Coefficient::Constant) {
-                return Err(refuse("a point mass part with a flow-dependent coefficient"));
+                return Err(refuse(
+                    "a point mass part with a flow-dependent coefficient",
+                ));
             }
             out.points.push((name, part));
         }
@@ -143,8 +147,10 @@ impl CollocationModel {
     /// the collocated equation, end parts on the ends' relations, point
     /// parts and supports as junctions where the pipe is split.
     ///
-    /// Points: an unsplit pipe gets `points` nodes; split at interior
-    /// points, a segment of length h gets max(12, round(points · h)).
+    /// Points: the pipe is split at the terms' interior points, and every
+    /// segment longer than 24 nodes' worth is halved; a segment of length
+    /// h gets max(6, round(points · h)) nodes (32 points: two segments of
+    /// 16).
     ///
     /// Fails with [`CollocationError::UnsupportedTerm`], naming the term,
     /// if a term has no strong form or a part this discretization cannot
@@ -187,8 +193,8 @@ impl CollocationModel {
         rows.extend(end_rows(End::Top, top_rel, &ends_at(End::Top), 0)?);
         // Between segments j and j + 1: a term's junction, or plain
         // continuity where a long segment was halved.
-        for j in 0..last {
-            let x = segments[j].b;
+        for (j, seg) in segments.iter().enumerate().take(last) {
+            let x = seg.b;
             let plain = Junction {
                 x0: x,
                 support: None,
@@ -200,7 +206,12 @@ impl CollocationModel {
                 .unwrap_or(&plain);
             rows.extend(junction_rows(j, junction)?);
         }
-        rows.extend(end_rows(End::Bottom, bottom_rel, &ends_at(End::Bottom), last)?);
+        rows.extend(end_rows(
+            End::Bottom,
+            bottom_rel,
+            &ends_at(End::Bottom),
+            last,
+        )?);
         for row in &rows {
             if !row.has_mass() && !row.is_constant_static() {
                 let term = row
@@ -217,7 +228,6 @@ impl CollocationModel {
             }
         }
         let pencil = assemble(&segments, &collected.interior, &rows)?;
-        let debug_pencil = pencil.clone();
         let presentation = match modal(&pencil, &state.loading(0.0)) {
             Some(m) => Presentation::Modal(m),
             None => Presentation::Nodal(pencil),
@@ -230,7 +240,6 @@ impl CollocationModel {
                 .collect(),
             presentation,
             state,
-            debug_pencil,
         })
     }
 
@@ -309,29 +318,6 @@ impl CollocationModel {
         let resolved: Vec<f64> = real.into_iter().filter(|l| l.abs() <= limit).collect();
         let scale = resolved.iter().fold(0.0_f64, |m, l| m.max(l.abs()));
         Ok(resolved.iter().any(|&l| l <= 1e-12 * scale))
-    }
-
-    /// DEBUG: roots λ of the pencil from the inverse companion (μ = 1/λ).
-    #[doc(hidden)]
-    pub fn debug_reference_roots(&self, gamma_l: f64) -> Vec<faer::c64> {
-        use faer::linalg::solvers::Solve;
-        let p = &self.debug_pencil;
-        let n = p.mass.nrows();
-        let load = self.loading(gamma_l);
-        let k = p.stiffness.at(&load, n, n);
-        let c = p.damping.at(&load, n, n);
-        let lu = k.partial_piv_lu();
-        let km = lu.solve(&p.mass);
-        let kc = lu.solve(&c);
-        let mut a = faer::Mat::<f64>::zeros(2 * n, 2 * n);
-        for i in 0..n {
-            a[(i, n + i)] = 1.0;
-            for j in 0..n {
-                a[(n + i, j)] = -km[(i, j)];
-                a[(n + i, n + j)] = -kc[(i, j)];
-            }
-        }
-        a.eigenvalues().unwrap().iter().map(|z| faer::c64::new(1.0, 0.0) / *z).collect()
     }
 
     /// The system at Γ_l (allocates).

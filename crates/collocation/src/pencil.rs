@@ -191,7 +191,11 @@ pub(crate) fn assemble(
     };
     let finite = pencil.mass.is_all_finite()
         && pencil.damping.parts.iter().all(|(_, m)| m.is_all_finite())
-        && pencil.stiffness.parts.iter().all(|(_, m)| m.is_all_finite());
+        && pencil
+            .stiffness
+            .parts
+            .iter()
+            .all(|(_, m)| m.is_all_finite());
     if !finite {
         return Err(CollocationError::NotFinite);
     }
@@ -261,7 +265,9 @@ mod tests {
     /// Z spans the null space and is orthonormal (a random-ish 3 × 7).
     #[test]
     fn null_space_is_orthonormal_and_annihilated() {
-        let b = Mat::from_fn(3, 7, |i, j| ((i * 7 + j) as f64 * 0.7).sin() + (i == j) as u8 as f64);
+        let b = Mat::from_fn(3, 7, |i, j| {
+            ((i * 7 + j) as f64 * 0.7).sin() + (i == j) as u8 as f64
+        });
         let z = null_space(&b).unwrap();
         let bz = &b * &z;
         assert!(bz.norm_max() < 1e-14, "{}", bz.norm_max());

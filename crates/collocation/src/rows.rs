@@ -58,9 +58,9 @@ impl Row {
 
     /// Whether every entry is λ-free with a constant coefficient.
     pub fn is_constant_static(&self) -> bool {
-        self.entries
-            .iter()
-            .all(|e| e.target == Target::Stiffness && matches!(e.coefficient, Coefficient::Constant))
+        self.entries.iter().all(|e| {
+            e.target == Target::Stiffness && matches!(e.coefficient, Coefficient::Constant)
+        })
     }
 }
 
@@ -280,22 +280,21 @@ pub(crate) fn junction_rows(j: usize, junction: &Junction) -> Result<[Row; 4], C
             term,
         });
     }
-    if !jump.has_mass() {
-        if let Some((term, _)) = junction
+    if !jump.has_mass()
+        && let Some((term, _)) = junction
             .parts
             .iter()
             .find(|(_, p)| p.target == Target::Damping && p.factor != 0.0)
-        {
-            return Err(CollocationError::UnsupportedTerm {
-                term: term.to_string(),
-                reason: format!(
-                    "a damping part at x0 = {} without a mass part there: the jump condition \
-                     would be first order in time, which a second-order system with identity \
-                     mass cannot represent",
-                    pipedyn_numeric::display_number(junction.x0)
-                ),
-            });
-        }
+    {
+        return Err(CollocationError::UnsupportedTerm {
+            term: term.to_string(),
+            reason: format!(
+                "a damping part at x0 = {} without a mass part there: the jump condition \
+                 would be first order in time, which a second-order system with identity \
+                 mass cannot represent",
+                pipedyn_numeric::display_number(junction.x0)
+            ),
+        });
     }
     Ok([continuity(0), continuity(1), continuity(2), jump])
 }

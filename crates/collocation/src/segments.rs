@@ -14,8 +14,10 @@ pub(crate) const MIN_SEGMENT_POINTS: usize = 6;
 /// Most nodes a segment gets: a longer one is halved. The largest
 /// eigenvalue of the collocated pencil grows like n⁸/h⁴ on a segment of n
 /// nodes and length h (its end modes), and the stability solver's
-/// companion loses |Λ_max|/|ω| · ε on a root ω; halving a 32-node pipe
-/// divides Λ_max by 16 at the same number of nodes (docs/model.md §15).
+/// companion loses up to |Λ_max|/|ω| · ε on a root ω; halving a 32-node
+/// pipe divides Λ_max by about 16 at the same number of nodes (measured:
+/// the lowest roots of a clamped–free pipe under flow go from 1.2e-10 to
+/// 1e-12 of the pencil's own roots; docs/model.md §15).
 pub(crate) const MAX_SEGMENT_POINTS: usize = 24;
 
 /// An interior point 0 < x0 < 1 where the domain is split: a rigid support
@@ -154,7 +156,7 @@ pub(crate) fn spans(points: usize, interior: &[f64]) -> Vec<(f64, f64)> {
 }
 
 /// The largest |ω| a segment of `n` nodes and length `h` resolves,
-/// (π (n − 4) / (4h))²: the beam frequency of (n − 4)/4 half-waves per
+/// (π (n − 6) / (4h))²: the beam frequency of (n − 6)/4 half-waves per
 /// unit of the segment's length (docs/model.md §15).
 pub(crate) fn segment_limit(n: usize, h: f64) -> f64 {
     let q = std::f64::consts::PI * (n as f64 - 6.0).max(0.0) / (4.0 * h);

@@ -31,7 +31,12 @@ fn clamped_free_beam_has_the_classical_frequencies() {
     for (i, (w, e)) in w.iter().zip(exact).enumerate() {
         eprintln!("clamped-free ω{} = {w:.15} ({:.1e})", i + 1, w - e);
     }
-    assert!((w[0] - exact[0]).abs() < 1e-12, "ω1 {} ({:.1e})", w[0], w[0] - exact[0]);
+    assert!(
+        (w[0] - exact[0]).abs() < 1e-12,
+        "ω1 {} ({:.1e})",
+        w[0],
+        w[0] - exact[0]
+    );
     assert!((w[1] - exact[1]).abs() < 1e-10, "ω2 {}", w[1]);
     assert!((w[2] - exact[2]).abs() < 1e-10, "ω3 {}", w[2]);
 }

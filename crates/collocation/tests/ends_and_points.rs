@@ -22,17 +22,25 @@ fn still() -> TwoPhaseState {
 #[test]
 fn tip_mass_cantilever_has_the_closed_form_frequencies() {
     for chi in [0.1, 0.5, 1.0] {
-        let f = |l: f64| {
-            1.0 + l.cos() * l.cosh() + chi * l * (l.cos() * l.sinh() - l.sin() * l.cosh())
-        };
+        let f =
+            |l: f64| 1.0 + l.cos() * l.cosh() + chi * l * (l.cos() * l.sinh() - l.sin() * l.cosh());
         let exact: Vec<f64> = roots(f, 0.1, 8.0, 800).iter().map(|l| l * l).collect();
         let terms: Vec<Arc<dyn Term>> = vec![Arc::new(TipMass::new(chi).unwrap())];
-        let m = CollocationModel::with_terms(&Clamped, &Free, DEFAULT_POINTS, still(), &terms)
-            .unwrap();
+        let m =
+            CollocationModel::with_terms(&Clamped, &Free, DEFAULT_POINTS, still(), &terms).unwrap();
         let w = lowest(&m, 0.0, 2);
         for (i, (w, e)) in w.iter().zip(&exact).enumerate() {
-            eprintln!("χ = {chi}: ω{} = {:.14} exact {e:.14} ({:.1e})", i + 1, w.re, (w.re - e) / e);
-            assert!((w.re - e).abs() < 1e-10 * e, "χ = {chi} ω{}: {w:?} vs {e}", i + 1);
+            eprintln!(
+                "χ = {chi}: ω{} = {:.14} exact {e:.14} ({:.1e})",
+                i + 1,
+                w.re,
+                (w.re - e) / e
+            );
+            assert!(
+                (w.re - e).abs() < 1e-10 * e,
+                "χ = {chi} ω{}: {w:?} vs {e}",
+                i + 1
+            );
             assert!(w.im.abs() < 1e-10 * e);
         }
     }
@@ -41,7 +49,7 @@ fn tip_mass_cantilever_has_the_closed_form_frequencies() {
 /// Source: the closed-form frequency equation of a cantilever under a
 /// uniform dead tension T (w'''' − T w'' = ω² w, w(0) = w'(0) = 0,
 /// w''(1) = 0, w'''(1) − T w'(1) = 0): w = A cosh ax + B sinh ax + C cos bx
-/// + D sin bx, a², b² = (√(T² + 4ω²) ± T)/2, the 4 × 4 determinant solved
+/// plus D sin bx, a², b² = (√(T² + 4ω²) ± T)/2, the 4 × 4 determinant solved
 /// here by Brent's method. `AxialTension::new(5.0)`: interior −T w'' and
 /// the shear end part −T X' at the free end.
 #[test]
@@ -66,7 +74,12 @@ fn tensioned_cantilever_has_the_closed_form_frequencies() {
     let m = CollocationModel::with_terms(&Clamped, &Free, DEFAULT_POINTS, still(), &terms).unwrap();
     let w = lowest(&m, 0.0, 3);
     for (i, (w, e)) in w.iter().zip(&exact).enumerate() {
-        eprintln!("T = {t}: ω{} = {:.14} exact {e:.14} ({:.1e})", i + 1, w.re, (w.re - e) / e);
+        eprintln!(
+            "T = {t}: ω{} = {:.14} exact {e:.14} ({:.1e})",
+            i + 1,
+            w.re,
+            (w.re - e) / e
+        );
         assert!((w.re - e).abs() < 1e-8 * e, "ω{}: {w:?} vs {e}", i + 1);
     }
 }
@@ -95,9 +108,15 @@ fn point_mass_at_mid_span_has_the_closed_form_frequencies() {
     .unwrap();
     let w = lowest(&m, 0.0, 2);
     let second = (2.0 * std::f64::consts::PI).powi(2);
-    eprintln!("point mass: ω1 {:.14} ({first:.14}), ω2 {:.14} ({second:.14})", w[0].re, w[1].re);
+    eprintln!(
+        "point mass: ω1 {:.14} ({first:.14}), ω2 {:.14} ({second:.14})",
+        w[0].re, w[1].re
+    );
     assert!((w[0].re - first).abs() < 1e-10 * first, "{w:?} vs {first}");
-    assert!((w[1].re - second).abs() < 1e-10 * second, "{w:?} vs {second}");
+    assert!(
+        (w[1].re - second).abs() < 1e-10 * second,
+        "{w:?} vs {second}"
+    );
 }
 
 /// Source: a beam pinned at both ends and supported at mid-span is two
@@ -116,7 +135,10 @@ fn a_mid_span_support_gives_the_two_span_frequencies() {
     )
     .unwrap();
     let w = lowest(&m, 0.0, 2);
-    let exact = [(2.0 * std::f64::consts::PI).powi(2), (2.0 * 3.926_602_312_047_919_f64).powi(2)];
+    let exact = [
+        (2.0 * std::f64::consts::PI).powi(2),
+        (2.0 * 3.926_602_312_047_919_f64).powi(2),
+    ];
     for (w, e) in w.iter().zip(exact) {
         assert!((w.re - e).abs() < 1e-10 * e, "{w:?} vs {e}");
     }
@@ -157,13 +179,20 @@ fn two_span_divergences_have_the_classical_values() {
         divergences(&m, 10.0).unwrap()
     };
     let check = |got: f64, want: f64, what: &str| {
-        eprintln!("{what}: {got:.12} (closed form {want:.12}, {:.1e})", got - want);
+        eprintln!(
+            "{what}: {got:.12} (closed form {want:.12}, {:.1e})",
+            got - want
+        );
         assert!((got - want).abs() < 1e-6, "{what}: {got} vs {want}");
     };
     let soft = symmetric(100.0)[0];
     assert!((soft - 5.412582).abs() < 1e-6);
     check(run(Arc::new(spring(0.5, 100.0)))[0], soft, "k = 100, first");
-    check(run(Arc::new(spring(0.5, 16.0 * pi2 * 1.01)))[0], two_pi, "k = 16π²·1.01, first");
+    check(
+        run(Arc::new(spring(0.5, 16.0 * pi2 * 1.01)))[0],
+        two_pi,
+        "k = 16π²·1.01, first",
+    );
     check(run(Arc::new(spring(0.5, 1e4)))[0], two_pi, "k = 1e4, first");
     let stiff = run(Arc::new(spring(0.5, 1e5)));
     check(stiff[0], two_pi, "k = 1e5, first");

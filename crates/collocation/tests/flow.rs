@@ -9,10 +9,12 @@ use pipedyn_eigen::{Clamped, Free, SimplySupported, solve};
 use pipedyn_flow::{FlowLoading, TwoPhaseState};
 use pipedyn_transform::{
     AxialTension, Block, Coefficient, ElasticFoundation, ExternalDamping, FollowerLoad,
-    GittOperators, InternalDamping, StrongForm, StrongPart, Target, Term, TipMass,
-    TransformError,
+    GittOperators, InternalDamping, StrongForm, StrongPart, Target, Term, TipMass, TransformError,
 };
 use std::sync::Arc;
+
+/// A named case: its state and extra terms.
+type Case = (&'static str, TwoPhaseState, Vec<Arc<dyn Term>>);
 
 fn cantilever(points: usize, state: &TwoPhaseState, terms: &[Arc<dyn Term>]) -> CollocationModel {
     CollocationModel::with_terms(&Clamped, &Free, points, state.clone(), terms).unwrap()
@@ -43,7 +45,11 @@ fn cantilever_with_gravity_of_both_signs_agrees_with_gitt() {
                 g60[i]
             );
             assert!(change < 1e-5, "GITT not converged: {change:.1e}");
-            assert!(err < 3.0 * change + 1e-10, "order {}: {err:.1e} vs {change:.1e}", i + 1);
+            assert!(
+                err < 3.0 * change + 1e-10,
+                "order {}: {err:.1e} vs {change:.1e}",
+                i + 1
+            );
         }
     }
 }
@@ -58,13 +64,37 @@ fn cantilever_with_gravity_of_both_signs_agrees_with_gitt() {
 fn every_term_converges_in_points() {
     let hanging = TwoPhaseState::dimensionless(0.2, 0.0, 10.0, 0.0).unwrap();
     let standing = TwoPhaseState::dimensionless(0.2, 0.0, -5.0, 0.0).unwrap();
-    let cases: Vec<(&str, TwoPhaseState, Vec<Arc<dyn Term>>)> = vec![
-        ("internal damping", hanging.clone(), vec![Arc::new(InternalDamping::new(0.005).unwrap())]),
-        ("external damping", hanging.clone(), vec![Arc::new(ExternalDamping::new(0.4).unwrap())]),
-        ("foundation", hanging.clone(), vec![Arc::new(ElasticFoundation::new(50.0).unwrap())]),
-        ("follower load", hanging.clone(), vec![Arc::new(FollowerLoad::new(10.0).unwrap())]),
-        ("tension", hanging.clone(), vec![Arc::new(AxialTension::new(5.0).unwrap())]),
-        ("tip mass", hanging.clone(), vec![Arc::new(TipMass::new(0.5).unwrap())]),
+    let cases: Vec<Case> = vec![
+        (
+            "internal damping",
+            hanging.clone(),
+            vec![Arc::new(InternalDamping::new(0.005).unwrap())],
+        ),
+        (
+            "external damping",
+            hanging.clone(),
+            vec![Arc::new(ExternalDamping::new(0.4).unwrap())],
+        ),
+        (
+            "foundation",
+            hanging.clone(),
+            vec![Arc::new(ElasticFoundation::new(50.0).unwrap())],
+        ),
+        (
+            "follower load",
+            hanging.clone(),
+            vec![Arc::new(FollowerLoad::new(10.0).unwrap())],
+        ),
+        (
+            "tension",
+            hanging.clone(),
+            vec![Arc::new(AxialTension::new(5.0).unwrap())],
+        ),
+        (
+            "tip mass",
+            hanging.clone(),
+            vec![Arc::new(TipMass::new(0.5).unwrap())],
+        ),
         ("standing pipe", standing, vec![]),
     ];
     for (name, state, terms) in cases {
@@ -73,7 +103,13 @@ fn every_term_converges_in_points() {
         for i in 0..4 {
             let d = rel(a[i], b[i]);
             eprintln!("{name}: order {}: {:?} ({d:.1e})", i + 1, b[i]);
-            assert!(d < 1e-10, "{name} order {}: 32 {:?} 48 {:?} ({d:.1e})", i + 1, a[i], b[i]);
+            assert!(
+                d < 1e-10,
+                "{name} order {}: 32 {:?} 48 {:?} ({d:.1e})",
+                i + 1,
+                a[i],
+                b[i]
+            );
         }
     }
 }
@@ -94,8 +130,15 @@ fn tip_mass_under_gravity_agrees_with_gitt() {
     for i in 0..4 {
         let change = rel(g40[i], g60[i]);
         let err = rel(c[i], g60[i]);
-        eprintln!("tip mass γ = 10: order {}: |Δ| {err:.1e}, GITT 40→60 {change:.1e}", i + 1);
-        assert!(err < 3.0 * change + 1e-10, "order {}: {err:.1e} vs {change:.1e}", i + 1);
+        eprintln!(
+            "tip mass γ = 10: order {}: |Δ| {err:.1e}, GITT 40→60 {change:.1e}",
+            i + 1
+        );
+        assert!(
+            err < 3.0 * change + 1e-10,
+            "order {}: {err:.1e} vs {change:.1e}",
+            i + 1
+        );
     }
 }
 

@@ -82,7 +82,11 @@ impl Term for Support {
 }
 
 /// The lowest `k` roots with Re ω ≥ 0 by |ω|, at Γ_l.
-pub fn lowest(model: &dyn pipedyn_transform::SystemFamily, gamma_l: f64, k: usize) -> Vec<ComplexFrequency> {
+pub fn lowest(
+    model: &dyn pipedyn_transform::SystemFamily,
+    gamma_l: f64,
+    k: usize,
+) -> Vec<ComplexFrequency> {
     let mut an = StabilityAnalyzer::new(model);
     let mut v: Vec<ComplexFrequency> = an
         .frequencies(gamma_l)
