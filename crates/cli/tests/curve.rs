@@ -95,7 +95,7 @@ fn json_and_csv_have_one_entry_per_change() {
     );
     assert_eq!(rows.len(), 5, "{text}");
     assert!(rows[1].starts_with("0.2,") && rows[1].contains(",onset,flutter,stable,flutter,"));
-    assert!(rows.iter().all(|r| r.split(',').count() == 9), "{text}");
+    assert!(rows.iter().all(|r| r.split(',').count() == 10), "{text}");
     let svg = fs::read_to_string(&svg).unwrap();
     assert!(svg.contains(">\nflutter\n<") && svg.contains(">\nrestabilization\n<"));
 }

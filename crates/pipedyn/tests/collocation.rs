@@ -234,9 +234,12 @@ fn no_root_below_the_resolution_limit_is_spurious_or_missing() {
     }
 }
 
-/// Issue 11: tolerance 1e-6 on Γ_l,cr picks N_W <= 16 on the default case
-/// and more for CC; the estimate is within a factor 3 of the true error
-/// (against collocation with 64 points).
+/// Issues 11 and 22: `solver.modes = "auto"` with tolerance 1e-6 picks a
+/// GITT truncation whose estimate (Γ_l,cr and the lowest orders at
+/// Γ_l = 0, docs/model.md §17) is below half the tolerance, more for
+/// clamped ends than for the paper's springs; the chosen discretization is
+/// then within 1e-6 of the converged reference (collocation, 48 points) on
+/// both quantities.
 #[test]
 fn auto_truncation_picks_the_smallest_adequate_order() {
     let default = Case::default_case()
@@ -254,37 +257,37 @@ fn auto_truncation_picks_the_smallest_adequate_order() {
     let mut picks = Vec::new();
     for case in [&default, &cc] {
         let pick = auto_truncation(case).unwrap();
-        let truth = critical_gamma(
+        assert!(pick.met && pick.estimate <= 0.5e-6, "{}", pick.estimate);
+        assert_eq!(pick.quantity, "gamma_l_cr");
+        let reference = Discretization::of(
             &case
-                .with_override("solver.points", "64")
-                .unwrap()
-                .collocation_model()
+                .with_overrides(&[
+                    ("solver.method".into(), "collocation".into()),
+                    ("solver.points".into(), "48".into()),
+                ])
                 .unwrap(),
-            30.0,
         )
-        .unwrap()
         .unwrap();
-        let chosen = pick.case.model().unwrap();
-        let g = pipedyn::stability::critical_gamma(&chosen, 30.0)
-            .unwrap()
-            .unwrap();
-        let true_error = (g - truth).abs();
-        assert!(pick.estimate < 1e-6 && pick.quantity == "gamma_l_cr");
+        let chosen = Discretization::of(&pick.case).unwrap();
+        let g = |d: &Discretization| d.critical_gamma(30.0).unwrap().unwrap();
+        let cr_error = (g(&chosen) - g(&reference)).abs();
+        let order_error = max_order_error(
+            &chosen.orders(0.0, 4).unwrap(),
+            &reference.orders(0.0, 4).unwrap(),
+        );
         assert!(
-            pick.estimate <= 3.0 * true_error && true_error <= 3.0 * pick.estimate,
-            "estimate {} true {true_error}",
-            pick.estimate
+            cr_error < 1e-6 && order_error < 1e-6,
+            "N_W = {}: Γ_l,cr off by {cr_error:.1e}, orders by {order_error:.1e}",
+            pick.n_w
         );
         picks.push(pick.n_w);
     }
-    assert!(picks[0] <= 16, "default case picked {}", picks[0]);
     assert!(
         picks[1] > picks[0],
         "CC picked {} (default {})",
         picks[1],
         picks[0]
     );
-    let _ = max_order_error;
 }
 
 /// Source: GITT at N_W = 30 (a second discretization). The event search
