@@ -327,6 +327,23 @@ fn gitt_candidates(orders: usize) -> Vec<usize> {
     v
 }
 
+/// True once three GITT estimates, extrapolated at their own algebraic
+/// rate to [`MAX_AUTO_MODES`], stay ten times above `target` (or do not
+/// fall at all): GITT is left for collocation instead of being computed
+/// up to N_W = 60 for nothing (a tip mass converges as N_W⁻², issue 22).
+fn gitt_is_hopeless(history: &[(f64, f64)], target: f64) -> bool {
+    if history.len() < 3 {
+        return false;
+    }
+    let (n1, e1) = history[0];
+    let (n2, e2) = history[history.len() - 1];
+    let p = (e1 / e2).ln() / (n2 / n1).ln();
+    if !(p > 0.0) {
+        return true;
+    }
+    e2 * (n2 / MAX_AUTO_MODES as f64).powf(p) > 10.0 * target
+}
+
 /// The collocation point counts `"auto"` tries after GITT.
 const POINT_CANDIDATES: [usize; 6] = [32, 40, 48, 64, 80, 96];
 
@@ -469,6 +486,7 @@ pub fn auto_truncation(case: &Case) -> Result<AutoTruncation, SolveError> {
             }
             continue;
         }
+        let mut history: Vec<(f64, f64)> = Vec::new();
         for n in candidates {
             let c = fixed("gitt", "solver.modes", n)?;
             let ladder = Ladder {
@@ -505,6 +523,12 @@ pub fn auto_truncation(case: &Case) -> Result<AutoTruncation, SolveError> {
             let e = probe_error(&ladder, [&rungs[0], &rungs[1], &rungs[2]]);
             if let Some(pick) = consider(Method::Gitt, n, e, quantity, c) {
                 return Ok(pick);
+            }
+            if e.is_finite() && e > 0.0 {
+                history.push((n as f64, e));
+            }
+            if gitt_is_hopeless(&history, AUTO_MARGIN * tolerance) {
+                break;
             }
         }
     }
