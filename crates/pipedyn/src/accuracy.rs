@@ -313,6 +313,16 @@ pub struct AutoTruncation {
     pub case: Case,
 }
 
+impl AutoTruncation {
+    /// `gitt N_W = 24` or `collocation 40 points`: what was chosen.
+    pub fn case_label(&self) -> String {
+        match self.method {
+            Method::Gitt => format!("gitt N_W = {}", self.n_w),
+            Method::Collocation => format!("collocation {} points", self.n_w),
+        }
+    }
+}
+
 /// The fraction of `solver.tolerance` an estimate must be below for
 /// `"auto"` to accept it: the estimator may be low by up to 1.8×
 /// (docs/model.md §17), so 0.5 keeps the true error below the tolerance.
@@ -354,16 +364,40 @@ struct Probe {
     orders: Vec<OrderFrequency>,
 }
 
-fn probe(case: &Case) -> Result<Probe, SolveError> {
+fn probe(case: &Case, gamma_probe: f64) -> Result<Probe, SolveError> {
     let model = Discretization::of(case)?;
     let first = match pipedyn_stability::first_instability(&model, case.gamma_max()) {
         Ok(f) => f,
         Err(StabilityError::Undecided { .. }) => None,
         Err(e) => return Err(e.into()),
     };
+    let k = case.orders();
     let mut orders = crate::estimate::orders_at(&model, 0.0)?;
-    orders.truncate(case.orders());
+    orders.truncate(k);
+    // With flow too: at Γ_l = 0 GITT is exact for the bare beam.
+    let mut flowing = crate::estimate::orders_at(&model, gamma_probe)?;
+    flowing.truncate(k);
+    orders.extend(flowing);
     Ok(Probe { first, orders })
+}
+
+/// The Γ_l at which `"auto"` also measures the lowest orders: half the
+/// first onset of `case` at its own discretization (half `gamma_max` if it
+/// is stable there), inside the stable range where the orders' slots are
+/// the same at every rung. Public so that checks can use the same point.
+pub fn auto_probe_gamma(case: &Case) -> Result<f64, SolveError> {
+    let fixed = if case.auto_modes() && case.method() == Method::Gitt {
+        case.with_override("solver.modes", &crate::case::DEFAULT_MODES.to_string())?
+    } else {
+        case.clone()
+    };
+    let model = Discretization::of(&fixed)?;
+    let onset = match pipedyn_stability::first_instability(&model, case.gamma_max()) {
+        Ok(f) => f.map(|i| i.gamma_l),
+        Err(StabilityError::Undecided { .. }) => None,
+        Err(e) => return Err(e.into()),
+    };
+    Ok(0.5 * onset.unwrap_or(case.gamma_max()))
 }
 
 /// The ladder estimate of the probes at three rungs (ascending), the
@@ -416,7 +450,7 @@ fn probe_error(ladder: &crate::estimate::Ladder, p: [&Probe; 3]) -> f64 {
 /// error ([`crate::estimate`]: the ladder N_W − 4, N_W − 2, N_W) is below
 /// [`AUTO_MARGIN`] × `solver.tolerance` on the first instability (Γ_l,cr,
 /// ω at a flutter onset) and the lowest `solver.orders` orders at
-/// Γ_l = 0: GITT at N_W = max(orders + 6, 10), 12, … 40, 44, … 60, then
+/// Γ_l = 0 and at [`auto_probe_gamma`]: GITT at N_W = max(orders + 6, 10), 12, … 40, 44, … 60, then
 /// collocation at 32 … 96 points (its ladder P − 16, P − 8, P). A
 /// discretization collocation refuses is skipped. If none meets the
 /// tolerance, the most accurate one tried is returned with `met = false`
@@ -437,6 +471,7 @@ pub fn auto_truncation(case: &Case) -> Result<AutoTruncation, SolveError> {
             ("solver.tolerance".into(), tol_text.clone()),
         ])?)
     };
+    let gamma_probe = auto_probe_gamma(case)?;
     let mut best: Option<AutoTruncation> = None;
     let mut last_error = None;
     let mut consider =
@@ -479,9 +514,14 @@ pub fn auto_truncation(case: &Case) -> Result<AutoTruncation, SolveError> {
     }
     for (method, candidates) in phases {
         if method == Method::Collocation {
-            if let Some(pick) =
-                collocation_phase(case, &candidates, &fixed, &mut consider, &mut last_error)
-            {
+            if let Some(pick) = collocation_phase(
+                case,
+                &candidates,
+                gamma_probe,
+                &fixed,
+                &mut consider,
+                &mut last_error,
+            ) {
                 return Ok(pick);
             }
             continue;
@@ -501,7 +541,7 @@ pub fn auto_truncation(case: &Case) -> Result<AutoTruncation, SolveError> {
                     rungs.push(p.clone());
                     continue;
                 }
-                match fixed("gitt", "solver.modes", level).and_then(|c| probe(&c)) {
+                match fixed("gitt", "solver.modes", level).and_then(|c| probe(&c, gamma_probe)) {
                     Ok(p) => {
                         cache.insert(level, p.clone());
                         rungs.push(p);
@@ -550,6 +590,7 @@ pub fn auto_truncation(case: &Case) -> Result<AutoTruncation, SolveError> {
 fn collocation_phase(
     case: &Case,
     candidates: &[usize],
+    gamma_probe: f64,
     fixed: &dyn Fn(&str, &str, usize) -> Result<Case, SolveError>,
     consider: &mut dyn FnMut(Method, usize, f64, &'static str, Case) -> Option<AutoTruncation>,
     last_error: &mut Option<SolveError>,
@@ -563,7 +604,9 @@ fn collocation_phase(
         let rungs: Result<Vec<Probe>, SolveError> = ladder
             .levels
             .iter()
-            .map(|&level| fixed("collocation", "solver.points", level).and_then(|c| probe(&c)))
+            .map(|&level| {
+                fixed("collocation", "solver.points", level).and_then(|c| probe(&c, gamma_probe))
+            })
             .collect();
         let rungs = match rungs {
             Ok(r) => r,

@@ -7,17 +7,18 @@
 //! spectral, every term in its strong form; 32 and 48 points agree to
 //! 1e-11 on these roots), an independent discretization of the same
 //! equation. Checked: Γ_l,cr of the first instability, ω at a flutter
-//! onset and the lowest orders at Γ_l = 0, each within 1e-6.
+//! onset and the lowest orders at Γ_l = 0 and at half the onset, each
+//! within 1e-6.
 
 use pipedyn::Case;
-use pipedyn::accuracy::{Discretization, auto_truncation};
+use pipedyn::accuracy::{Discretization, auto_probe_gamma, auto_truncation};
 use pipedyn::estimate::orders_at;
 use pipedyn::stability::first_instability;
 
 fn cantilever(beta: f64, gamma: f64, terms: &str) -> String {
     format!(
         "[dimensionless]\nbeta = {beta}\ngamma = {gamma}\n[boundary.top]\nmodel = \"clamped\"\n\
-         [boundary.bottom]\nmodel = \"free\"\n[solver]\nmodes = \"auto\"\ngamma_max = 12\n{terms}"
+         [boundary.bottom]\nmodel = \"free\"\n[solver]\nmodes = \"auto\"\ngamma_max = 15\n{terms}"
     )
 }
 
@@ -91,18 +92,20 @@ fn check(name: &str, case: &Case) {
         _ => panic!("{name}: {a:?} against {b:?}"),
     }
     let k = case.orders();
-    let (oa, ob) = (
-        orders_at(&chosen, 0.0).unwrap(),
-        orders_at(&reference, 0.0).unwrap(),
-    );
-    for i in 0..k {
-        let d = (oa[i].omega.re - ob[i].omega.re).hypot(oa[i].omega.im - ob[i].omega.im);
-        assert!(
-            d < 1e-6,
-            "{name} ({}): order {} off by {d:.1e}",
-            chosen.describe(),
-            i + 1
+    for g in [0.0, auto_probe_gamma(case).unwrap()] {
+        let (oa, ob) = (
+            orders_at(&chosen, g).unwrap(),
+            orders_at(&reference, g).unwrap(),
         );
+        for i in 0..k {
+            let d = (oa[i].omega.re - ob[i].omega.re).hypot(oa[i].omega.im - ob[i].omega.im);
+            assert!(
+                d < 1e-6,
+                "{name} ({}): order {} at Γ_l = {g} off by {d:.1e}",
+                chosen.describe(),
+                i + 1
+            );
+        }
     }
 }
 

@@ -165,8 +165,10 @@ pub fn run(args: &CriticalArgs) -> Result<u8, CliError> {
         t.row(vec![
             "solver.modes = \"auto\"".into(),
             format!(
-                "N_W = {} (estimated error {:.2e} on {})",
-                a.n_w, a.estimate, a.quantity
+                "{} (estimated error {:.2e} on {})",
+                a.case_label(),
+                a.estimate,
+                a.quantity
             ),
         ]);
     }

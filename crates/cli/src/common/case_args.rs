@@ -110,10 +110,7 @@ impl CaseArgs {
                      (best: {}); results carry their own estimates",
                     pick.estimate,
                     pick.tolerance,
-                    match pick.method {
-                        Method::Gitt => format!("gitt N_W = {}", pick.n_w),
-                        Method::Collocation => format!("collocation {} points", pick.n_w),
-                    }
+                    pick.case_label()
                 ));
             }
             (pick.case.clone(), Some(pick))
