@@ -20,21 +20,27 @@ fn auto_truncation_is_reported_by_every_subcommand() {
     let with = |cmd: &'static str| [&[cmd][..], &set[..]].concat();
     let critical = json(&with("critical"));
     let n = critical["auto_modes"]["n_w"].as_u64().unwrap();
-    // Issue 22: auto measures Γ_l,cr and the lowest orders at Γ_l = 0, to
-    // half the tolerance; the paper's pipe needs N_W of about 20 for that.
-    assert!((10..=60).contains(&n), "picked N_W = {n}");
+    // Issue 22: auto measures Γ_l,cr and the lowest orders at Γ_l = 0 and
+    // at half the onset, to half the tolerance. On the paper's pipe GITT
+    // would need N_W > 32 for the fourth order's 1e-6, so collocation is
+    // chosen, with its number of points.
     assert!(critical["auto_modes"]["estimate"].as_f64().unwrap() <= 0.5e-6);
     assert_eq!(critical["auto_modes"]["met"], true);
-    assert_eq!(critical["auto_modes"]["method"], "gitt");
+    let method = critical["auto_modes"]["method"]
+        .as_str()
+        .unwrap()
+        .to_string();
+    let label = match method.as_str() {
+        "gitt" => format!("N_W = {n} (solver.modes = \"auto\": estimated error"),
+        _ => format!("collocation, {n} points (solver.modes = \"auto\""),
+    };
     for cmd in ["critical", "frequencies", "events", "sweep"] {
         let v = json(&with(cmd));
-        assert_eq!(v["case"]["modes"].as_u64(), Some(n), "{cmd}");
         assert_eq!(v["case"]["auto_modes"]["n_w"].as_u64(), Some(n), "{cmd}");
+        assert_eq!(v["case"]["auto_modes"]["method"], method.as_str(), "{cmd}");
         let text = ok(&with(cmd)).stdout;
         assert!(
-            text.contains(&format!(
-                "N_W = {n} (solver.modes = \"auto\": estimated error"
-            )) && !text.contains("N_W = 10"),
+            text.contains(&label) && !text.contains("N_W = 10"),
             "{cmd}: {text}"
         );
     }

@@ -337,10 +337,16 @@ fn gitt_candidates(orders: usize) -> Vec<usize> {
     v
 }
 
+/// Above this N_W GITT costs more than collocation at 32 points (a
+/// 64 × 64 companion against about 60 × 60): `"auto"` tries collocation
+/// before going further, and GITT beyond it only if collocation refuses
+/// the case or does not meet the tolerance.
+pub const GITT_BEFORE_COLLOCATION: usize = 32;
+
 /// True once three GITT estimates, extrapolated at their own algebraic
-/// rate to [`MAX_AUTO_MODES`], stay ten times above `target` (or do not
-/// fall at all): GITT is left for collocation instead of being computed
-/// up to N_W = 60 for nothing (a tip mass converges as N_W⁻², issue 22).
+/// rate to [`GITT_BEFORE_COLLOCATION`], stay ten times above `target` (or
+/// do not fall at all): GITT is left for collocation instead of being
+/// computed further for nothing (a tip mass converges as N_W⁻², issue 22).
 fn gitt_is_hopeless(history: &[(f64, f64)], target: f64) -> bool {
     if history.len() < 3 {
         return false;
@@ -351,7 +357,7 @@ fn gitt_is_hopeless(history: &[(f64, f64)], target: f64) -> bool {
     if !(p > 0.0) {
         return true;
     }
-    e2 * (n2 / MAX_AUTO_MODES as f64).powf(p) > 10.0 * target
+    e2 * (n2 / GITT_BEFORE_COLLOCATION as f64).powf(p) > 10.0 * target
 }
 
 /// The collocation point counts `"auto"` tries after GITT.
@@ -450,8 +456,9 @@ fn probe_error(ladder: &crate::estimate::Ladder, p: [&Probe; 3]) -> f64 {
 /// error ([`crate::estimate`]: the ladder N_W − 4, N_W − 2, N_W) is below
 /// [`AUTO_MARGIN`] × `solver.tolerance` on the first instability (Γ_l,cr,
 /// ω at a flutter onset) and the lowest `solver.orders` orders at
-/// Γ_l = 0 and at [`auto_probe_gamma`]: GITT at N_W = max(orders + 6, 10), 12, … 40, 44, … 60, then
-/// collocation at 32 … 96 points (its ladder P − 16, P − 8, P). A
+/// Γ_l = 0 and at [`auto_probe_gamma`]: GITT at N_W = max(orders + 6,
+/// 10), 12, … 32, then collocation at 32 … 96 points (its ladder P − 8,
+/// P − 4, P), then GITT at 34 … 60; with point terms collocation first. A
 /// discretization collocation refuses is skipped. If none meets the
 /// tolerance, the most accurate one tried is returned with `met = false`
 /// (it never fails for want of accuracy; the commands warn).
@@ -500,18 +507,17 @@ pub fn auto_truncation(case: &Case) -> Result<AutoTruncation, SolveError> {
     // its ladder cannot be trusted; collocation (split at x0, spectral) is
     // tried first.
     let points_first = crate::estimate::has_point_terms(case);
-    let gitt: Vec<usize> = if points_first {
-        Vec::new()
+    let all = gitt_candidates(case.orders());
+    let (low, high): (Vec<usize>, Vec<usize>) = if points_first {
+        (Vec::new(), all)
     } else {
-        gitt_candidates(case.orders())
+        all.into_iter().partition(|&n| n <= GITT_BEFORE_COLLOCATION)
     };
-    let mut phases: Vec<(Method, Vec<usize>)> = vec![
-        (Method::Gitt, gitt),
+    let phases: Vec<(Method, Vec<usize>)> = vec![
+        (Method::Gitt, low),
         (Method::Collocation, POINT_CANDIDATES.to_vec()),
+        (Method::Gitt, high),
     ];
-    if points_first {
-        phases.push((Method::Gitt, gitt_candidates(case.orders())));
-    }
     for (method, candidates) in phases {
         if method == Method::Collocation {
             if let Some(pick) = collocation_phase(

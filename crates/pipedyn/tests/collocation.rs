@@ -235,11 +235,11 @@ fn no_root_below_the_resolution_limit_is_spurious_or_missing() {
 }
 
 /// Issues 11 and 22: `solver.modes = "auto"` with tolerance 1e-6 picks a
-/// GITT truncation whose estimate (Γ_l,cr and the lowest orders at
-/// Γ_l = 0, docs/model.md §17) is below half the tolerance, more for
-/// clamped ends than for the paper's springs; the chosen discretization is
-/// then within 1e-6 of the converged reference (collocation, 48 points) on
-/// both quantities.
+/// discretization whose estimate (Γ_l,cr and the lowest four orders at
+/// Γ_l = 0 and half the onset, docs/model.md §17) is below half the
+/// tolerance (for the paper's pipe GITT would need N_W > 32 for its fourth
+/// order, so collocation is chosen); the choice is then within 1e-6 of the
+/// converged reference (collocation, 48 points) on Γ_l,cr and the orders.
 #[test]
 fn auto_truncation_picks_the_smallest_adequate_order() {
     let default = Case::default_case()
@@ -254,7 +254,6 @@ fn auto_truncation_picks_the_smallest_adequate_order() {
             ("boundary.bottom.r".into(), "1".into()),
         ])
         .unwrap();
-    let mut picks = Vec::new();
     for case in [&default, &cc] {
         let pick = auto_truncation(case).unwrap();
         assert!(pick.met && pick.estimate <= 0.5e-6, "{}", pick.estimate);
@@ -277,17 +276,10 @@ fn auto_truncation_picks_the_smallest_adequate_order() {
         );
         assert!(
             cr_error < 1e-6 && order_error < 1e-6,
-            "N_W = {}: Γ_l,cr off by {cr_error:.1e}, orders by {order_error:.1e}",
-            pick.n_w
+            "{}: Γ_l,cr off by {cr_error:.1e}, orders by {order_error:.1e}",
+            pick.case_label()
         );
-        picks.push(pick.n_w);
     }
-    assert!(
-        picks[1] > picks[0],
-        "CC picked {} (default {})",
-        picks[1],
-        picks[0]
-    );
 }
 
 /// Source: GITT at N_W = 30 (a second discretization). The event search
