@@ -3,10 +3,10 @@
 //! masses, free-end tension, β = 0.9, Kelvin–Voigt damping, two spans and
 //! the paper's pipe.
 //!
-//! Source of the truth: collocation at 64 points (docs/model.md §15:
+//! Source of the truth: collocation at 48 points (docs/model.md §15:
 //! spectral, every term in its strong form; 32 and 48 points agree to
-//! 1e-11 on these roots), an independent discretization of the same
-//! equation. Checked: Γ_l,cr of the first instability, ω at a flutter
+//! 1e-11 on these roots, crates/collocation/tests/flow.rs), an independent
+//! discretization of the same equation. Checked: Γ_l,cr of the first instability, ω at a flutter
 //! onset and the lowest orders at Γ_l = 0 and at half the onset, each
 //! within 1e-6.
 
@@ -39,7 +39,7 @@ fn configurations() -> Vec<(&'static str, String)> {
         ("beta 0.9", cantilever(0.9, 0.0, "")),
         (
             "Kelvin-Voigt",
-            cantilever(0.65, 0.0, "[[terms]]\nmodel = \"internal-damping\"\nalpha_star = 0.005\n"),
+            cantilever(0.2, 0.0, "[[terms]]\nmodel = \"internal-damping\"\nalpha_star = 0.005\n"),
         ),
         (
             "two spans, point support",
@@ -56,7 +56,7 @@ fn truth(case: &Case) -> Discretization {
         &case
             .with_overrides(&[
                 ("solver.method".into(), "collocation".into()),
-                ("solver.points".into(), "64".into()),
+                ("solver.points".into(), "48".into()),
             ])
             .unwrap(),
     )
@@ -111,11 +111,12 @@ fn check(name: &str, case: &Case) {
 
 #[test]
 fn auto_meets_its_default_tolerance_where_n_w_10_does_not() {
-    for (name, text) in configurations() {
-        let case = Case::from_toml_str(&text).unwrap();
+    use rayon::prelude::*;
+    configurations().par_iter().for_each(|(name, text)| {
+        let case = Case::from_toml_str(text).unwrap();
         assert_eq!(case.tolerance(), 1e-6, "the default tolerance of auto");
         check(name, &case);
-    }
+    });
 }
 
 #[test]
