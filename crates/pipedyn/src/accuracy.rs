@@ -354,7 +354,8 @@ fn gitt_is_hopeless(history: &[(f64, f64)], target: f64) -> bool {
     let (n1, e1) = history[0];
     let (n2, e2) = history[history.len() - 1];
     let p = (e1 / e2).ln() / (n2 / n1).ln();
-    if !(p > 0.0) {
+    // Not falling (or NaN): hopeless.
+    if p.is_nan() || p <= 0.0 {
         return true;
     }
     e2 * (n2 / GITT_BEFORE_COLLOCATION as f64).powf(p) > 10.0 * target

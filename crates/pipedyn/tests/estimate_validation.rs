@@ -33,9 +33,11 @@ fn term(body: &str) -> String {
     format!("[[terms]]\n{body}\n")
 }
 
-/// (name, case text or `None` for the built-in paper case with these
-/// overrides, overrides, Γ_l).
-fn configurations() -> Vec<(&'static str, String, Vec<(&'static str, &'static str)>, f64)> {
+/// One configuration: name, case text (empty for the built-in paper
+/// case), overrides, Γ_l.
+type Configuration = (&'static str, String, Vec<(&'static str, &'static str)>, f64);
+
+fn configurations() -> Vec<Configuration> {
     let d = dimensionless;
     vec![
         ("cantilever", d(0.2, 0.0, CLAMPED, FREE, ""), vec![], 3.0),

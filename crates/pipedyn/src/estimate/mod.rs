@@ -286,7 +286,8 @@ pub fn extrapolate(levels: [usize; 3], primary: usize, d0: f64, d1: f64) -> Erro
         };
     }
     let rho = d1 / d0;
-    if !(rho < 1.0) {
+    // ρ ≥ 1 (or NaN): the differences do not shrink.
+    if rho.is_nan() || rho >= 1.0 {
         return not_converging;
     }
     let [n0, n1, n2] = levels.map(|n| n as f64);
@@ -415,7 +416,7 @@ pub fn critical_errors(
     let (ra, rb) = (ra?, rb?);
     let same = |c: &Option<Instability>| -> Option<Instability> {
         let (c, p) = (c.as_ref()?, first?);
-        (c.kind == p.kind && c.mode == p.mode).then(|| c.clone())
+        (c.kind == p.kind && c.mode == p.mode).then_some(*c)
     };
     let (fa, fb) = (same(&ra.0), same(&rb.0));
     let gamma_l_cr = match (first, &fa, &fb) {
@@ -477,6 +478,10 @@ pub fn matched_errors<K: PartialEq>(
         .collect()
 }
 
+/// One estimate per order at each point of a sweep (`None` where it
+/// could not be made).
+pub type PointEstimates = Vec<Vec<Option<ErrorEstimate>>>;
+
 /// Per-point, per-order estimates of a sweep: `primary[i]` are the lowest
 /// orders at `grid[i]` on `case`'s own discretization (a failed point is
 /// `None`), compared order by order with the ladder's companions at the
@@ -487,7 +492,7 @@ pub fn sweep_errors(
     grid: &[f64],
     primary: &[Option<&[OrderFrequency]>],
     reported: usize,
-) -> Result<(Ladder, Vec<Vec<Option<ErrorEstimate>>>), SolveError> {
+) -> Result<(Ladder, PointEstimates), SolveError> {
     let ladder = Ladder::of(case, reported);
     let [a, b] = ladder.companion_models(case)?;
     let (sa, sb) = rayon::join(|| spectra(&a, grid), || spectra(&b, grid));
