@@ -38,8 +38,7 @@ pub fn curve_errors(case: &Case, curve: &StabilityCurve) -> Vec<Vec<Option<Error
                         .collect::<Vec<_>>(),
                 )
             };
-            let [a, b] = ladder.companions();
-            let (ca, cb) = rayon::join(|| changes_at(a), || changes_at(b));
+            let (ca, cb) = ladder.both(changes_at);
             let (Some(ca), Some(cb)) = (ca, cb) else {
                 return none();
             };
@@ -77,8 +76,7 @@ pub fn key_scan_errors(case: &Case, scan: &KeyScan, values: &[f64]) -> Vec<Optio
                 .collect::<Vec<_>>(),
         )
     };
-    let [a, b] = ladder.companions();
-    let (ca, cb) = rayon::join(|| at(a), || at(b));
+    let (ca, cb) = ladder.both(at);
     let (Some(ca), Some(cb)) = (ca, cb) else {
         return vec![None; scan.changes.len()];
     };

@@ -178,6 +178,18 @@ impl Ladder {
         ])
     }
 
+    /// `f` on both companions, in parallel; once (and cloned) for a
+    /// [`Self::reference`] estimate, whose two companions are the same.
+    pub fn both<T: Clone + Send>(&self, f: impl Fn(usize) -> T + Sync) -> (T, T) {
+        let [a, b] = self.companions();
+        if self.reference {
+            let r = f(a);
+            (r.clone(), r)
+        } else {
+            rayon::join(|| f(a), || f(b))
+        }
+    }
+
     /// `gitt N_W = 6, 8, 10` or `collocation 16, 24, 32 points`.
     pub fn describe(&self) -> String {
         let [a, b, c] = self.levels;
@@ -350,7 +362,12 @@ pub fn order_errors(
 ) -> Result<(Ladder, Vec<Option<ErrorEstimate>>), SolveError> {
     let ladder = Ladder::of(case, reported);
     let [a, b] = ladder.companion_models(case)?;
-    let (oa, ob) = rayon::join(|| orders_at(&a, gamma_l), || orders_at(&b, gamma_l));
+    let (oa, ob) = if ladder.reference {
+        let o = orders_at(&a, gamma_l);
+        (o.clone(), o)
+    } else {
+        rayon::join(|| orders_at(&a, gamma_l), || orders_at(&b, gamma_l))
+    };
     let (oa, ob) = (oa?, ob?);
     let errors = primary
         .iter()
@@ -412,7 +429,12 @@ pub fn critical_errors(
         };
         Ok((first, m.critical_gamma(gamma_max)?))
     };
-    let (ra, rb) = rayon::join(|| solve(&a), || solve(&b));
+    let (ra, rb) = if ladder.reference {
+        let r = solve(&a);
+        (r.clone(), r)
+    } else {
+        rayon::join(|| solve(&a), || solve(&b))
+    };
     let (ra, rb) = (ra?, rb?);
     let same = |c: &Option<Instability>| -> Option<Instability> {
         let (c, p) = (c.as_ref()?, first?);
@@ -495,7 +517,12 @@ pub fn sweep_errors(
 ) -> Result<(Ladder, PointEstimates), SolveError> {
     let ladder = Ladder::of(case, reported);
     let [a, b] = ladder.companion_models(case)?;
-    let (sa, sb) = rayon::join(|| spectra(&a, grid), || spectra(&b, grid));
+    let (sa, sb) = if ladder.reference {
+        let s = spectra(&a, grid);
+        (s.clone(), s)
+    } else {
+        rayon::join(|| spectra(&a, grid), || spectra(&b, grid))
+    };
     let errors = primary
         .iter()
         .zip(sa.iter().zip(&sb))
@@ -544,12 +571,11 @@ pub fn shape_errors(
 ) -> Result<(Ladder, Vec<ShapeErrors>), SolveError> {
     let count = primary.shapes.len();
     let ladder = Ladder::of(case, count);
-    let [a, b] = ladder.companions();
     let at = |level: usize| -> Option<crate::shapes::ModeShapes> {
         let c = ladder.case_at(case, level).ok()?;
         crate::shapes::mode_shapes(&c, gamma_l, count.min(c.n_w()), points).ok()
     };
-    let (sa, sb) = rayon::join(|| at(a), || at(b));
+    let (sa, sb) = ladder.both(at);
     let errors = primary
         .shapes
         .iter()
@@ -637,7 +663,12 @@ pub fn truncation_estimate(
     );
     let [a, b] = ladder.companion_models(&row)?;
     let gmax = case.gamma_max();
-    let (ga, gb) = rayon::join(|| a.critical_gamma(gmax), || b.critical_gamma(gmax));
+    let (ga, gb) = if ladder.reference {
+        let g = a.critical_gamma(gmax);
+        (g.clone(), g)
+    } else {
+        rayon::join(|| a.critical_gamma(gmax), || b.critical_gamma(gmax))
+    };
     Ok(TruncationEstimate {
         omega,
         gamma_l_cr: scalar_error(&ladder, gamma_l_cr, [ga?, gb?]),
@@ -679,7 +710,6 @@ pub fn trace_error(
     primary: &[f64],
 ) -> Option<ErrorEstimate> {
     let ladder = Ladder::of(case, case.orders());
-    let [a, b] = ladder.companions();
     let trace = |level: usize| -> Option<Vec<f64>> {
         let c = ladder.case_at(case, level).ok()?;
         free_response_from(&c, gamma_l, w0, v0)
@@ -687,7 +717,7 @@ pub fn trace_error(
             .trace(at, taus)
             .ok()
     };
-    let (ta, tb) = rayon::join(|| trace(a), || trace(b));
+    let (ta, tb) = ladder.both(trace);
     let distance = |u: &Vec<f64>, v: &Vec<f64>| {
         u.iter()
             .zip(v)

@@ -133,12 +133,11 @@ pub fn onset_error(
 ) -> Option<ErrorEstimate> {
     let primary = primary?;
     let ladder = Ladder::of(variant, variant.orders());
-    let [a, b] = ladder.companions();
     let at = |level: usize| -> Option<Onset> {
         let c = ladder.case_at(variant, level).ok()?;
         search_case(&c, gamma_max, search).ok()?
     };
-    let (oa, ob) = rayon::join(|| at(a), || at(b));
+    let (oa, ob) = ladder.both(at);
     let (oa, ob) = (oa?, ob?);
     let same = |o: &Onset| match (o.instability(), primary.instability()) {
         (Some(x), Some(p)) => x.kind == p.kind && x.mode == p.mode,
