@@ -63,8 +63,8 @@ fn header_section(r: &Report, w: &mut String) {
     );
     let _ = writeln!(
         w,
-        "Measurements of later issues (10, 11 and 14: extra terms, collocation, \
-         Python) are hand-written in [benchmarks-by-hand.md](benchmarks-by-hand.md), \
+        "Measurements of later issues (10, 11, 14 and 22: extra terms, collocation, \
+         Python, error estimates) are hand-written in [benchmarks-by-hand.md](benchmarks-by-hand.md), \
          which this command does not touch.\n"
     );
 }
