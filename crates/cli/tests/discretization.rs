@@ -21,10 +21,10 @@ fn auto_truncation_is_reported_by_every_subcommand() {
     let critical = json(&with("critical"));
     let n = critical["auto_modes"]["n_w"].as_u64().unwrap();
     // Issue 22: auto measures Γ_l,cr and the lowest orders at Γ_l = 0 and
-    // at half the onset, to half the tolerance. On the paper's pipe GITT
+    // at half the onset, to a quarter of the tolerance. On the paper's pipe GITT
     // would need N_W > 32 for the fourth order's 1e-6, so collocation is
     // chosen, with its number of points.
-    assert!(critical["auto_modes"]["estimate"].as_f64().unwrap() <= 0.5e-6);
+    assert!(critical["auto_modes"]["estimate"].as_f64().unwrap() <= 0.25e-6);
     assert_eq!(critical["auto_modes"]["met"], true);
     let method = critical["auto_modes"]["method"]
         .as_str()

@@ -325,8 +325,11 @@ impl AutoTruncation {
 
 /// The fraction of `solver.tolerance` an estimate must be below for
 /// `"auto"` to accept it: the estimator may be low by up to 1.8×
-/// (docs/model.md §17), so 0.5 keeps the true error below the tolerance.
-pub const AUTO_MARGIN: f64 = 0.5;
+/// (docs/model.md §17), and `"auto"` measures at Γ_l = 0 and at half the
+/// onset, not at every Γ_l a command may ask for (clamped–clamped at
+/// Γ_l = 4 was 1.1e-6 off with 0.5); 0.25 keeps the true error below the
+/// tolerance on every configuration of the validation.
+pub const AUTO_MARGIN: f64 = 0.25;
 
 /// The GITT truncation orders `"auto"` tries, ascending (each with its
 /// ladder N_W − 4, N_W − 2).

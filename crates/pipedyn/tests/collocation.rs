@@ -236,7 +236,7 @@ fn no_root_below_the_resolution_limit_is_spurious_or_missing() {
 
 /// Issues 11 and 22: `solver.modes = "auto"` with tolerance 1e-6 picks a
 /// discretization whose estimate (Γ_l,cr and the lowest four orders at
-/// Γ_l = 0 and half the onset, docs/model.md §17) is below half the
+/// Γ_l = 0 and half the onset, docs/model.md §17) is below a quarter of the
 /// tolerance (for the paper's pipe GITT would need N_W > 32 for its fourth
 /// order, so collocation is chosen); the choice is then within 1e-6 of the
 /// converged reference (collocation, 48 points) on Γ_l,cr and the orders.
@@ -256,7 +256,7 @@ fn auto_truncation_picks_the_smallest_adequate_order() {
         .unwrap();
     for case in [&default, &cc] {
         let pick = auto_truncation(case).unwrap();
-        assert!(pick.met && pick.estimate <= 0.5e-6, "{}", pick.estimate);
+        assert!(pick.met && pick.estimate <= 0.25e-6, "{}", pick.estimate);
         assert_eq!(pick.quantity, "gamma_l_cr");
         let reference = Discretization::of(
             &case

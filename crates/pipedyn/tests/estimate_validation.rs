@@ -229,11 +229,14 @@ fn configurations() -> Vec<Configuration> {
             2.0,
         ),
         (
-            "paper's pipe, beam-only Kelvin-Voigt",
+            // Springs damped too (`damp_springs`): the beam-only form at
+            // spring ends converges as N_W⁻¹ in GITT and collocation
+            // refuses it (docs/model.md §17, "What it does not measure").
+            "paper's pipe, Kelvin-Voigt with damped springs",
             format!(
                 "{}\n{}",
                 pipedyn::FU2025_CASE,
-                term("model = \"internal-damping\"\nalpha_star = 0.001")
+                term("model = \"internal-damping\"\nalpha_star = 0.001\ndamp_springs = true")
             ),
             vec![],
             4.0,
@@ -320,4 +323,55 @@ fn the_estimate_is_within_a_factor_three_of_the_true_error_on_24_configurations(
         }
     }
     assert!(bad.is_empty(), "{bad:?}\n{}", report.join("\n"));
+}
+
+/// Issue 22: with `solver.modes = "auto"` (default tolerance 1e-6) every
+/// configuration above is within 1e-6 of the converged reference on its
+/// lowest two orders at its Γ_l. Source of the truth: collocation at 48
+/// points (docs/model.md §15), GITT at N_W = 96 where collocation refuses
+/// the case. Slow (every configuration runs `auto`, about two minutes on
+/// two cores): not part of `cargo xtask test`; run it with
+/// `cargo test -p pipedyn --test estimate_validation -- --ignored`.
+#[test]
+#[ignore = "slow: auto on 24 configurations; run with --ignored"]
+fn auto_is_within_1e_6_on_every_configuration() {
+    use rayon::prelude::*;
+    let bad: Vec<String> = configurations()
+        .par_iter()
+        .filter_map(|(name, text, overrides, gamma_l)| {
+            let mut with_auto = overrides.clone();
+            with_auto.push(("solver.modes", "auto"));
+            let base = build(text, &[], 10);
+            let all: Vec<(String, String)> = with_auto
+                .iter()
+                .map(|(k, v)| (k.to_string(), v.to_string()))
+                .collect();
+            let case = base.with_overrides(&all).unwrap();
+            let pick = pipedyn::accuracy::auto_truncation(&case).unwrap();
+            let chosen = Discretization::of(&pick.case).unwrap();
+            let colloc = case.with_overrides(&[
+                ("solver.method".into(), "collocation".into()),
+                ("solver.points".into(), "48".into()),
+            ]);
+            let reference = match colloc.ok().and_then(|c| Discretization::of(&c).ok()) {
+                Some(r) => r,
+                None => Discretization::of(&build(text, overrides, REFERENCE)).unwrap(),
+            };
+            let (a, b) = (
+                orders_at(&chosen, *gamma_l).unwrap(),
+                orders_at(&reference, *gamma_l).unwrap(),
+            );
+            let worst = (0..2)
+                .map(|k| (a[k].omega.re - b[k].omega.re).hypot(a[k].omega.im - b[k].omega.im))
+                .fold(0.0, f64::max);
+            println!(
+                "{name}: {} (met {}), error {worst:.1e}",
+                pick.case_label(),
+                pick.met
+            );
+            (worst >= 1e-6 || !pick.met)
+                .then(|| format!("{name}: {worst:.1e} with {}", pick.case_label()))
+        })
+        .collect();
+    assert!(bad.is_empty(), "{bad:?}");
 }
