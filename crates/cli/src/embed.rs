@@ -153,6 +153,10 @@ pub struct FlatSweep {
     /// The failed points: index into the grid and the solver's message
     /// (the JSON's `points[i].error`).
     pub failed: Vec<(usize, String)>,
+    /// The error estimate of order j at point i at `i·orders + j` (the
+    /// JSON's `points[i].orders[j].error_estimate`; docs/model.md §17),
+    /// NaN where none could be made; empty unless asked for.
+    pub errors: Vec<f64>,
 }
 
 /// Runs the computation of `pipedyn sweep --gamma-l <gamma> --no-events
@@ -174,6 +178,7 @@ pub fn sweep_flat(
     case_toml: Option<&str>,
     gamma: &[f64],
     orders: Option<usize>,
+    estimate: bool,
 ) -> Result<FlatSweep, EmbedError> {
     let mut argv = vec!["pipedyn sweep".to_string()];
     argv.extend(case_args.iter().cloned());
@@ -211,7 +216,24 @@ pub fn sweep_flat(
         )));
     }
     let model = Discretization::of(case).map_err(CliError::from)?;
-    let data = crate::commands::sweep::compute(&model, gamma, k, &Progress::hidden());
+    let mut data = crate::commands::sweep::compute(&model, gamma, k, &Progress::hidden());
+    // The estimates `sweep --json` gives, by the same function.
+    let mut errors = Vec::new();
+    if estimate {
+        let primary: Vec<Option<&[pipedyn::stability::OrderFrequency]>> =
+            data.points.iter().map(|p| p.as_deref().ok()).collect();
+        let (_, e) =
+            pipedyn::estimate::sweep_errors(case, gamma, &primary, k).map_err(CliError::from)?;
+        data.errors = e;
+        errors = vec![f64::NAN; k * gamma.len()];
+        for (i, slot) in errors.chunks_mut(k).enumerate() {
+            for (j, v) in slot.iter_mut().enumerate() {
+                if let Some(e) = data.error(i, j) {
+                    *v = e.error;
+                }
+            }
+        }
+    }
     let mut omega = vec![f64::NAN; 2 * k * gamma.len()];
     let mut failed = Vec::new();
     for (i, p) in data.points.iter().enumerate() {
@@ -230,6 +252,7 @@ pub fn sweep_flat(
         orders: k,
         omega,
         failed,
+        errors,
     })
 }
 
@@ -248,7 +271,7 @@ mod tests {
     fn sweep_flat_equals_sweep_json_bit_for_bit() {
         let case = args(&["--set", "fluid.eps_g=0.9"]);
         let grid = [0.0, 3.5, 7.0, 12.25];
-        let flat = sweep_flat(&case, None, &grid, Some(3)).expect("a valid sweep");
+        let flat = sweep_flat(&case, None, &grid, Some(3), true).expect("a valid sweep");
         let mut cmd = args(&["sweep", "--gamma-l", "0,3.5,7,12.25", "--orders", "3"]);
         cmd.push("--no-events".into());
         cmd.extend(case);
@@ -263,18 +286,21 @@ mod tests {
                 let im = o["im"].as_f64().expect("im");
                 assert_eq!(flat.omega[2 * (i * 3 + j)].to_bits(), re.to_bits());
                 assert_eq!(flat.omega[2 * (i * 3 + j) + 1].to_bits(), im.to_bits());
+                // The estimates too (issue 22).
+                let e = o["error_estimate"].as_f64().expect("an estimate");
+                assert_eq!(flat.errors[i * 3 + j].to_bits(), e.to_bits());
             }
         }
     }
 
     #[test]
     fn sweep_flat_rejects_bad_input_as_code_2_naming_it() {
-        let e = sweep_flat(&[], None, &[1.0, -1.0], None).expect_err("negative Γ_l");
+        let e = sweep_flat(&[], None, &[1.0, -1.0], None, false).expect_err("negative Γ_l");
         assert_eq!(e.code, 2);
         assert!(e.message.contains("gamma_l[1]"), "{e}");
-        let e = sweep_flat(&[], None, &[f64::NAN], None).expect_err("NaN");
+        let e = sweep_flat(&[], None, &[f64::NAN], None, false).expect_err("NaN");
         assert_eq!(e.code, 2);
-        let e = sweep_flat(&[], None, &[], None).expect_err("empty");
+        let e = sweep_flat(&[], None, &[], None, false).expect_err("empty");
         assert!(e.message.contains("gamma_l has 0 values"), "{e}");
         let e = sweep_flat(&[], None, &[1.0], Some(11)).expect_err("more orders than N_W");
         assert!(e.message.contains("--orders = 11"), "{e}");

@@ -44,24 +44,33 @@ fn run_json(py: Python<'_>, args: Vec<String>, case_toml: Option<String>) -> PyR
 }
 
 /// What `sweep` returns: the order count, ω as complex128 bytes, the
-/// failed points `(index, message)`.
-type SweepResult<'py> = (usize, Bound<'py, PyByteArray>, Vec<(usize, String)>);
+/// error estimates as f64 bytes (empty unless asked for), the failed
+/// points `(index, message)`.
+type SweepResult<'py> = (
+    usize,
+    Bound<'py, PyByteArray>,
+    Bound<'py, PyByteArray>,
+    Vec<(usize, String)>,
+);
 
 /// ω of the lowest `orders` orders at each Γ_l, as `pipedyn sweep --no-events`.
 ///
 /// `gamma` is the grid as native-endian f64 bytes (`ndarray.tobytes()`).
-/// Returns `(orders, omega, failed)`: `omega` a bytearray of
+/// Returns `(orders, omega, errors, failed)`: `omega` a bytearray of
 /// `len(gamma) × orders` complex128 values (Re ω, Im ω interleaved, row
-/// per Γ_l, NaN where a point failed), `failed` a list of
+/// per Γ_l, NaN where a point failed), `errors` with `estimate` the
+/// `len(gamma) × orders` float64 error estimates (docs/model.md §17; NaN
+/// where none could be made) and empty otherwise, `failed` a list of
 /// `(index, message)`.
 #[pyfunction]
-#[pyo3(signature = (case_args, case_toml, gamma, orders = None))]
+#[pyo3(signature = (case_args, case_toml, gamma, orders = None, estimate = false))]
 fn sweep<'py>(
     py: Python<'py>,
     case_args: Vec<String>,
     case_toml: Option<String>,
     gamma: &Bound<'py, PyBytes>,
     orders: Option<usize>,
+    estimate: bool,
 ) -> PyResult<SweepResult<'py>> {
     let bytes = gamma.as_bytes();
     if bytes.len() % 8 != 0 {
@@ -76,10 +85,24 @@ fn sweep<'py>(
         .collect();
     // The points run in parallel inside Rust; other Python threads go on.
     let flat = py
-        .detach(|| pipedyn_cli::embed::sweep_flat(&case_args, case_toml.as_deref(), &grid, orders))
+        .detach(|| {
+            pipedyn_cli::embed::sweep_flat(
+                &case_args,
+                case_toml.as_deref(),
+                &grid,
+                orders,
+                estimate,
+            )
+        })
         .map_err(py_err)?;
     let raw: Vec<u8> = flat.omega.iter().flat_map(|x| x.to_ne_bytes()).collect();
-    Ok((flat.orders, PyByteArray::new(py, &raw), flat.failed))
+    let errors: Vec<u8> = flat.errors.iter().flat_map(|x| x.to_ne_bytes()).collect();
+    Ok((
+        flat.orders,
+        PyByteArray::new(py, &raw),
+        PyByteArray::new(py, &errors),
+        flat.failed,
+    ))
 }
 
 /// The native module `pipedyn._pipedyn`.

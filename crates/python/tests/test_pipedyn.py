@@ -88,6 +88,18 @@ def test_sweep_matches_the_cli():
     close(got, ref)
 
 
+def test_sweep_error_estimates_match_the_cli():
+    # Issue 22: every number carries its error, in Python too; the numbers
+    # of `sweep --json`'s points[i].orders[j].error_estimate.
+    g = np.linspace(0, 6, 7)
+    d = cli("sweep", "--gamma-l", ",".join(repr(float(x)) for x in g), "--no-events")
+    omega, err = pipedyn.Case.paper().sweep(g, orders=4, error_estimate=True)
+    assert omega.shape == err.shape == (7, 4)
+    ref = [[o["error_estimate"] for o in p["orders"]] for p in d["points"]]
+    close(err, ref)
+    assert np.all(err > 0) and np.all(err < 1e-2)
+
+
 def test_map_matches_the_cli_row_per_y():
     xs, ys = [0.0, 0.5, 1.0], [0.0, 0.5]
     d = cli("map", "--x", "boundary.top.r=0,0.5,1", "--y", "boundary.bottom.r=0,0.5")

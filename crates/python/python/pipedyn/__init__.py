@@ -292,7 +292,7 @@ class Case:
             for e in d["events"]
         ]
 
-    def sweep(self, gamma_l: Iterable[float], orders: int = 4) -> np.ndarray:
+    def sweep(self, gamma_l: Iterable[float], orders: int = 4, *, error_estimate: bool = False):
         """ω of the lowest ``orders`` orders at each Γ_l: complex array of shape (len(gamma_l), orders).
 
         The numbers of ``pipedyn sweep --no-events --json`` (its
@@ -300,9 +300,16 @@ class Case:
         released and handed over as a flat buffer (no JSON). A point whose
         solve failed is a row of NaN and raises a :class:`RuntimeWarning`
         naming it.
+
+        ``error_estimate=True`` returns ``(omega, error)``: ``error`` the
+        float array of the same shape with each root's estimated error
+        (``points[i].orders[j].error_estimate``, docs/model.md §17; NaN where
+        none could be made), at about 0.7× more work.
         """
         grid = np.ascontiguousarray(np.asarray(gamma_l, dtype=np.float64).ravel())
-        k, raw, failed = _pipedyn.sweep(self._case_args(), self._toml, grid.tobytes(), int(orders))
+        k, raw, errors, failed = _pipedyn.sweep(
+            self._case_args(), self._toml, grid.tobytes(), int(orders), bool(error_estimate)
+        )
         out = np.frombuffer(raw, dtype=np.complex128).reshape(grid.size, k)
         if failed:
             i, msg = failed[0]
@@ -312,6 +319,8 @@ class Case:
                 RuntimeWarning,
                 stacklevel=2,
             )
+        if error_estimate:
+            return out, np.frombuffer(errors, dtype=np.float64).reshape(grid.size, k)
         return out
 
     def map(self, x: Tuple[str, Iterable[float]], y: Tuple[str, Iterable[float]],

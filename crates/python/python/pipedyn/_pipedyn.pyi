@@ -16,11 +16,14 @@ def sweep(
     case_toml: Optional[str],
     gamma: bytes,
     orders: Optional[int] = None,
-) -> Tuple[int, bytearray, List[Tuple[int, str]]]:
+    estimate: bool = False,
+) -> Tuple[int, bytearray, bytearray, List[Tuple[int, str]]]:
     """ω of the lowest orders along Γ_l, as ``pipedyn sweep --no-events`` (GIL released).
 
     ``gamma`` is the grid as native-endian float64 bytes. Returns ``(orders,
-    omega, failed)``: ``omega`` holds ``len(gamma) // 8 × orders`` complex128
-    values (row per Γ_l, NaN where a point failed), ``failed`` lists
-    ``(index, message)`` of the failed points.
+    omega, errors, failed)``: ``omega`` holds ``len(gamma) // 8 × orders``
+    complex128 values (row per Γ_l, NaN where a point failed); ``errors``,
+    with ``estimate``, as many float64 error estimates (NaN where none could
+    be made; empty without); ``failed`` lists ``(index, message)`` of the
+    failed points.
     """
