@@ -302,19 +302,25 @@ mod tests {
         assert_eq!(e.code, 2);
         let e = sweep_flat(&[], None, &[], None, false).expect_err("empty");
         assert!(e.message.contains("gamma_l has 0 values"), "{e}");
-        let e = sweep_flat(&[], None, &[1.0], Some(11)).expect_err("more orders than N_W");
+        let e = sweep_flat(&[], None, &[1.0], Some(11), false).expect_err("more orders than N_W");
         assert!(e.message.contains("--orders = 11"), "{e}");
-        let e = sweep_flat(&args(&["--set", "fluid.eps_g=2"]), None, &[1.0], None)
-            .expect_err("bad case");
+        let e = sweep_flat(
+            &args(&["--set", "fluid.eps_g=2"]),
+            None,
+            &[1.0],
+            None,
+            false,
+        )
+        .expect_err("bad case");
         assert!(e.code == 2 && e.message.contains("fluid.eps_g"), "{e}");
-        let e = sweep_flat(&args(&["--bogus"]), None, &[1.0], None).expect_err("bad flag");
+        let e = sweep_flat(&args(&["--bogus"]), None, &[1.0], None, false).expect_err("bad flag");
         assert_eq!(e.code, 2);
     }
 
     #[test]
     fn sweep_flat_uses_the_inline_case_text() {
         let text = "[dimensionless]\nthis is not a case";
-        let e = sweep_flat(&[], Some(text), &[1.0], None).expect_err("bad TOML");
+        let e = sweep_flat(&[], Some(text), &[1.0], None, false).expect_err("bad TOML");
         assert_eq!(e.code, 2);
     }
 }
