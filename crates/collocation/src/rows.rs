@@ -159,10 +159,18 @@ pub(crate) fn end_rows(
             EndRelation::Shear => Kind::Shear,
             EndRelation::Moment => Kind::Moment,
         };
-        if part.derivative > 2 {
+        // X''' appears only in the shear relation (a part on it is the
+        // beam's own shear, e.g. Kelvin–Voigt damping's).
+        let max = if kind == Kind::Shear { 3 } else { 2 };
+        if part.derivative > max {
             return Err(refuse(format!(
-                "an end part with derivative {} (at most 2 in an end relation)",
-                part.derivative
+                "an end part with derivative {} (at most {max} in an end's {} relation)",
+                part.derivative,
+                if kind == Kind::Shear {
+                    "shear"
+                } else {
+                    "moment"
+                }
             )));
         }
         if part.factor == 0.0 {
@@ -191,14 +199,19 @@ pub(crate) fn end_rows(
         if damped[r].is_empty() || rows[r].has_mass() {
             continue;
         }
+        // The row is exactly X⁽ᵐ⁾ = 0 (m = 2: a moment-free end; m = 3: a
+        // shear-free one) and every damping part is on X⁽ᵐ⁾ itself:
+        // (1 + cλ) X⁽ᵐ⁾ = 0 has the same finite roots.
         let rel = normalized[r].1;
-        let pure_curvature = rel[0] == 0.0 && rel[1] == 0.0 && rel[3] == 0.0 && rel[2] == 1.0;
-        let on_curvature = rows[r]
-            .entries
-            .iter()
-            .filter(|e| e.target == Target::Damping)
-            .all(|e| e.derivative == 2);
-        if pure_curvature && on_curvature {
+        let pure = |m: usize| (0..4).all(|j| rel[j] == if j == m { 1.0 } else { 0.0 });
+        let damped_on = |m: usize| {
+            rows[r]
+                .entries
+                .iter()
+                .filter(|e| e.target == Target::Damping)
+                .all(|e| e.derivative == m)
+        };
+        if (pure(2) && damped_on(2)) || (pure(3) && damped_on(3)) {
             rows[r].entries.retain(|e| e.target != Target::Damping);
         } else {
             return Err(CollocationError::UnsupportedTerm {

@@ -514,3 +514,35 @@ fn builtin_terms_by_collocation_agree_with_gitt() {
         assert!(x.im > 0.0, "damped: {x:?}");
     }
 }
+
+/// Issue 22: the beam-only Kelvin–Voigt damping puts α* ∂X'''/∂τ in an
+/// end's shear relation; on a translational spring that relation would be
+/// first order in time, so collocation refuses it (naming the term) rather
+/// than compute the undamped-shear physics in its place. On a free end the
+/// part is exact to drop, and collocation agrees with GITT (source: GITT at
+/// N_W = 60, the cantilever's roots converged there to 1e-6).
+#[test]
+fn beam_only_kelvin_voigt_is_refused_on_a_translational_spring_and_exact_on_a_free_end() {
+    let text = |bottom: &str| {
+        format!(
+            "[dimensionless]\nbeta = 0.2\ngamma = 0\n[boundary.top]\nmodel = \"clamped\"\n\
+             [boundary.bottom]\n{bottom}\n[[terms]]\nmodel = \"internal-damping\"\nalpha_star = 0.005\n"
+        )
+    };
+    let spring = Case::from_toml_str(&text("model = \"elastic\"\nt = 0.5")).unwrap();
+    let err = spring.collocation_model().unwrap_err().to_string();
+    assert!(
+        err.contains("internal-damping") && err.contains("shear"),
+        "{err}"
+    );
+    let free = Case::from_toml_str(&text("model = \"free\"")).unwrap();
+    let colloc = Discretization::Collocation(free.collocation_model().unwrap());
+    let gitt = Discretization::Gitt(
+        free.with_override("solver.modes", "60")
+            .unwrap()
+            .model()
+            .unwrap(),
+    );
+    let (a, b) = (colloc.orders(3.0, 2).unwrap(), gitt.orders(3.0, 2).unwrap());
+    assert!(max_order_error(&a, &b) < 1e-6, "{a:?} {b:?}");
+}

@@ -221,17 +221,25 @@ impl Term for InternalDamping {
         if self.damp_springs {
             return Some(StrongForm::interior(interior));
         }
-        let moment = |end| EndPart {
+        // The beam's own moment and shear carry the Kelvin–Voigt part:
+        // X'' + α* ∂X''/∂τ and X''' + α* ∂X'''/∂τ in the end relations (an
+        // end spring's force does not).
+        let part = |end, relation, derivative| EndPart {
             end,
-            relation: EndRelation::Moment,
+            relation,
             target: Target::Damping,
             coefficient: Coefficient::Constant,
             factor: self.alpha_star,
-            derivative: 2,
+            derivative,
         };
         Some(StrongForm {
             interior,
-            ends: vec![moment(End::Top), moment(End::Bottom)],
+            ends: vec![
+                part(End::Top, EndRelation::Moment, 2),
+                part(End::Bottom, EndRelation::Moment, 2),
+                part(End::Top, EndRelation::Shear, 3),
+                part(End::Bottom, EndRelation::Shear, 3),
+            ],
             points: Vec::new(),
         })
     }

@@ -114,7 +114,7 @@ pub enum EndRelation {
 
 /// A term's contribution to an end's relation, in the end's outward
 /// coordinate s: `factor × coefficient(Γ_l) × ∂ᵐX/∂sᵐ` (m = `derivative`,
-/// 0 … 2 for `Shear`, 0 … 1 or 2 for `Moment`), with ∂²/∂τ² applied for
+/// 0 … 3 for `Shear`, 0 … 2 for `Moment`), with ∂²/∂τ² applied for
 /// `Mass` and ∂/∂τ for `Damping`, added to the relation's left side
 /// (`relation + part = 0`).
 ///

@@ -233,8 +233,20 @@ fn curvature_product_is_the_beam_s_share_of_mu4() {
     for i in 0..n {
         assert_eq!(both[0].matrix[(i, i)], ops.mu4()[i]);
     }
+    // Beam only: the beam's own moment (X'') and shear (X''') at both ends.
     let form = InternalDamping::new(0.01).unwrap().strong_form().unwrap();
-    assert_eq!(form.ends.len(), 2);
+    let mut parts: Vec<(usize, bool)> = form
+        .ends
+        .iter()
+        .map(|p| {
+            (
+                p.derivative,
+                p.relation == pipedyn_transform::EndRelation::Shear,
+            )
+        })
+        .collect();
+    parts.sort();
+    assert_eq!(parts, vec![(2, false), (2, false), (3, true), (3, true)]);
     let form = InternalDamping::new(0.01)
         .unwrap()
         .with_damp_springs(true)
