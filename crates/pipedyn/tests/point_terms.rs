@@ -411,3 +411,40 @@ fn si_keys_convert_with_the_pipe_data() {
         "{p:?} {q:?}"
     );
 }
+
+/// Issue 22's two-span criteria through the registered `point-spring` and
+/// `point-support` terms and the case layer (`solver.method =
+/// "collocation"`), to 1e-6. Source: the closed forms of the two-span
+/// pinned beam under compression (Γ_l² plays P L²/EI), as in
+/// crates/collocation/tests/ends_and_points.rs: 5.412581836 for k* = 100,
+/// 2π for k* ≥ 16π², the second divergence 8.985376829 at k* = 1e5, and
+/// with a rigid support 2π and 2 × 4.493409457909064 (twice clamped–pinned).
+#[test]
+fn two_spans_through_the_case_layer_meet_the_closed_forms_to_1e_6() {
+    let divergences = |term: &str| {
+        let case = Case::from_toml_str(&format!(
+            "[dimensionless]\nbeta = 0\ngamma = 0\n[boundary.top]\nmodel = \"simply-supported\"\n\
+             [boundary.bottom]\nmodel = \"simply-supported\"\n[solver]\nmethod = \"collocation\"\n\
+             [[terms]]\n{term}\n"
+        ))
+        .unwrap();
+        pipedyn::collocation::divergences(&case.collocation_model().unwrap(), 10.0).unwrap()
+    };
+    let two_pi = 2.0 * std::f64::consts::PI;
+    let close = |got: f64, want: f64, what: &str| {
+        assert!((got - want).abs() < 1e-6, "{what}: {got} against {want}");
+    };
+    let spring = |k: f64| divergences(&format!("model = \"point-spring\"\nx0 = 0.5\nk_star = {k}"));
+    close(spring(100.0)[0], 5.412581836, "k* = 100");
+    close(
+        spring(16.0 * std::f64::consts::PI.powi(2) * 1.01)[0],
+        two_pi,
+        "k* = 16π²·1.01",
+    );
+    let stiff = spring(1e5);
+    close(stiff[0], two_pi, "k* = 1e5, first");
+    close(stiff[1], 8.985376829, "k* = 1e5, second");
+    let rigid = divergences("model = \"point-support\"\nx0 = 0.5");
+    close(rigid[0], two_pi, "support, first");
+    close(rigid[1], 2.0 * 4.493_409_457_909_064, "support, second");
+}
