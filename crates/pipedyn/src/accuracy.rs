@@ -410,6 +410,20 @@ pub fn auto_probe_gamma(case: &Case) -> Result<f64, SolveError> {
     Ok(0.5 * onset.unwrap_or(case.gamma_max()))
 }
 
+/// [`probe_error`] of three rungs (ascending), and what it measured:
+/// `"gamma_l_cr"` if the primary rung has an onset, `"frequencies"`.
+fn judge(ladder: &crate::estimate::Ladder, rungs: &[Probe]) -> (f64, &'static str) {
+    let quantity = if rungs[2].first.is_some() {
+        "gamma_l_cr"
+    } else {
+        "frequencies"
+    };
+    (
+        probe_error(ladder, [&rungs[0], &rungs[1], &rungs[2]]),
+        quantity,
+    )
+}
+
 /// The ladder estimate of the probes at three rungs (ascending), the
 /// primary the last: the largest over Γ_l,cr, ω at a flutter onset and
 /// the lowest orders at Γ_l = 0; infinite if the rungs disagree on the
@@ -565,12 +579,7 @@ pub fn auto_truncation(case: &Case) -> Result<AutoTruncation, SolveError> {
             if rungs.len() < 3 {
                 continue;
             }
-            let quantity = if rungs[2].first.is_some() {
-                "gamma_l_cr"
-            } else {
-                "frequencies"
-            };
-            let e = probe_error(&ladder, [&rungs[0], &rungs[1], &rungs[2]]);
+            let (e, quantity) = judge(&ladder, &rungs);
             if let Some(pick) = consider(Method::Gitt, n, e, quantity, c) {
                 return Ok(pick);
             }
@@ -626,12 +635,7 @@ fn collocation_phase(
                 return None;
             }
         };
-        let quantity = if rungs[2].first.is_some() {
-            "gamma_l_cr"
-        } else {
-            "frequencies"
-        };
-        let e = probe_error(&ladder, [&rungs[0], &rungs[1], &rungs[2]]);
+        let (e, quantity) = judge(&ladder, &rungs);
         if let Some(pick) = consider(Method::Collocation, p, e, quantity, c) {
             return Some(pick);
         }

@@ -416,17 +416,8 @@ fn map_points(
         .map(|k| {
             let (ix, iy) = (k % x.len(), k / x.len());
             let (xv, yv) = (x.values[ix], y.values[iy]);
-            let onset = onset::point(case, x, y, xv, yv, gamma_max, search);
-            let error_estimate = match (&onset, estimate) {
-                (Ok(Some(o)), true) => case
-                    .with_overrides(&[
-                        (x.key.clone(), override_text(xv)),
-                        (y.key.clone(), override_text(yv)),
-                    ])
-                    .ok()
-                    .and_then(|v| onset::onset_error(&v, gamma_max, search, Some(o))),
-                _ => None,
-            };
+            let (onset, error_estimate) =
+                onset::point(case, (x, y), (xv, yv), gamma_max, search, estimate);
             on_point();
             MapPoint {
                 ix,

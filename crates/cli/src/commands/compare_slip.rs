@@ -120,14 +120,8 @@ const CHECK_SAMPLES: usize = 64;
 
 /// The first instability at one point, by the case's own discretization
 /// (its solver.method, solver.modes and [[terms]]), as `pipedyn critical`.
-fn first_onset(
-    case: &Case,
-    name: &str,
-    eps_g: f64,
-    gamma_max: f64,
-) -> Result<Option<Onset>, String> {
-    let variant = variant(case, name, eps_g)?;
-    let model = Discretization::of(&variant).map_err(|e| e.to_string())?;
+fn first_onset(variant: &Case, gamma_max: f64) -> Result<Option<Onset>, String> {
+    let model = Discretization::of(variant).map_err(|e| e.to_string())?;
     let first = first_instability(&model, gamma_max).map_err(|e| e.to_string())?;
     Ok(first.map(Onset::Instability))
 }
@@ -135,13 +129,10 @@ fn first_onset(
 /// The first divergence at one point (`--divergence-only`), on the case's
 /// GITT operators.
 fn divergence(
-    case: &Case,
+    variant: &Case,
     operators: &GittOperators,
-    name: &str,
-    eps_g: f64,
     gamma_max: f64,
 ) -> Result<Option<Onset>, String> {
-    let variant = variant(case, name, eps_g)?;
     let state = variant.state().clone();
     let constant = state.is_constant();
     let model = operators.bind(state);
@@ -211,16 +202,18 @@ fn compute(
             let (points, errors): (Vec<_>, Vec<_>) = eps
                 .par_iter()
                 .map(|&e| {
+                    let v = match variant(case, entry.name, e) {
+                        Ok(v) => v,
+                        Err(why) => return (Err(why), None),
+                    };
                     let p = if divergence_only {
-                        divergence(case, &operators, entry.name, e, gamma_max)
+                        divergence(&v, &operators, gamma_max)
                     } else {
-                        first_onset(case, entry.name, e, gamma_max)
+                        first_onset(&v, gamma_max)
                     };
                     // The same search on the ladder's coarser companions.
                     let err = match (&p, with_estimates) {
-                        (Ok(Some(o)), true) => variant(case, entry.name, e)
-                            .ok()
-                            .and_then(|v| onset_error(&v, gamma_max, search, Some(o))),
+                        (Ok(Some(o)), true) => onset_error(&v, gamma_max, search, Some(o)),
                         _ => None,
                     };
                     (p, err)

@@ -116,16 +116,13 @@ pub fn event_estimates(
         return Ok((None, Vec::new(), Vec::new()));
     }
     let ladder = Ladder::of(&loaded.case, orders);
-    let [a, b] = ladder.companion_models(&loaded.case)?;
-    let search = |m: &Discretization| -> Result<_, CliError> {
+    let ((ea, ga), (eb, gb)) = ladder.on_companions(&loaded.case, |m| {
         let (ev, _) = find_events(m, gamma_max, orders, step, resolution)?;
         let ch: Vec<_> = ev.iter().map(|e| e.change.clone()).collect();
         let mut g = instability_events(&ch);
         name_event_modes(m, &mut g)?;
-        Ok((ev, g))
-    };
-    let (ra, rb) = rayon::join(|| search(&a), || search(&b));
-    let ((ea, ga), (eb, gb)) = (ra?, rb?);
+        Ok::<_, CliError>((ev, g))
+    })?;
     let slot_key = |e: &StabilityEvent| {
         (
             (e.change.from.to_string(), e.change.to.to_string()),

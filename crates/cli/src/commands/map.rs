@@ -17,7 +17,7 @@ use serde_json::json;
 use crate::common::onset::short;
 use crate::common::{
     CliError, EXIT_COMPUTE, EXIT_OK, OnsetColumns, Table, Units, add_onset, case_header, case_json,
-    check_worst, csv_field, csv_num, estimate_json, ladder_json, num, print_json, warn,
+    check_worst_of, csv_field, csv_num, estimate_json, ladder_json, num, print_json, warn,
 };
 use crate::common::{
     CriticalSearchArgs, OutputFiles, discretization_label, files_json, report_written,
@@ -306,19 +306,16 @@ pub fn run(args: &MapArgs) -> Result<u8, CliError> {
         loaded.estimate,
     )?;
     // One warning for the worst cell (or the first one without an estimate).
-    check_worst(
-        &loaded,
-        &map.points
-            .iter()
-            .filter(|p| matches!(p.gamma_l_cr(), Ok(Some(_))))
-            .map(|p| {
-                (
-                    format!("Γ_l,cr at {} = {}, {} = {}", map.x.key, p.x, map.y.key, p.y),
-                    p.error_estimate,
-                )
-            })
-            .collect::<Vec<_>>(),
-    );
+    let onsets: Vec<&MapPoint> = map
+        .points
+        .iter()
+        .filter(|p| matches!(p.gamma_l_cr(), Ok(Some(_))))
+        .collect();
+    let estimates: Vec<_> = onsets.iter().map(|p| p.error_estimate).collect();
+    check_worst_of(&loaded, &estimates, |i| {
+        let p = onsets[i];
+        format!("Γ_l,cr at {} = {}, {} = {}", map.x.key, p.x, map.y.key, p.y)
+    });
     if map.failures() > 0 {
         warn(&format!(
             "{} of {} grid points failed (marked in the output; exit 3)",

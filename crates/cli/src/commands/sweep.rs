@@ -17,7 +17,7 @@ use super::events::{event_estimates, event_json, find_events};
 use super::frequencies::{omega_json, order_json};
 use crate::common::{
     CaseArgs, CliError, EXIT_OK, Table, Units, Values, case_header, case_json, check_out_file,
-    check_worst, csv_field, csv_num, estimate_json, fmt, fmt_opt, gamma_values, ladder_json,
+    check_worst_of, csv_field, csv_num, estimate_json, fmt, fmt_opt, gamma_values, ladder_json,
     order_count, pm, print_json, warn,
 };
 use crate::common::{OutputArgs, OutputFiles, discretization_label, files_json, report_written};
@@ -269,21 +269,18 @@ pub fn run(args: &SweepArgs) -> Result<u8, CliError> {
     } else {
         None
     };
-    check_worst(
-        &loaded,
-        &(0..grid.len())
-            .flat_map(|p| {
-                let data = &data;
-                let n = data.points[p].as_ref().map_or(0, |o| o.len());
-                (0..n).map(move |i| {
-                    (
-                        format!("ω of order {} at Γ_l = {}", i + 1, data.gamma[p]),
-                        data.error(p, i),
-                    )
-                })
-            })
-            .collect::<Vec<_>>(),
-    );
+    // (point, order) of every estimate; a label only for the one warned of.
+    let items: Vec<(usize, usize)> = (0..grid.len())
+        .flat_map(|p| {
+            let n = data.points[p].as_ref().map_or(0, |o| o.len());
+            (0..n).map(move |i| (p, i))
+        })
+        .collect();
+    let estimates: Vec<_> = items.iter().map(|&(p, i)| data.error(p, i)).collect();
+    check_worst_of(&loaded, &estimates, |k| {
+        let (p, i) = items[k];
+        format!("ω of order {} at Γ_l = {}", i + 1, data.gamma[p])
+    });
     let hi = grid.iter().copied().fold(0.0_f64, f64::max);
     let lo = grid.iter().copied().fold(f64::INFINITY, f64::min);
     // The coarse step grows for very long ranges (at most 2e5 samples).

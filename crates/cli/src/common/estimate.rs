@@ -66,25 +66,37 @@ pub fn check(loaded: &Loaded, what: &str, e: Option<ErrorEstimate>, has_value: b
     }
 }
 
-/// Warns once for the worst of many estimates of one kind of quantity
-/// (`what`, e.g. "ω of order 3 at Γ_l = 4"), given with their labels.
+/// Warns once for the worst of many estimates of one kind of quantity,
+/// given with their labels (e.g. "ω of order 3 at Γ_l = 4").
 pub fn check_worst(loaded: &Loaded, items: &[(String, Option<ErrorEstimate>)]) {
+    let estimates: Vec<_> = items.iter().map(|(_, e)| *e).collect();
+    check_worst_of(loaded, &estimates, |i| items[i].0.clone());
+}
+
+/// [`check_worst`] with the label of item `i` made only for the item
+/// warned of (a sweep has an estimate per point and order).
+pub fn check_worst_of(
+    loaded: &Loaded,
+    estimates: &[Option<ErrorEstimate>],
+    label: impl Fn(usize) -> String,
+) {
     if !loaded.estimate {
         return;
     }
-    if let Some((label, _)) = items.iter().find(|(_, e)| e.is_none()) {
-        check(loaded, label, None, true);
+    if let Some(i) = estimates.iter().position(Option::is_none) {
+        check(loaded, &label(i), None, true);
         return;
     }
-    let worst = items
+    let worst = estimates
         .iter()
-        .filter_map(|(l, e)| e.map(|e| (l, e)))
+        .enumerate()
+        .filter_map(|(i, e)| e.map(|e| (i, e)))
         .max_by(|a, b| {
             (!a.1.converging, a.1.error)
                 .partial_cmp(&(!b.1.converging, b.1.error))
                 .unwrap_or(std::cmp::Ordering::Equal)
         });
-    if let Some((label, e)) = worst {
-        check(loaded, label, Some(e), true);
+    if let Some((i, e)) = worst {
+        check(loaded, &label(i), Some(e), true);
     }
 }

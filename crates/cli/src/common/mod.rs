@@ -23,7 +23,9 @@ pub mod units;
 
 pub use case_args::{CaseArgs, auto_json, case_header, case_json, discretization_label};
 pub use error::{CliError, EXIT_COMPUTE, EXIT_INPUT, EXIT_OK, EXIT_TOLERANCE};
-pub use estimate::{check as check_estimate, check_worst, estimate_json, ladder_json, pm};
+pub use estimate::{
+    check as check_estimate, check_worst, check_worst_of, estimate_json, ladder_json, pm,
+};
 pub use flags::{
     CriticalSearchArgs, GammaLArg, GammaMaxArg, OutputArgs, OutputFiles, files_json, report_written,
 };

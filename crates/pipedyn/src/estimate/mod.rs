@@ -164,18 +164,31 @@ impl Ladder {
         Ok(case.with_overrides(&overrides)?)
     }
 
-    /// The companion discretizations, built (one model, twice, for a
-    /// [`Self::reference`] estimate).
-    pub fn companion_models(&self, case: &Case) -> Result<[Discretization; 2], SolveError> {
+    /// `f` on the two companion discretizations, built and run in
+    /// parallel; built and run once (the result cloned) for a
+    /// [`Self::reference`] estimate, whose two companions are the same.
+    pub fn on_companions<T, E>(
+        &self,
+        case: &Case,
+        f: impl Fn(&Discretization) -> Result<T, E> + Sync,
+    ) -> Result<(T, T), E>
+    where
+        T: Clone + Send,
+        E: From<SolveError> + Send,
+    {
+        let run = |level: usize| -> Result<T, E> {
+            let model = self
+                .case_at(case, level)
+                .and_then(|c| Discretization::of(&c))?;
+            f(&model)
+        };
         let [a, b] = self.companions();
         if self.reference {
-            let m = Discretization::of(&self.case_at(case, a)?)?;
-            return Ok([m.clone(), m]);
+            let r = run(a)?;
+            return Ok((r.clone(), r));
         }
-        Ok([
-            Discretization::of(&self.case_at(case, a)?)?,
-            Discretization::of(&self.case_at(case, b)?)?,
-        ])
+        let (x, y) = rayon::join(|| run(a), || run(b));
+        Ok((x?, y?))
     }
 
     /// `f` on both companions, in parallel; once (and cloned) for a
@@ -246,13 +259,19 @@ impl Ladder {
         distance: impl Fn(&T, &T) -> f64,
         scale: f64,
     ) -> ErrorEstimate {
-        let [a, b] = companions;
-        let (r0, r1, r2) = if self.primary == 2 {
-            (a, b, primary)
-        } else {
-            (primary, a, b)
-        };
+        let [r0, r1, r2] = self.in_order(primary, companions);
         self.error(distance(r0, r1), distance(r1, r2), scale)
+    }
+
+    /// The primary's and the companions' values in ladder (ascending)
+    /// order.
+    pub fn in_order<'a, T>(&self, primary: &'a T, companions: &'a [T; 2]) -> [&'a T; 3] {
+        let [a, b] = companions;
+        if self.primary == 2 {
+            [a, b, primary]
+        } else {
+            [primary, a, b]
+        }
     }
 }
 
@@ -361,25 +380,29 @@ pub fn order_errors(
     reported: usize,
 ) -> Result<(Ladder, Vec<Option<ErrorEstimate>>), SolveError> {
     let ladder = Ladder::of(case, reported);
-    let [a, b] = ladder.companion_models(case)?;
-    let (oa, ob) = if ladder.reference {
-        let o = orders_at(&a, gamma_l);
-        (o.clone(), o)
-    } else {
-        rayon::join(|| orders_at(&a, gamma_l), || orders_at(&b, gamma_l))
-    };
-    let (oa, ob) = (oa?, ob?);
-    let errors = primary
+    let (oa, ob) = ladder.on_companions(case, |m| orders_at(m, gamma_l))?;
+    Ok((ladder, order_estimates(&ladder, primary, &oa, &ob)))
+}
+
+/// Each order of `primary` against the same order of the companions' `a`
+/// and `b`: `None` where a companion lacks it or gives it another slot
+/// kind.
+fn order_estimates(
+    ladder: &Ladder,
+    primary: &[OrderFrequency],
+    a: &[OrderFrequency],
+    b: &[OrderFrequency],
+) -> Vec<Option<ErrorEstimate>> {
+    primary
         .iter()
         .enumerate()
         .map(|(k, p)| {
-            let (x, y) = (oa.get(k)?, ob.get(k)?);
+            let (x, y) = (a.get(k)?, b.get(k)?);
             (x.slot == p.slot && y.slot == p.slot).then(|| {
                 ladder.error_of(&p.omega, &[x.omega, y.omega], omega_distance, p.omega.abs())
             })
         })
-        .collect();
-    Ok((ladder, errors))
+        .collect()
 }
 
 /// The estimate of an optional scalar on the ladder: `None` unless the
@@ -420,22 +443,14 @@ pub fn critical_errors(
     divergence: Option<f64>,
 ) -> Result<CriticalErrors, SolveError> {
     let ladder = Ladder::of(case, case.orders());
-    let [a, b] = ladder.companion_models(case)?;
-    let solve = |m: &Discretization| -> Result<(Option<Instability>, Option<f64>), SolveError> {
+    let (ra, rb) = ladder.on_companions(case, |m| {
         let first = match first_instability(m, gamma_max) {
             Ok(f) => f,
             Err(StabilityError::Undecided { .. }) => None,
-            Err(e) => return Err(e.into()),
+            Err(e) => return Err(SolveError::from(e)),
         };
         Ok((first, m.critical_gamma(gamma_max)?))
-    };
-    let (ra, rb) = if ladder.reference {
-        let r = solve(&a);
-        (r.clone(), r)
-    } else {
-        rayon::join(|| solve(&a), || solve(&b))
-    };
-    let (ra, rb) = (ra?, rb?);
+    })?;
     let same = |c: &Option<Instability>| -> Option<Instability> {
         let (c, p) = (c.as_ref()?, first?);
         (c.kind == p.kind && c.mode == p.mode).then_some(*c)
@@ -516,34 +531,13 @@ pub fn sweep_errors(
     reported: usize,
 ) -> Result<(Ladder, PointEstimates), SolveError> {
     let ladder = Ladder::of(case, reported);
-    let [a, b] = ladder.companion_models(case)?;
-    let (sa, sb) = if ladder.reference {
-        let s = spectra(&a, grid);
-        (s.clone(), s)
-    } else {
-        rayon::join(|| spectra(&a, grid), || spectra(&b, grid))
-    };
+    let (sa, sb) = ladder.on_companions(case, |m| Ok::<_, SolveError>(spectra(m, grid)))?;
     let errors = primary
         .iter()
         .zip(sa.iter().zip(&sb))
-        .map(|(p, (x, y))| {
-            let (Some(p), Ok(x), Ok(y)) = (p, x, y) else {
-                return vec![None; p.map_or(0, |p| p.len())];
-            };
-            p.iter()
-                .enumerate()
-                .map(|(k, o)| {
-                    let (u, v) = (x.orders.get(k)?, y.orders.get(k)?);
-                    (u.slot == o.slot && v.slot == o.slot).then(|| {
-                        ladder.error_of(
-                            &o.omega,
-                            &[u.omega, v.omega],
-                            omega_distance,
-                            o.omega.abs(),
-                        )
-                    })
-                })
-                .collect()
+        .map(|(p, (x, y))| match (p, x, y) {
+            (Some(p), Ok(x), Ok(y)) => order_estimates(&ladder, p, &x.orders, &y.orders),
+            _ => vec![None; p.map_or(0, |p| p.len())],
         })
         .collect();
     Ok((ladder, errors))
@@ -648,7 +642,13 @@ pub fn truncation_estimate(
             orders.len().clamp(1, n_w).to_string(),
         ),
     ])?;
-    let (ladder, errs) = order_errors(&row, gamma_l, orders, orders.len())?;
+    let ladder = Ladder::of(&row, orders.len());
+    let gmax = case.gamma_max();
+    // One build and solve of each companion serves both quantities.
+    let ((oa, ga), (ob, gb)) = ladder.on_companions(&row, |m| {
+        Ok::<_, SolveError>((orders_at(m, gamma_l)?, m.critical_gamma(gmax)?))
+    })?;
+    let errs = order_estimates(&ladder, orders, &oa, &ob);
     let omega = errs.iter().try_fold(
         ErrorEstimate {
             error: 0.0,
@@ -661,17 +661,9 @@ pub fn truncation_estimate(
             })
         },
     );
-    let [a, b] = ladder.companion_models(&row)?;
-    let gmax = case.gamma_max();
-    let (ga, gb) = if ladder.reference {
-        let g = a.critical_gamma(gmax);
-        (g.clone(), g)
-    } else {
-        rayon::join(|| a.critical_gamma(gmax), || b.critical_gamma(gmax))
-    };
     Ok(TruncationEstimate {
         omega,
-        gamma_l_cr: scalar_error(&ladder, gamma_l_cr, [ga?, gb?]),
+        gamma_l_cr: scalar_error(&ladder, gamma_l_cr, [ga, gb]),
     })
 }
 

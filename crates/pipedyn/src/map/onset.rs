@@ -87,20 +87,29 @@ impl From<SolveError> for MapPointError {
     }
 }
 
+/// One grid point: `search` on `case` with `x` = `xv` and `y` = `yv`, and,
+/// with `estimate`, the onset's error estimate on the same variant.
 pub(super) fn point(
     case: &Case,
-    x: &Axis,
-    y: &Axis,
-    xv: f64,
-    yv: f64,
+    (x, y): (&Axis, &Axis),
+    (xv, yv): (f64, f64),
     gamma_max: f64,
     search: Search,
-) -> Result<Option<Onset>, MapPointError> {
-    let variant = case.with_overrides(&[
+    estimate: bool,
+) -> (Result<Option<Onset>, MapPointError>, Option<ErrorEstimate>) {
+    let variant = match case.with_overrides(&[
         (x.key.clone(), override_text(xv)),
         (y.key.clone(), override_text(yv)),
-    ])?;
-    search_case(&variant, gamma_max, search)
+    ]) {
+        Ok(v) => v,
+        Err(e) => return (Err(e.into()), None),
+    };
+    let onset = search_case(&variant, gamma_max, search);
+    let error = match (&onset, estimate) {
+        (Ok(Some(o)), true) => onset_error(&variant, gamma_max, search, Some(o)),
+        _ => None,
+    };
+    (onset, error)
 }
 
 /// `search` on one case (its own solver.method and solver.modes).
