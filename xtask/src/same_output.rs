@@ -10,7 +10,15 @@
 //!
 //! - every subcommand on the built-in default case, with `--json` and as
 //!   text;
+//! - the analyses on each case of `xtask/cases/` (the hanging cantilever,
+//!   a damped pipe under a follower load, a standing pipe: none of them
+//!   gyroscopic conservative), with `--json` and as text;
 //! - `reproduce --no-figures --out DIR`: every table file it writes.
+//!
+//! A change that is meant to alter an output is declared in [`DECLARED`]:
+//! a JSON key this tree adds (removed from this tree's object before the
+//! comparison) or a text line it adds (a line prefix). Anything else that
+//! differs is reported.
 //!
 //! Figures (SVG) are not compared: their bytes depend on the plotting
 //! backend's rendering, not on the numbers. Both binaries run on this
@@ -36,7 +44,47 @@ const SUBCOMMANDS: &[&[&str]] = &[
     &["reproduce", "--quiet"],
     &["critical", "--set", "boundary.top.r=1.5"],
     &["frequencies", "--gamma-l", "4", "--set", "fluid.eps_g=0.9"],
+    &["curve", "--x", "fluid.eps_g=0.3:0.9:0.2"],
+    &["curve", "--x", "fluid.eps_g=0.3:0.9:0.2", "--gamma-l", "6"],
+    &[
+        "map",
+        "--x",
+        "boundary.top.r=0:1:0.5",
+        "--y",
+        "fluid.eps_g=0.3,0.7",
+    ],
 ];
+
+/// The analyses run on every case of `xtask/cases/` (`--case FILE` is
+/// appended), each with and without `--json`.
+const CASE_SUBCOMMANDS: &[&[&str]] = &[
+    &["modes"],
+    &["frequencies", "--gamma-l", "2"],
+    &["critical"],
+    &["events"],
+    &["sweep", "--gamma-l", "0:8:0.5"],
+    &["convergence"],
+    &["shapes", "--gamma-l", "1"],
+    &["response"],
+    &["curve", "--x", "dimensionless.beta=0.1:0.5:0.2"],
+];
+
+/// The changes this tree declares, each with why: JSON keys it adds (a
+/// path of object keys; `*` matches any key or array index) and text lines
+/// it adds (a prefix).
+const DECLARED: Declared = Declared {
+    // Issue 23: the case summary lists each `[[terms]]` entry with its
+    // `describe()`, and the pipe length.
+    json_keys: &[&["case", "terms"], &["case", "length_m"]],
+    // Issue 23: the text header lists the terms.
+    text_lines: &["  terms: "],
+};
+
+/// See [`DECLARED`].
+struct Declared {
+    json_keys: &'static [&'static [&'static str]],
+    text_lines: &'static [&'static str],
+}
 
 pub fn run(args: &[String]) -> ExitCode {
     let mut base = None;
@@ -137,9 +185,20 @@ fn compare(base: &str) -> Result<usize, String> {
         let new = build(&root, &root.join("target"))?;
         let mut differ = 0;
         let mut compared = 0;
-        for args in SUBCOMMANDS {
+        let mut runs: Vec<Vec<String>> = SUBCOMMANDS
+            .iter()
+            .map(|a| a.iter().map(|s| s.to_string()).collect())
+            .collect();
+        for case in cases(&root)? {
+            for a in CASE_SUBCOMMANDS {
+                let mut v: Vec<String> = a.iter().map(|s| s.to_string()).collect();
+                v.extend(["--case".to_string(), case.clone()]);
+                runs.push(v);
+            }
+        }
+        for args in &runs {
             for json in [true, false] {
-                let mut a: Vec<&str> = args.to_vec();
+                let mut a: Vec<&str> = args.iter().map(String::as_str).collect();
                 if json {
                     a.push("--json");
                 }
@@ -211,11 +270,68 @@ fn same_run(old: &Path, new: &Path, args: &[&str], root: &Path) -> Result<bool, 
         );
         return Ok(false);
     }
-    if a.stdout != b.stdout {
+    if a.stdout != b.stdout && !same_but_declared(&a.stdout, &b.stdout) {
         report_diff(&what, &a.stdout, &b.stdout);
         return Ok(false);
     }
     Ok(true)
+}
+
+/// The case files of `xtask/cases/`, relative to the root, sorted.
+fn cases(root: &Path) -> Result<Vec<String>, String> {
+    let dir = root.join("xtask").join("cases");
+    let mut out: Vec<String> = std::fs::read_dir(&dir)
+        .map_err(|e| format!("{}: {e}", dir.display()))?
+        .filter_map(|e| e.ok())
+        .map(|e| e.file_name().to_string_lossy().into_owned())
+        .filter(|n| n.ends_with(".toml"))
+        .map(|n| format!("xtask/cases/{n}"))
+        .collect();
+    out.sort();
+    Ok(out)
+}
+
+/// True if `new` is `old` plus only the [`DECLARED`] changes.
+fn same_but_declared(old: &[u8], new: &[u8]) -> bool {
+    if let (Ok(a), Ok(mut b)) = (
+        serde_json::from_slice::<serde_json::Value>(old),
+        serde_json::from_slice::<serde_json::Value>(new),
+    ) {
+        for path in DECLARED.json_keys {
+            remove_path(&mut b, path);
+        }
+        return a == b;
+    }
+    let (a, b) = (String::from_utf8_lossy(old), String::from_utf8_lossy(new));
+    let kept: Vec<&str> = b
+        .lines()
+        .filter(|l| !DECLARED.text_lines.iter().any(|p| l.starts_with(p)))
+        .collect();
+    a.lines().eq(kept)
+}
+
+/// Removes the key at `path` (with `*` for any key or index) from `v`.
+fn remove_path(v: &mut serde_json::Value, path: &[&str]) {
+    let Some((first, rest)) = path.split_first() else {
+        return;
+    };
+    let children: Vec<&mut serde_json::Value> = match v {
+        serde_json::Value::Object(m) if rest.is_empty() => {
+            if *first == "*" {
+                m.clear();
+            } else {
+                m.remove(*first);
+            }
+            return;
+        }
+        serde_json::Value::Object(m) if *first == "*" => m.values_mut().collect(),
+        serde_json::Value::Object(m) => m.get_mut(*first).into_iter().collect(),
+        serde_json::Value::Array(a) if *first == "*" => a.iter_mut().collect(),
+        _ => Vec::new(),
+    };
+    for c in children {
+        remove_path(c, rest);
+    }
 }
 
 fn report_diff(what: &str, a: &[u8], b: &[u8]) {

@@ -60,14 +60,22 @@
 
 pub mod accuracy;
 pub mod case;
+pub mod critical;
 pub mod curve;
+pub mod error;
 pub mod estimate;
 pub mod map;
+pub mod options;
 pub mod paper;
+pub mod prepared;
+pub mod report;
 pub mod response;
 pub mod shapes;
+pub mod units;
 
 pub use case::{Case, CaseError, FU2025_CASE};
+pub use error::AnalysisError;
+pub use prepared::Prepared;
 
 pub use pipedyn_collocation as collocation;
 pub use pipedyn_eigen as eigen;

@@ -5,10 +5,9 @@
 use std::path::PathBuf;
 
 use clap::Args;
-use pipedyn::accuracy::{Reference, SolveError, TruncationError, reference, truncation_errors};
-use pipedyn::collocation::CollocationError;
+use pipedyn::accuracy::{Reference, TruncationError, reference, truncation_errors};
 use pipedyn::estimate::{ErrorEstimate, TruncationEstimate, truncation_estimate};
-use pipedyn::stability::{OrderFrequency, StabilityError};
+use pipedyn::stability::OrderFrequency;
 use serde_json::json;
 
 use super::frequencies::order_json;
@@ -50,25 +49,6 @@ pub struct ConvergenceArgs {
 
     #[command(flatten)]
     case: CaseArgs,
-}
-
-impl From<SolveError> for CliError {
-    fn from(e: SolveError) -> Self {
-        let input = match &e {
-            SolveError::Case(_) => true,
-            SolveError::Stability(s) => matches!(s, StabilityError::OutOfRange { .. }),
-            SolveError::Collocation(c) => !matches!(
-                c,
-                CollocationError::NotFinite | CollocationError::NoConvergence
-            ),
-            _ => false,
-        };
-        if input {
-            CliError::Input(e.to_string())
-        } else {
-            CliError::Compute(e.to_string())
-        }
-    }
 }
 
 /// Runs the subcommand.

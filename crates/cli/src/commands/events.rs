@@ -12,11 +12,11 @@ use serde_json::{Value, json};
 use crate::progress::{announce, estimate, timed};
 
 use crate::common::GammaMaxArg;
-use crate::common::case_args::Loaded;
 use crate::common::{
     CaseArgs, CliError, EXIT_OK, Table, Units, case_header, case_json, check_worst, estimate_json,
     fmt, fmt_opt, ladder_json, num, order_count, pm, positive, print_json, to_json,
 };
+use pipedyn::Prepared;
 use pipedyn::estimate::{ErrorEstimate, Ladder, matched_errors};
 
 /// The long help of the subcommand.
@@ -105,7 +105,7 @@ pub fn event_json(e: &StabilityEvent, units: &Units) -> Value {
 /// companions, each event matched with the nearest one of the same kind
 /// there. Empty with `--no-estimate`.
 pub fn event_estimates(
-    loaded: &Loaded,
+    loaded: &Prepared,
     gamma_max: f64,
     orders: usize,
     (step, resolution): (f64, f64),

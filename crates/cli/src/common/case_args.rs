@@ -6,15 +6,15 @@ use std::fmt::Write as _;
 use std::path::PathBuf;
 
 use clap::Args;
-use pipedyn::accuracy::{AutoTruncation, auto_truncation};
 use pipedyn::case::Method;
 use pipedyn::flow::FlowSpec;
-use pipedyn::stability::MAX_GAMMA_L;
-use pipedyn::{Case, FU2025_CASE};
-use serde_json::{Value, json};
+use pipedyn::prepared::BUILT_IN_SOURCE;
+use pipedyn::report::CaseSummary;
+use pipedyn::{Case, FU2025_CASE, Prepared};
+use serde_json::Value;
 
 use super::error::CliError;
-use super::format::num;
+use super::json::to_json;
 use crate::stdio::warn;
 
 /// The options every subcommand takes.
@@ -45,24 +45,10 @@ pub struct CaseArgs {
     pub no_estimate: bool,
 }
 
-/// A validated case and where it came from.
-pub struct Loaded {
-    /// The case. With `solver.modes = "auto"` (GITT) it is the case with
-    /// the N_W that the adaptive truncation picked, so every subcommand
-    /// runs, checks and reports that N_W.
-    pub case: Case,
-    /// `built-in paper case` or the file name.
-    pub source: String,
-    /// What `solver.modes = "auto"` picked, and its estimated error
-    /// (`None` otherwise).
-    pub auto: Option<AutoTruncation>,
-    /// False with `--no-estimate`: results carry no error estimate.
-    pub estimate: bool,
-}
-
 impl CaseArgs {
-    /// Reads the case file (or the built-in one) and applies `--set`.
-    pub fn load(&self) -> Result<Loaded, CliError> {
+    /// Reads the case file (or the built-in one), applies `--set`, and
+    /// prepares the case (`pipedyn::Prepared::new`), printing its warnings.
+    pub fn load(&self) -> Result<Prepared, CliError> {
         let overrides = self
             .set
             .iter()
@@ -80,91 +66,21 @@ impl CaseArgs {
                 ),
                 None => (
                     Case::from_toml_str_with_overrides(FU2025_CASE, &overrides)?,
-                    "built-in paper case (fixtures/fu2025.toml)".to_string(),
+                    BUILT_IN_SOURCE.to_string(),
                 ),
             },
         };
-        if case.gamma_max() > MAX_GAMMA_L {
-            return Err(CliError::Input(format!(
-                "solver.gamma_max = {} is out of range: must be a finite number in (0, {MAX_GAMMA_L:e}]",
-                num(case.gamma_max())
-            )));
+        let prepared = Prepared::new(case, source, !self.no_estimate)?;
+        for w in &prepared.warnings {
+            warn(w);
         }
-        if let Some(f) = case.state().fluid()
-            && f.rho_gas > f.rho_liquid
-        {
-            warn(&format!(
-                "fluid.rho_gas = {} kg/m³ is larger than fluid.rho_liquid = {} kg/m³: \
-                 a gas denser than its liquid is unusual; check the case",
-                num(f.rho_gas),
-                num(f.rho_liquid)
-            ));
-        }
-        // Resolved once here, so that no subcommand can show or check the
-        // fallback N_W instead of the one it computes with.
-        let (case, auto) = if case.auto_modes() && case.method() == Method::Gitt {
-            let pick = auto_truncation(&case).map_err(CliError::from)?;
-            if !pick.met {
-                warn(&format!(
-                    "solver.modes = \"auto\" reached an estimated error of {:.1e}, not solver.tolerance = {:e} \
-                     (best: {}); results carry their own estimates",
-                    pick.estimate,
-                    pick.tolerance,
-                    pick.case_label()
-                ));
-            }
-            (pick.case.clone(), Some(pick))
-        } else {
-            (case, None)
-        };
-        Ok(Loaded {
-            case,
-            source,
-            auto,
-            estimate: !self.no_estimate,
-        })
+        Ok(prepared)
     }
 }
 
-/// The case's main parameters, as JSON.
-pub fn case_json(loaded: &Loaded) -> Value {
-    let c = &loaded.case;
-    let s = c.state();
-    let mut out = json!({
-        "source": loaded.source,
-        "eps_g": s.eps_g(),
-        "slip_ratio": s.slip_ratio(),
-        "void_fraction": s.void_fraction(),
-        "beta_l": s.beta_l(),
-        "beta_g": s.beta_g(),
-        "gamma": s.gamma(),
-        "time_scale_s": s.time_scale().ok(),
-        "flow": flow_json(c),
-        "top": c.top().describe(),
-        "bottom": c.bottom().describe(),
-        "modes": c.n_w(),
-        "orders": c.orders(),
-        "gamma_max": c.gamma_max(),
-    });
-    if let (Some(a), Some(obj)) = (&loaded.auto, out.as_object_mut()) {
-        obj.insert("auto_modes".into(), auto_json(a));
-    }
-    out
-}
-
-/// What `solver.modes = "auto"` picked, as JSON.
-pub fn auto_json(a: &AutoTruncation) -> Value {
-    json!({
-        "n_w": a.n_w,
-        "estimate": a.estimate,
-        "quantity": a.quantity,
-        "method": match a.method {
-            Method::Gitt => "gitt",
-            Method::Collocation => "collocation",
-        },
-        "met": a.met,
-        "tolerance": a.tolerance,
-    })
+/// The case summary (`pipedyn::report::CaseSummary`), as JSON.
+pub fn case_json(loaded: &Prepared) -> Value {
+    to_json(&CaseSummary::of(loaded))
 }
 
 /// The discretization a case computes with, as labels say it:
@@ -179,7 +95,7 @@ pub fn discretization_label(c: &Case) -> String {
 
 /// The discretization, as the header says it: [`discretization_label`],
 /// and with `solver.modes = "auto"` the N_W picked and its estimated error.
-fn solver_summary(loaded: &Loaded) -> String {
+fn solver_summary(loaded: &Prepared) -> String {
     let c = &loaded.case;
     match (c.method(), &loaded.auto) {
         (Method::Gitt, Some(a)) => format!(
@@ -201,7 +117,7 @@ fn solver_summary(loaded: &Loaded) -> String {
 }
 
 /// The case's main parameters, as lines for the human-readable output.
-pub fn case_header(loaded: &Loaded) -> String {
+pub fn case_header(loaded: &Prepared) -> String {
     let c = &loaded.case;
     let s = c.state();
     let mut out = String::new();
@@ -237,6 +153,10 @@ pub fn case_header(loaded: &Loaded) -> String {
         c.bottom().describe(),
         solver_summary(loaded)
     );
+    if !c.terms().is_empty() {
+        let terms: Vec<String> = c.terms().iter().map(|t| t.describe()).collect();
+        let _ = writeln!(out, "  terms: {}", terms.join("; "));
+    }
     if let Ok(ts) = s.time_scale() {
         let per = s.liquid_velocity_per_gamma_l().ok();
         let _ = writeln!(
@@ -246,26 +166,6 @@ pub fn case_header(loaded: &Loaded) -> String {
         );
     }
     out
-}
-
-/// Every form of the case's flow: ε_g, the quality, and the mass flow rates
-/// with their operating point when the case gives them.
-fn flow_json(c: &Case) -> Value {
-    let (gas, liquid) = match c.flow_spec() {
-        Some(FlowSpec::MassFlows { gas, liquid }) => (Some(gas), Some(liquid)),
-        _ => (None, None),
-    };
-    let point = c.rated_operating_point().ok().flatten();
-    json!({
-        "slip": c.state().fluid().map(|f| f.slip.name()),
-        "velocity_dependent": !c.state().is_constant(),
-        "eps_g": c.state().eps_g(),
-        "quality": c.quality(),
-        "mass_flow_gas_kg_per_s": gas,
-        "mass_flow_liquid_kg_per_s": liquid,
-        "operating_gamma_l": point.map(|p| p.gamma_l),
-        "operating_u_l_m_per_s": point.map(|p| p.liquid_velocity),
-    })
 }
 
 /// The flow line of [`case_header`].

@@ -53,3 +53,18 @@ impl From<pipedyn::stability::StabilityError> for CliError {
         }
     }
 }
+
+impl From<pipedyn::AnalysisError> for CliError {
+    fn from(e: pipedyn::AnalysisError) -> Self {
+        match e {
+            pipedyn::AnalysisError::Input(m) => CliError::Input(m),
+            pipedyn::AnalysisError::Compute(m) => CliError::Compute(m),
+        }
+    }
+}
+
+impl From<pipedyn::accuracy::SolveError> for CliError {
+    fn from(e: pipedyn::accuracy::SolveError) -> Self {
+        pipedyn::AnalysisError::from(e).into()
+    }
+}

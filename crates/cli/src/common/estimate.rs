@@ -1,11 +1,13 @@
 //! Error estimates as the commands show them: `error_estimate` in JSON,
-//! `± e` in the text, and one warning per quantity whose estimate exceeds
-//! `solver.tolerance` or could not be made (`pipedyn::estimate`).
+//! `± e` in the text, and the warnings of `pipedyn::estimate::check` on
+//! stderr.
 
+use pipedyn::Prepared;
 use pipedyn::estimate::{ErrorEstimate, Ladder};
+use pipedyn::report::EstimateSummary;
 use serde_json::{Value, json};
 
-use super::case_args::Loaded;
+use super::json::to_json;
 use crate::stdio::warn;
 
 /// The estimate as a JSON number, or null (not estimated, or
@@ -14,22 +16,15 @@ pub fn estimate_json(e: Option<ErrorEstimate>) -> Value {
     e.map_or(Value::Null, |e| json!(e.error))
 }
 
-/// The top-level `estimate` object: how the estimates were made, and the
-/// tolerance they are checked against; null with `--no-estimate`.
-pub fn ladder_json(loaded: &Loaded, ladder: Option<&Ladder>) -> Value {
-    match ladder {
-        Some(l) if loaded.estimate => json!({
-            "ladder": l.describe(),
-            "levels": l.levels,
-            "tolerance": loaded.case.tolerance(),
-        }),
-        _ => Value::Null,
-    }
+/// The top-level `estimate` object (`pipedyn::report::EstimateSummary`);
+/// null with `--no-estimate`.
+pub fn ladder_json(loaded: &Prepared, ladder: Option<&Ladder>) -> Value {
+    to_json(&EstimateSummary::of(loaded, ladder))
 }
 
 /// ` ± 3.1e-6` after a value, ` ± ?` where the estimate could not be made,
 /// nothing with `--no-estimate`.
-pub fn pm(loaded: &Loaded, e: Option<ErrorEstimate>) -> String {
+pub fn pm(loaded: &Prepared, e: Option<ErrorEstimate>) -> String {
     if !loaded.estimate {
         return String::new();
     }
@@ -39,64 +34,37 @@ pub fn pm(loaded: &Loaded, e: Option<ErrorEstimate>) -> String {
     }
 }
 
-/// Warns if `what`'s estimate exceeds `solver.tolerance`, is not from a
-/// converging ladder, or could not be made although a value was reported
-/// (`has_value`).
-pub fn check(loaded: &Loaded, what: &str, e: Option<ErrorEstimate>, has_value: bool) {
-    if !loaded.estimate || !has_value {
-        return;
-    }
-    let tol = loaded.case.tolerance();
-    match e {
-        None => warn(&format!(
-            "the error of {what} could not be estimated: a coarser discretization finds another kind or mode; \
-             raise solver.modes (or solver.points) and compare"
-        )),
-        Some(e) if !e.converging => warn(&format!(
-            "the error of {what} is at least {:.1e}: the coarser discretizations do not converge towards it; \
-             raise solver.modes (or solver.points)",
-            e.error
-        )),
-        Some(e) if e.error > tol => warn(&format!(
-            "the estimated error of {what}, {:.1e}, is above solver.tolerance = {tol:e}; \
-             raise solver.modes, or use solver.modes = \"auto\"",
-            e.error
-        )),
-        Some(_) => {}
+/// Prints a report's warnings on stderr, one line each.
+pub fn warn_all(warnings: &[String]) {
+    for w in warnings {
+        warn(w);
     }
 }
 
-/// Warns once for the worst of many estimates of one kind of quantity,
-/// given with their labels (e.g. "ω of order 3 at Γ_l = 4").
-pub fn check_worst(loaded: &Loaded, items: &[(String, Option<ErrorEstimate>)]) {
-    let estimates: Vec<_> = items.iter().map(|(_, e)| *e).collect();
-    check_worst_of(loaded, &estimates, |i| items[i].0.clone());
+/// Warns if `what`'s estimate exceeds `solver.tolerance`
+/// (`pipedyn::estimate::check`).
+pub fn check(loaded: &Prepared, what: &str, e: Option<ErrorEstimate>, has_value: bool) {
+    let mut out = Vec::new();
+    pipedyn::estimate::check(&mut out, loaded, what, e, has_value);
+    warn_all(&out);
 }
 
-/// [`check_worst`] with the label of item `i` made only for the item
-/// warned of (a sweep has an estimate per point and order).
+/// Warns once for the worst of many estimates
+/// (`pipedyn::estimate::check_worst`).
+pub fn check_worst(loaded: &Prepared, items: &[(String, Option<ErrorEstimate>)]) {
+    let mut out = Vec::new();
+    pipedyn::estimate::check_worst(&mut out, loaded, items);
+    warn_all(&out);
+}
+
+/// [`check_worst`] with lazily made labels
+/// (`pipedyn::estimate::check_worst_of`).
 pub fn check_worst_of(
-    loaded: &Loaded,
+    loaded: &Prepared,
     estimates: &[Option<ErrorEstimate>],
     label: impl Fn(usize) -> String,
 ) {
-    if !loaded.estimate {
-        return;
-    }
-    if let Some(i) = estimates.iter().position(Option::is_none) {
-        check(loaded, &label(i), None, true);
-        return;
-    }
-    let worst = estimates
-        .iter()
-        .enumerate()
-        .filter_map(|(i, e)| e.map(|e| (i, e)))
-        .max_by(|a, b| {
-            (!a.1.converging, a.1.error)
-                .partial_cmp(&(!b.1.converging, b.1.error))
-                .unwrap_or(std::cmp::Ordering::Equal)
-        });
-    if let Some((i, e)) = worst {
-        check(loaded, &label(i), Some(e), true);
-    }
+    let mut out = Vec::new();
+    pipedyn::estimate::check_worst_of(&mut out, loaded, estimates, label);
+    warn_all(&out);
 }

@@ -11,10 +11,11 @@ use std::path::PathBuf;
 use clap::Args;
 use serde_json::{Map, Value, json};
 
-use super::case_args::{CaseArgs, Loaded};
+use super::case_args::CaseArgs;
 use super::error::CliError;
 use super::parse::{gamma_l_value, gamma_max_value};
 use crate::outputs::{OutFile, check_distinct_outputs, check_out_file};
+use pipedyn::Prepared;
 
 /// `--out FILE` (CSV) and `--plot FILE.svg` (figure).
 #[derive(Args, Debug, Clone, Default)]
@@ -114,7 +115,7 @@ impl CriticalSearchArgs {
     /// Loads the case, then checks `--out` and `--plot` before any work,
     /// and returns them with the upper end of the search (`--gamma-max`,
     /// else the case's `solver.gamma_max`).
-    pub fn prepare(&self) -> Result<(Loaded, OutputFiles, f64), CliError> {
+    pub fn prepare(&self) -> Result<(Prepared, OutputFiles, f64), CliError> {
         let loaded = self.case.load()?;
         let files = self.output.check(&[])?;
         let gamma_max = self.search.gamma_max.unwrap_or(loaded.case.gamma_max());

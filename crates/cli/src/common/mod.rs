@@ -19,25 +19,24 @@ pub mod json;
 pub mod onset;
 pub mod parse;
 pub mod table;
-pub mod units;
 
-pub use case_args::{CaseArgs, auto_json, case_header, case_json, discretization_label};
+pub use case_args::{CaseArgs, case_header, case_json, discretization_label};
 pub use error::{CliError, EXIT_COMPUTE, EXIT_INPUT, EXIT_OK, EXIT_TOLERANCE};
 pub use estimate::{
-    check as check_estimate, check_worst, check_worst_of, estimate_json, ladder_json, pm,
+    check as check_estimate, check_worst, check_worst_of, estimate_json, ladder_json, pm, warn_all,
 };
 pub use flags::{
     CriticalSearchArgs, GammaLArg, GammaMaxArg, OutputArgs, OutputFiles, files_json, report_written,
 };
 pub use format::{csv_field, csv_num, fmt, fmt_opt, num};
-pub use json::{print_json, to_json};
+pub use json::{command_json, print_json, to_json};
 pub use onset::{OnsetColumns, add_onset, onset_json};
 pub use parse::{
     ModeList, Values, finite, gamma_values, mode_list, non_negative_values, order_count, positive,
     unit_interval,
 };
+pub use pipedyn::units::Units;
 pub use table::Table;
-pub use units::Units;
 
 pub use crate::outputs::{OutFile, check_out_dir, check_out_file, prepare_out_dir};
 pub use crate::stdio::join_lines;

@@ -29,6 +29,8 @@
 
 mod curve;
 pub use curve::{curve_errors, estimate_curve, estimate_key_scan, key_scan_errors};
+mod warnings;
+pub use warnings::{check, check_worst, check_worst_of};
 
 use crate::accuracy::{Discretization, SolveError};
 use crate::case::{Case, Method};

@@ -1,15 +1,16 @@
-//! SI values of dimensionless results for display: thin calls of
+//! SI values of dimensionless results, for reports: thin calls of
 //! `pipedyn_flow::TwoPhaseState`'s conversions (`liquid_velocity`,
 //! `liquid_velocity_per_gamma_l`, `time_scale`, `omega_to_hz`,
-//! `omega_to_rad_per_s`, `tau_to_seconds`). The CLI computes no unit of its
-//! own; what it adds is only the policy of when SI columns are shown.
+//! `omega_to_rad_per_s`, `tau_to_seconds`). The facade computes no unit of its
+//! own; what it adds is only the policy of when SI values are shown (every
+//! front uses this one policy).
 
-use pipedyn::Case;
-use pipedyn::flow::TwoPhaseState;
+use crate::Case;
+use pipedyn_flow::TwoPhaseState;
 
 /// The display conversions of a case: each is `None` for a dimensionless
 /// state, and for a velocity-dependent slip model, whose U_l and time scale
-/// are not proportional to Γ_l and τ (the commands show `–` then rather
+/// are not proportional to Γ_l and τ (reports give `None` then rather
 /// than mixing operating points in one column), and where flow refuses the
 /// value (a non-finite input or result).
 #[derive(Clone, Copy, Debug)]

@@ -1,0 +1,101 @@
+//! The range checks of analysis options, shared by every front: each
+//! returns [`AnalysisError::Input`] naming the option as the caller spells
+//! it (`gamma_max`, `orders`: the Python argument and the report field)
+//! and its valid range. The command line checks its flags while parsing
+//! them, with the same ranges, so these fire for library and Python
+//! callers.
+
+use pipedyn_numeric::display_number;
+use pipedyn_stability::MAX_GAMMA_L;
+
+use crate::error::AnalysisError;
+
+/// Most orders an analysis reports.
+pub const MAX_ORDERS: usize = 200;
+
+/// An upper end of a search in Γ_l: finite, in (0, [`MAX_GAMMA_L`]].
+pub fn gamma_max(name: &str, v: f64) -> Result<f64, AnalysisError> {
+    if v.is_finite() && v > 0.0 && v <= MAX_GAMMA_L {
+        Ok(v)
+    } else {
+        Err(AnalysisError::out_of_range(
+            name,
+            display_number(v),
+            &format!("a finite number in (0, {MAX_GAMMA_L:e}]"),
+        ))
+    }
+}
+
+/// A liquid velocity Γ_l: finite, in [0, [`MAX_GAMMA_L`]].
+pub fn gamma_l(name: &str, v: f64) -> Result<f64, AnalysisError> {
+    if v.is_finite() && (0.0..=MAX_GAMMA_L).contains(&v) {
+        Ok(v)
+    } else {
+        Err(AnalysisError::out_of_range(
+            name,
+            display_number(v),
+            &format!("a finite number in [0, {MAX_GAMMA_L:e}]"),
+        ))
+    }
+}
+
+/// Every value of a Γ_l grid: in [0, [`MAX_GAMMA_L`]]; the first bad one
+/// is named by its index (`gamma_l[3] = -1 is out of range …`).
+pub fn gamma_l_values(name: &str, values: &[f64]) -> Result<(), AnalysisError> {
+    for (i, v) in values.iter().enumerate() {
+        gamma_l(&format!("{name}[{i}]"), *v)?;
+    }
+    Ok(())
+}
+
+/// A count of orders: an integer in [1, [`MAX_ORDERS`]].
+pub fn order_count(name: &str, v: usize) -> Result<usize, AnalysisError> {
+    if (1..=MAX_ORDERS).contains(&v) {
+        Ok(v)
+    } else {
+        Err(AnalysisError::out_of_range(
+            name,
+            v,
+            &format!("an integer in [1, {MAX_ORDERS}]"),
+        ))
+    }
+}
+
+/// A finite number > 0.
+pub fn positive(name: &str, v: f64) -> Result<f64, AnalysisError> {
+    if v.is_finite() && v > 0.0 {
+        Ok(v)
+    } else {
+        Err(AnalysisError::out_of_range(
+            name,
+            display_number(v),
+            "a finite number > 0",
+        ))
+    }
+}
+
+/// Any finite number.
+pub fn finite(name: &str, v: f64) -> Result<f64, AnalysisError> {
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(AnalysisError::out_of_range(
+            name,
+            display_number(v),
+            "a finite number",
+        ))
+    }
+}
+
+/// A position x/L in [0, 1].
+pub fn unit_interval(name: &str, v: f64) -> Result<f64, AnalysisError> {
+    if v.is_finite() && (0.0..=1.0).contains(&v) {
+        Ok(v)
+    } else {
+        Err(AnalysisError::out_of_range(
+            name,
+            display_number(v),
+            "a finite number in [0, 1] (x/L)",
+        ))
+    }
+}
