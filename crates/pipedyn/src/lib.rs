@@ -60,17 +60,26 @@
 
 pub mod accuracy;
 pub mod case;
+pub mod compare_slip;
+pub mod convergence;
 pub mod critical;
 pub mod curve;
 pub mod error;
 pub mod estimate;
+pub mod events;
+pub mod frequencies;
 pub mod map;
+pub mod modes;
 pub mod options;
 pub mod paper;
+pub mod plugin;
 pub mod prepared;
+pub mod registry;
 pub mod report;
 pub mod response;
 pub mod shapes;
+pub mod study;
+pub mod sweep;
 pub mod units;
 
 pub use case::{Case, CaseError, FU2025_CASE};

@@ -1,0 +1,1 @@
+//! Everything a plugin crate needs, in one import: `use pipedyn::plugin::*;`.

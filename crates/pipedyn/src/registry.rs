@@ -1,0 +1,1 @@
+//! Every registered plugin: boundary models, slip models and terms (`pipedyn plugins`), as a typed report.

@@ -1,0 +1,1 @@
+//! Parameter studies: one scalar analysis over many samples of case keys (`pipedyn study`, `Case.study`).
