@@ -8,12 +8,14 @@
 //! is a report's serialization and Python's attributes have the same names.
 
 use pipedyn_flow::FlowSpec;
+use pipedyn_stability::{ComplexFrequency, OrderFrequency};
 use serde::{Serialize, Serializer};
 
 use crate::accuracy::AutoTruncation;
 use crate::case::{Case, Method};
 use crate::estimate::{ErrorEstimate, Ladder};
 use crate::prepared::Prepared;
+use crate::units::Units;
 
 /// The case's main parameters (dimensionless groups, flow, ends,
 /// discretization), at the top of every report.
@@ -211,6 +213,66 @@ impl FlowSummary {
             mass_flow_liquid_kg_per_s: liquid,
             operating_gamma_l: point.map(|p| p.gamma_l),
             operating_u_l_m_per_s: point.map(|p| p.liquid_velocity),
+        }
+    }
+}
+
+/// ω with its dimensional counterparts (ω = re + i·im, Im ω < 0 is
+/// growth); the SI values are `None` where the case has no units
+/// ([`Units`]).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Omega {
+    /// Re ω (–).
+    pub re: f64,
+    /// Im ω (–).
+    pub im: f64,
+    /// Re ω in Hz.
+    pub re_hz: Option<f64>,
+    /// Im ω in 1/s.
+    pub im_per_s: Option<f64>,
+}
+
+impl Omega {
+    /// `w` with its SI values under `units`.
+    pub fn new(w: ComplexFrequency, units: &Units) -> Omega {
+        Omega {
+            re: w.re,
+            im: w.im,
+            re_hz: units.hz(w.re),
+            im_per_s: units.per_s(w.im),
+        }
+    }
+}
+
+/// One order's ω as reports list it: the 1-based order (a rank by Re ω,
+/// not a mode identity), its slot code and ω with SI values.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct OrderOmega {
+    /// 1-based order.
+    pub order: usize,
+    /// The slot's code (`S`, `D`, `F`, … docs/model.md §10).
+    pub slot: String,
+    /// Re ω (–).
+    pub re: f64,
+    /// Im ω (–).
+    pub im: f64,
+    /// Re ω in Hz.
+    pub re_hz: Option<f64>,
+    /// Im ω in 1/s.
+    pub im_per_s: Option<f64>,
+}
+
+impl OrderOmega {
+    /// Order `k` (0-based) of a solved spectrum.
+    pub fn new(k: usize, o: &OrderFrequency, units: &Units) -> OrderOmega {
+        let w = Omega::new(o.omega, units);
+        OrderOmega {
+            order: k + 1,
+            slot: o.slot.code().to_string(),
+            re: w.re,
+            im: w.im,
+            re_hz: w.re_hz,
+            im_per_s: w.im_per_s,
         }
     }
 }
