@@ -24,6 +24,10 @@ use pyo3::types::{PyByteArray, PyBytes};
 
 use pipedyn_cli::embed::EmbedError;
 
+mod analyses;
+mod case;
+mod convert;
+
 /// The Python exception of an embedded run's error.
 fn py_err(e: EmbedError) -> PyErr {
     if e.code == 2 {
@@ -110,6 +114,8 @@ fn sweep<'py>(
 fn _pipedyn(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(run_json, m)?)?;
     m.add_function(wrap_pyfunction!(sweep, m)?)?;
+    m.add_class::<case::NativeCase>()?;
+    m.add_function(wrap_pyfunction!(analyses::critical, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())
 }
