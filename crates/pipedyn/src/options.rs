@@ -99,3 +99,29 @@ pub fn unit_interval(name: &str, v: f64) -> Result<f64, AnalysisError> {
         ))
     }
 }
+
+// ---- Added for `convergence` (helper H5): lists of truncation orders. ----
+
+/// A list of truncation orders N_W: non-empty, each an integer in
+/// [1, [`pipedyn_eigen::MAX_MODES`]]; the first bad one is named by its
+/// index (`n_w[2] = 0 is out of range …`).
+pub fn n_w_values(name: &str, values: &[usize]) -> Result<(), AnalysisError> {
+    use pipedyn_eigen::MAX_MODES;
+    if values.is_empty() {
+        return Err(AnalysisError::out_of_range(
+            name,
+            "[]",
+            &format!("a non-empty list of integers in [1, {MAX_MODES}]"),
+        ));
+    }
+    for (i, &v) in values.iter().enumerate() {
+        if !(1..=MAX_MODES).contains(&v) {
+            return Err(AnalysisError::out_of_range(
+                &format!("{name}[{i}]"),
+                v,
+                &format!("an integer in [1, {MAX_MODES}]"),
+            ));
+        }
+    }
+    Ok(())
+}

@@ -5,16 +5,14 @@
 use std::path::PathBuf;
 
 use clap::Args;
-use pipedyn::accuracy::{Reference, TruncationError, reference, truncation_errors};
-use pipedyn::estimate::{ErrorEstimate, TruncationEstimate, truncation_estimate};
-use pipedyn::stability::OrderFrequency;
+use pipedyn::convergence::{ConvergenceOptions, ConvergenceReport, convergence};
+use pipedyn::estimate::ErrorEstimate;
 use serde_json::json;
 
-use super::frequencies::order_json;
 use crate::common::GammaLArg;
 use crate::common::{
-    CaseArgs, CliError, EXIT_OK, ModeList, OutFile, Table, Units, case_header, case_json,
-    check_out_file, estimate_json, fmt, fmt_opt, mode_list, order_count, print_json, warn,
+    CaseArgs, CliError, EXIT_OK, ModeList, OutFile, Table, case_header, check_out_file,
+    command_json, fmt, fmt_opt, mode_list, order_count, print_json, warn_all,
 };
 use crate::plot::{Panel, Series, Style, figure, order_color};
 
@@ -51,140 +49,47 @@ pub struct ConvergenceArgs {
     case: CaseArgs,
 }
 
-/// Runs the subcommand.
+/// Runs the subcommand: `pipedyn::convergence::convergence`, rendered.
 pub fn run(args: &ConvergenceArgs) -> Result<u8, CliError> {
     let loaded = args.case.load()?;
     let plot = check_out_file("--plot", &args.plot, Some("svg"))?;
     let list = &args.modes.0;
+    // The facade checks this too, naming `orders`; the flag's message
+    // names --orders and --modes.
     let smallest = list.iter().copied().min().unwrap_or(1);
-    let k = args.orders.unwrap_or(4).min(smallest);
-    if args.orders.is_some_and(|o| o > smallest) {
+    if let Some(o) = args.orders.filter(|&o| o > smallest) {
         return Err(CliError::Input(format!(
-            "--orders = {} is out of range: must be <= the smallest N_W in --modes ({smallest})",
-            args.orders.unwrap_or(0)
+            "--orders = {o} is out of range: must be <= the smallest N_W in --modes ({smallest})"
         )));
     }
-    // Validate every N_W before computing.
-    for n in list {
-        loaded.case.with_override("solver.modes", &n.to_string())?;
-    }
-    let units = Units::of(&loaded.case);
-    let (reference, rows) = rayon::join(
-        || reference(&loaded.case, args.velocity.gamma_l, k),
-        || truncation_errors(&loaded.case, list, args.velocity.gamma_l, k),
-    );
-    let reference = reference?;
-    // Errors are measured against the reference, computed concurrently.
-    let rows: Vec<Result<TruncationError, String>> = rows
-        .into_iter()
-        .map(|r| r.map(|t| t.against(&reference)).map_err(|e| e.to_string()))
-        .collect();
-    // Each row's own estimate (its ladder N_W − 4, N_W − 2), beside the
-    // error measured against the reference: the estimator's check.
-    let estimates: Vec<Option<TruncationEstimate>> = if loaded.estimate {
-        use rayon::prelude::*;
-        list.par_iter()
-            .zip(&rows)
-            .map(|(n, r)| {
-                let t = r.as_ref().ok()?;
-                truncation_estimate(
-                    &loaded.case,
-                    *n,
-                    args.velocity.gamma_l,
-                    &t.orders,
-                    t.gamma_l_cr,
-                )
-                .ok()
-            })
-            .collect()
-    } else {
-        vec![None; list.len()]
+    let options = ConvergenceOptions {
+        gamma_l: Some(args.velocity.gamma_l),
+        n_w: Some(list.clone()),
+        orders: args.orders,
     };
-    let failed = rows.iter().filter(|r| r.is_err()).count();
-    if failed > 0 {
-        warn(&format!(
-            "{failed} of {} truncation orders failed",
-            rows.len()
-        ));
-    }
-    // Relative change against the largest N_W that succeeded.
-    let largest = list
-        .iter()
-        .zip(&rows)
-        .filter_map(|(n, r)| r.as_ref().ok().map(|t| (*n, t.orders.clone())))
-        .max_by_key(|(n, _)| *n);
-    let rel = |o: &[OrderFrequency]| -> Vec<Option<f64>> {
-        (0..k)
-            .map(|i| {
-                let (_, r) = largest.as_ref()?;
-                let (a, b) = (o.get(i)?.omega.re, r.get(i)?.omega.re);
-                (b != 0.0).then(|| (a - b) / b)
-            })
-            .collect()
-    };
+    let report = convergence(&loaded, &options)?;
+    warn_all(&report.warnings);
     if let Some(f) = &plot {
-        let svg = error_figure(&rows, list, &reference, k)?;
+        let svg = error_figure(&report)?;
         let mut files = crate::outputs::Outputs::new();
         files.stage(&f.0, svg.as_bytes())?;
         files.commit()?;
     }
-    let ref_json = |p: &pipedyn::accuracy::ReferencePoint| {
-        json!({
-            "points": p.points,
-            "gamma_l_cr": p.gamma_l_cr,
-            "re": p.orders.iter().map(|x| x.omega.re).collect::<Vec<_>>(),
-            "im": p.orders.iter().map(|x| x.omega.im).collect::<Vec<_>>(),
-        })
-    };
     if args.case.json {
-        let out: Vec<_> = list
-            .iter()
-            .zip(rows.iter().zip(&estimates))
-            .map(|(n, (r, est))| match r {
-                Ok(t) => json!({
-                    "modes": n,
-                    "error_estimate": {
-                        "omega": estimate_json(est.and_then(|e| e.omega)),
-                        "gamma_l_cr": estimate_json(est.and_then(|e| e.gamma_l_cr)),
-                    },
-                    "orders": t.orders.iter().enumerate().map(|(i, x)| order_json(i, x, &units)).collect::<Vec<_>>(),
-                    "re": t.orders.iter().map(|x| x.omega.re).collect::<Vec<_>>(),
-                    "im": t.orders.iter().map(|x| x.omega.im).collect::<Vec<_>>(),
-                    "re_hz": t.orders.iter().map(|x| units.hz(x.omega.re)).collect::<Vec<_>>(),
-                    "relative_change": rel(&t.orders),
-                    "gamma_l_cr": t.gamma_l_cr,
-                    "error": finite(t.error),
-                    "gamma_l_cr_error": t.gamma_l_cr_error,
-                    "failure": null,
-                }),
-                Err(e) => json!({ "modes": n, "error_estimate": null, "orders": [], "re": [], "im": [], "re_hz": [],
-                                  "relative_change": [], "gamma_l_cr": null, "error": null,
-                                  "gamma_l_cr_error": null, "failure": e }),
-            })
-            .collect();
-        print_json(json!({
-            "command": "convergence",
-            "case": case_json(&loaded),
-            "gamma_l": args.velocity.gamma_l,
-            "u_l_m_per_s": units.u_l(args.velocity.gamma_l),
-            "reference_modes": largest.as_ref().map(|(n, _)| *n),
-            "reference": {
-                "method": "collocation",
-                "main": ref_json(&reference.main),
-                "check": ref_json(&reference.check),
-                "self_error": finite(reference.self_error()),
-            },
-            "plot": OutFile::shown(&plot),
-            "rows": out,
-        }));
+        let mut v = command_json("convergence", &report);
+        v["plot"] = json!(OutFile::shown(&plot));
+        print_json(v);
         return Ok(EXIT_OK);
     }
+    let r = &report;
+    let k = r.orders;
+    let reference = &r.reference;
     out!("{}", case_header(&loaded));
     outln!(
         "\nRe ω of the lowest {k} orders at Γ_l = {} (U_l = {} m/s) against N_W; Δ is relative to N_W = {}:",
-        args.velocity.gamma_l,
-        fmt_opt(units.u_l(args.velocity.gamma_l), 4),
-        largest.as_ref().map_or("–".into(), |(n, _)| n.to_string())
+        r.gamma_l,
+        fmt_opt(r.u_l_m_per_s, 4),
+        r.reference_modes.map_or("–".into(), |n| n.to_string())
     );
     let mut headers = vec!["N_W".to_string()];
     for i in 1..=k {
@@ -202,28 +107,31 @@ pub fn run(args: &ConvergenceArgs) -> Result<u8, CliError> {
         headers.push("estimated".into());
     }
     let mut t = Table::new(&headers);
-    for ((n, r), est) in list.iter().zip(&rows).zip(&estimates) {
-        let mut row = vec![n.to_string()];
-        match r {
-            Ok(x) => {
-                let d = rel(&x.orders);
+    for x in &r.rows {
+        let mut row = vec![x.n_w.to_string()];
+        match &x.failure {
+            None => {
                 for (i, o) in x.orders.iter().enumerate() {
-                    row.push(fmt(o.omega.re, 4));
-                    row.push(fmt_opt(units.hz(o.omega.re), 3));
-                    row.push(fmt_opt(d[i].map(|v| 100.0 * v), 4));
+                    row.push(fmt(o.re, 4));
+                    row.push(fmt_opt(o.re_hz, 3));
+                    row.push(fmt_opt(
+                        x.relative_change.get(i).copied().flatten().map(|v| 100.0 * v),
+                        4,
+                    ));
                 }
-                row.push(sci(x.error));
+                row.push(sci_opt(x.error));
+                let est = x.error_estimate.unwrap_or_default();
                 let shown = |e: Option<ErrorEstimate>| e.map_or("–".into(), |e| sci(e.error));
                 if loaded.estimate {
-                    row.push(shown(est.and_then(|e| e.omega)));
+                    row.push(shown(est.omega));
                 }
                 row.push(x.gamma_l_cr.map_or("none".into(), |g| format!("{g:.7}")));
                 row.push(x.gamma_l_cr_error.map_or("–".into(), sci));
                 if loaded.estimate {
-                    row.push(shown(est.and_then(|e| e.gamma_l_cr)));
+                    row.push(shown(est.gamma_l_cr));
                 }
             }
-            Err(e) => row.push(format!("failed: {e}")),
+            Some(e) => row.push(format!("failed: {e}")),
         }
         t.row(row);
     }
@@ -233,29 +141,24 @@ pub fn run(args: &ConvergenceArgs) -> Result<u8, CliError> {
          \"estimated\": each row's own estimate from N_W − 4 and N_W − 2 (docs/model.md §17).",
         reference.main.points,
         reference.check.points,
-        sci(reference.self_error())
+        sci_opt(reference.self_error)
     );
-    let mut r = Table::new(&["reference", "Γ_l,cr (–)", "Re ω (–) of the lowest orders"]).left(0);
+    let mut table = Table::new(&["reference", "Γ_l,cr (–)", "Re ω (–) of the lowest orders"]).left(0);
     for p in [&reference.main, &reference.check] {
-        r.row(vec![
+        table.row(vec![
             format!("collocation, {} nodes", p.points),
             p.gamma_l_cr.map_or("none".into(), |g| format!("{g:.9}")),
-            p.orders
-                .iter()
-                .map(|o| format!("{:.9}", o.omega.re))
+            p.re.iter()
+                .map(|re| format!("{re:.9}"))
                 .collect::<Vec<_>>()
                 .join(", "),
         ]);
     }
-    out!("{}", r.render());
+    out!("{}", table.render());
     if let Some(f) = &plot {
         outln!("figure: {}", f.0.display());
     }
     Ok(EXIT_OK)
-}
-
-fn finite(v: f64) -> Option<f64> {
-    v.is_finite().then_some(v)
 }
 
 fn sci(v: f64) -> String {
@@ -266,25 +169,19 @@ fn sci(v: f64) -> String {
     }
 }
 
+/// [`sci`] of a value that is `None` where it is not finite.
+fn sci_opt(v: Option<f64>) -> String {
+    v.map_or("–".into(), sci)
+}
+
 /// log10 of each quantity's error against N_W: Γ_l,cr, every order's |Δω|
 /// and the reference's own error (dashed level as a flat line).
-fn error_figure(
-    rows: &[Result<TruncationError, String>],
-    list: &[usize],
-    reference: &Reference,
-    k: usize,
-) -> Result<String, CliError> {
-    let ok: Vec<(usize, &TruncationError)> = list
-        .iter()
-        .zip(rows)
-        .filter_map(|(n, r)| r.as_ref().ok().map(|t| (*n, t)))
-        .collect();
-    let log = |v: f64| {
-        if v > 0.0 && v.is_finite() {
-            v.log10()
-        } else {
-            f64::NAN
-        }
+fn error_figure(report: &ConvergenceReport) -> Result<String, CliError> {
+    let reference = &report.reference;
+    let ok: Vec<_> = report.rows.iter().filter(|r| r.failure.is_none()).collect();
+    let log = |v: Option<f64>| match v {
+        Some(v) if v > 0.0 && v.is_finite() => v.log10(),
+        _ => f64::NAN,
     };
     let mut series = vec![Series {
         name: "Γ_l,cr".into(),
@@ -292,30 +189,22 @@ fn error_figure(
         style: Style::Line,
         points: ok
             .iter()
-            .map(|(n, t)| (*n as f64, t.gamma_l_cr_error.map_or(f64::NAN, log)))
+            .map(|t| (t.n_w as f64, log(t.gamma_l_cr_error)))
             .collect(),
     }];
-    for i in 0..k {
+    for i in 0..report.orders {
         series.push(Series {
             name: format!("ω{} at Γ_l", i + 1),
             color: order_color(i),
             style: Style::Line,
             points: ok
                 .iter()
-                .map(|(n, t)| {
-                    let e = match (t.orders.get(i), reference.main.orders.get(i)) {
-                        (Some(a), Some(b)) if a.slot == b.slot => {
-                            (a.omega.re - b.omega.re).hypot(a.omega.im - b.omega.im)
-                        }
-                        _ => f64::NAN,
-                    };
-                    (*n as f64, log(e))
-                })
+                .map(|t| (t.n_w as f64, log(t.order_errors.get(i).copied().flatten())))
                 .collect(),
         });
     }
-    let lo = ok.first().map_or(0.0, |p| p.0 as f64);
-    let hi = ok.last().map_or(1.0, |p| p.0 as f64);
+    let lo = ok.first().map_or(0.0, |t| t.n_w as f64);
+    let hi = ok.last().map_or(1.0, |t| t.n_w as f64);
     series.push(Series {
         name: format!(
             "reference's own error ({} vs {} nodes)",
@@ -323,10 +212,7 @@ fn error_figure(
         ),
         color: plotters::style::RGBColor(150, 150, 150),
         style: Style::Points,
-        points: vec![
-            (lo, log(reference.self_error())),
-            (hi, log(reference.self_error())),
-        ],
+        points: vec![(lo, log(reference.self_error)), (hi, log(reference.self_error))],
     });
     let panel = Panel {
         caption: "absolute error against the collocation reference".into(),
