@@ -128,9 +128,8 @@ fn options_are_checked_by_their_field_names() {
 #[test]
 fn plugins_list_every_registry() {
     let r = plugins();
-    let names = |v: &[pipedyn::registry::PluginEntry]| -> Vec<&str> {
-        v.iter().map(|e| e.name).collect()
-    };
+    let names =
+        |v: &[pipedyn::registry::PluginEntry]| -> Vec<&str> { v.iter().map(|e| e.name).collect() };
     for list in [&r.boundary, &r.slip, &r.terms] {
         let n = names(list);
         let mut sorted = n.clone();

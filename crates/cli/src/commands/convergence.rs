@@ -115,7 +115,11 @@ pub fn run(args: &ConvergenceArgs) -> Result<u8, CliError> {
                     row.push(fmt(o.re, 4));
                     row.push(fmt_opt(o.re_hz, 3));
                     row.push(fmt_opt(
-                        x.relative_change.get(i).copied().flatten().map(|v| 100.0 * v),
+                        x.relative_change
+                            .get(i)
+                            .copied()
+                            .flatten()
+                            .map(|v| 100.0 * v),
                         4,
                     ));
                 }
@@ -143,7 +147,8 @@ pub fn run(args: &ConvergenceArgs) -> Result<u8, CliError> {
         reference.check.points,
         sci_opt(reference.self_error)
     );
-    let mut table = Table::new(&["reference", "Γ_l,cr (–)", "Re ω (–) of the lowest orders"]).left(0);
+    let mut table =
+        Table::new(&["reference", "Γ_l,cr (–)", "Re ω (–) of the lowest orders"]).left(0);
     for p in [&reference.main, &reference.check] {
         table.row(vec![
             format!("collocation, {} nodes", p.points),
@@ -212,7 +217,10 @@ fn error_figure(report: &ConvergenceReport) -> Result<String, CliError> {
         ),
         color: plotters::style::RGBColor(150, 150, 150),
         style: Style::Points,
-        points: vec![(lo, log(reference.self_error)), (hi, log(reference.self_error))],
+        points: vec![
+            (lo, log(reference.self_error)),
+            (hi, log(reference.self_error)),
+        ],
     });
     let panel = Panel {
         caption: "absolute error against the collocation reference".into(),
