@@ -72,6 +72,7 @@
 
 mod boundary;
 mod error;
+mod minors;
 mod modes;
 mod small;
 
@@ -84,11 +85,10 @@ pub use boundary::{
 };
 pub use error::EigenError;
 pub use modes::{
-    BeamModes, MAX_MODES, MU_SCAN_START, ModeBasis, ORTHONORMALITY_TOL, characteristic_determinant,
-    solve,
+    BeamModes, MAX_MODES, ModeBasis, ORTHONORMALITY_TOL, characteristic_determinant, solve,
 };
 pub use pipedyn_params::{Alternatives, ParamError, Params, Value as ParamValue};
-pub use small::{KRYLOV_MU_MAX, RIGID_TOL};
+pub use small::{KRYLOV_MU_MAX, MU_SCAN_START, RIGID_TOL};
 
 // Re-exported so plugin crates register with the same `inventory` version.
 pub use inventory;

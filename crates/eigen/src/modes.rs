@@ -3,20 +3,14 @@
 
 use crate::boundary::BoundaryCondition;
 use crate::error::EigenError;
-use crate::small::{KRYLOV_MU_MAX, KrylovMode, krylov_derivatives, small_modes};
+use crate::minors::{cofactors, det4};
+use crate::small::{KRYLOV_MU_MAX, KrylovMode, MU_SCAN_START, krylov_derivatives, small_modes};
 use pipedyn_numeric::{CompositeRule, brent};
 use std::f64::consts::PI;
 
 /// Largest truncation order [`solve`] accepts. The exponential basis stays
 /// accurate far beyond it; the bound keeps quadrature and memory modest.
 pub const MAX_MODES: usize = 200;
-
-/// Where the exponential-basis root scan starts. μ = 0 is a trivial root of
-/// its determinant (the basis degenerates), so roots below this, including
-/// rigid-body modes at μ = 0, are found in the Krylov basis instead, whose
-/// scan runs up to [`KRYLOV_MU_MAX`] (see [`ModeBasis`] and docs/model.md §3
-/// Boundary conditions).
-pub const MU_SCAN_START: f64 = 0.25;
 
 /// Largest |∫₀¹ X̃_i X̃_j dx| (i ≠ j) that [`solve`] accepts. The integrals
 /// are evaluated exactly from the end values (see [`solve`]), so
@@ -122,36 +116,6 @@ fn characteristic(
         m[2 + i] = scaled_row(rb[i], &p1, mu, 1.0).ok_or_else(|| degenerate(bottom))?;
     }
     Ok(m)
-}
-
-fn det3(m: [[f64; 3]; 3]) -> f64 {
-    m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
-        - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
-        + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])
-}
-
-/// Cofactor vector of row `k`: v_j = (−1)^j det(B without row k, column j).
-/// B·v vanishes in every row but k, where it equals ±det B.
-pub(crate) fn cofactors(m: &[[f64; 4]; 4], k: usize) -> [f64; 4] {
-    let rows: Vec<usize> = (0..4).filter(|&r| r != k).collect();
-    let mut v = [0.0; 4];
-    for (j, vj) in v.iter_mut().enumerate() {
-        let cols: Vec<usize> = (0..4).filter(|&c| c != j).collect();
-        let mut minor = [[0.0; 3]; 3];
-        for (a, &r) in rows.iter().enumerate() {
-            for (b, &c) in cols.iter().enumerate() {
-                minor[a][b] = m[r][c];
-            }
-        }
-        let sign = if j % 2 == 0 { 1.0 } else { -1.0 };
-        *vj = sign * det3(minor);
-    }
-    v
-}
-
-pub(crate) fn det4(m: &[[f64; 4]; 4]) -> f64 {
-    let v = cofactors(m, 0);
-    (0..4).map(|j| m[0][j] * v[j]).sum()
 }
 
 /// The characteristic determinant det B(μ) with O(1)-scaled rows. Its roots

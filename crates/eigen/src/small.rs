@@ -36,13 +36,20 @@
 
 use crate::boundary::BoundaryCondition;
 use crate::error::EigenError;
-use crate::modes::{MU_SCAN_START, cofactors, det4};
+use crate::minors::{cofactors, det4};
+use pipedyn_numeric::brent;
+
+/// Where the exponential-basis root scan starts. μ = 0 is a trivial root of
+/// its determinant (the basis degenerates), so roots below this, including
+/// rigid-body modes at μ = 0, are found in the Krylov basis instead, whose
+/// scan runs up to [`KRYLOV_MU_MAX`] (see [`ModeBasis`](crate::ModeBasis) and docs/model.md §3
+/// Boundary conditions).
+pub const MU_SCAN_START: f64 = 0.25;
 
 /// Upper end of the Krylov-basis scan. The basis is well conditioned there
 /// (its functions grow like cosh μ ≤ 3.8), and every root that two
 /// soft springs can bring close together lies below it.
 pub const KRYLOV_MU_MAX: f64 = 2.0;
-use pipedyn_numeric::brent;
 
 /// A singular value of the relations on the cubics below `RIGID_TOL` times
 /// the largest is a rigid-body mode (μ = 0). Only a spring that soft
