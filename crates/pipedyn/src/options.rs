@@ -99,3 +99,28 @@ pub fn unit_interval(name: &str, v: f64) -> Result<f64, AnalysisError> {
         ))
     }
 }
+
+// ---- Added for `compare_slip` (helper H2): lists of volume fractions. ----
+
+/// A list of volume fractions (ε_g): at least one and at most `max`
+/// values, each finite and in the open interval (0, 1); the first bad one
+/// is named by its index (`eps_g[2] = 1.5 is out of range …`).
+pub fn fraction_values(name: &str, values: &[f64], max: usize) -> Result<(), AnalysisError> {
+    if values.is_empty() || values.len() > max {
+        return Err(AnalysisError::out_of_range(
+            &format!("the number of {name} values"),
+            values.len(),
+            &format!("an integer in [1, {max}]"),
+        ));
+    }
+    for (i, v) in values.iter().enumerate() {
+        if !(v.is_finite() && *v > 0.0 && *v < 1.0) {
+            return Err(AnalysisError::out_of_range(
+                &format!("{name}[{i}]"),
+                display_number(*v),
+                "a finite number in (0, 1)",
+            ));
+        }
+    }
+    Ok(())
+}

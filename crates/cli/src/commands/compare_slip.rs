@@ -1,29 +1,23 @@
 //! `pipedyn compare-slip`: the first loss of stability Γ_l,cr against ε_g
 //! for every registered slip model (`--divergence-only`: the first
-//! divergence alone).
+//! divergence alone), computed by `pipedyn::compare_slip::compare_slip`
+//! and rendered here as text, JSON, CSV and SVG.
 
 use std::fmt::Write as _;
 
 use clap::Args;
-use pipedyn::Case;
-use pipedyn::accuracy::Discretization;
-use pipedyn::estimate::ErrorEstimate;
-use pipedyn::flow::slip_models;
-use pipedyn::map::{Onset, Search, onset_error, parse_values};
-use pipedyn::stability::{
-    Instability, critical_gamma, first_instability, is_symmetric, min_stiffness_eigenvalue,
+use pipedyn::compare_slip::{
+    CompareSlipOptions, CompareSlipReport, DEFAULT_EPS_G, MAX_EPS_G, SlipCell, SlipModelRow,
+    compare_slip,
 };
-use pipedyn::transform::{GittOperators, TruncatedModel};
-use rayon::prelude::*;
-use serde_json::json;
-use toml::Value;
+use pipedyn::map::{Search, parse_values};
 
 use crate::common::onset::short;
 use crate::common::{
-    CliError, EXIT_COMPUTE, EXIT_OK, OnsetColumns, Table, case_header, case_json, check_worst,
-    csv_field, csv_num, estimate_json, ladder_json, onset_json, print_json, warn,
+    CliError, EXIT_COMPUTE, EXIT_OK, OnsetColumns, Table, case_header, command_json, csv_field,
+    csv_num, print_json, warn_all,
 };
-use crate::common::{CriticalSearchArgs, OutputFiles, files_json, report_written};
+use crate::common::{CriticalSearchArgs, OutFile, OutputFiles, files_json, report_written};
 use crate::plot::{Panel, Series, Style, figure, order_color};
 
 /// The long help of the subcommand.
@@ -49,7 +43,7 @@ case has no slip model: exit 2). Exit 3 if any point failed (after printing ever
 #[command(mut_arg("plot", |a| a.help("Write the figure Γ_l,cr against ε_g to FILE.svg")))]
 pub struct CompareSlipArgs {
     /// ε_g values: START:END:STEP or a comma list, each in (0, 1)
-    #[arg(long = "eps-g", value_name = "A:B:STEP", default_value = "0.05:0.95:0.05",
+    #[arg(long = "eps-g", value_name = "A:B:STEP", default_value = DEFAULT_EPS_G,
           value_parser = eps_values)]
     eps_g: EpsValues,
 
@@ -67,7 +61,7 @@ pub struct CompareSlipArgs {
 pub struct EpsValues(Vec<f64>);
 
 fn eps_values(s: &str) -> Result<EpsValues, String> {
-    let values = parse_values(s, 1000).map_err(|e| e.to_string())?;
+    let values = parse_values(s, MAX_EPS_G).map_err(|e| e.to_string())?;
     if let Some(bad) = values.iter().find(|v| !(**v > 0.0 && **v < 1.0)) {
         return Err(format!(
             "ε_g = {bad} is out of range: each value must be in (0, 1)"
@@ -76,184 +70,35 @@ fn eps_values(s: &str) -> Result<EpsValues, String> {
     Ok(EpsValues(values))
 }
 
-/// One model's row: the onset (or why not) at each ε_g.
-struct ModelRow {
-    name: &'static str,
-    constant: Option<bool>,
-    skipped: Option<String>,
-    points: Vec<Result<Option<Onset>, String>>,
-    /// The estimated error of each point's Γ_l,cr (empty without
-    /// estimates).
-    errors: Vec<Option<ErrorEstimate>>,
-}
 
-/// Γ_l,cr of a point's result.
-fn gamma(p: &Result<Option<Onset>, String>) -> Option<f64> {
-    p.as_ref().ok()?.as_ref().map(Onset::gamma_l)
-}
-
-/// The first instability of a point's result, if it has one.
-fn instability(p: &Result<Option<Onset>, String>) -> Option<&Instability> {
-    p.as_ref().ok()?.as_ref()?.instability()
-}
-
-/// The case with slip model `name` and ε_g = `eps_g`.
-fn variant(case: &Case, name: &str, eps_g: f64) -> Result<Case, String> {
-    let mut raw = case.table().clone();
-    let Some(Value::Table(fluid)) = raw.get_mut("fluid") else {
-        return Err("the case has no [fluid] table".into());
-    };
-    let own = fluid.get("slip").and_then(Value::as_str) == Some(name);
-    if !own {
-        fluid.remove("slip_params");
-        fluid.insert("slip".into(), Value::String(name.into()));
-    }
-    for key in ["quality", "mass_flow_gas", "mass_flow_liquid"] {
-        fluid.remove(key);
-    }
-    fluid.insert("eps_g".into(), Value::Float(eps_g));
-    Case::from_table(raw).map_err(|e| e.to_string())
-}
-
-/// Samples below a velocity-dependent Γ_l,cr that must all be positive.
-const CHECK_SAMPLES: usize = 64;
-
-/// The first instability at one point, by the case's own discretization
-/// (its solver.method, solver.modes and [[terms]]), as `pipedyn critical`.
-fn first_onset(variant: &Case, gamma_max: f64) -> Result<Option<Onset>, String> {
-    let model = Discretization::of(variant).map_err(|e| e.to_string())?;
-    let first = first_instability(&model, gamma_max).map_err(|e| e.to_string())?;
-    Ok(first.map(Onset::Instability))
-}
-
-/// The first divergence at one point (`--divergence-only`), on the case's
-/// GITT operators.
-fn divergence(
-    variant: &Case,
-    operators: &GittOperators,
-    gamma_max: f64,
-) -> Result<Option<Onset>, String> {
-    let state = variant.state().clone();
-    let constant = state.is_constant();
-    let model = operators.bind(state);
-    let cr = critical_gamma(&model, gamma_max).map_err(|e| e.to_string())?;
-    if !constant {
-        check_single_crossing(&model, cr.unwrap_or(gamma_max))?;
-    }
-    Ok(cr.map(Onset::Divergence))
-}
-
-/// critical_gamma's single-crossing argument needs K symmetric and affine
-/// in ΣΓ²; with γ varying along Γ_l it does not hold, so look for a missed
-/// earlier crossing: λ_min(K) at [`CHECK_SAMPLES`] points below `end`.
-/// Where K is not symmetric (a free end, docs/model.md §10.3) λ_min of its
-/// symmetric part says nothing about det K = 0, and critical_gamma took
-/// its det K scan (every 0.05 in Γ_l, no concavity argument): no check.
-fn check_single_crossing(model: &TruncatedModel, end: f64) -> Result<(), String> {
-    // Any N × N matrix will do as the work buffer.
-    let mut work = model.system(0.0).stiffness;
-    for k in 0..CHECK_SAMPLES {
-        let g = end * k as f64 / CHECK_SAMPLES as f64;
-        model.stiffness_into(g, &mut work);
-        if !is_symmetric(&work) {
-            return Ok(());
-        }
-        let lambda = min_stiffness_eigenvalue(model, g, &mut work).map_err(|e| e.to_string())?;
-        if lambda <= 0.0 {
-            return Err(format!(
-                "K is not positive definite at Γ_l = {g} below the root found; \
-                 the divergence is not single-crossing"
-            ));
-        }
-    }
-    Ok(())
-}
-
-fn compute(
-    case: &Case,
-    eps: &[f64],
-    gamma_max: f64,
-    divergence_only: bool,
-    with_estimates: bool,
-) -> Result<Vec<ModelRow>, CliError> {
-    let operators = GittOperators::assemble(&case.beam_modes()?);
-    let rows: Vec<ModelRow> = slip_models()
-        .collect::<Vec<_>>()
-        .into_par_iter()
-        .map(|entry| {
-            let probe = variant(case, entry.name, eps[0]);
-            if let Err(e) = &probe
-                && (e.contains("fluid.slip_params") || e.contains("invalid parameters"))
-            {
-                return ModelRow {
-                    name: entry.name,
-                    constant: None,
-                    skipped: Some(e.clone()),
-                    points: Vec::new(),
-                    errors: Vec::new(),
-                };
-            }
-            let constant = probe.as_ref().ok().map(|c| c.state().is_constant());
-            let search = if divergence_only {
-                Search::FirstDivergence
-            } else {
-                Search::FirstInstability
-            };
-            let (points, errors): (Vec<_>, Vec<_>) = eps
-                .par_iter()
-                .map(|&e| {
-                    let v = match variant(case, entry.name, e) {
-                        Ok(v) => v,
-                        Err(why) => return (Err(why), None),
-                    };
-                    let p = if divergence_only {
-                        divergence(&v, &operators, gamma_max)
-                    } else {
-                        first_onset(&v, gamma_max)
-                    };
-                    // The same search on the ladder's coarser companions.
-                    let err = match (&p, with_estimates) {
-                        (Ok(Some(o)), true) => onset_error(&v, gamma_max, search, Some(o)),
-                        _ => None,
-                    };
-                    (p, err)
-                })
-                .unzip();
-            ModelRow {
-                name: entry.name,
-                constant,
-                skipped: None,
-                points,
-                errors: if with_estimates { errors } else { Vec::new() },
-            }
-        })
-        .collect();
-    Ok(rows)
-}
-
-fn to_csv(rows: &[ModelRow], eps: &[f64], divergence_only: bool) -> String {
-    let onset = (!divergence_only).then(|| {
+/// The CSV: one line per model (not skipped) and ε_g; the onset's columns
+/// for the first-instability search.
+fn to_csv(report: &CompareSlipReport) -> String {
+    let onset = (report.search == Search::FirstInstability).then(|| {
         OnsetColumns::of(
-            rows.iter()
-                .flat_map(|r| r.points.iter().filter_map(instability)),
+            report
+                .models
+                .iter()
+                .flat_map(|r| r.cells.iter().filter_map(|c| c.onset.as_ref())),
         )
     });
     let mut s = format!(
         "model,eps_g,gamma_l_cr,error_estimate,{}error\n",
         onset.as_ref().map_or(String::new(), |c| c.header() + ",")
     );
-    for row in rows.iter().filter(|r| r.skipped.is_none()) {
-        for (i, (e, p)) in eps.iter().zip(&row.points).enumerate() {
-            let estimate = row.errors.get(i).copied().flatten().map(|e| e.error);
+    for row in shown(report) {
+        for c in &row.cells {
+            let estimate = c.error_estimate.map(|e| e.error);
             let cells = onset
                 .as_ref()
-                .map_or(String::new(), |c| c.row(instability(p)) + ",");
-            let error = p.as_ref().err().map_or(String::new(), |e| csv_field(e));
+                .map_or(String::new(), |o| o.row(c.onset.as_ref()) + ",");
+            let error = c.error.as_deref().map_or(String::new(), csv_field);
             let _ = writeln!(
                 s,
-                "{},{e},{},{},{cells}{error}",
-                row.name,
-                csv_num(gamma(p)),
+                "{},{},{},{},{cells}{error}",
+                row.model,
+                c.eps_g,
+                csv_num(c.gamma_l_cr),
                 csv_num(estimate)
             );
         }
@@ -261,25 +106,23 @@ fn to_csv(rows: &[ModelRow], eps: &[f64], divergence_only: bool) -> String {
     s
 }
 
-fn to_svg(
-    rows: &[ModelRow],
-    eps: &[f64],
-    case: &Case,
-    gamma_max: f64,
-    divergence_only: bool,
-) -> Result<String, CliError> {
-    let series: Vec<Series> = rows
-        .iter()
-        .filter(|r| r.skipped.is_none())
+/// The rows that were not skipped.
+fn shown(report: &CompareSlipReport) -> impl Iterator<Item = &SlipModelRow> {
+    report.models.iter().filter(|r| r.skipped.is_none())
+}
+
+/// The figure Γ_l,cr against ε_g, one line per model.
+fn to_svg(report: &CompareSlipReport) -> Result<String, CliError> {
+    let series: Vec<Series> = shown(report)
         .enumerate()
         .map(|(k, row)| Series {
-            name: row.name.to_string(),
+            name: row.model.to_string(),
             color: order_color(k),
             style: Style::Line,
-            points: eps
+            points: row
+                .cells
                 .iter()
-                .zip(&row.points)
-                .map(|(&e, p)| (e, gamma(p).unwrap_or(f64::NAN)))
+                .map(|c| (c.eps_g, c.gamma_l_cr.unwrap_or(f64::NAN)))
                 .collect(),
         })
         .collect();
@@ -289,122 +132,76 @@ fn to_svg(
         series,
         ..Panel::default()
     };
-    let what = if divergence_only {
-        "First divergence velocity"
-    } else {
-        "First instability"
+    let what = match report.search {
+        Search::FirstDivergence => "First divergence velocity",
+        Search::FirstInstability => "First instability",
     };
     let title = format!(
-        "{what} Γ_l,cr by slip model ({}, {}; N_W = {}, Γ_l ≤ {gamma_max})",
-        case.top().describe(),
-        case.bottom().describe(),
-        case.n_w()
+        "{what} Γ_l,cr by slip model ({}, {}; N_W = {}, Γ_l ≤ {})",
+        report.case.top, report.case.bottom, report.case.modes, report.gamma_max
     );
     figure(&title, &[panel], 900, 560).map_err(CliError::Compute)
 }
 
-/// Runs the subcommand.
+/// A cell in the text table.
+fn text_cell(c: &SlipCell) -> String {
+    match (&c.error, &c.onset, c.gamma_l_cr) {
+        (Some(_), _, _) => "failed".into(),
+        (None, Some(f), _) => format!("{:.4} {}", f.gamma_l, short(f)),
+        (None, None, Some(g)) => format!("{g:.4}"),
+        (None, None, None) => "none".into(),
+    }
+}
+
+/// Runs the subcommand: `pipedyn::compare_slip::compare_slip`, rendered.
 pub fn run(args: &CompareSlipArgs) -> Result<u8, CliError> {
     let (loaded, OutputFiles { csv: out, plot }, gamma_max) = args.common.prepare()?;
-    let case = &loaded.case;
-    if case.pipe().is_none() {
-        return Err(CliError::Input(
-            "compare-slip needs a case with [pipe] and [fluid]: a [dimensionless] case gives \
-             the groups β and γ directly and has no slip model to compare"
-                .into(),
-        ));
-    }
-    let eps = &args.eps_g.0;
-    let only = args.divergence_only;
-    let rows = compute(case, eps, gamma_max, only, loaded.estimate)?;
-    check_worst(
-        &loaded,
-        &rows
-            .iter()
-            .flat_map(|r| {
-                eps.iter().enumerate().filter_map(move |(i, e)| {
-                    gamma(r.points.get(i)?)?;
-                    Some((
-                        format!("Γ_l,cr of {} at ε_g = {e}", r.name),
-                        r.errors.get(i).copied().flatten(),
-                    ))
-                })
-            })
-            .collect::<Vec<_>>(),
-    );
-    let failed: usize = rows
-        .iter()
-        .map(|r| r.points.iter().filter(|p| p.is_err()).count())
-        .sum();
-    if failed > 0 {
-        warn(&format!("{failed} points failed (marked in the output)"));
-    }
-    let ladder = loaded
-        .estimate
-        .then(|| pipedyn::estimate::Ladder::of(case, case.orders()));
-    let svg = plot
-        .as_ref()
-        .map(|_| to_svg(&rows, eps, case, gamma_max, only))
-        .transpose()?;
+    let options = CompareSlipOptions {
+        eps_g: Some(args.eps_g.0.clone()),
+        divergence_only: args.divergence_only,
+        gamma_max: Some(gamma_max),
+    };
+    let report = compare_slip(&loaded, &options, None)?;
+    warn_all(&report.warnings);
+    let svg = plot.as_ref().map(|_| to_svg(&report)).transpose()?;
     // All or nothing: both files are staged, then renamed together.
     let mut files = crate::outputs::Outputs::new();
     if let Some(f) = &out {
-        files.stage(&f.0, to_csv(&rows, eps, only).as_bytes())?;
+        files.stage(&f.0, to_csv(&report).as_bytes())?;
     }
     if let (Some(f), Some(svg)) = (&plot, &svg) {
         files.stage(&f.0, svg.as_bytes())?;
     }
     files.commit()?;
     // Every result is printed; a failed point still fails the command.
-    let code = if failed > 0 { EXIT_COMPUTE } else { EXIT_OK };
+    let code = if report.failed > 0 {
+        EXIT_COMPUTE
+    } else {
+        EXIT_OK
+    };
     if args.common.case.json {
-        let models: Vec<_> = rows
-            .iter()
-            .map(|r| {
-                let mut m = json!({
-                    "model": r.name,
-                    "velocity_dependent": r.constant.map(|c| !c),
-                    "skipped": r.skipped,
-                    "gamma_l_cr": r.points.iter().map(gamma).collect::<Vec<_>>(),
-                    "errors": r.points.iter().map(|p| p.clone().err()).collect::<Vec<_>>(),
-                    "error_estimate": (0..r.points.len())
-                        .map(|i| estimate_json(r.errors.get(i).copied().flatten()))
-                        .collect::<Vec<_>>(),
-                });
-                if !only && let Some(obj) = m.as_object_mut() {
-                    // One object per ε_g: kind, order, ω and every other
-                    // field of the onset (null without one).
-                    let onsets: Vec<_> = r
-                        .points
-                        .iter()
-                        .map(|p| onset_json(instability(p)))
-                        .collect();
-                    obj.insert("onset".into(), json!(onsets));
-                    let kinds: Vec<_> = r
-                        .points
-                        .iter()
-                        .map(|p| instability(p).map(|i| i.kind.name()))
-                        .collect();
-                    obj.insert("kind".into(), json!(kinds));
-                }
-                m
-            })
-            .collect();
-        print_json(json!({
-            "command": "compare-slip",
-            "case": case_json(&loaded),
-            "gamma_max": gamma_max,
-            "search": if only { "first_divergence" } else { "first_instability" },
-            "eps_g": eps,
-            "models": models,
-            "failed": failed,
-            "estimate": ladder_json(&loaded, ladder.as_ref()),
-            "files": files_json(&[("csv", &out), ("plot", &plot)]),
-        }));
+        let mut v = command_json("compare-slip", &report);
+        if let Some(obj) = v.as_object_mut() {
+            obj.insert("files".into(), files_json(&[("csv", &out), ("plot", &plot)]));
+        }
+        print_json(v);
         return Ok(code);
     }
-    out!("{}", case_header(&loaded));
-    if only {
+    render_text(&loaded, &report, &out, &plot);
+    Ok(code)
+}
+
+/// The text output: the case, the table of Γ_l,cr by model and ε_g, the
+/// skipped models and failed cells, the largest estimate, the files.
+fn render_text(
+    loaded: &pipedyn::Prepared,
+    report: &CompareSlipReport,
+    out: &Option<OutFile>,
+    plot: &Option<OutFile>,
+) {
+    let gamma_max = report.gamma_max;
+    out!("{}", case_header(loaded));
+    if report.search == Search::FirstDivergence {
         outln!(
             "\nΓ_l,cr (–) on [0, {gamma_max}] by slip model; \"none\": no divergence; \"failed\": see below; * velocity-dependent"
         );
@@ -415,44 +212,44 @@ pub fn run(args: &CompareSlipArgs) -> Result<u8, CliError> {
              \"failed\": see below; * velocity-dependent"
         );
     }
-    let shown: Vec<&ModelRow> = rows.iter().filter(|r| r.skipped.is_none()).collect();
+    let rows: Vec<&SlipModelRow> = shown(report).collect();
     let mut headers = vec!["ε_g".to_string()];
-    headers.extend(shown.iter().map(|r| {
-        let star = if r.constant == Some(false) { "*" } else { "" };
-        format!("{}{star}", r.name)
+    headers.extend(rows.iter().map(|r| {
+        let star = if r.velocity_dependent == Some(true) {
+            "*"
+        } else {
+            ""
+        };
+        format!("{}{star}", r.model)
     }));
     let mut t = Table::new(&headers);
-    for (i, e) in eps.iter().enumerate() {
+    for (i, e) in report.eps_g.iter().enumerate() {
         let mut row = vec![format!("{e}")];
-        row.extend(shown.iter().map(|r| match &r.points[i] {
-            Ok(Some(Onset::Instability(f))) => format!("{:.4} {}", f.gamma_l, short(f)),
-            Ok(Some(o)) => format!("{:.4}", o.gamma_l()),
-            Ok(None) => "none".into(),
-            Err(_) => "failed".into(),
-        }));
+        row.extend(rows.iter().map(|r| text_cell(&r.cells[i])));
         t.row(row);
     }
     out!("{}", t.render());
-    for r in &rows {
+    for r in &report.models {
         if let Some(why) = &r.skipped {
-            outln!("  skipped {}: {why}", r.name);
+            outln!("  skipped {}: {why}", r.model);
         }
-        for (e, p) in eps.iter().zip(&r.points) {
-            if let Err(err) = p {
-                outln!("  {} failed at ε_g = {e}: {err}", r.name);
+        for c in &r.cells {
+            if let Some(err) = &c.error {
+                outln!("  {} failed at ε_g = {}: {err}", r.model, c.eps_g);
             }
         }
     }
-    if let Some(l) = &ladder {
-        let worst = rows
+    if let Some(est) = &report.estimate {
+        let worst = report
+            .models
             .iter()
-            .flat_map(|r| r.errors.iter().flatten().map(|e| e.error))
+            .flat_map(|r| r.cells.iter().filter_map(|c| c.error_estimate))
+            .map(|e| e.error)
             .fold(0.0, f64::max);
         outln!(
             "Largest estimated error of Γ_l,cr: {worst:.1e}; from {} (docs/model.md §17).",
-            l.describe()
+            est.ladder
         );
     }
-    report_written(&[("CSV", &out), ("figure", &plot)]);
-    Ok(code)
+    report_written(&[("CSV", out), ("figure", plot)]);
 }
