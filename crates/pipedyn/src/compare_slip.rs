@@ -256,9 +256,7 @@ pub fn compare_slip(
     if failed > 0 {
         warnings.push(format!("{failed} points failed (marked in the output)"));
     }
-    let ladder = prepared
-        .estimate
-        .then(|| Ladder::of(case, case.orders()));
+    let ladder = prepared.estimate.then(|| Ladder::of(case, case.orders()));
     Ok(CompareSlipReport {
         case: CaseSummary::of(prepared),
         gamma_max,
@@ -320,7 +318,11 @@ impl<'a> RowJson<'a> {
             skipped: r.skipped.as_deref(),
             gamma_l_cr: r.cells.iter().map(|c| c.gamma_l_cr).collect(),
             errors: r.cells.iter().map(|c| c.error.as_deref()).collect(),
-            error_estimate: r.cells.iter().map(|c| EstimateJson(c.error_estimate)).collect(),
+            error_estimate: r
+                .cells
+                .iter()
+                .map(|c| EstimateJson(c.error_estimate))
+                .collect(),
             onset: onsets.then(|| r.cells.iter().map(|c| OnsetJson::of(c.onset)).collect()),
             kind: onsets.then(|| r.cells.iter().map(|c| c.onset.map(|i| i.kind)).collect()),
         }
@@ -396,7 +398,10 @@ mod tests {
             ..Default::default()
         });
         assert!(e.is_input());
-        assert!(e.message().starts_with("eps_g[1] = 1 is out of range"), "{e}");
+        assert!(
+            e.message().starts_with("eps_g[1] = 1 is out of range"),
+            "{e}"
+        );
         let e = bad(CompareSlipOptions {
             eps_g: Some(vec![]),
             ..Default::default()
@@ -406,6 +411,9 @@ mod tests {
             gamma_max: Some(-1.0),
             ..Default::default()
         });
-        assert!(e.message().starts_with("gamma_max = -1 is out of range"), "{e}");
+        assert!(
+            e.message().starts_with("gamma_max = -1 is out of range"),
+            "{e}"
+        );
     }
 }

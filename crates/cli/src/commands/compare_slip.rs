@@ -70,7 +70,6 @@ fn eps_values(s: &str) -> Result<EpsValues, String> {
     Ok(EpsValues(values))
 }
 
-
 /// The CSV: one line per model (not skipped) and ε_g; the onset's columns
 /// for the first-instability search.
 fn to_csv(report: &CompareSlipReport) -> String {
@@ -182,7 +181,10 @@ pub fn run(args: &CompareSlipArgs) -> Result<u8, CliError> {
     if args.common.case.json {
         let mut v = command_json("compare-slip", &report);
         if let Some(obj) = v.as_object_mut() {
-            obj.insert("files".into(), files_json(&[("csv", &out), ("plot", &plot)]));
+            obj.insert(
+                "files".into(),
+                files_json(&[("csv", &out), ("plot", &plot)]),
+            );
         }
         print_json(v);
         return Ok(code);

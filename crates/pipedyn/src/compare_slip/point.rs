@@ -5,7 +5,9 @@
 //! Failures are one-line messages (`String`): a cell that fails is
 //! reported with its message and does not stop the other cells.
 
-use pipedyn_stability::{critical_gamma, first_instability, is_symmetric, min_stiffness_eigenvalue};
+use pipedyn_stability::{
+    critical_gamma, first_instability, is_symmetric, min_stiffness_eigenvalue,
+};
 use pipedyn_transform::{GittOperators, TruncatedModel};
 use toml::Value;
 
