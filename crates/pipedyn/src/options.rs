@@ -120,6 +120,26 @@ pub fn n_w_values(name: &str, values: &[usize]) -> Result<(), AnalysisError> {
                 &format!("{name}[{i}]"),
                 v,
                 &format!("an integer in [1, {MAX_MODES}]"),
+
+// ---- Added for `compare_slip` (helper H2): lists of volume fractions. ----
+
+/// A list of volume fractions (ε_g): at least one and at most `max`
+/// values, each finite and in the open interval (0, 1); the first bad one
+/// is named by its index (`eps_g[2] = 1.5 is out of range …`).
+pub fn fraction_values(name: &str, values: &[f64], max: usize) -> Result<(), AnalysisError> {
+    if values.is_empty() || values.len() > max {
+        return Err(AnalysisError::out_of_range(
+            &format!("the number of {name} values"),
+            values.len(),
+            &format!("an integer in [1, {max}]"),
+        ));
+    }
+    for (i, v) in values.iter().enumerate() {
+        if !(v.is_finite() && *v > 0.0 && *v < 1.0) {
+            return Err(AnalysisError::out_of_range(
+                &format!("{name}[{i}]"),
+                display_number(*v),
+                "a finite number in (0, 1)",
             ));
         }
     }
