@@ -120,6 +120,11 @@ pub fn n_w_values(name: &str, values: &[usize]) -> Result<(), AnalysisError> {
                 &format!("{name}[{i}]"),
                 v,
                 &format!("an integer in [1, {MAX_MODES}]"),
+            ));
+        }
+    }
+    Ok(())
+}
 
 // ---- Added for `compare_slip` (helper H2): lists of volume fractions. ----
 
