@@ -23,3 +23,56 @@ pub fn critical<'py>(
         .map_err(analysis_err)?;
     report(py, &r, &r.warnings)
 }
+
+/// `pipedyn::convergence::convergence`.
+#[pyfunction]
+#[pyo3(signature = (case, gamma_l = None, n_w = None, orders = None, estimate = true))]
+pub fn convergence<'py>(
+    py: Python<'py>,
+    case: &NativeCase,
+    gamma_l: Option<f64>,
+    n_w: Option<Vec<usize>>,
+    orders: Option<usize>,
+    estimate: bool,
+) -> PyResult<Bound<'py, PyAny>> {
+    use pipedyn::convergence::{ConvergenceOptions, convergence as run};
+    let p = case.prepared(py, estimate)?;
+    let options = ConvergenceOptions {
+        gamma_l,
+        n_w,
+        orders,
+    };
+    let r = py.detach(|| run(&p, &options)).map_err(analysis_err)?;
+    report(py, &r, &r.warnings)
+}
+
+/// `pipedyn::compare_slip::compare_slip`.
+#[pyfunction]
+#[pyo3(signature = (case, eps_g = None, divergence_only = false, gamma_max = None, estimate = true))]
+pub fn compare_slip<'py>(
+    py: Python<'py>,
+    case: &NativeCase,
+    eps_g: Option<Vec<f64>>,
+    divergence_only: bool,
+    gamma_max: Option<f64>,
+    estimate: bool,
+) -> PyResult<Bound<'py, PyAny>> {
+    use pipedyn::compare_slip::{CompareSlipOptions, compare_slip as run};
+    let p = case.prepared(py, estimate)?;
+    let options = CompareSlipOptions {
+        eps_g,
+        divergence_only,
+        gamma_max,
+    };
+    let r = py
+        .detach(|| run(&p, &options, None))
+        .map_err(analysis_err)?;
+    report(py, &r, &r.warnings)
+}
+
+/// `pipedyn::registry::plugins`: every registered boundary model, slip
+/// model and term.
+#[pyfunction]
+pub fn plugins(py: Python<'_>) -> PyResult<Bound<'_, PyAny>> {
+    crate::convert::to_py(py, &pipedyn::registry::plugins())
+}

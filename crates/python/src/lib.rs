@@ -116,6 +116,9 @@ fn _pipedyn(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(sweep, m)?)?;
     m.add_class::<case::NativeCase>()?;
     m.add_function(wrap_pyfunction!(analyses::critical, m)?)?;
+    m.add_function(wrap_pyfunction!(analyses::convergence, m)?)?;
+    m.add_function(wrap_pyfunction!(analyses::compare_slip, m)?)?;
+    m.add_function(wrap_pyfunction!(analyses::plugins, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())
 }

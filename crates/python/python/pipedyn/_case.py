@@ -10,7 +10,7 @@ import numpy as np
 
 from . import _args, _pipedyn, _results
 
-__all__ = ["Case", "PipedynWarning"]
+__all__ = ["Case", "PipedynWarning", "plugins"]
 
 
 class PipedynWarning(UserWarning):
@@ -150,6 +150,44 @@ class Case:
         _warn(d["warnings"])
         return _results.Critical.from_report(d)
 
+    def convergence(self, gamma_l: Optional[float] = None, *,
+                    n_w: Optional[Iterable[int]] = None, orders: Optional[int] = None,
+                    estimate: bool = True) -> "_results.Convergence":
+        """ω and Γ_l,cr against the truncation order N_W, with the collocation reference.
+
+        ``pipedyn convergence``: ``gamma_l`` where ω is compared (default 4),
+        ``n_w`` the truncation orders (``--modes``; default 6, 8, 10, 12),
+        ``orders`` how many orders (default 4).
+        """
+        d = _pipedyn.convergence(
+            self._native,
+            gamma_l=_args.opt_number(gamma_l, "gamma_l"),
+            n_w=None if n_w is None else _args.integers(n_w, "n_w"),
+            orders=_args.opt_integer(orders, "orders"),
+            estimate=_args.boolean(estimate, "estimate"),
+        )
+        _warn(d["warnings"])
+        return _results.Convergence.from_report(d)
+
+    def compare_slip(self, eps_g: Optional[Iterable[float]] = None, *,
+                     divergence_only: bool = False, gamma_max: Optional[float] = None,
+                     estimate: bool = True) -> "_results.CompareSlip":
+        """Γ_l,cr against ε_g under every registered slip model (``pipedyn compare-slip``).
+
+        ``eps_g`` the gas fractions, each in (0, 1) (default 0.05, 0.10, …,
+        0.95); ``divergence_only`` searches det K = 0 alone (blind to flutter;
+        it ignores ``[[terms]]``); ``gamma_max`` the upper end of each search.
+        """
+        d = _pipedyn.compare_slip(
+            self._native,
+            eps_g=None if eps_g is None else _args.array1(eps_g, "eps_g").tolist(),
+            divergence_only=_args.boolean(divergence_only, "divergence_only"),
+            gamma_max=_args.opt_number(gamma_max, "gamma_max"),
+            estimate=_args.boolean(estimate, "estimate"),
+        )
+        _warn(d["warnings"])
+        return _results.CompareSlip.from_report(d)
+
 
 def _from_toml(text: str) -> Case:
     return Case(toml=text)
@@ -160,3 +198,8 @@ def _overrides(overrides: Mapping[str, Any]) -> list:
         raise ValueError(f"overrides must be a mapping of case keys to values, not "
                          f"{type(overrides).__name__}")
     return [(str(k), _args.toml_value(v, str(k))) for k, v in overrides.items()]
+
+
+def plugins() -> "_results.Plugins":
+    """Every registered boundary model, slip model and term (``pipedyn plugins``)."""
+    return _results.Plugins.from_report(_pipedyn.plugins())

@@ -96,3 +96,221 @@ class Critical:
             discretization=d["discretization"],
             warnings=tuple(d["warnings"]),
         )
+
+
+def _complex_array(re, im) -> np.ndarray:
+    return np.asarray(re, dtype=float) + 1j * np.asarray(im, dtype=float)
+
+
+def _float_array(values) -> np.ndarray:
+    return np.array([fnan(v) for v in values], dtype=float)
+
+
+@dataclass(frozen=True)
+class ConvergenceRow:
+    """One truncation order N_W of ``convergence``.
+
+    ``omega`` ω of the reported orders (complex), ``re_hz`` Re ω in Hz,
+    ``slots`` their slot codes, ``relative_change`` of Re ω against the
+    largest N_W, ``error`` |ω − ω_ref| (max over orders) against the
+    collocation reference, ``gamma_l_cr`` and its error, ``error_estimate``
+    the row's own estimates ``{"omega", "gamma_l_cr"}`` (None for a failed
+    row), ``failure`` why the row failed (None otherwise).
+    """
+
+    n_w: int
+    omega: np.ndarray
+    raw: dict = field(repr=False, compare=False, default_factory=dict)
+    re_hz: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    slots: Tuple[str, ...] = ()
+    relative_change: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    gamma_l_cr: Optional[float] = None
+    error: Optional[float] = None
+    gamma_l_cr_error: Optional[float] = None
+    error_estimate: Optional[dict] = None
+    failure: Optional[str] = None
+
+    @classmethod
+    def from_report(cls, r: dict) -> "ConvergenceRow":
+        return cls(
+            n_w=r["modes"],
+            omega=_complex_array(r["re"], r["im"]),
+            raw=r,
+            re_hz=_float_array(r["re_hz"]),
+            slots=tuple(o["slot"] for o in r["orders"]),
+            relative_change=_float_array(r["relative_change"]),
+            gamma_l_cr=r["gamma_l_cr"],
+            error=r["error"],
+            gamma_l_cr_error=r["gamma_l_cr_error"],
+            error_estimate=r["error_estimate"],
+            failure=r["failure"],
+        )
+
+
+@dataclass(frozen=True)
+class Convergence:
+    """ω and Γ_l,cr against the truncation order N_W (``pipedyn convergence``).
+
+    ``rows`` one :class:`ConvergenceRow` per N_W (the object iterates over
+    them), ``reference`` the collocation reference ``{"method", "main",
+    "check", "self_error"}``, ``gamma_l`` where ω is compared and
+    ``u_l_m_per_s`` its U_l.
+    """
+
+    gamma_l: float
+    u_l_m_per_s: Optional[float]
+    rows: Tuple[ConvergenceRow, ...]
+    reference: dict
+    raw: dict = field(repr=False, compare=False, default_factory=dict)
+    warnings: Tuple[str, ...] = ()
+
+    def __iter__(self):
+        return iter(self.rows)
+
+    def __len__(self) -> int:
+        return len(self.rows)
+
+    def __getitem__(self, i):
+        return self.rows[i]
+
+    @classmethod
+    def from_report(cls, d: dict) -> "Convergence":
+        return cls(
+            gamma_l=d["gamma_l"],
+            u_l_m_per_s=d["u_l_m_per_s"],
+            rows=tuple(ConvergenceRow.from_report(r) for r in d["rows"]),
+            reference=d["reference"],
+            raw=d,
+            warnings=tuple(d["warnings"]),
+        )
+
+
+@dataclass(frozen=True)
+class SlipModelRow:
+    """One slip model of ``compare_slip``: arrays over ``eps_g``.
+
+    ``gamma_l`` Γ_l,cr (NaN where stable, failed or skipped), ``kind``
+    (``"divergence"``, ``"flutter"``, ``"stable"``, ``"failed"``; with
+    ``divergence_only`` a found Γ_l,cr is ``"divergence"``), ``omega`` ω at
+    onset, ``order`` and ``mode`` (0 where none), ``error`` the error
+    estimates (NaN where none), ``messages`` why a cell failed (None
+    elsewhere), ``skipped`` why the whole model was skipped (None if not).
+    """
+
+    model: str
+    velocity_dependent: bool
+    skipped: Optional[str]
+    gamma_l: np.ndarray
+    kind: np.ndarray
+    omega: np.ndarray
+    order: np.ndarray
+    mode: np.ndarray
+    error: np.ndarray
+    messages: Tuple[Optional[str], ...]
+    raw: dict = field(repr=False, compare=False, default_factory=dict)
+
+    @classmethod
+    def from_report(cls, m: dict, n: int) -> "SlipModelRow":
+        g = m.get("gamma_l_cr") or [None] * n
+        onset = m.get("onset") or [None] * n
+        errors = m.get("errors") or [None] * n
+        kinds = []
+        for i in range(n):
+            if errors[i] is not None:
+                kinds.append("failed")
+            elif g[i] is None:
+                kinds.append("stable")
+            elif onset[i] is not None:
+                kinds.append(onset[i]["kind"])
+            else:
+                kinds.append("divergence")
+        return cls(
+            model=m["model"],
+            velocity_dependent=bool(m["velocity_dependent"]),
+            skipped=m["skipped"],
+            gamma_l=_float_array(g),
+            kind=np.array(kinds, dtype=str) if n else np.zeros(0, dtype=str),
+            omega=np.array([complex("nan") if o is None else omega(o["omega"]) for o in onset],
+                           dtype=complex),
+            order=np.array([0 if o is None else o["order"] for o in onset], dtype=int),
+            mode=np.array([0 if o is None else o["mode"] for o in onset], dtype=int),
+            error=_float_array(m.get("error_estimate") or [None] * n),
+            messages=tuple(errors),
+            raw=m,
+        )
+
+
+@dataclass(frozen=True)
+class CompareSlip:
+    """Γ_l,cr against ε_g under every registered slip model (``pipedyn compare-slip``).
+
+    ``eps_g`` the ε_g values, ``models`` one :class:`SlipModelRow` per model
+    (also by name: ``result["zivi"]``), ``search`` what each cell searched,
+    ``failed`` the number of failed cells.
+    """
+
+    eps_g: np.ndarray
+    models: Tuple[SlipModelRow, ...]
+    gamma_max: float
+    search: str
+    failed: int
+    raw: dict = field(repr=False, compare=False, default_factory=dict)
+    warnings: Tuple[str, ...] = ()
+
+    def __getitem__(self, name: str) -> SlipModelRow:
+        for m in self.models:
+            if m.model == name:
+                return m
+        raise KeyError(name)
+
+    @classmethod
+    def from_report(cls, d: dict) -> "CompareSlip":
+        n = len(d["eps_g"])
+        return cls(
+            eps_g=np.asarray(d["eps_g"], dtype=float),
+            models=tuple(SlipModelRow.from_report(m, n) for m in d["models"]),
+            gamma_max=d["gamma_max"],
+            search=d["search"],
+            failed=d["failed"],
+            raw=d,
+            warnings=tuple(d["warnings"]),
+        )
+
+
+@dataclass(frozen=True)
+class Plugin:
+    """A registered model: its ``name``, ``description`` and ``params`` (name, description)."""
+
+    name: str
+    description: str
+    params: Tuple[Tuple[str, str], ...]
+
+
+@dataclass(frozen=True)
+class Plugins:
+    """Every registered boundary model, slip model and term (``pipedyn plugins``).
+
+    Lists of :class:`Plugin`; ``plugins["boundary"]`` works as well.
+    """
+
+    boundary: Tuple[Plugin, ...]
+    slip: Tuple[Plugin, ...]
+    terms: Tuple[Plugin, ...]
+    raw: dict = field(repr=False, compare=False, default_factory=dict)
+
+    def __getitem__(self, kind: str):
+        if kind not in ("boundary", "slip", "terms"):
+            raise KeyError(kind)
+        return getattr(self, kind)
+
+    def names(self, kind: str) -> list:
+        """The names of one kind (``"boundary"``, ``"slip"``, ``"terms"``)."""
+        return [p.name for p in self[kind]]
+
+    @classmethod
+    def from_report(cls, d: dict) -> "Plugins":
+        def entries(xs):
+            return tuple(Plugin(x["name"], x["description"],
+                                tuple((p["name"], p["description"]) for p in x["params"]))
+                         for x in xs)
+        return cls(entries(d["boundary"]), entries(d["slip"]), entries(d["terms"]), raw=d)
