@@ -9,8 +9,8 @@
 //!
 //! [`sweep_flat`] is the one analysis with a second, array-shaped entry: a
 //! long sweep is dominated by building and parsing its JSON, so it hands
-//! back flat numbers computed by the very functions `pipedyn sweep` uses
-//! (`commands::sweep::compute`, then each order's ω as reported).
+//! back flat numbers computed by the very function `pipedyn sweep` uses
+//! (`pipedyn::sweep::sweep`, then `SweepReport::arrays`).
 
 use std::cell::RefCell;
 
@@ -19,9 +19,7 @@ use serde_json::Value;
 
 use crate::Cli;
 use crate::common::{CaseArgs, CliError, EXIT_INPUT};
-use crate::progress::Progress;
 use crate::stdio::join_lines;
-use pipedyn::accuracy::Discretization;
 use pipedyn::map::MAX_VALUES;
 use pipedyn::stability::MAX_GAMMA_L;
 
@@ -205,7 +203,7 @@ pub fn sweep_flat(
     let _reset = Reset;
     INLINE_CASE.with(|c| *c.borrow_mut() = case_toml.map(str::to_string));
     crate::progress::set_quiet(true);
-    let loaded = parsed.case.load()?;
+    let mut loaded = parsed.case.load()?;
     let case = &loaded.case;
     let k = orders.unwrap_or(case.orders());
     // The limits of `sweep --orders` (common::order_count, then solver.modes).
@@ -215,39 +213,18 @@ pub fn sweep_flat(
             case.n_w().min(200)
         )));
     }
-    let model = Discretization::of(case).map_err(CliError::from)?;
-    let mut data = crate::commands::sweep::compute(&model, gamma, k, &Progress::hidden());
-    // The estimates `sweep --json` gives, by the same function.
-    let mut errors = Vec::new();
-    if estimate {
-        let primary: Vec<Option<&[pipedyn::stability::OrderFrequency]>> =
-            data.points.iter().map(|p| p.as_deref().ok()).collect();
-        let (_, e) =
-            pipedyn::estimate::sweep_errors(case, gamma, &primary, k).map_err(CliError::from)?;
-        data.errors = e;
-        errors = vec![f64::NAN; k * gamma.len()];
-        for (i, slot) in errors.chunks_mut(k).enumerate() {
-            for (j, v) in slot.iter_mut().enumerate() {
-                if let Some(e) = data.error(i, j) {
-                    *v = e.error;
-                }
-            }
-        }
-    }
-    let mut omega = vec![f64::NAN; 2 * k * gamma.len()];
-    let mut failed = Vec::new();
-    for (i, p) in data.points.iter().enumerate() {
-        match p {
-            Ok(o) => {
-                for (j, x) in o.iter().take(k).enumerate() {
-                    let w = x.omega;
-                    omega[2 * (i * k + j)] = w.re;
-                    omega[2 * (i * k + j) + 1] = w.im;
-                }
-            }
-            Err(e) => failed.push((i, e.clone())),
-        }
-    }
+    // The computation of `sweep --json` (`pipedyn::sweep::sweep`), without
+    // events, estimated only if asked.
+    loaded.estimate = estimate;
+    let options = pipedyn::sweep::SweepOptions {
+        gamma_l: gamma.to_vec(),
+        orders: Some(k),
+        events: false,
+    };
+    let report = pipedyn::sweep::sweep(&loaded, &options, None).map_err(CliError::from)?;
+    let arrays = report.arrays();
+    let omega = arrays.omega.iter().flat_map(|w| [w.re, w.im]).collect();
+    let (failed, errors) = (arrays.failed, arrays.errors);
     Ok(FlatSweep {
         orders: k,
         omega,

@@ -99,3 +99,51 @@ pub fn unit_interval(name: &str, v: f64) -> Result<f64, AnalysisError> {
         ))
     }
 }
+
+// ---------------------------------------------------------------------
+// Checks of `frequencies`, `modes`, `events` and `sweep` (helper H1).
+// ---------------------------------------------------------------------
+
+/// Most coarse samples of one event search (`gamma_max / step`).
+pub const MAX_EVENT_SAMPLES: f64 = 1e6;
+
+/// A count of orders that the truncation has: an integer in [1, `n_w`]
+/// (`solver.modes`).
+pub fn orders_within_modes(name: &str, v: usize, n_w: usize) -> Result<usize, AnalysisError> {
+    if (1..=n_w).contains(&v) {
+        Ok(v)
+    } else {
+        Err(AnalysisError::out_of_range(
+            name,
+            v,
+            &format!("an integer in [1, {n_w}] (solver.modes)"),
+        ))
+    }
+}
+
+/// The coarse sampling of an event search: `gamma_max / step` at most
+/// [`MAX_EVENT_SAMPLES`]; `names` are the two options' names
+/// (`("gamma_max", "step")`).
+pub fn event_samples(names: (&str, &str), gamma_max: f64, step: f64) -> Result<(), AnalysisError> {
+    if gamma_max / step > MAX_EVENT_SAMPLES {
+        let (g, s) = names;
+        return Err(AnalysisError::Input(format!(
+            "{g} / {s} = {} / {} needs more than {MAX_EVENT_SAMPLES:e} samples; \
+             use a larger {s} or a smaller {g}",
+            pipedyn_numeric::display_number_below(gamma_max, 1e12),
+            pipedyn_numeric::display_number_below(step, 1e12)
+        )));
+    }
+    Ok(())
+}
+
+/// The number of points of a grid: 1 to `max` (`gamma_l has 0 values: must
+/// have 1 to 100000`).
+pub fn grid_len(name: &str, len: usize, max: usize) -> Result<(), AnalysisError> {
+    if len == 0 || len > max {
+        return Err(AnalysisError::Input(format!(
+            "{name} has {len} values: must have 1 to {max}"
+        )));
+    }
+    Ok(())
+}

@@ -1,16 +1,15 @@
 //! `pipedyn frequencies`: the complex frequencies at one Γ_l.
 
 use clap::Args;
-use pipedyn::stability::{
-    ComplexFrequency, OrderFrequency, RootTolerance, Slot, StabilityAnalyzer, orders_within,
-    sort_frequencies,
-};
-use serde_json::{Value, json};
+use pipedyn::frequencies::{FrequenciesOptions, frequencies};
+use pipedyn::report::OrderOmega;
+use pipedyn::stability::{ComplexFrequency, OrderFrequency, Slot};
+use serde_json::Value;
 
 use crate::common::GammaLArg;
 use crate::common::{
-    CaseArgs, CliError, EXIT_OK, Table, Units, case_header, case_json, check_worst, estimate_json,
-    fmt, fmt_opt, ladder_json, print_json,
+    CaseArgs, CliError, EXIT_OK, Table, Units, case_header, command_json, fmt, fmt_opt,
+    print_json, to_json, warn_all,
 };
 
 /// The long help of the subcommand.
@@ -35,37 +34,6 @@ pub struct FrequenciesArgs {
     case: CaseArgs,
 }
 
-/// The eigenvalues with Re ω >= 0 in the ordering rule (ascending Re, ties
-/// by Im), as [`RootTolerance::reported`] gives them: exactly as computed,
-/// except that a provably Hamiltonian spectrum has its neutral roots put on
-/// the real axis and its axis roots on the imaginary one.
-pub fn non_negative_half(freqs: &[ComplexFrequency], tol: &RootTolerance) -> Vec<ComplexFrequency> {
-    let mut out: Vec<ComplexFrequency> = freqs
-        .iter()
-        .map(|&w| tol.reported(w))
-        .filter(|w| w.re >= 0.0 || (w.re.abs() <= tol.re_at(*w)))
-        .map(|w| {
-            if w.re < 0.0 {
-                ComplexFrequency::new(0.0, w.im)
-            } else {
-                w
-            }
-        })
-        .collect();
-    sort_frequencies(&mut out);
-    out
-}
-
-/// ω as JSON with its dimensional counterparts.
-pub fn omega_json(w: &ComplexFrequency, units: &Units) -> Value {
-    json!({
-        "re": w.re,
-        "im": w.im,
-        "re_hz": units.hz(w.re),
-        "im_per_s": units.per_s(w.im),
-    })
-}
-
 /// The table of mode orders that `frequencies` and `shapes` print: order,
 /// slot, Re ω and Im ω (–), Re ω (Hz), then the command's own `last` column.
 pub fn order_table(last: &str) -> Table {
@@ -82,85 +50,47 @@ pub fn order_row(
     units: &Units,
     last: String,
 ) -> Vec<String> {
+    let o = OrderFrequency { slot, omega };
+    order_omega_row(&OrderOmega::new(order - 1, &o, units), last)
+}
+
+/// [`order_row`] of an order as reports give it (`pipedyn::report::OrderOmega`).
+pub fn order_omega_row(o: &OrderOmega, last: String) -> Vec<String> {
     vec![
-        order.to_string(),
-        slot.code().to_string(),
-        fmt(omega.re, 6),
-        fmt(omega.im, 6),
-        fmt_opt(units.hz(omega.re), 4),
+        o.order.to_string(),
+        o.slot.clone(),
+        fmt(o.re, 6),
+        fmt(o.im, 6),
+        fmt_opt(o.re_hz, 4),
         last,
     ]
 }
 
-/// One order as JSON.
+/// One order as JSON (`pipedyn::report::OrderOmega`).
 pub fn order_json(k: usize, o: &OrderFrequency, units: &Units) -> Value {
-    let w = o.omega;
-    json!({
-        "order": k + 1,
-        "slot": o.slot.code().to_string(),
-        "re": w.re,
-        "im": w.im,
-        "re_hz": units.hz(w.re),
-        "im_per_s": units.per_s(w.im),
-    })
+    to_json(&OrderOmega::new(k, o, units))
 }
 
-/// Runs the subcommand.
+/// Runs the subcommand: `pipedyn::frequencies::frequencies`, rendered.
 pub fn run(args: &FrequenciesArgs) -> Result<u8, CliError> {
     let loaded = args.case.load()?;
-    let model = pipedyn::accuracy::Discretization::of(&loaded.case)?;
-    let units = Units::of(&loaded.case);
-    let mut analyzer = StabilityAnalyzer::new(&model);
-    let (all, tol) = analyzer.frequencies_with_tolerance(args.velocity.gamma_l)?;
-    let all = all.to_vec();
-    let half = non_negative_half(&all, &tol);
-    let ords = orders_within(&all, &tol);
-    let k = loaded.case.orders().min(ords.len());
-    let pattern: String = ords.iter().take(k).map(|o| o.slot.code()).collect();
-    // Every listed order gets its estimate where the ladder's companions,
-    // which have fewer modes, have it too; the reported ones
-    // (solver.orders) are checked against solver.tolerance.
-    let (ladder, errors) = if loaded.estimate {
-        let (l, e) =
-            pipedyn::estimate::order_errors(&loaded.case, args.velocity.gamma_l, &ords, k)?;
-        (Some(l), e)
-    } else {
-        (None, Vec::new())
+    let options = FrequenciesOptions {
+        gamma_l: Some(args.velocity.gamma_l),
     };
-    let error_of = |i: usize| errors.get(i).copied().flatten();
-    check_worst(
-        &loaded,
-        &(0..k)
-            .map(|i| {
-                (
-                    format!("ω of order {} at Γ_l = {}", i + 1, args.velocity.gamma_l),
-                    error_of(i),
-                )
-            })
-            .collect::<Vec<_>>(),
-    );
+    let report = frequencies(&loaded, &options)?;
+    warn_all(&report.warnings);
     if args.case.json {
-        print_json(json!({
-            "command": "frequencies",
-            "case": case_json(&loaded),
-            "gamma_l": args.velocity.gamma_l,
-            "u_l_m_per_s": units.u_l(args.velocity.gamma_l),
-            "omega": half.iter().map(|w| omega_json(w, &units)).collect::<Vec<_>>(),
-            "orders": ords.iter().enumerate().map(|(i, o)| {
-                let mut j = order_json(i, o, &units);
-                j["error_estimate"] = estimate_json(error_of(i));
-                j
-            }).collect::<Vec<_>>(),
-            "pattern": pattern,
-            "estimate": ladder_json(&loaded, ladder.as_ref()),
-        }));
+        print_json(command_json("frequencies", &report));
         return Ok(EXIT_OK);
     }
+    let r = &report;
+    let k = r.reported;
     out!("{}", case_header(&loaded));
     outln!(
-        "\nΓ_l = {} (U_l = {} m/s); pattern of the lowest {k} orders: {pattern}\n",
-        args.velocity.gamma_l,
-        fmt_opt(units.u_l(args.velocity.gamma_l), 4)
+        "\nΓ_l = {} (U_l = {} m/s); pattern of the lowest {k} orders: {}\n",
+        r.gamma_l,
+        fmt_opt(r.u_l_m_per_s, 4),
+        r.pattern
     );
     outln!("Mode orders (S stable, D divergence, F f flutter pair):");
     let mut t = order_table("Im ω (1/s)");
@@ -175,74 +105,34 @@ pub fn run(args: &FrequenciesArgs) -> Result<u8, CliError> {
             "± |Δω| (–)",
         ]);
     }
-    for (i, o) in ords.iter().enumerate() {
-        let w = o.omega;
-        let mut row = order_row(i + 1, o.slot, w, &units, fmt_opt(units.per_s(w.im), 4));
+    for (i, o) in r.orders.iter().enumerate() {
+        let mut row = order_omega_row(&o.omega, fmt_opt(o.omega.im_per_s, 4));
         if loaded.estimate {
             // "?": not estimable for a reported order (warned); "–": an
             // order above the companions' own.
             let none = if i < k { "?" } else { "–" };
-            row.push(error_of(i).map_or(none.into(), |e| format!("{:.1e}", e.error)));
+            row.push(
+                o.error_estimate
+                    .map_or(none.into(), |e| format!("{:.1e}", e.error)),
+            );
         }
         t.row(row);
     }
     out!("{}", t.render());
-    if let Some(l) = &ladder {
-        outln!(
-            "Errors estimated from {} (docs/model.md §17).",
-            l.describe()
-        );
+    if let Some(e) = &r.estimate {
+        outln!("Errors estimated from {} (docs/model.md §17).", e.ladder);
     }
     outln!("\nEigenvalues with Re ω >= 0 (ascending Re ω, ties by Im ω):");
     let mut t = Table::new(&["#", "Re ω (–)", "Im ω (–)", "Re ω (Hz)", "Im ω (1/s)"]);
-    for (i, w) in half.iter().enumerate() {
+    for (i, w) in r.omega.iter().enumerate() {
         t.row(vec![
             (i + 1).to_string(),
             fmt(w.re, 6),
             fmt(w.im, 6),
-            fmt_opt(units.hz(w.re), 4),
-            fmt_opt(units.per_s(w.im), 4),
+            fmt_opt(w.re_hz, 4),
+            fmt_opt(w.im_per_s, 4),
         ]);
     }
     out!("{}", t.render());
     Ok(EXIT_OK)
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    use pipedyn::stability::Structure;
-
-    #[test]
-    fn half_spectrum_keeps_the_axis_and_sorts() {
-        let f = vec![
-            ComplexFrequency::new(-2.0, 0.0),
-            ComplexFrequency::new(-1e-15, 3.0),
-            ComplexFrequency::new(1e-15, -3.0),
-            ComplexFrequency::new(2.0, 1e-14),
-        ];
-        // A gyroscopic spectrum: neutral rounding is put on the axes.
-        let tol = RootTolerance::new(&f, Structure::Gyroscopic);
-        let h = non_negative_half(&f, &tol);
-        assert_eq!(h.len(), 3);
-        assert_eq!(h[0], ComplexFrequency::new(0.0, -3.0));
-        assert_eq!(h[1], ComplexFrequency::new(0.0, 3.0));
-        assert_eq!(h[2], ComplexFrequency::new(2.0, 0.0));
-    }
-
-    #[test]
-    fn half_spectrum_of_a_damped_system_keeps_every_im_as_computed() {
-        // docs/model.md §12: outside a Hamiltonian spectrum nothing is
-        // rounded away, however small.
-        let f = vec![
-            ComplexFrequency::new(-2.0, 1e-7),
-            ComplexFrequency::new(0.0, 3.0),
-            ComplexFrequency::new(2.0, 1e-7),
-        ];
-        let tol = RootTolerance::new(&f, Structure::General);
-        assert!(!tol.paired);
-        let h = non_negative_half(&f, &tol);
-        assert_eq!(h, vec![f[1], f[2]]);
-    }
 }

@@ -1,10 +1,10 @@
 //! `pipedyn modes`: the eigenvalues μ_i of the end conditions.
 
 use clap::Args;
-use serde_json::json;
+use pipedyn::modes::{ModesOptions, modes};
 
 use crate::common::{
-    CaseArgs, CliError, EXIT_OK, Table, Units, case_header, case_json, fmt, fmt_opt, print_json,
+    CaseArgs, CliError, EXIT_OK, Table, case_header, command_json, fmt, fmt_opt, print_json,
 };
 
 /// The long help of the subcommand.
@@ -19,32 +19,15 @@ pub struct ModesArgs {
     case: CaseArgs,
 }
 
-/// Runs the subcommand.
+/// Runs the subcommand: `pipedyn::modes::modes`, rendered.
 pub fn run(args: &ModesArgs) -> Result<u8, CliError> {
     let loaded = args.case.load()?;
-    let modes = loaded.case.beam_modes()?;
-    let units = Units::of(&loaded.case);
-    let mu = modes.mu().to_vec();
-    let beam: Vec<f64> = mu.iter().map(|m| m * m).collect();
-    let hz: Vec<Option<f64>> = beam.iter().map(|w| units.hz(*w)).collect();
-    let errors = if loaded.estimate {
-        pipedyn::estimate::mode_errors(&loaded.case, &mu)
-    } else {
-        vec![None; mu.len()]
-    };
+    let report = modes(&loaded, &ModesOptions::default())?;
     if args.case.json {
-        print_json(json!({
-            "command": "modes",
-            "case": case_json(&loaded),
-            "mu": mu,
-            "mu_over_pi": mu.iter().map(|m| m / std::f64::consts::PI).collect::<Vec<_>>(),
-            "beam_omega": beam,
-            "beam_hz": hz,
-            "error_estimate": errors,
-            "estimate": loaded.estimate.then(|| json!({"method": "newton step on the characteristic determinant"})),
-        }));
+        print_json(command_json("modes", &report));
         return Ok(EXIT_OK);
     }
+    let r = &report;
     out!("{}", case_header(&loaded));
     outln!();
     let mut t = Table::new(&[
@@ -55,14 +38,14 @@ pub fn run(args: &ModesArgs) -> Result<u8, CliError> {
         "μ_i² in Hz (no flow, no gravity)",
         "± μ_i (–)",
     ]);
-    for (i, m) in mu.iter().enumerate() {
+    for (i, m) in r.mu.iter().enumerate() {
         t.row(vec![
             (i + 1).to_string(),
             fmt(*m, 10),
-            fmt(m / std::f64::consts::PI, 6),
-            fmt(beam[i], 4),
-            fmt_opt(hz[i], 3),
-            match (loaded.estimate, errors[i]) {
+            fmt(r.mu_over_pi[i], 6),
+            fmt(r.beam_omega[i], 4),
+            fmt_opt(r.beam_hz[i], 3),
+            match (r.estimate.is_some(), r.error_estimate[i]) {
                 (false, _) => "–".into(),
                 (true, Some(e)) => format!("{e:.1e}"),
                 (true, None) => "?".into(),

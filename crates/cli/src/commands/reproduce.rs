@@ -12,7 +12,7 @@ use pipedyn::stability::{StabilityAnalyzer, linspace};
 use rayon::prelude::*;
 use serde_json::json;
 
-use super::events::find_events;
+use pipedyn::events::find_events;
 use super::{map, response, sweep};
 use crate::common::{
     CliError, EXIT_OK, EXIT_TOLERANCE, Units, check_out_dir, join_lines, prepare_out_dir,

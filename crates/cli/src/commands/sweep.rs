@@ -3,27 +3,24 @@
 
 use std::fmt::Write as _;
 use std::path::PathBuf;
+use std::sync::OnceLock;
+use std::sync::atomic::{AtomicUsize, Ordering};
 
 use clap::Args;
 use pipedyn::Case;
-use pipedyn::accuracy::Discretization;
-use pipedyn::stability::{
-    ComplexFrequency, OrderFrequency, RootKind, StabilityAnalyzer, label_spectra, spectra,
-};
+use pipedyn::options::orders_within_modes;
+use pipedyn::paper::StabilityEvent;
+use pipedyn::sweep::{SweepOptions, SweepPoint, Tick, points, sweep};
 use pipedyn::transform::SystemFamily;
-use serde_json::json;
 
-use super::events::{event_estimates, event_json, find_events};
-use super::frequencies::{omega_json, order_json};
 use crate::common::{
-    CaseArgs, CliError, EXIT_OK, Table, Units, Values, case_header, case_json, check_out_file,
-    check_worst_of, csv_field, csv_num, estimate_json, fmt, fmt_opt, gamma_values, ladder_json,
-    order_count, pm, print_json, warn,
+    CaseArgs, CliError, EXIT_OK, Table, Units, Values, case_header, check_out_file,
+    command_json, csv_field, csv_num, fmt, fmt_opt, gamma_values, order_count, pm, print_json,
+    warn_all,
 };
 use crate::common::{OutputArgs, OutputFiles, discretization_label, files_json, report_written};
 use crate::outputs::Outputs;
-use crate::progress::{Progress, announce, estimate, progress, threads, timed};
-use pipedyn::estimate::ErrorEstimate;
+use crate::progress::{Progress, announce, estimate, progress, threads};
 
 /// The long help of the subcommand.
 pub const LONG_ABOUT: &str = "Re ω and Im ω (–) of the lowest orders (docs/model.md §8) at each Γ_l of a range,\n\
@@ -64,82 +61,18 @@ pub struct SweepArgs {
     case: CaseArgs,
 }
 
-/// The lowest orders at each Γ_l of a grid (per-point errors kept), with
-/// the branch (mode) of each root.
-pub struct SweepData {
-    /// Γ_l of each point.
-    pub gamma: Vec<f64>,
-    /// Orders 1..=k at each point, or the error message.
-    pub points: Vec<Result<Vec<OrderFrequency>, String>>,
-    /// The 1-based mode (branch, followed from the first point) of each
-    /// listed order's root at each point; `None` where not labelled.
-    pub branch: Vec<Vec<Option<usize>>>,
-    /// Modes 1..=k at each point: the representative root and its kind
-    /// ([`pipedyn::stability::LabelledSpectrum::mode_root`]); `None` where not labelled.
-    pub modes: Vec<Vec<Option<(ComplexFrequency, RootKind)>>>,
-    /// Number of orders.
-    pub k: usize,
-    /// The error estimate of each listed order at each point (empty rows
-    /// with `--no-estimate`; `None` where it could not be made).
-    pub errors: Vec<Vec<Option<ErrorEstimate>>>,
-}
+pub use pipedyn::sweep::SweepData;
 
-impl SweepData {
-    /// Number of failed points.
-    pub fn failures(&self) -> usize {
-        self.points.iter().filter(|p| p.is_err()).count()
-    }
-
-    /// The estimate of order `i` (0-based) at point `p`.
-    pub fn error(&self, p: usize, i: usize) -> Option<ErrorEstimate> {
-        self.errors.get(p).and_then(|r| r.get(i)).copied().flatten()
-    }
-}
-
-/// Points per call of [`spectra`]: the progress bar moves between calls,
-/// and each call still has enough points to keep every worker busy.
-const CHUNK: usize = 64;
-
-/// Evaluates every root on `grid` with the library's parallel [`spectra`]
-/// (ticking `bar` after each chunk of points), the lowest `k` orders from
-/// them, then follows the branches through the points in grid order
-/// ([`label_spectra`]).
+/// [`pipedyn::sweep::compute`], ticking `bar` after each chunk of points.
 pub fn compute(model: &dyn SystemFamily, grid: &[f64], k: usize, bar: &Progress) -> SweepData {
-    let mut all = Vec::with_capacity(grid.len());
-    for part in grid.chunks(CHUNK) {
-        all.extend(spectra(model, part));
-        bar.inc(part.len() as u64);
-    }
-    let points: Vec<Result<Vec<OrderFrequency>, String>> = all
-        .iter()
-        .map(|p| match p {
-            Ok(p) => Ok(p.orders.iter().take(k).copied().collect()),
-            Err(e) => Err(e.to_string()),
-        })
-        .collect();
-    let labels = label_spectra(model, &all);
-    let mut branch = Vec::with_capacity(grid.len());
-    let mut modes = Vec::with_capacity(grid.len());
-    for ((p, l), s) in points.iter().zip(&labels).zip(&all) {
-        match (p, l, s) {
-            (Ok(o), Some(l), Ok(s)) => {
-                branch.push(o.iter().map(|x| l.mode_of(x.omega)).collect());
-                modes.push((1..=k).map(|m| l.mode_root(m, &s.tol)).collect());
-            }
-            _ => {
-                branch.push(vec![None; k]);
-                modes.push(vec![None; k]);
-            }
+    let seen = AtomicUsize::new(0);
+    let tick = |t: Tick| {
+        if let Tick::Done { done, .. } = t {
+            let before = seen.swap(done, Ordering::Relaxed);
+            bar.inc(done.saturating_sub(before) as u64);
         }
-    }
-    SweepData {
-        gamma: grid.to_vec(),
-        points,
-        branch,
-        modes,
-        k,
-        errors: Vec::new(),
-    }
+    };
+    pipedyn::sweep::compute(model, grid, k, Some(&tick))
 }
 
 /// `r1 = 0.5, r2 = 0.5`-style description of the end conditions.
@@ -172,45 +105,41 @@ pub fn case_label(case: &Case) -> String {
 
 pub use crate::plot::spectra::{Curves, argand_figure, frequency_figure, order_name};
 
-/// The sweep as CSV.
+/// The sweep as CSV ([`points_csv`] of the points of `data` under `units`).
 pub fn to_csv(data: &SweepData, units: &Units) -> String {
+    points_csv(&points(data, units), data.k)
+}
+
+/// The points of a sweep of `k` orders as CSV: one row per point, a failed
+/// point's orders empty and its message in the last column.
+pub fn points_csv(points: &[SweepPoint], k: usize) -> String {
     let mut s = String::from("gamma_l,u_l_m_per_s,pattern");
-    for k in 1..=data.k {
+    for k in 1..=k {
         let _ = write!(
             s,
             ",slot_{k},branch_{k},re_{k},im_{k},re_hz_{k},im_per_s_{k},error_estimate_{k}"
         );
     }
     s.push_str(",error\n");
-    for (row, ((g, p), b)) in data
-        .gamma
-        .iter()
-        .zip(&data.points)
-        .zip(&data.branch)
-        .enumerate()
-    {
-        let _ = write!(s, "{g},{}", csv_num(units.u_l(*g)));
-        match p {
-            Ok(o) => {
-                let pattern: String = o.iter().map(|x| x.slot.code()).collect();
-                let _ = write!(s, ",{pattern}");
-                for k in 0..data.k {
-                    match o.get(k) {
+    for p in points {
+        let _ = write!(s, "{},{}", p.gamma_l, csv_num(p.u_l_m_per_s));
+        match &p.error {
+            None => {
+                let _ = write!(s, ",{}", p.pattern.as_deref().unwrap_or(""));
+                for j in 0..k {
+                    match p.orders.get(j) {
                         Some(x) => {
-                            let w = x.omega;
+                            let w = &x.omega;
                             let _ = write!(
                                 s,
                                 ",{},{},{},{},{},{},{}",
-                                x.slot.code(),
-                                b.get(k)
-                                    .copied()
-                                    .flatten()
-                                    .map_or(String::new(), |m| m.to_string()),
+                                w.slot,
+                                x.branch.map_or(String::new(), |m| m.to_string()),
                                 w.re,
                                 w.im,
-                                csv_num(units.hz(w.re)),
-                                csv_num(units.per_s(w.im)),
-                                csv_num(data.error(row, k).map(|e| e.error))
+                                csv_num(w.re_hz),
+                                csv_num(w.im_per_s),
+                                csv_num(x.error_estimate.map(|e| e.error))
                             );
                         }
                         None => s.push_str(",,,,,,,"),
@@ -218,9 +147,9 @@ pub fn to_csv(data: &SweepData, units: &Units) -> String {
                 }
                 s.push_str(",\n");
             }
-            Err(e) => {
+            Some(e) => {
                 s.push(',');
-                s.push_str(&",,,,,,,".repeat(data.k));
+                s.push_str(&",,,,,,,".repeat(k));
                 let _ = writeln!(s, ",{}", csv_field(e));
             }
         }
@@ -228,106 +157,76 @@ pub fn to_csv(data: &SweepData, units: &Units) -> String {
     s
 }
 
-/// Runs the subcommand.
+/// Runs the subcommand: `pipedyn::sweep::sweep`, rendered.
 pub fn run(args: &SweepArgs) -> Result<u8, CliError> {
     let loaded = args.case.load()?;
     let OutputFiles { csv: out, plot } = args.output.check(&[("--argand", &args.argand)])?;
     let argand = check_out_file("--argand", &args.argand, Some("svg"))?;
     let case = &loaded.case;
     let k = args.orders.unwrap_or(case.orders());
-    if k > case.n_w() {
-        return Err(CliError::Input(format!(
-            "--orders = {k} is out of range: must be an integer in [1, {}] (solver.modes)",
-            case.n_w()
-        )));
+    // The facade checks this too, naming its option; here the flag.
+    orders_within_modes("--orders", k, case.n_w())?;
+    let options = SweepOptions {
+        gamma_l: args.gamma_l.0.clone(),
+        orders: Some(k),
+        events: !args.no_events,
+    };
+    let json = args.case.json;
+    let bar: OnceLock<Progress> = OnceLock::new();
+    let seen = AtomicUsize::new(0);
+    let on_tick = |t: Tick| match t {
+        Tick::Start { total, per_unit } => {
+            let threads = threads();
+            announce(
+                estimate(total as f64, per_unit, threads),
+                &format!(
+                    "{total} points × {:.2} s on {threads} threads",
+                    per_unit.as_secs_f64()
+                ),
+                json,
+            );
+            let _ = bar.set(progress(total, json, "sweep points"));
+        }
+        Tick::Done { done, total } => {
+            if let Some(b) = bar.get() {
+                let before = seen.swap(done, Ordering::Relaxed);
+                b.inc(done.saturating_sub(before) as u64);
+                // The estimates and events follow: no bar at 100 % meanwhile.
+                if done == total {
+                    b.finish_and_clear();
+                }
+            }
+        }
+    };
+    let result = sweep(&loaded, &options, Some(&on_tick));
+    if let Some(b) = bar.get() {
+        b.finish_and_clear();
     }
-    let model = Discretization::of(case)?;
+    let report = result?;
+    warn_all(&report.warnings);
     let units = Units::of(case);
-    let grid = &args.gamma_l.0;
-    // One point, timed, gives the estimate of the whole run.
-    let g0 = grid.first().copied().unwrap_or(0.0);
-    let (_, per_point) = timed(|| StabilityAnalyzer::new(&model).orders(g0));
-    let threads = threads();
-    announce(
-        estimate(grid.len() as f64, per_point, threads),
-        &format!(
-            "{} points × {:.2} s on {threads} threads",
-            grid.len(),
-            per_point.as_secs_f64()
-        ),
-        args.case.json,
-    );
-    let bar = progress(grid.len(), args.case.json, "sweep points");
-    let mut data = compute(&model, grid, k, &bar);
-    bar.finish_and_clear();
-    let ladder = if loaded.estimate {
-        let primary: Vec<Option<&[OrderFrequency]>> =
-            data.points.iter().map(|p| p.as_deref().ok()).collect();
-        let (ladder, errors) = pipedyn::estimate::sweep_errors(case, grid, &primary, k)?;
-        data.errors = errors;
-        Some(ladder)
-    } else {
-        None
-    };
-    // (point, order) of every estimate; a label only for the one warned of.
-    let items: Vec<(usize, usize)> = (0..grid.len())
-        .flat_map(|p| {
-            let n = data.points[p].as_ref().map_or(0, |o| o.len());
-            (0..n).map(move |i| (p, i))
-        })
-        .collect();
-    let estimates: Vec<_> = items.iter().map(|&(p, i)| data.error(p, i)).collect();
-    check_worst_of(&loaded, &estimates, |k| {
-        let (p, i) = items[k];
-        format!("ω of order {} at Γ_l = {}", i + 1, data.gamma[p])
-    });
-    let hi = grid.iter().copied().fold(0.0_f64, f64::max);
-    let lo = grid.iter().copied().fold(f64::INFINITY, f64::min);
-    // The coarse step grows for very long ranges (at most 2e5 samples).
-    let search = ((hi / 2e5).max(0.05), 2e-5);
-    let events: Vec<_> = if args.no_events {
-        Vec::new()
-    } else {
-        find_events(&model, hi, k, search.0, search.1)?
-            .0
-            .into_iter()
-            .filter(|e| e.change.gamma_l >= lo)
-            .collect()
-    };
-    let (_, event_errors, _) = if args.no_events {
-        (None, Vec::new(), Vec::new())
-    } else {
-        event_estimates(&loaded, hi, k, search, &events, &[])?
-    };
-    let event_error = |i: usize| event_errors.get(i).copied().flatten();
-    if data.failures() > 0 {
-        warn(&format!(
-            "{} of {} points failed (marked in the output)",
-            data.failures(),
-            grid.len()
-        ));
-    }
+    let events: Vec<StabilityEvent> = report.events.iter().map(|e| e.event.clone()).collect();
     let title = format!(
         "First {k} complex frequencies against Γ_l ({})",
         case_label(case)
     );
     let figure_svg = plot
         .as_ref()
-        .map(|_| frequency_figure(&title, &data, &events, &units, Curves::Modes))
+        .map(|_| frequency_figure(&title, &report.data, &events, &units, Curves::Modes))
         .transpose()?;
     let argand_svg = argand
         .as_ref()
         .map(|_| {
             argand_figure(
                 &format!("Argand diagram ({})", case_label(case)),
-                &data,
+                &report.data,
                 &units,
             )
         })
         .transpose()?;
     let mut files = Outputs::new();
     if let Some(f) = &out {
-        files.stage(&f.0, to_csv(&data, &units).as_bytes())?;
+        files.stage(&f.0, points_csv(&report.points, report.orders).as_bytes())?;
     }
     if let (Some(f), Some(svg)) = (&plot, &figure_svg) {
         files.stage(&f.0, svg.as_bytes())?;
@@ -336,62 +235,13 @@ pub fn run(args: &SweepArgs) -> Result<u8, CliError> {
         files.stage(&f.0, svg.as_bytes())?;
     }
     files.commit()?;
-    if args.case.json {
-        let points: Vec<_> = data
-            .gamma
-            .iter()
-            .zip(&data.points)
-            .zip(data.branch.iter().zip(&data.modes))
-            .enumerate()
-            .map(|(row, ((g, p), (b, modes)))| match p {
-                Ok(o) => json!({
-                    "gamma_l": g,
-                    "u_l_m_per_s": units.u_l(*g),
-                    "pattern": o.iter().map(|x| x.slot.code()).collect::<String>(),
-                    "orders": o.iter().enumerate().map(|(i, x)| {
-                        let mut j = order_json(i, x, &units);
-                        j["branch"] = json!(b.get(i).copied().flatten());
-                        j["error_estimate"] = estimate_json(data.error(row, i));
-                        j
-                    }).collect::<Vec<_>>(),
-                    "modes": modes.iter().enumerate().map(|(m, r)| match r {
-                        Some((w, kind)) => {
-                            let mut j = omega_json(w, &units);
-                            j["mode"] = json!(m + 1);
-                            j["kind"] = json!(kind);
-                            j
-                        }
-                        None => json!({"mode": m + 1, "re": null, "im": null, "kind": null}),
-                    }).collect::<Vec<_>>(),
-                    "error": null,
-                }),
-                Err(e) => json!({
-                    "gamma_l": g,
-                    "u_l_m_per_s": units.u_l(*g),
-                    "pattern": null,
-                    "orders": [],
-                    "modes": [],
-                    "error": e,
-                }),
-            })
-            .collect();
-        print_json(json!({
-            "command": "sweep",
-            "case": case_json(&loaded),
-            "orders": k,
-            "gamma_l": data.gamma,
-            "points": points,
-            "failed": data.failures(),
-            "events": events.iter().enumerate().map(|(i, e)| {
-                let mut j = event_json(e, &units);
-                j["error_estimate"] = estimate_json(event_error(i));
-                j
-            }).collect::<Vec<_>>(),
-            "estimate": ladder_json(&loaded, ladder.as_ref()),
-            "files": files_json(&[("csv", &out), ("plot", &plot), ("argand", &argand)]),
-        }));
+    if json {
+        let mut j = command_json("sweep", &report);
+        j["files"] = files_json(&[("csv", &out), ("plot", &plot), ("argand", &argand)]);
+        print_json(j);
         return Ok(EXIT_OK);
     }
+    let r = &report;
     out!("{}", case_header(&loaded));
     outln!();
     let mut headers = vec!["Γ_l (–)".to_string(), "U_l (m/s)".into(), "pattern".into()];
@@ -399,23 +249,22 @@ pub fn run(args: &SweepArgs) -> Result<u8, CliError> {
         headers.push(format!("Re ω{i} (–)"));
         headers.push(format!("Im ω{i} (–)"));
     }
-    if ladder.is_some() {
+    if r.estimate.is_some() {
         headers.push("± max |Δω| (–)".into());
     }
     let mut t = Table::new(&headers).left(2);
-    for (row_index, (g, p)) in data.gamma.iter().zip(&data.points).enumerate() {
-        let mut row = vec![fmt(*g, 4), fmt_opt(units.u_l(*g), 4)];
-        match p {
-            Ok(o) => {
-                row.push(o.iter().map(|x| x.slot.code()).collect());
-                for x in o {
-                    let w = x.omega;
-                    row.push(fmt(w.re, 4));
-                    row.push(fmt(w.im, 4));
+    for p in &r.points {
+        let mut row = vec![fmt(p.gamma_l, 4), fmt_opt(p.u_l_m_per_s, 4)];
+        match &p.error {
+            None => {
+                row.push(p.pattern.clone().unwrap_or_default());
+                for x in &p.orders {
+                    row.push(fmt(x.omega.re, 4));
+                    row.push(fmt(x.omega.im, 4));
                 }
-                if ladder.is_some() {
+                if r.estimate.is_some() {
                     // The worst order's estimate; "?" if one could not be made.
-                    let errs: Vec<_> = (0..o.len()).map(|i| data.error(row_index, i)).collect();
+                    let errs: Vec<_> = p.orders.iter().map(|x| x.error_estimate).collect();
                     row.push(if errs.iter().any(Option::is_none) {
                         "?".into()
                     } else {
@@ -424,33 +273,30 @@ pub fn run(args: &SweepArgs) -> Result<u8, CliError> {
                     });
                 }
             }
-            Err(e) => row.push(format!("failed: {e}")),
+            Some(e) => row.push(format!("failed: {e}")),
         }
         t.row(row);
     }
     out!("{}", t.render());
     if !args.no_events {
         outln!("\nEvents in the range:");
-        if events.is_empty() {
+        if r.events.is_empty() {
             outln!("  none");
         }
-        for (i, e) in events.iter().enumerate() {
-            let labels: Vec<&str> = e.labels.iter().map(|l| l.name()).collect();
+        for e in &r.events {
+            let change = &e.event.change;
             outln!(
                 "  Γ_l = {:.4}{}  {} → {}  {}",
-                e.change.gamma_l,
-                pm(&loaded, event_error(i)),
-                e.change.from,
-                e.change.to,
-                labels.join(", ")
+                change.gamma_l,
+                pm(&loaded, e.error_estimate),
+                change.from,
+                change.to,
+                e.label_names().join(", ")
             );
         }
     }
-    if let Some(l) = &ladder {
-        outln!(
-            "\nErrors estimated from {} (docs/model.md §17).",
-            l.describe()
-        );
+    if let Some(e) = &r.estimate {
+        outln!("\nErrors estimated from {} (docs/model.md §17).", e.ladder);
     }
     report_written(&[
         ("CSV", &out),
@@ -463,7 +309,8 @@ pub fn run(args: &SweepArgs) -> Result<u8, CliError> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use pipedyn::stability::{ComplexFrequency, Slot};
+    use pipedyn::estimate::ErrorEstimate;
+    use pipedyn::stability::{ComplexFrequency, OrderFrequency, RootKind, Slot};
 
     fn data() -> SweepData {
         let s = |re| OrderFrequency {

@@ -3,9 +3,9 @@
 
 use pipedyn::paper::StabilityEvent;
 use pipedyn::stability::ComplexFrequency;
+use pipedyn::sweep::SweepData;
 
 use super::{Panel, Secondary, Series, Style, VLine, figure, order_color};
-use crate::commands::sweep::SweepData;
 use crate::common::{CliError, Units};
 
 /// The legend name of order `k` (0-based): `1st order`, `2nd order`, …,
