@@ -5,8 +5,7 @@
 //! estimate of each order (docs/model.md §17).
 
 use pipedyn_stability::{
-    ComplexFrequency, RootTolerance, StabilityAnalyzer, orders_within,
-    sort_frequencies,
+    ComplexFrequency, RootTolerance, StabilityAnalyzer, orders_within, sort_frequencies,
 };
 use serde::Serialize;
 

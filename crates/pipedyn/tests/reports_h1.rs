@@ -2,8 +2,8 @@
 //! against independent values: the beam's closed forms, the pinned–pinned
 //! pipe's divergence and the paper's Table 1.
 
-use std::sync::Mutex;
 use std::f64::consts::PI;
+use std::sync::Mutex;
 
 use pipedyn::events::{EventsOptions, events};
 use pipedyn::frequencies::{FrequenciesOptions, frequencies};
@@ -49,13 +49,8 @@ fn paper_with_ends(r: &str) -> Prepared {
 
 #[test]
 fn frequencies_of_the_pinned_beam_at_rest_are_i_pi_squared() {
-    let r = frequencies(
-        &pinned(),
-        &FrequenciesOptions {
-            gamma_l: Some(0.0),
-        },
-    )
-    .expect("frequencies");
+    let r =
+        frequencies(&pinned(), &FrequenciesOptions { gamma_l: Some(0.0) }).expect("frequencies");
     assert_eq!(r.pattern, "SSSS");
     assert_eq!(r.reported, 4);
     for (i, o) in r.orders.iter().take(6).enumerate() {
@@ -68,7 +63,11 @@ fn frequencies_of_the_pinned_beam_at_rest_are_i_pi_squared() {
     // No units in a dimensionless case.
     assert_eq!(r.u_l_m_per_s, None);
     assert!(r.omega.iter().all(|w| w.re_hz.is_none()));
-    assert!(r.estimate.is_some() && r.warnings.is_empty(), "{:?}", r.warnings);
+    assert!(
+        r.estimate.is_some() && r.warnings.is_empty(),
+        "{:?}",
+        r.warnings
+    );
     let e = frequencies(
         &pinned(),
         &FrequenciesOptions {
@@ -85,13 +84,21 @@ fn modes_of_pinned_and_clamped_ends_are_the_closed_forms() {
     // (Blevins, Formulas for Natural Frequency and Mode Shape, Table 8-1).
     let r = modes(&paper_with_ends("0"), &ModesOptions::default()).expect("modes");
     for (i, (m, over_pi)) in r.mu.iter().zip(&r.mu_over_pi).enumerate() {
-        assert!((over_pi - (i + 1) as f64).abs() < 1e-10, "μ_{} = {m}", i + 1);
+        assert!(
+            (over_pi - (i + 1) as f64).abs() < 1e-10,
+            "μ_{} = {m}",
+            i + 1
+        );
         assert!((r.beam_omega[i] - m * m).abs() < 1e-12 * m * m);
         assert!(r.beam_hz[i].is_some(), "the paper's pipe has units");
     }
     assert!(r.estimate.is_some());
     let c = modes(&paper_with_ends("1"), &ModesOptions::default()).expect("modes");
-    assert!((c.mu[0] - 4.730_040_744_862_704).abs() < 1e-9, "{}", c.mu[0]);
+    assert!(
+        (c.mu[0] - 4.730_040_744_862_704).abs() < 1e-9,
+        "{}",
+        c.mu[0]
+    );
     assert!(c.error_estimate[0].is_some_and(|e| e < 1e-8));
     let mut quiet = paper_with_ends("1");
     quiet.estimate = false;
@@ -210,7 +217,11 @@ fn sweep_reports_points_arrays_and_events() {
     }
     assert!(a.failed.is_empty());
     match ticks.lock().unwrap().as_slice() {
-        [Tick::Start { total: 4, .. }, .., Tick::Done { done: 4, total: 4 }] => {}
+        [
+            Tick::Start { total: 4, .. },
+            ..,
+            Tick::Done { done: 4, total: 4 },
+        ] => {}
         t => panic!("{t:?}"),
     }
     let e = sweep(
@@ -258,5 +269,8 @@ fn sweep_of_the_paper_case_finds_table_1s_critical_velocity() {
     assert_eq!(r.points[2].pattern.as_deref(), Some("DSSS"));
     // The default grid is the figures' 0:15:0.05.
     let d = SweepOptions::default();
-    assert_eq!((d.gamma_l.len(), d.gamma_l[300], d.events), (301, 15.0, true));
+    assert_eq!(
+        (d.gamma_l.len(), d.gamma_l[300], d.events),
+        (301, 15.0, true)
+    );
 }

@@ -99,7 +99,11 @@ pub fn run(args: &EventsArgs) -> Result<u8, CliError> {
         let labels = e.label_names();
         let change = &e.event.change;
         t.row(vec![
-            format!("{}{}", fmt(change.gamma_l, 4), pm(&loaded, e.error_estimate)),
+            format!(
+                "{}{}",
+                fmt(change.gamma_l, 4),
+                pm(&loaded, e.error_estimate)
+            ),
             fmt_opt(e.u_l_m_per_s, 4),
             change.from.to_string(),
             change.to.to_string(),

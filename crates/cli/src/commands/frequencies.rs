@@ -8,8 +8,8 @@ use serde_json::Value;
 
 use crate::common::GammaLArg;
 use crate::common::{
-    CaseArgs, CliError, EXIT_OK, Table, Units, case_header, command_json, fmt, fmt_opt,
-    print_json, to_json, warn_all,
+    CaseArgs, CliError, EXIT_OK, Table, Units, case_header, command_json, fmt, fmt_opt, print_json,
+    to_json, warn_all,
 };
 
 /// The long help of the subcommand.

@@ -4,6 +4,7 @@
 use std::path::{Path, PathBuf};
 
 use clap::Args;
+use pipedyn::events::find_events;
 use pipedyn::map::{Axis, Search};
 use pipedyn::paper::{
     FIGURES, FigureSpec, Reproduction, TableId, figure3, figure10, paper_case, reproduce,
@@ -12,7 +13,6 @@ use pipedyn::stability::{StabilityAnalyzer, linspace};
 use rayon::prelude::*;
 use serde_json::json;
 
-use pipedyn::events::find_events;
 use super::{map, response, sweep};
 use crate::common::{
     CliError, EXIT_OK, EXIT_TOLERANCE, Units, check_out_dir, join_lines, prepare_out_dir,
