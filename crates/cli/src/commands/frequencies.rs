@@ -67,6 +67,9 @@ pub fn order_omega_row(o: &OrderOmega, last: String) -> Vec<String> {
 }
 
 /// One order as JSON (`pipedyn::report::OrderOmega`).
+// `convergence` calls it on this branch; its facade version (helper H5, on
+// main) no longer does: delete this function after the merge.
+#[allow(dead_code)]
 pub fn order_json(k: usize, o: &OrderFrequency, units: &Units) -> Value {
     to_json(&OrderOmega::new(k, o, units))
 }
