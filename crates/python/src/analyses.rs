@@ -76,3 +76,62 @@ pub fn compare_slip<'py>(
 pub fn plugins(py: Python<'_>) -> PyResult<Bound<'_, PyAny>> {
     crate::convert::to_py(py, &pipedyn::registry::plugins())
 }
+
+/// `pipedyn::modes::modes`.
+#[pyfunction]
+#[pyo3(signature = (case, estimate = true))]
+pub fn modes<'py>(
+    py: Python<'py>,
+    case: &NativeCase,
+    estimate: bool,
+) -> PyResult<Bound<'py, PyAny>> {
+    use pipedyn::modes::{ModesOptions, modes as run};
+    let p = case.prepared(py, estimate)?;
+    let r = py
+        .detach(|| run(&p, &ModesOptions {}))
+        .map_err(analysis_err)?;
+    report(py, &r, &[])
+}
+
+/// `pipedyn::frequencies::frequencies`.
+#[pyfunction]
+#[pyo3(signature = (case, gamma_l = None, estimate = true))]
+pub fn frequencies<'py>(
+    py: Python<'py>,
+    case: &NativeCase,
+    gamma_l: Option<f64>,
+    estimate: bool,
+) -> PyResult<Bound<'py, PyAny>> {
+    use pipedyn::frequencies::{FrequenciesOptions, frequencies as run};
+    let p = case.prepared(py, estimate)?;
+    let r = py
+        .detach(|| run(&p, &FrequenciesOptions { gamma_l }))
+        .map_err(analysis_err)?;
+    report(py, &r, &r.warnings)
+}
+
+/// `pipedyn::events::events`.
+#[pyfunction]
+#[pyo3(signature = (case, gamma_max = None, orders = None, step = None, resolution = None, estimate = true))]
+pub fn events<'py>(
+    py: Python<'py>,
+    case: &NativeCase,
+    gamma_max: Option<f64>,
+    orders: Option<usize>,
+    step: Option<f64>,
+    resolution: Option<f64>,
+    estimate: bool,
+) -> PyResult<Bound<'py, PyAny>> {
+    use pipedyn::events::{EventsOptions, events as run};
+    let p = case.prepared(py, estimate)?;
+    let options = EventsOptions {
+        gamma_max,
+        orders,
+        step,
+        resolution,
+    };
+    let r = py
+        .detach(|| run(&p, &options, None))
+        .map_err(analysis_err)?;
+    report(py, &r, &r.warnings)
+}

@@ -25,6 +25,7 @@ use pyo3::types::{PyByteArray, PyBytes};
 use pipedyn_cli::embed::EmbedError;
 
 mod analyses;
+mod arrays;
 mod case;
 mod convert;
 
@@ -119,6 +120,10 @@ fn _pipedyn(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(analyses::convergence, m)?)?;
     m.add_function(wrap_pyfunction!(analyses::compare_slip, m)?)?;
     m.add_function(wrap_pyfunction!(analyses::plugins, m)?)?;
+    m.add_function(wrap_pyfunction!(analyses::modes, m)?)?;
+    m.add_function(wrap_pyfunction!(analyses::frequencies, m)?)?;
+    m.add_function(wrap_pyfunction!(analyses::events, m)?)?;
+    m.add_function(wrap_pyfunction!(arrays::sweep_arrays, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())
 }

@@ -150,6 +150,65 @@ class Case:
         _warn(d["warnings"])
         return _results.Critical.from_report(d)
 
+    def modes(self, *, estimate: bool = True) -> "_results.Modes":
+        """The beam eigenvalues μ_i of the end conditions (``pipedyn modes``)."""
+        d = _pipedyn.modes(self._native, estimate=_args.boolean(estimate, "estimate"))
+        return _results.Modes.from_report(d)
+
+    def frequencies(self, gamma_l: Optional[float] = None, *, estimate: bool = True
+                    ) -> "_results.Frequencies":
+        """The complex frequencies at one Γ_l (default 4), ``pipedyn frequencies``.
+
+        For many Γ_l use :meth:`sweep`.
+        """
+        if gamma_l is not None and np.ndim(gamma_l) != 0:
+            raise ValueError("gamma_l must be a single real number; for many values use "
+                             "Case.sweep(gamma_l)")
+        d = _pipedyn.frequencies(self._native, gamma_l=_args.opt_number(gamma_l, "gamma_l"),
+                                 estimate=_args.boolean(estimate, "estimate"))
+        _warn(d["warnings"])
+        return _results.Frequencies.from_report(d)
+
+    def events(self, gamma_max: Optional[float] = None, *, orders: Optional[int] = None,
+               step: Optional[float] = None, resolution: Optional[float] = None,
+               estimate: bool = True) -> "_results.Events":
+        """Every change of stability on [0, gamma_max], ascending in Γ_l (``pipedyn events``).
+
+        A list of :class:`Event` with ``.instabilities``. ``orders`` how many
+        orders are followed, ``step`` the coarse scan step, ``resolution`` the
+        width each event is bracketed to.
+        """
+        d = _pipedyn.events(
+            self._native,
+            gamma_max=_args.opt_number(gamma_max, "gamma_max"),
+            orders=_args.opt_integer(orders, "orders"),
+            step=_args.opt_number(step, "step"),
+            resolution=_args.opt_number(resolution, "resolution"),
+            estimate=_args.boolean(estimate, "estimate"),
+        )
+        _warn(d["warnings"])
+        return _results.Events.from_report(d)
+
+    def sweep(self, gamma_l: Iterable[float], orders: Optional[int] = None, *,
+              events: bool = False, estimate: bool = True) -> "_results.Sweep":
+        """ω of the lowest ``orders`` orders at each Γ_l (``pipedyn sweep``), as arrays.
+
+        ``gamma_l`` a 1-D array of Γ_l (never flattened from more
+        dimensions); ``orders`` default ``solver.orders``; ``events=True``
+        also searches the range for pattern changes; ``estimate=False`` skips
+        the error estimates (about 1.5× faster). Computed in parallel in Rust
+        with the GIL released; the numbers come as NumPy arrays, not JSON. A
+        point whose solve failed is a row of NaN and raises a
+        :class:`PipedynWarning` naming it.
+        """
+        grid = _args.array1(gamma_l, "gamma_l")
+        d = _pipedyn.sweep_arrays(self._native, grid.tolist(),
+                                  orders=_args.opt_integer(orders, "orders"),
+                                  events=_args.boolean(events, "events"),
+                                  estimate=_args.boolean(estimate, "estimate"))
+        _warn(d["warnings"])
+        return _results.Sweep.from_arrays(grid, d)
+
     def convergence(self, gamma_l: Optional[float] = None, *,
                     n_w: Optional[Iterable[int]] = None, orders: Optional[int] = None,
                     estimate: bool = True) -> "_results.Convergence":

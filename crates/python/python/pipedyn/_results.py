@@ -314,3 +314,233 @@ class Plugins:
                                 tuple((p["name"], p["description"]) for p in x["params"]))
                          for x in xs)
         return cls(entries(d["boundary"]), entries(d["slip"]), entries(d["terms"]), raw=d)
+
+
+@dataclass(frozen=True)
+class Modes:
+    """The beam eigenvalues μ_i of the case's ends (``pipedyn modes``).
+
+    ``mu`` μ_i, ``mu_over_pi`` μ_i/π, ``beam_omega`` the beam's own ω_i =
+    μ_i² (–), ``beam_hz`` in Hz (NaN without units), ``error`` each μ_i's
+    error estimate (NaN where none). ``np.asarray(modes)`` is ``mu``.
+    """
+
+    mu: np.ndarray
+    mu_over_pi: np.ndarray
+    beam_omega: np.ndarray
+    beam_hz: np.ndarray
+    error: np.ndarray
+    raw: dict = field(repr=False, compare=False, default_factory=dict)
+
+    def __array__(self, dtype=None, copy=None):
+        return self.mu if dtype is None else self.mu.astype(dtype)
+
+    def __len__(self) -> int:
+        return len(self.mu)
+
+    @classmethod
+    def from_report(cls, d: dict) -> "Modes":
+        return cls(
+            mu=np.asarray(d["mu"], dtype=float),
+            mu_over_pi=np.asarray(d["mu_over_pi"], dtype=float),
+            beam_omega=np.asarray(d["beam_omega"], dtype=float),
+            beam_hz=_float_array(d["beam_hz"]),
+            error=_float_array(d["error_estimate"]),
+            raw=d,
+        )
+
+
+@dataclass(frozen=True)
+class Frequencies:
+    """The complex frequencies at one Γ_l (``pipedyn frequencies``).
+
+    ``omega`` every root with Re ω ≥ 0, ascending in Re ω (complex; as
+    computed: damping is never rounded away), ``re_hz``/``im_per_s`` their SI
+    values (NaN without units); the lowest orders: ``orders_omega``,
+    ``slots`` (slot codes), ``error`` (their error estimates, NaN where
+    none); ``pattern`` the slot pattern; ``u_l_m_per_s`` U_l.
+    ``np.asarray(result)`` is ``omega``.
+    """
+
+    gamma_l: float
+    u_l_m_per_s: Optional[float]
+    omega: np.ndarray
+    re_hz: np.ndarray
+    im_per_s: np.ndarray
+    orders_omega: np.ndarray
+    slots: Tuple[str, ...]
+    error: np.ndarray
+    pattern: str
+    raw: dict = field(repr=False, compare=False, default_factory=dict)
+    warnings: Tuple[str, ...] = ()
+
+    def __array__(self, dtype=None, copy=None):
+        return self.omega if dtype is None else self.omega.astype(dtype)
+
+    def __len__(self) -> int:
+        return len(self.omega)
+
+    @classmethod
+    def from_report(cls, d: dict) -> "Frequencies":
+        w = d["omega"]
+        o = d["orders"]
+        return cls(
+            gamma_l=d["gamma_l"],
+            u_l_m_per_s=d["u_l_m_per_s"],
+            omega=np.array([complex(x["re"], x["im"]) for x in w], dtype=complex),
+            re_hz=_float_array([x["re_hz"] for x in w]),
+            im_per_s=_float_array([x["im_per_s"] for x in w]),
+            orders_omega=np.array([complex(x["re"], x["im"]) for x in o], dtype=complex),
+            slots=tuple(x["slot"] for x in o),
+            error=_float_array([x["error_estimate"] for x in o]),
+            pattern=d["pattern"],
+            raw=d,
+            warnings=tuple(d["warnings"]),
+        )
+
+
+@dataclass(frozen=True)
+class Event:
+    """A change of slot pattern along Γ_l (``pipedyn events``' ``events[i]``).
+
+    ``from_``/``to`` the patterns, ``label`` the paper's name where its
+    rules apply (``V_cr1`` …), ``error`` the estimate of ``gamma_l``.
+    """
+
+    gamma_l: float
+    u_l_m_per_s: Optional[float]
+    from_: str
+    to: str
+    label: Optional[str]
+    labels: Tuple[str, ...]
+    raw: dict = field(repr=False, compare=False, default_factory=dict)
+    error: Optional[float] = None
+
+    @classmethod
+    def from_report(cls, e: dict) -> "Event":
+        return cls(
+            gamma_l=e["gamma_l"],
+            u_l_m_per_s=e.get("u_l_m_per_s"),
+            from_=e["from"],
+            to=e["to"],
+            label=e.get("label"),
+            labels=tuple(e.get("labels") or ()),
+            raw=e,
+            error=e.get("error_estimate"),
+        )
+
+
+@dataclass(frozen=True)
+class Instability:
+    """A change of one mode's stability (``events``' ``instabilities[i]``).
+
+    ``transition`` ``"onset"``, ``"restabilization"`` or a change of kind,
+    ``kind`` of the root after it, ``mode`` the mode (a branch followed from
+    Γ_l = 0) and ``order`` its rank there, ``error`` the estimate of
+    ``gamma_l``.
+    """
+
+    gamma_l: float
+    u_l_m_per_s: Optional[float]
+    transition: str
+    kind: Optional[str]
+    mode: Optional[int]
+    order: Optional[int]
+    label: str
+    error: Optional[float]
+    raw: dict = field(repr=False, compare=False, default_factory=dict)
+
+    @classmethod
+    def from_report(cls, e: dict) -> "Instability":
+        return cls(
+            gamma_l=e["gamma_l"],
+            u_l_m_per_s=e.get("u_l_m_per_s"),
+            transition=e.get("transition"),
+            kind=e.get("kind"),
+            mode=e.get("mode"),
+            order=e.get("order"),
+            label=e.get("label"),
+            error=e.get("error_estimate"),
+            raw=e,
+        )
+
+
+class Events(list):
+    """The :class:`Event` list of ``pipedyn events`` (ascending in Γ_l), with
+    ``instabilities`` (each mode's :class:`Instability` changes), ``raw`` and
+    ``warnings``."""
+
+    instabilities: Tuple[Instability, ...]
+    raw: dict
+    warnings: Tuple[str, ...]
+
+    @classmethod
+    def from_report(cls, d: dict) -> "Events":
+        out = cls(Event.from_report(e) for e in d["events"])
+        out.instabilities = tuple(Instability.from_report(i) for i in d["instabilities"])
+        out.raw = d
+        out.warnings = tuple(d["warnings"])
+        return out
+
+
+@dataclass(frozen=True)
+class Sweep:
+    """ω of the lowest orders over a grid of Γ_l (``pipedyn sweep``).
+
+    Arrays of shape ``(len(gamma_l), orders)``: ``omega`` (complex; NaN
+    where a point failed), ``error`` its error estimates (NaN where none, or
+    with ``estimate=False``), ``re_hz``, ``im_per_s`` (NaN without units),
+    ``branch`` the mode each order belongs to (0: unlabelled), ``slot`` the
+    slot codes (str), ``mode_omega`` ω of mode j + 1 (a branch followed from
+    Γ_l = 0: ``mode_omega[:, 0]`` is mode 1, whatever its rank). Per point:
+    ``gamma_l``, ``u_l_m_per_s``, ``pattern``. ``events`` the pattern changes
+    in the range (with ``events=True``), ``failed`` ``(index, message)`` of
+    the failed points. ``np.asarray(sweep)`` is ``omega``.
+    """
+
+    gamma_l: np.ndarray
+    omega: np.ndarray
+    error: np.ndarray
+    re_hz: np.ndarray
+    im_per_s: np.ndarray
+    branch: np.ndarray
+    slot: np.ndarray
+    mode_omega: np.ndarray
+    u_l_m_per_s: np.ndarray
+    pattern: Tuple[Optional[str], ...]
+    events: Tuple[Event, ...]
+    failed: Tuple[Tuple[int, str], ...]
+    raw: dict = field(repr=False, compare=False, default_factory=dict)
+    warnings: Tuple[str, ...] = ()
+
+    def __array__(self, dtype=None, copy=None):
+        return self.omega if dtype is None else self.omega.astype(dtype)
+
+    @property
+    def shape(self) -> tuple:
+        """``(len(gamma_l), orders)``."""
+        return self.omega.shape
+
+    @classmethod
+    def from_arrays(cls, gamma_l: np.ndarray, d: dict) -> "Sweep":
+        k = d["orders"]
+        slot = np.full((len(gamma_l), k), "", dtype="U2")
+        for i, row in enumerate(d["slot"]):
+            slot[i, : len(row)] = row
+        raw = {key: d[key] for key in ("case", "estimate", "orders")}
+        return cls(
+            gamma_l=gamma_l,
+            omega=d["omega"],
+            error=d["error"],
+            re_hz=d["re_hz"],
+            im_per_s=d["im_per_s"],
+            branch=d["branch"],
+            slot=slot,
+            mode_omega=d["mode_omega"],
+            u_l_m_per_s=d["u_l_m_per_s"],
+            pattern=tuple(d["pattern"]),
+            events=tuple(Event.from_report(e) for e in d["events"]),
+            failed=tuple(tuple(f) for f in d["failed"]),
+            raw=raw,
+            warnings=tuple(d["warnings"]),
+        )

@@ -1,0 +1,121 @@
+//! The array-shaped results. `_pipedyn.sweep_arrays`: `pipedyn::sweep::sweep` with its per-point,
+//! per-order numbers handed over as NumPy arrays (a long sweep would spend
+//! most of its time building Python objects per root otherwise); the
+//! events, the case and the estimate summary as Python objects.
+
+use numpy::{Complex64, PyArray1, PyArrayMethods};
+use pipedyn::sweep::{SweepOptions, sweep as run};
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+
+use crate::case::NativeCase;
+use crate::convert::{analysis_err, to_py};
+
+/// A `(points, k)` float64 array from row-major values.
+fn matrix_f64<'py>(
+    py: Python<'py>,
+    v: Vec<f64>,
+    n: usize,
+    k: usize,
+) -> PyResult<Bound<'py, PyAny>> {
+    Ok(PyArray1::from_vec(py, v).reshape([n, k])?.into_any())
+}
+
+/// ω of the lowest orders at each Γ_l of `gamma_l`, as arrays.
+///
+/// Returns a dict: `omega` complex (points, orders) (NaN where a point
+/// failed or has fewer orders), `error` float (points, orders) (NaN where
+/// no estimate; all NaN with `estimate=False`), `re_hz`, `im_per_s` float
+/// (points, orders) (NaN without units), `branch` int (points, orders)
+/// (the mode each order belongs to, 0 where unlabelled), `slot` and
+/// `pattern` (str lists per point), `u_l_m_per_s` float (points,),
+/// `mode_omega` complex (points, orders) (ω of mode j + 1 at each point,
+/// NaN where the mode is not followed), `mode_kind` (list per point of
+/// str or None), `failed` [(index, message)], `events` (list of dicts),
+/// `orders`, `case`, `estimate`, `warnings`.
+#[pyfunction]
+#[pyo3(signature = (case, gamma_l, orders = None, events = false, estimate = true))]
+pub fn sweep_arrays<'py>(
+    py: Python<'py>,
+    case: &NativeCase,
+    gamma_l: Vec<f64>,
+    orders: Option<usize>,
+    events: bool,
+    estimate: bool,
+) -> PyResult<Bound<'py, PyDict>> {
+    let p = case.prepared(py, estimate)?;
+    let options = SweepOptions {
+        gamma_l,
+        orders,
+        events,
+    };
+    let r = py
+        .detach(|| run(&p, &options, None))
+        .map_err(analysis_err)?;
+    let n = r.points.len();
+    let k = r.orders;
+    let nan = f64::NAN;
+    let mut omega = vec![Complex64::new(nan, nan); n * k];
+    let mut error = vec![nan; n * k];
+    let mut re_hz = vec![nan; n * k];
+    let mut im_per_s = vec![nan; n * k];
+    let mut branch = vec![0_i64; n * k];
+    let mut mode_omega = vec![Complex64::new(nan, nan); n * k];
+    let mut u = vec![nan; n];
+    let mut slot: Vec<Vec<String>> = Vec::with_capacity(n);
+    let mut pattern: Vec<Option<String>> = Vec::with_capacity(n);
+    let mut mode_kind: Vec<Vec<Option<String>>> = Vec::with_capacity(n);
+    let mut failed: Vec<(usize, String)> = Vec::new();
+    for (i, pt) in r.points.iter().enumerate() {
+        u[i] = pt.u_l_m_per_s.unwrap_or(nan);
+        for (j, o) in pt.orders.iter().enumerate().take(k) {
+            let at = i * k + j;
+            omega[at] = Complex64::new(o.omega.re, o.omega.im);
+            error[at] = o.error_estimate.map_or(nan, |e| e.error);
+            re_hz[at] = o.omega.re_hz.unwrap_or(nan);
+            im_per_s[at] = o.omega.im_per_s.unwrap_or(nan);
+            branch[at] = o.branch.map_or(0, |b| b as i64);
+        }
+        for (j, m) in pt.modes.iter().enumerate().take(k) {
+            if let Some(w) = m.omega {
+                mode_omega[i * k + j] = Complex64::new(w.re, w.im);
+            }
+        }
+        slot.push(pt.orders.iter().map(|o| o.omega.slot.clone()).collect());
+        pattern.push(pt.pattern.clone());
+        mode_kind.push(
+            pt.modes
+                .iter()
+                .map(|m| {
+                    m.kind
+                        .map(|kd| to_py(py, &kd).and_then(|v| v.extract::<String>()))
+                        .transpose()
+                })
+                .collect::<PyResult<Vec<_>>>()?,
+        );
+        if let Some(e) = &pt.error {
+            failed.push((i, e.clone()));
+        }
+    }
+    let d = PyDict::new(py);
+    d.set_item("orders", k)?;
+    d.set_item("omega", PyArray1::from_vec(py, omega).reshape([n, k])?)?;
+    d.set_item("error", matrix_f64(py, error, n, k)?)?;
+    d.set_item("re_hz", matrix_f64(py, re_hz, n, k)?)?;
+    d.set_item("im_per_s", matrix_f64(py, im_per_s, n, k)?)?;
+    d.set_item("branch", PyArray1::from_vec(py, branch).reshape([n, k])?)?;
+    d.set_item(
+        "mode_omega",
+        PyArray1::from_vec(py, mode_omega).reshape([n, k])?,
+    )?;
+    d.set_item("u_l_m_per_s", PyArray1::from_vec(py, u))?;
+    d.set_item("slot", slot)?;
+    d.set_item("pattern", pattern)?;
+    d.set_item("mode_kind", mode_kind)?;
+    d.set_item("failed", failed)?;
+    d.set_item("events", to_py(py, &r.events)?)?;
+    d.set_item("case", to_py(py, &r.case)?)?;
+    d.set_item("estimate", to_py(py, &r.estimate)?)?;
+    d.set_item("warnings", r.warnings.clone())?;
+    Ok(d)
+}
