@@ -37,9 +37,15 @@
 //! g_star = 2.0               # = G_p L^2/EI, >= 0
 //! ```
 //!
-//! Builders receive a [`pipedyn::params::Params`], pipedyn's own parameter
-//! type, so this crate does not depend on the TOML parser's version; a
-//! `#[serde(deny_unknown_fields)]` struct reads it through `parse_params`.
+//! The crate depends on `pipedyn` alone: everything it uses comes from the
+//! prelude `use pipedyn::plugin::*;` (the traits, the errors, `faer`,
+//! serde) and each model is registered by one macro (`register_boundary!`,
+//! `register_slip!`, `register_term!`). Builders receive a [`Params`],
+//! pipedyn's own parameter type, so this crate does not depend on the TOML
+//! parser's version; a `#[serde(deny_unknown_fields)]` struct reads it
+//! through `parse_boundary_params` / `parse_slip_params` /
+//! `parse_term_params`, the derive going through the prelude's serde
+//! (`#[serde(crate = "pipedyn::plugin::serde")]`).
 //!
 //! Conventions are the core's (docs/model.md §3): a boundary model gives two
 //! relations among X, X', X'', X''' in the outward coordinate s of its end,
@@ -49,8 +55,7 @@ pub mod term;
 
 pub use term::PasternakFoundation;
 
-use pipedyn::eigen::{BoundaryCondition, BoundaryModelEntry, EigenError};
-use pipedyn::flow::{FlowError, SlipModel, SlipModelEntry};
+use pipedyn::plugin::*;
 
 // ------------------------------------------------------------ boundary model
 
@@ -109,28 +114,25 @@ impl BoundaryCondition for RotationalCompliance {
     }
 }
 
-#[derive(serde::Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Deserialize)]
+#[serde(crate = "pipedyn::plugin::serde", deny_unknown_fields)]
 struct ComplianceParams {
     c: f64,
 }
 
 fn build_compliance(
-    params: &pipedyn::params::Params,
-    _ctx: &pipedyn::eigen::BuildContext,
+    params: &Params,
+    _ctx: &BuildContext,
 ) -> Result<Box<dyn BoundaryCondition>, EigenError> {
-    let ComplianceParams { c } = pipedyn::eigen::parse_params("rotational-compliance", params)?;
+    let ComplianceParams { c } = parse_boundary_params("rotational-compliance", params)?;
     Ok(Box::new(RotationalCompliance::new(c)?))
 }
 
-pipedyn::eigen::inventory::submit! {
-    BoundaryModelEntry {
-        name: "rotational-compliance",
-        summary: "pinned end with a torsion spring given by its compliance c = EI/(kL) = 1/lambda (0 clamped)",
-        params: &[("c", "dimensionless compliance c = EI/(kL) = 1/lambda, finite, >= 0 (0 is clamped)")],
-        alternatives: &[],
-        build: build_compliance,
-    }
+register_boundary! {
+    name: "rotational-compliance",
+    summary: "pinned end with a torsion spring given by its compliance c = EI/(kL) = 1/lambda (0 clamped)",
+    params: &[("c", "dimensionless compliance c = EI/(kL) = 1/lambda, finite, >= 0 (0 is clamped)")],
+    build: build_compliance,
 }
 
 // ---------------------------------------------------------------- slip model
@@ -183,25 +185,22 @@ impl SlipModel for ConstantSlip {
     }
 }
 
-#[derive(serde::Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Deserialize)]
+#[serde(crate = "pipedyn::plugin::serde", deny_unknown_fields)]
 struct SlipParams {
     k: f64,
 }
 
-fn build_constant_slip(params: &pipedyn::params::Params) -> Result<Box<dyn SlipModel>, FlowError> {
-    let SlipParams { k } = pipedyn::flow::parse_params("constant-slip", params)?;
+fn build_constant_slip(params: &Params) -> Result<Box<dyn SlipModel>, FlowError> {
+    let SlipParams { k } = parse_slip_params("constant-slip", params)?;
     Ok(Box::new(ConstantSlip::new(k)?))
 }
 
-pipedyn::flow::inventory::submit! {
-    SlipModelEntry {
-        name: "constant-slip",
-        summary: "constant slip ratio K = U_g/U_l = k for every eps_g (k = 1 is homogeneous)",
-        params: &[("k", "slip ratio K = U_g/U_l, finite, > 0")],
-        alternatives: &[],
-        build: build_constant_slip,
-    }
+register_slip! {
+    name: "constant-slip",
+    summary: "constant slip ratio K = U_g/U_l = k for every eps_g (k = 1 is homogeneous)",
+    params: &[("k", "slip ratio K = U_g/U_l, finite, > 0")],
+    build: build_constant_slip,
 }
 
 #[cfg(test)]

@@ -31,10 +31,7 @@
 //! g_star = 2.0     # shear layer, >= 0
 //! ```
 
-use pipedyn::transform::{
-    Block, Coefficient, GittOperators, Symmetry, Target, Term, TermContext, TermEntry,
-    TransformError, parse_params,
-};
+use pipedyn::plugin::*;
 
 /// The registered name.
 pub const NAME: &str = "pasternak-foundation";
@@ -101,7 +98,7 @@ impl Term for PasternakFoundation {
                 target: Target::Stiffness,
                 coefficient: Coefficient::Constant,
                 factor: self.k_star,
-                matrix: faer::Mat::identity(n, n),
+                matrix: Mat::identity(n, n),
                 symmetry: Symmetry::Symmetric,
             },
             Block {
@@ -115,8 +112,8 @@ impl Term for PasternakFoundation {
     }
 }
 
-#[derive(serde::Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Deserialize)]
+#[serde(crate = "pipedyn::plugin::serde", deny_unknown_fields)]
 struct PasternakParams {
     #[serde(default)]
     k_star: f64,
@@ -124,25 +121,19 @@ struct PasternakParams {
     g_star: f64,
 }
 
-fn build(
-    params: &pipedyn::params::Params,
-    _ctx: &TermContext,
-) -> Result<Box<dyn Term>, TransformError> {
-    let PasternakParams { k_star, g_star } = parse_params(NAME, params)?;
+fn build(params: &Params, _ctx: &TermContext) -> Result<Box<dyn Term>, TransformError> {
+    let PasternakParams { k_star, g_star } = parse_term_params(NAME, params)?;
     Ok(Box::new(PasternakFoundation::new(k_star, g_star)?))
 }
 
-pipedyn::eigen::inventory::submit! {
-    TermEntry {
-        name: NAME,
-        summary: "Pasternak foundation k* w - g* w'' (spring bed plus shear layer)",
-        params: &[
-            ("k_star", "spring modulus k* = kL^4/EI, finite, >= 0 (default 0)"),
-            ("g_star", "shear-layer stiffness g* = G_p L^2/EI, finite, >= 0 (default 0)"),
-        ],
-        alternatives: &[],
-        build,
-    }
+register_term! {
+    name: NAME,
+    summary: "Pasternak foundation k* w - g* w'' (spring bed plus shear layer)",
+    params: &[
+        ("k_star", "spring modulus k* = kL^4/EI, finite, >= 0 (default 0)"),
+        ("g_star", "shear-layer stiffness g* = G_p L^2/EI, finite, >= 0 (default 0)"),
+    ],
+    build: build,
 }
 
 #[cfg(test)]
@@ -165,13 +156,13 @@ mod tests {
 
     #[test]
     fn registered_by_name() {
-        let entry = pipedyn::transform::term_models()
+        let entry = term_models()
             .into_iter()
             .find(|e| e.name == NAME)
             .expect("the plugin is registered");
         let keys: Vec<&str> = entry.params.iter().map(|p| p.0).collect();
         assert_eq!(keys, ["k_star", "g_star"]);
-        let params = pipedyn::params::Params::new().with("g_star", 2.5);
+        let params = Params::new().with("g_star", 2.5);
         let term = (entry.build)(&params, &TermContext::default()).unwrap();
         assert_eq!(term.describe(), "pasternak-foundation (k* = 0, g* = 2.5)");
     }
