@@ -107,13 +107,33 @@ pub use crate::{register_boundary, register_slip, register_term};
 /// `alternatives` may be left out (none). Expands to
 /// `pipedyn::plugin::inventory::submit!`, at item level (module scope).
 ///
-/// ```ignore
+/// ```
+/// use pipedyn::plugin::*;
+///
+/// # #[derive(Debug)]
+/// # struct Compliance(f64);
+/// # impl BoundaryCondition for Compliance {
+/// #     fn name(&self) -> &'static str { "rotational-compliance" }
+/// #     fn relations(&self, _mu: f64) -> [[f64; 4]; 2] {
+/// #         let s = 1.0 + self.0;
+/// #         [[1.0, 0.0, 0.0, 0.0], [0.0, 1.0 / s, self.0 / s, 0.0]]
+/// #     }
+/// # }
+/// fn build_compliance(params: &Params, _ctx: &BuildContext) -> Result<Box<dyn BoundaryCondition>, EigenError> {
+///     let at = |e| EigenError::params("rotational-compliance", e);
+///     params.check_known(&["c"]).map_err(at)?;
+///     let c = EigenError::check_range("c", params.require_number("c").map_err(at)?, 0.0, f64::MAX, ">= 0")?;
+///     Ok(Box::new(Compliance(c)))
+/// }
+///
 /// register_boundary! {
 ///     name: "rotational-compliance",
 ///     summary: "pinned end with a torsion spring given by its compliance",
 ///     params: &[("c", "compliance c = EI/(kL), >= 0")],
-///     build: build_compliance, // fn(&Params, &BuildContext) -> Result<Box<dyn BoundaryCondition>, EigenError>
+///     build: build_compliance,
 /// }
+///
+/// assert!(boundary_models().iter().any(|e| e.name == "rotational-compliance"));
 /// ```
 #[macro_export]
 macro_rules! register_boundary {
@@ -156,13 +176,45 @@ macro_rules! register_boundary {
 /// `alternatives` may be left out (none). Expands to
 /// `pipedyn::plugin::inventory::submit!`, at item level (module scope).
 ///
-/// ```ignore
+/// ```
+/// use pipedyn::plugin::*;
+///
+/// #[derive(Debug)]
+/// struct ConstantSlip(f64);
+///
+/// impl SlipModel for ConstantSlip {
+///     fn name(&self) -> &'static str {
+///         "constant-slip"
+///     }
+///     fn slip_ratio(&self, _eps_g: f64, _rho_gas: f64, _rho_liquid: f64) -> Result<f64, FlowError> {
+///         Ok(self.0)
+///     }
+/// }
+///
+/// #[derive(Deserialize)]
+/// #[serde(crate = "pipedyn::plugin::serde", deny_unknown_fields)]
+/// struct Parameters {
+///     k: f64,
+/// }
+///
+/// fn build_constant_slip(params: &Params) -> Result<Box<dyn SlipModel>, FlowError> {
+///     let Parameters { k } = parse_slip_params("constant-slip", params)?;
+///     Ok(Box::new(ConstantSlip(k)))
+/// }
+///
 /// register_slip! {
 ///     name: "constant-slip",
 ///     summary: "constant slip ratio K = k",
 ///     params: &[("k", "slip ratio, > 0")],
-///     build: build_constant_slip, // fn(&Params) -> Result<Box<dyn SlipModel>, FlowError>
+///     build: build_constant_slip,
 /// }
+///
+/// // `fluid.slip = "constant-slip"`, `fluid.slip_params = { k = 2 }`:
+/// let set = |k: &str, v: &str| (k.to_string(), v.to_string());
+/// let case = pipedyn::Case::default_case()
+///     .with_overrides(&[set("fluid.slip", "constant-slip"), set("fluid.slip_params.k", "2")])?;
+/// assert_eq!(case.state().slip_ratio(), 2.0);
+/// # Ok::<(), pipedyn::CaseError>(())
 /// ```
 #[macro_export]
 macro_rules! register_slip {
@@ -205,13 +257,44 @@ macro_rules! register_slip {
 /// may be left out (none). Expands to `pipedyn::plugin::inventory::submit!`,
 /// at item level (module scope).
 ///
-/// ```ignore
-/// register_term! {
-///     name: "pasternak-foundation",
-///     summary: "Pasternak foundation k* w - g* w''",
-///     params: &[("k_star", "spring modulus, >= 0"), ("g_star", "shear layer, >= 0")],
-///     build: build, // fn(&Params, &TermContext) -> Result<Box<dyn Term>, TransformError>
+/// ```
+/// use pipedyn::plugin::*;
+///
+/// /// A Winkler foundation k* w: K += k* I on the orthonormal beam modes.
+/// #[derive(Debug)]
+/// struct Winkler(f64);
+///
+/// impl Term for Winkler {
+///     fn name(&self) -> &'static str {
+///         "my-winkler"
+///     }
+///     fn blocks(&self, basis: &GittOperators) -> Result<Vec<Block>, TransformError> {
+///         let n = basis.order();
+///         Ok(vec![Block {
+///             target: Target::Stiffness,
+///             coefficient: Coefficient::Constant,
+///             factor: self.0,
+///             matrix: Mat::identity(n, n),
+///             symmetry: Symmetry::Symmetric,
+///         }])
+///     }
 /// }
+///
+/// fn build(params: &Params, _ctx: &TermContext) -> Result<Box<dyn Term>, TransformError> {
+///     let at = |e| TransformError::params("my-winkler", e);
+///     params.check_known(&["k_star"]).map_err(at)?;
+///     let k = params.number("k_star").map_err(at)?.unwrap_or(0.0);
+///     Ok(Box::new(Winkler(TransformError::check_range("k_star", k, 0.0, f64::MAX, ">= 0")?)))
+/// }
+///
+/// register_term! {
+///     name: "my-winkler",
+///     summary: "Winkler foundation k* w",
+///     params: &[("k_star", "spring modulus k* = kL^4/EI, >= 0")],
+///     build: build,
+/// }
+///
+/// assert!(term_models().iter().any(|e| e.name == "my-winkler"));
 /// ```
 #[macro_export]
 macro_rules! register_term {
