@@ -24,6 +24,11 @@ use pyo3::types::{PyByteArray, PyBytes};
 
 use pipedyn_cli::embed::EmbedError;
 
+// Plugin crates linked in by a cargo feature (docs/plugins.md): naming the
+// crate keeps it, and its `inventory` registrations, in the module.
+#[cfg(feature = "example-plugins")]
+use pipedyn_example_plugins as _;
+
 /// The Python exception of an embedded run's error.
 fn py_err(e: EmbedError) -> PyErr {
     if e.code == 2 {
