@@ -89,8 +89,8 @@ pub use pipedyn_eigen::{
 };
 
 pub use pipedyn_flow::{
-    FlowConditions, FlowError, SlipModel, SlipModelEntry, parse_params as parse_slip_params,
-    slip_models,
+    FlowConditions, FlowError, FlowLoading, SlipModel, SlipModelEntry,
+    parse_params as parse_slip_params, slip_models,
 };
 
 pub use pipedyn_transform::{
