@@ -14,9 +14,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let curve = stability_curve(&Case::default_case(), "fluid.eps_g", &eps_g, 10.0)?;
     println!("eps_g    Gamma_l  change           kind        Re omega  then");
     for c in curve.changes() {
+        let (value, gamma_l, re, to) = (c.value, c.gamma_l, c.omega.re, c.to);
         let (what, kind) = (c.transition.name(), c.kind.name());
-        let (gamma_l, re) = (c.gamma_l, c.omega.re);
-        println!("{:5}  {gamma_l:9.6}  {what:<15}  {kind:<10}  {re:8.4}  {}", c.value, c.to);
+        println!("{value:5}  {gamma_l:9.6}  {what:<15}  {kind:<10}  {re:8.4}  {to}");
     }
     for p in curve.points.iter().filter(|p| p.result.is_err()) {
         eprintln!("eps_g = {}: {}", p.value, p.result.as_ref().unwrap_err());
