@@ -5,9 +5,11 @@ Runs only when the native module was built with the cargo feature
 
     MATURIN_PEP517_ARGS="--features example-plugins" \\
         pip install --no-build-isolation --force-reinstall --no-deps ./crates/python
-    python -m pytest -q crates/python/tests/test_plugins_feature.py
+    PIPEDYN_EXPECT_PLUGINS=1 python -m pytest -q crates/python/tests/test_plugins_feature.py
 
-and is skipped otherwise. One check per plugin kind of examples/plugins,
+and is skipped otherwise, unless ``PIPEDYN_EXPECT_PLUGINS=1`` is set (CI
+sets it after the feature build, so that a module that lost its plugins
+fails instead of skipping). One check per plugin kind of examples/plugins,
 each computed from Python through a case TOML text that names the plugin,
 against an independent closed form (the same ones as
 examples/plugins/tests/plugin_binary.rs):
@@ -22,6 +24,7 @@ examples/plugins/tests/plugin_binary.rs):
 """
 
 import math
+import os
 
 import pytest
 
@@ -44,9 +47,10 @@ def _terms():
 
 
 BUILT_WITH_PLUGINS = "rotational-compliance" in _names(pipedyn.plugins()["boundary"])
+EXPECTED = os.environ.get("PIPEDYN_EXPECT_PLUGINS") == "1"
 
 pytestmark = pytest.mark.skipif(
-    not BUILT_WITH_PLUGINS,
+    not (BUILT_WITH_PLUGINS or EXPECTED),
     reason="the native module was built without --features example-plugins",
 )
 
