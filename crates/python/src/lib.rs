@@ -29,6 +29,11 @@ mod arrays;
 mod case;
 mod convert;
 
+// Plugin crates linked in by a cargo feature (docs/plugins.md): naming the
+// crate keeps it, and its `inventory` registrations, in the module.
+#[cfg(feature = "example-plugins")]
+use pipedyn_example_plugins as _;
+
 /// The Python exception of an embedded run's error.
 fn py_err(e: EmbedError) -> PyErr {
     if e.code == 2 {
