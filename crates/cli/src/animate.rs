@@ -7,7 +7,7 @@
 
 use std::fmt::Write as _;
 
-use crate::common::Units;
+use pipedyn::response::Profile;
 
 /// What to animate.
 #[derive(Clone, Debug)]
@@ -18,10 +18,9 @@ pub struct Animation<'a> {
     pub subtitle: &'a str,
     /// Positions x/L along the pipe, 0 (top) to 1 (bottom).
     pub x: &'a [f64],
-    /// Frames: τ and w(x_j, τ) at every x_j.
-    pub frames: &'a [(f64, Vec<f64>)],
-    /// The case's conversions, to label t in s (if known).
-    pub units: Units<'a>,
+    /// Frames: τ, t in s (if the case has units) and w(x_j, τ) at every
+    /// x_j (`pipedyn::response::ResponseReport::frames`).
+    pub frames: &'a [Profile],
     /// Display time of one frame, in seconds.
     pub frame_seconds: f64,
 }
@@ -49,7 +48,7 @@ pub fn animated_svg(a: &Animation<'_>) -> Result<String, String> {
     let peak = a
         .frames
         .iter()
-        .flat_map(|(_, w)| w.iter())
+        .flat_map(|p| p.w.iter())
         .fold(0.0_f64, |m, w| m.max(w.abs()));
     if !peak.is_finite() {
         return Err("the deflection is not finite; nothing to animate".into());
@@ -107,7 +106,8 @@ deflection drawn at {:.3} × the length scale (max |w| = {:.3e})</text>",
         scale / (BOTTOM - TOP),
         peak
     );
-    for (k, (tau, w)) in a.frames.iter().enumerate() {
+    for (k, p) in a.frames.iter().enumerate() {
+        let (tau, w) = (p.tau, &p.w);
         let visible = if k == 0 { "visible" } else { "hidden" };
         let _ = writeln!(s, "<g visibility=\"{visible}\">");
         let _ = write!(
@@ -121,9 +121,8 @@ stroke-linejoin=\"round\" points=\""
             let _ = write!(s, "{px:.2},{py:.2} ");
         }
         let _ = writeln!(s, "\"/>");
-        let t = a
-            .units
-            .seconds(*tau)
+        let t = p
+            .t_s
             .map(|t| format!(", t = {t:.4} s"))
             .unwrap_or_default();
         let _ = writeln!(

@@ -99,3 +99,44 @@ pub fn unit_interval(name: &str, v: f64) -> Result<f64, AnalysisError> {
         ))
     }
 }
+
+// ---- response and shapes (H4): point counts and lists of times ----------
+
+/// Most points x/L of a grid along the pipe (mode shapes, fields).
+pub const MAX_POINTS: usize = 100_000;
+
+/// A number of equally spaced points x/L in [0, 1]: an integer in
+/// [2, [`MAX_POINTS`]].
+pub fn point_count(name: &str, v: usize) -> Result<usize, AnalysisError> {
+    if (2..=MAX_POINTS).contains(&v) {
+        Ok(v)
+    } else {
+        Err(AnalysisError::out_of_range(
+            name,
+            v,
+            &format!("an integer in [2, {MAX_POINTS}]"),
+        ))
+    }
+}
+
+/// A list of at most `max` finite numbers >= 0 (times τ); the first bad
+/// one is named by its index (`tau[3] = -1 is out of range …`).
+pub fn non_negative_values(name: &str, values: &[f64], max: usize) -> Result<(), AnalysisError> {
+    if values.len() > max {
+        return Err(AnalysisError::out_of_range(
+            name,
+            format!("{} values", values.len()),
+            &format!("at most {max} values"),
+        ));
+    }
+    for (i, v) in values.iter().enumerate() {
+        if !(v.is_finite() && *v >= 0.0) {
+            return Err(AnalysisError::out_of_range(
+                &format!("{name}[{i}]"),
+                display_number(*v),
+                "a finite number >= 0",
+            ));
+        }
+    }
+    Ok(())
+}

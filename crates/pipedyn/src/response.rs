@@ -47,9 +47,16 @@
 
 pub mod energy;
 pub mod initial;
+pub mod report;
+pub mod text;
 
 pub use energy::Energy;
 pub use initial::{InitialShape, Projection, Samples};
+pub use report::{
+    Field, InitialSummary, Profile, ResponseOptions, ResponseReport, VelocityEcho, response,
+    response_error, trace,
+};
+pub use text::read_samples;
 
 use crate::case::{Case, CaseError};
 use crate::eigen::BeamModes;

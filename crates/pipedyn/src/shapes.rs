@@ -35,6 +35,14 @@
 //! assert!(peak <= 1.0 + 1e-12);
 //! # Ok::<(), pipedyn::response::ResponseError>(())
 //! ```
+//!
+//! [`shapes()`] is the typed analysis over a [`crate::Prepared`] case
+//! ([`ShapesOptions`] → [`ShapesReport`], `shapes/report.rs`: SI values,
+//! error estimates and their warnings).
+
+pub mod report;
+
+pub use report::{ShapeEntry, ShapeEstimates, ShapesOptions, ShapesReport, shapes};
 
 use faer::c64;
 

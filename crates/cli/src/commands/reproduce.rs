@@ -180,7 +180,7 @@ fn figure3_svg(dir: &Path, bar: &Progress, outs: &mut Outputs) -> Result<Vec<Pat
     for panel in &spec.panels {
         let case = panel.case()?;
         let units = Units::of(&case);
-        let w = response::trace(&case, spec.gamma_l, spec.v0, spec.x, &taus)?;
+        let w = pipedyn::response::trace(&case, spec.gamma_l, spec.v0, spec.x, &taus)?;
         let series = vec![Series {
             name: String::new(),
             color: order_color(0),
@@ -190,7 +190,7 @@ fn figure3_svg(dir: &Path, bar: &Progress, outs: &mut Outputs) -> Result<Vec<Pat
         panels.push(response::trace_panel(
             panel.caption.clone(),
             series,
-            &units,
+            units.time_scale(),
             case.pipe().map(|p| p.length),
             spec.x,
         ));

@@ -4,16 +4,14 @@ use std::fmt::Write as _;
 use std::path::PathBuf;
 
 use clap::Args;
-use pipedyn::Case;
-use pipedyn::response::{Energy, InitialShape, ResponseError, Samples, free_response_from};
-use pipedyn::stability::StabilityAnalyzer;
+use pipedyn::response::{InitialShape, ResponseOptions, ResponseReport, response};
 use serde_json::json;
 
 use crate::animate::{Animation, animated_svg};
+use crate::common::parse::point_count;
 use crate::common::{
-    CaseArgs, CliError, EXIT_OK, OutFile, Table, Units, Values, case_header, case_json,
-    check_estimate, check_out_file, csv_num, estimate_json, finite, fmt_opt, ladder_json,
-    non_negative_values, num, pm, print_json, unit_interval,
+    CaseArgs, CliError, EXIT_OK, OutFile, Table, Values, case_header, check_out_file, command_json,
+    csv_num, fmt_opt, non_negative_values, pm, print_json, unit_interval, warn_all,
 };
 use crate::common::{GammaLArg, OutputArgs, OutputFiles, files_json, report_written};
 use crate::outputs::Outputs;
@@ -86,7 +84,7 @@ pub struct ResponseArgs {
     animate: Option<PathBuf>,
 
     /// Number of points x/L in [0, 1] for --field and --animate, 2..=100000
-    #[arg(long, value_name = "N", default_value = "51", value_parser = super::shapes::points)]
+    #[arg(long, value_name = "N", default_value = "51", value_parser = point_count)]
     points: usize,
 
     /// Add the kinetic, strain and gravity energies, their sum and the flow's work to the
@@ -101,145 +99,14 @@ pub struct ResponseArgs {
     case: CaseArgs,
 }
 
-/// w(X, τ) on `taus` for `case`, from w = 0, ∂w/∂τ = v0 sin(πx).
-pub fn trace(
-    case: &Case,
-    gamma_l: f64,
-    v0: f64,
-    at: f64,
-    taus: &[f64],
-) -> Result<Vec<f64>, CliError> {
-    let r = pipedyn::response::free_response(case, gamma_l, v0).map_err(response_error)?;
-    r.trace(at, taus).map_err(response_error)
-}
 
-/// Relative rounding of a double (2⁻⁵²).
-const EPS: f64 = f64::EPSILON;
-
-/// Largest phase error (rad) of exp(iωτ) that the trace accepts.
-pub const MAX_PHASE_ERROR: f64 = 1e-3;
-
-/// Refuses τ so large that the phase ω·τ of the fastest eigenvalue is not
-/// resolved to [`MAX_PHASE_ERROR`] rad in double precision (its rounding is
-/// about |ω|·τ·ε): the result would be noise, whatever the stability.
-pub fn check_precision(case: &Case, gamma_l: f64, taus: &[f64]) -> Result<(), CliError> {
-    // Before any GITT computation: collocation is refused, never replaced.
-    case.require_gitt("the time response")?;
-    let tau_max = taus.iter().fold(0.0_f64, |m, t| m.max(t.abs()));
-    if tau_max == 0.0 {
-        return Ok(());
-    }
-    let model = case.model()?;
-    let freqs = StabilityAnalyzer::new(&model)
-        .frequencies(gamma_l)?
-        .to_vec();
-    let fastest = freqs.iter().fold(0.0_f64, |m, w| m.max(w.abs()));
-    let limit = MAX_PHASE_ERROR / (EPS * fastest.max(f64::MIN_POSITIVE));
-    if tau_max > limit {
-        return Err(CliError::Input(format!(
-            "--tau up to {} loses precision: the fastest eigenvalue (|ω| = {}) turns by {} rad, \
-             more than double precision resolves (τ must be <= {} here for a phase error below {MAX_PHASE_ERROR} rad)",
-            num(tau_max),
-            short(fastest),
-            short(fastest * tau_max),
-            short(limit)
-        )));
-    }
-    Ok(())
-}
-
-/// Four significant digits: `1006`, `1.006e19`.
-fn short(v: f64) -> String {
-    num(format!("{v:.3e}").parse().unwrap_or(v))
-}
-
-/// True when every eigenvalue at Γ_l is stable (no growth beyond rounding).
-fn is_stable(case: &Case, gamma_l: f64) -> bool {
-    let Ok(model) = case.model() else {
-        return false;
-    };
-    let mut an = StabilityAnalyzer::new(&model);
-    an.orders(gamma_l)
-        .is_ok_and(|o| o.iter().all(|x| x.slot == pipedyn::stability::Slot::Stable))
-}
-
-/// An initial shape from the command line: a number A (A sin(πx)), a named
-/// shape, or a CSV file of (x, value) rows.
-fn initial_shape(
-    flag: &'static str,
-    field: &'static str,
-    spec: &str,
-) -> Result<InitialShape, CliError> {
-    if spec.trim().parse::<f64>().is_ok() {
-        let a = finite(spec).map_err(|e| CliError::Input(format!("{flag} = {spec}: {e}")))?;
-        return Ok(InitialShape::Sine { k: 1, amplitude: a });
-    }
-    let named =
-        spec.trim() == "zero" || (spec.contains(':') && !std::path::Path::new(spec).exists());
-    if named {
-        return InitialShape::from_name(field, spec).map_err(|e| CliError::Input(format!("--{e}")));
-    }
-    let text = std::fs::read_to_string(spec).map_err(|e| {
-        CliError::Input(format!(
-            "{flag} = '{spec}': cannot read the file ({e}); must be a number, zero, sin:K, \
-mode:K or a CSV file of (x, value)"
-        ))
-    })?;
-    let (mut x, mut v) = (Vec::new(), Vec::new());
-    let mut header = false;
-    for (i, line) in text.lines().enumerate() {
-        let line = line.trim();
-        if line.is_empty() || line.starts_with('#') {
-            continue;
-        }
-        let cells: Vec<&str> = line.split(',').map(str::trim).collect();
-        let parsed = match cells.as_slice() {
-            [a, b] => a.parse::<f64>().ok().zip(b.parse::<f64>().ok()),
-            _ => None,
-        };
-        match parsed {
-            Some((a, b)) => {
-                x.push(a);
-                v.push(b);
-            }
-            // One header line before the data.
-            None if x.is_empty() && !header => header = true,
-            None => {
-                return Err(CliError::Input(format!(
-                    "{flag}: {spec} line {}: expected two numbers 'x,value'",
-                    i + 1
-                )));
-            }
-        }
-    }
-    Samples::new(x, v)
-        .map(InitialShape::Samples)
-        .map_err(|e| CliError::Input(format!("{flag}: {spec}: {e}")))
-}
-
-/// At most `max` frames, evenly picked from `taus` (first and last kept).
-fn frame_taus(taus: &[f64], max: usize) -> Vec<f64> {
-    if taus.len() <= max {
-        return taus.to_vec();
-    }
-    (0..max)
-        .map(|k| taus[k * (taus.len() - 1) / (max - 1)])
-        .collect()
-}
-
-/// Input errors stay input errors; numerical trouble is a computation error.
-pub fn response_error(e: ResponseError) -> CliError {
-    match e {
-        ResponseError::OutOfRange { .. } | ResponseError::Case(_) => CliError::Input(e.to_string()),
-        _ => CliError::Compute(e.to_string()),
-    }
-}
-
-/// A time-trace panel.
+/// A time-trace panel: w(`at`, τ) against τ, with t in s on top where
+/// `time_scale` (s per unit τ) is known and w·L in mm on the right where
+/// the pipe's `length` (m) is.
 pub fn trace_panel(
     caption: String,
     series: Vec<Series>,
-    units: &Units,
+    time_scale: Option<f64>,
     length: Option<f64>,
     at: f64,
 ) -> Panel {
@@ -248,7 +115,7 @@ pub fn trace_panel(
         x_label: "τ, dimensionless time (–)".into(),
         y_label: format!("w({at}, τ) (–)"),
         series,
-        top: units.time_scale().map(|t| Secondary {
+        top: time_scale.map(|t| Secondary {
             label: "t (s)".into(),
             factor: t,
         }),
@@ -260,12 +127,84 @@ pub fn trace_panel(
     }
 }
 
-/// w·L in m as a CSV field: as before for a case with a pipe, empty without.
-fn csv_m(w: f64, length: Option<f64>) -> String {
-    length.map_or(String::new(), |l| format!("{}", w * l))
+/// A number as a CSV field: as before for a case with a pipe, empty
+/// without.
+fn csv_m(w_m: Option<f64>) -> String {
+    w_m.map_or(String::new(), |v| format!("{v}"))
 }
 
-/// Runs the subcommand.
+/// The initial condition as the text and the animation say it.
+fn initial_text(r: &ResponseReport) -> String {
+    match (r.paper_v0(), &r.initial) {
+        (Some(a), _) => format!("from w = 0, ∂w/∂τ = {a} sin(πx)"),
+        (None, Some(i)) => format!("from w = {}, ∂w/∂τ = {}", i.w0_shape, i.v0_shape),
+        (None, None) => String::new(),
+    }
+}
+
+/// The CSV of `--out`: τ, t, w, w·L and the energies.
+fn trace_csv(r: &ResponseReport) -> String {
+    let mut s = String::from("tau,t_s,w,w_m");
+    if r.energy.is_some() {
+        s.push_str(",kinetic,strain,gravity,total,flow_work");
+    }
+    s.push('\n');
+    for (i, ((tau, t), wi)) in r.tau.iter().zip(&r.t_s).zip(&r.w).enumerate() {
+        let _ = write!(s, "{tau},{},{wi},{}", csv_num(*t), csv_m(r.w_m[i]));
+        if let Some(e) = &r.energy {
+            let e = &e[i];
+            let _ = write!(
+                s,
+                ",{},{},{},{},{}",
+                e.kinetic, e.strain, e.gravity, e.total, e.flow_work
+            );
+        }
+        s.push('\n');
+    }
+    s
+}
+
+/// The CSV of `--field`: τ, t, x, w at every τ and x.
+fn field_csv(field: &pipedyn::response::Field) -> String {
+    let mut s = String::from("tau,t_s,x,w\n");
+    for p in &field.profiles {
+        let t = csv_num(p.t_s);
+        for (x, wj) in field.x.iter().zip(&p.w) {
+            let _ = writeln!(s, "{},{t},{x},{wj}", p.tau);
+        }
+    }
+    s
+}
+
+/// The figure of `--plot`: the time trace.
+fn trace_figure(r: &ResponseReport, case_label: &str) -> Result<String, CliError> {
+    let series = vec![Series {
+        name: String::new(),
+        color: order_color(0),
+        style: Style::Line,
+        points: r.tau.iter().copied().zip(r.w.iter().copied()).collect(),
+    }];
+    let (what, caption) = match (r.paper_v0(), &r.initial) {
+        (Some(a), _) => (
+            format!("v0 = {a}"),
+            "from w = 0, ∂w/∂τ = v0 sin(πx) at τ = 0".to_string(),
+        ),
+        (None, i) => (
+            i.as_ref().map_or(String::new(), |i| {
+                format!("w0 = {}, v0 = {}", i.w0_shape, i.v0_shape)
+            }),
+            format!("{} at τ = 0", initial_text(r)),
+        ),
+    };
+    let title = format!(
+        "Free response w(X, τ) at X = {}, Γ_l = {}, {what} ({case_label})",
+        r.at, r.gamma_l,
+    );
+    let panel = trace_panel(caption, series, r.time_scale_s, r.case.length_m, r.at);
+    figure(&title, &[panel], 1000, 520).map_err(CliError::Compute)
+}
+
+/// Runs the subcommand: `pipedyn::response::response`, rendered.
 pub fn run(args: &ResponseArgs) -> Result<u8, CliError> {
     let loaded = args.case.load()?;
     let OutputFiles { csv: out, plot } = args
@@ -273,165 +212,51 @@ pub fn run(args: &ResponseArgs) -> Result<u8, CliError> {
         .check(&[("--field", &args.field), ("--animate", &args.animate)])?;
     let field = check_out_file("--field", &args.field, None)?;
     let animate = check_out_file("--animate", &args.animate, Some("svg"))?;
-    let w0 = initial_shape("--w0", "w0", &args.w0)?;
-    let v0 = initial_shape("--v0", "v0", &args.v0)?;
-    // Today's default: w = 0, ∂w/∂τ = v0 sin(πx), and its unchanged report.
-    let legacy_v0 = match (&w0, &v0) {
-        (InitialShape::Zero, InitialShape::Sine { k: 1, amplitude }) => Some(*amplitude),
-        _ => None,
+    let options = ResponseOptions {
+        gamma_l: Some(args.velocity.gamma_l),
+        tau: args.tau.0.clone(),
+        at: Some(args.at),
+        w0: InitialShape::parse("--w0", &args.w0)?,
+        v0: InitialShape::parse("--v0", &args.v0)?,
+        w0_text: Some(args.w0.clone()),
+        v0_text: Some(args.v0.clone()),
+        points: Some(args.points),
+        field: field.is_some(),
+        frames: animate.is_some(),
+        energy: args.energy,
     };
-    let case = &loaded.case;
-    let taus = &args.tau.0;
-    let units = Units::of(case);
-    // L in m; None for a [dimensionless] case, whose w·L columns are then empty.
-    let length = case.pipe().map(|p| p.length);
-    check_precision(case, args.velocity.gamma_l, taus)?;
-    let response =
-        free_response_from(case, args.velocity.gamma_l, &w0, &v0).map_err(response_error)?;
-    let w = response.trace(args.at, taus).map_err(|e| match e {
-        // Overflow at a stable Γ_l is lost precision, not growth.
-        ResponseError::Overflow { tau } if is_stable(case, args.velocity.gamma_l) => {
-            CliError::Compute(format!(
-                "--tau {} loses all precision: at a stable Γ_l the response cannot overflow, \
-             but rounding in exp(iωτ) at τ this large does; use smaller τ",
-                num(tau)
-            ))
-        }
-        e => response_error(e),
-    })?;
-    let error = loaded
-        .estimate
-        .then(|| {
-            pipedyn::estimate::trace_error(
-                case,
-                args.velocity.gamma_l,
-                (&w0, &v0),
-                args.at,
-                taus,
-                &w,
-            )
-        })
-        .flatten();
-    check_estimate(&loaded, "the response w(X, τ)", error, !w.is_empty());
-    let energy: Option<Vec<Energy>> = if args.energy {
-        Some(response.energies(taus).map_err(response_error)?)
-    } else {
-        None
-    };
-    let xs: Vec<f64> = (0..args.points)
-        .map(|j| j as f64 / (args.points - 1) as f64)
-        .collect();
-    let initial_text = match legacy_v0 {
-        Some(a) => format!("from w = 0, ∂w/∂τ = {a} sin(πx)"),
-        None => format!("from w = {}, ∂w/∂τ = {}", w0.describe(), v0.describe()),
-    };
-    let (err_w0, err_v0) = response.projection_errors();
-    let t_s: Vec<Option<f64>> = taus.iter().map(|t| units.seconds(*t)).collect();
+    let report = response(&loaded, &options)?;
+    warn_all(&report.warnings);
+    let r = &report;
+    let case_label = super::sweep::case_label(&loaded.case);
     // Build every output before writing any, so a failure leaves no file.
-    let csv = out.as_ref().map(|f| {
-        let mut s = String::from("tau,t_s,w,w_m");
-        if energy.is_some() {
-            s.push_str(",kinetic,strain,gravity,total,flow_work");
-        }
-        s.push('\n');
-        for (i, ((tau, t), wi)) in taus.iter().zip(&t_s).zip(&w).enumerate() {
-            let _ = write!(s, "{tau},{},{wi},{}", csv_num(*t), csv_m(*wi, length));
-            if let Some(e) = &energy {
-                let e = &e[i];
-                let _ = write!(
-                    s,
-                    ",{},{},{},{},{}",
-                    e.kinetic, e.strain, e.gravity, e.total, e.flow_work
-                );
-            }
-            s.push('\n');
-        }
-        (f, s)
-    });
-    let needs_profiles = field.is_some() || animate.is_some();
-    let field_taus = if field.is_some() {
-        taus.clone()
-    } else {
-        frame_taus(taus, 300)
-    };
-    let profiles: Vec<(f64, Vec<f64>)> = if needs_profiles {
-        field_taus
-            .iter()
-            .map(|&tau| Ok((tau, response.profile(&xs, tau).map_err(response_error)?)))
-            .collect::<Result<_, CliError>>()?
-    } else {
-        Vec::new()
-    };
-    let field_csv = field.as_ref().map(|f| {
-        let mut s = String::from("tau,t_s,x,w\n");
-        for (tau, ws) in &profiles {
-            let t = csv_num(units.seconds(*tau));
-            for (x, wj) in xs.iter().zip(ws) {
-                let _ = writeln!(s, "{tau},{t},{x},{wj}");
-            }
-        }
-        (f, s)
-    });
+    let csv = out.as_ref().map(|f| (f, trace_csv(r)));
+    let field_out = field
+        .as_ref()
+        .zip(r.field.as_ref())
+        .map(|(f, data)| (f, field_csv(data)));
     let mut anim_out = None;
-    if let Some(f) = &animate {
-        let frames: Vec<(f64, Vec<f64>)> = if field.is_some() {
-            let keep = frame_taus(taus, 300);
-            profiles
-                .iter()
-                .filter(|(t, _)| keep.contains(t))
-                .cloned()
-                .collect()
-        } else {
-            profiles.clone()
-        };
-        let title = format!(
-            "w(x, τ) at Γ_l = {} ({})",
-            args.velocity.gamma_l,
-            super::sweep::case_label(case)
-        );
+    if let (Some(f), Some(frames)) = (&animate, &r.frames) {
+        let title = format!("w(x, τ) at Γ_l = {} ({case_label})", r.gamma_l);
         let subtitle = format!(
-            "U_l = {} m/s; {initial_text}",
-            fmt_opt(units.u_l(args.velocity.gamma_l), 4)
+            "U_l = {} m/s; {}",
+            fmt_opt(r.u_l_m_per_s, 4),
+            initial_text(r)
         );
         let svg = animated_svg(&Animation {
             title: &title,
             subtitle: &subtitle,
-            x: &xs,
-            frames: &frames,
-            units,
+            x: &frames.x,
+            frames: &frames.profiles,
             frame_seconds: 0.05,
         })
         .map_err(CliError::Compute)?;
         anim_out = Some((f, svg));
     }
-    let mut svg_out = None;
-    if let Some(f) = &plot {
-        let series = vec![Series {
-            name: String::new(),
-            color: order_color(0),
-            style: Style::Line,
-            points: taus.iter().copied().zip(w.iter().copied()).collect(),
-        }];
-        let (what, caption) = match legacy_v0 {
-            Some(a) => (
-                format!("v0 = {a}"),
-                "from w = 0, ∂w/∂τ = v0 sin(πx) at τ = 0".to_string(),
-            ),
-            None => (
-                format!("w0 = {}, v0 = {}", w0.describe(), v0.describe()),
-                format!("{initial_text} at τ = 0"),
-            ),
-        };
-        let title = format!(
-            "Free response w(X, τ) at X = {}, Γ_l = {}, {what} ({})",
-            args.at,
-            args.velocity.gamma_l,
-            super::sweep::case_label(case)
-        );
-        let panel = trace_panel(caption, series, &units, length, args.at);
-        let svg = figure(&title, &[panel], 1000, 520).map_err(CliError::Compute)?;
-        svg_out = Some((f, svg));
-    }
+    let svg_out = match &plot {
+        Some(f) => Some((f, trace_figure(r, &case_label)?)),
+        None => None,
+    };
     let mut files = Outputs::new();
     if let Some((f, s)) = &csv {
         files.stage(&f.0, s.as_bytes())?;
@@ -439,7 +264,7 @@ pub fn run(args: &ResponseArgs) -> Result<u8, CliError> {
     if let Some((f, svg)) = &svg_out {
         files.stage(&f.0, svg.as_bytes())?;
     }
-    if let Some((f, s)) = &field_csv {
+    if let Some((f, s)) = &field_out {
         files.stage(&f.0, s.as_bytes())?;
     }
     if let Some((f, svg)) = &anim_out {
@@ -447,81 +272,60 @@ pub fn run(args: &ResponseArgs) -> Result<u8, CliError> {
     }
     files.commit()?;
     if args.case.json {
-        let mut value = json!({
-            "command": "response",
-            "case": case_json(&loaded),
-            "gamma_l": args.velocity.gamma_l,
-            "u_l_m_per_s": units.u_l(args.velocity.gamma_l),
-            "at": args.at,
-            "v0": legacy_v0.map_or_else(|| json!(args.v0), |a| json!(a)),
-            "tau": taus,
-            "t_s": t_s,
-            "w": w,
-            "w_m": w.iter().map(|x| length.map(|l| x * l)).collect::<Vec<_>>(),
-            "residual": response.residual(),
-            "cancellation": response.cancellation(),
-            "error_estimate": estimate_json(error),
-            "estimate": ladder_json(&loaded, loaded.estimate.then(|| pipedyn::estimate::Ladder::of(case, case.orders())).as_ref()),
-            "files": files_json(&[("csv", &out), ("plot", &plot)]),
-        });
-        // Keys of the newer options appear only when they are used, so the
-        // default report stays as it was.
-        let obj = value.as_object_mut().expect("a JSON object");
-        if legacy_v0.is_none() {
-            obj.insert(
-                "initial".into(),
-                json!({
-                    "w0": args.w0, "w0_shape": w0.describe(), "w0_projection_error": err_w0,
-                    "v0": args.v0, "v0_shape": v0.describe(), "v0_projection_error": err_v0,
-                }),
-            );
-        }
-        if let Some(e) = &energy {
-            obj.insert("energy".into(), json!(e));
-        }
-        if field.is_some() || animate.is_some() {
-            let files = obj["files"].as_object_mut().expect("a JSON object");
-            files.insert("field".into(), json!(OutFile::shown(&field)));
-            files.insert("animation".into(), json!(OutFile::shown(&animate)));
+        let mut value = command_json("response", r);
+        if let Some(obj) = value.as_object_mut() {
+            let mut written = files_json(&[("csv", &out), ("plot", &plot)]);
+            // Keys of the newer options appear only when they are used, so
+            // the default report stays as it was.
+            if (field.is_some() || animate.is_some())
+                && let Some(files) = written.as_object_mut()
+            {
+                files.insert("field".into(), json!(OutFile::shown(&field)));
+                files.insert("animation".into(), json!(OutFile::shown(&animate)));
+            }
+            obj.insert("files".into(), written);
         }
         print_json(value);
         return Ok(EXIT_OK);
     }
     out!("{}", case_header(&loaded));
     outln!(
-        "\nw(X = {}, τ) at Γ_l = {} (U_l = {} m/s), {initial_text}; \
+        "\nw(X = {}, τ) at Γ_l = {} (U_l = {} m/s), {}; \
 modal solve residual {:.1e}, cancellation factor {:.1e}\n",
-        args.at,
-        args.velocity.gamma_l,
-        fmt_opt(units.u_l(args.velocity.gamma_l), 4),
-        response.residual(),
-        response.cancellation()
+        r.at,
+        r.gamma_l,
+        fmt_opt(r.u_l_m_per_s, 4),
+        initial_text(r),
+        r.residual,
+        r.cancellation
     );
-    if legacy_v0.is_none() {
+    if let Some(i) = &r.initial {
         outln!(
-            "projection on the {} beam modes: relative L² error {err_w0:.1e} (w0), {err_v0:.1e} (v0)\n",
-            response.order()
+            "projection on the {} beam modes: relative L² error {:.1e} (w0), {:.1e} (v0)\n",
+            r.n_w,
+            i.w0_projection_error,
+            i.v0_projection_error
         );
     }
     if loaded.estimate {
         outln!(
             "estimated error of w (max over τ){} (docs/model.md §17)\n",
-            pm(&loaded, error)
+            pm(&loaded, r.error_estimate)
         );
     }
     let mut headers = vec!["τ (–)", "t (s)", "w (–)", "w·L (m)"];
-    if energy.is_some() {
+    if r.energy.is_some() {
         headers.extend(["T (–)", "V_s (–)", "V_g (–)", "E (–)", "W flow (–)"]);
     }
     let mut t = Table::new(headers.as_slice());
-    for (i, ((tau, ts), wi)) in taus.iter().zip(&t_s).zip(&w).enumerate() {
+    for (i, ((tau, ts), wi)) in r.tau.iter().zip(&r.t_s).zip(&r.w).enumerate() {
         let mut row = vec![
             format!("{tau}"),
             fmt_opt(*ts, 5),
             format!("{wi:.9e}"),
-            length.map_or("–".into(), |l| format!("{:.6e}", wi * l)),
+            r.w_m[i].map_or("–".into(), |v| format!("{v:.6e}")),
         ];
-        if let Some(e) = &energy {
+        if let Some(e) = &r.energy {
             let e = &e[i];
             for v in [e.kinetic, e.strain, e.gravity, e.total, e.flow_work] {
                 row.push(format!("{v:.9e}"));

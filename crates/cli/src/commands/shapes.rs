@@ -3,15 +3,14 @@
 use std::fmt::Write as _;
 
 use clap::Args;
-use pipedyn::shapes::{ModeShape, ModeShapes, mode_shapes};
+use pipedyn::shapes::{ShapeEntry, ShapesOptions, ShapesReport, shapes};
 use plotters::style::RGBColor;
-use serde_json::json;
 
 use crate::commands::frequencies::{order_row, order_table};
-use crate::commands::response::response_error;
+use crate::common::parse::point_count;
 use crate::common::{
-    CaseArgs, CliError, EXIT_OK, Table, Units, case_header, case_json, check_worst, estimate_json,
-    fmt, fmt_opt, ladder_json, order_count, pm, print_json,
+    CaseArgs, CliError, EXIT_OK, Table, Units, case_header, command_json, fmt, fmt_opt,
+    order_count, pm, print_json, warn_all,
 };
 use crate::common::{GammaLArg, OutputArgs, OutputFiles, files_json, report_written};
 use crate::plot::{Panel, Series, Style, figure};
@@ -42,7 +41,7 @@ pub struct ShapesArgs {
     orders: Option<usize>,
 
     /// Number of equally spaced points x/L in [0, 1], 2..=100000
-    #[arg(long, value_name = "N", default_value = "51", value_parser = points)]
+    #[arg(long, value_name = "N", default_value = "51", value_parser = point_count)]
     points: usize,
 
     #[command(flatten)]
@@ -52,32 +51,26 @@ pub struct ShapesArgs {
     case: CaseArgs,
 }
 
-/// A point count in [2, 100000].
-pub fn points(s: &str) -> Result<usize, String> {
-    match s.trim().parse::<usize>() {
-        Ok(v) if (2..=100_000).contains(&v) => Ok(v),
-        _ => Err("must be an integer in [2, 100000]".into()),
-    }
-}
-
 const RE_COLOR: RGBColor = RGBColor(0, 0, 0);
 const IM_COLOR: RGBColor = RGBColor(214, 39, 40);
 const ENVELOPE_COLOR: RGBColor = RGBColor(140, 140, 140);
 const SNAPSHOT_COLOR: RGBColor = RGBColor(160, 190, 225);
 
-/// True if the shape is complex beyond rounding (not a standing wave).
-fn is_complex(s: &ModeShape) -> bool {
-    s.values.iter().any(|w| w.im.abs() > 1e-6)
+/// The points (x, f(w)) of one shape.
+fn curve(x: &[f64], s: &ShapeEntry, f: impl Fn(f64, f64) -> f64) -> Vec<(f64, f64)> {
+    x.iter()
+        .zip(s.re.iter().zip(&s.im))
+        .map(|(x, (re, im))| (*x, f(*re, *im)))
+        .collect()
 }
 
 /// One panel per order.
-fn panels(shapes: &ModeShapes) -> Vec<Panel> {
-    shapes
-        .shapes
+fn panels(r: &ShapesReport) -> Vec<Panel> {
+    r.shapes
         .iter()
         .map(|s| {
             let mut series = Vec::new();
-            if is_complex(s) {
+            if s.is_complex() {
                 for k in 0..8 {
                     let theta = k as f64 * std::f64::consts::PI / 4.0;
                     let (sn, cs) = theta.sin_cos();
@@ -85,12 +78,7 @@ fn panels(shapes: &ModeShapes) -> Vec<Panel> {
                         name: "Re[w e^(iθ)], θ = 0, π/4, …".into(),
                         color: SNAPSHOT_COLOR,
                         style: Style::Line,
-                        points: shapes
-                            .x
-                            .iter()
-                            .zip(&s.values)
-                            .map(|(x, w)| (*x, w.re * cs - w.im * sn))
-                            .collect(),
+                        points: curve(&r.x, s, |re, im| re * cs - im * sn),
                     });
                 }
                 for sign in [1.0, -1.0] {
@@ -98,12 +86,7 @@ fn panels(shapes: &ModeShapes) -> Vec<Panel> {
                         name: "envelope ±|w| over one period".into(),
                         color: ENVELOPE_COLOR,
                         style: Style::Line,
-                        points: shapes
-                            .x
-                            .iter()
-                            .zip(&s.values)
-                            .map(|(x, w)| (*x, sign * w.norm()))
-                            .collect(),
+                        points: curve(&r.x, s, |re, im| sign * re.hypot(im)),
                     });
                 }
             }
@@ -111,23 +94,13 @@ fn panels(shapes: &ModeShapes) -> Vec<Panel> {
                 name: "Re w".into(),
                 color: RE_COLOR,
                 style: Style::Line,
-                points: shapes
-                    .x
-                    .iter()
-                    .zip(&s.values)
-                    .map(|(x, w)| (*x, w.re))
-                    .collect(),
+                points: curve(&r.x, s, |re, _| re),
             });
             series.push(Series {
                 name: "Im w".into(),
                 color: IM_COLOR,
                 style: Style::Line,
-                points: shapes
-                    .x
-                    .iter()
-                    .zip(&s.values)
-                    .map(|(x, w)| (*x, w.im))
-                    .collect(),
+                points: curve(&r.x, s, |_, im| im),
             });
             Panel {
                 caption: format!(
@@ -149,12 +122,29 @@ fn panels(shapes: &ModeShapes) -> Vec<Panel> {
         .collect()
 }
 
-/// Runs the subcommand.
+/// The CSV of `--out`: x and Re, Im of each order.
+fn shapes_csv(r: &ShapesReport) -> String {
+    let mut s = String::from("x");
+    for sh in &r.shapes {
+        let _ = write!(s, ",re_{0},im_{0}", sh.order);
+    }
+    s.push('\n');
+    for (j, x) in r.x.iter().enumerate() {
+        let _ = write!(s, "{x}");
+        for sh in &r.shapes {
+            let _ = write!(s, ",{},{}", sh.re[j], sh.im[j]);
+        }
+        s.push('\n');
+    }
+    s
+}
+
+/// Runs the subcommand: `pipedyn::shapes::shapes`, rendered.
 pub fn run(args: &ShapesArgs) -> Result<u8, CliError> {
     let loaded = args.case.load()?;
     let OutputFiles { csv: out, plot } = args.output.check(&[])?;
     let case = &loaded.case;
-    let units = Units::of(case);
+    // The flag's own message (the library names `orders`).
     let count = args.orders.unwrap_or(case.orders());
     if count > case.n_w() {
         return Err(CliError::Input(format!(
@@ -162,58 +152,24 @@ pub fn run(args: &ShapesArgs) -> Result<u8, CliError> {
             case.n_w()
         )));
     }
-    let shapes =
-        mode_shapes(case, args.velocity.gamma_l, count, args.points).map_err(response_error)?;
-    let (ladder, errors) = if loaded.estimate {
-        let (l, e) =
-            pipedyn::estimate::shape_errors(case, args.velocity.gamma_l, &shapes, args.points)?;
-        (Some(l), e)
-    } else {
-        (None, Vec::new())
+    let options = ShapesOptions {
+        gamma_l: Some(args.velocity.gamma_l),
+        orders: args.orders,
+        points: Some(args.points),
     };
-    let error_of = |k: usize| errors.get(k).copied();
-    check_worst(
-        &loaded,
-        &shapes
-            .shapes
-            .iter()
-            .enumerate()
-            .flat_map(|(k, s)| {
-                let e = error_of(k);
-                [
-                    (format!("ω of order {}", s.order), e.and_then(|e| e.omega)),
-                    (
-                        format!("the shape of order {}", s.order),
-                        e.and_then(|e| e.shape),
-                    ),
-                ]
-            })
-            .collect::<Vec<_>>(),
-    );
+    let report = shapes(&loaded, &options)?;
+    warn_all(&report.warnings);
+    let r = &report;
     // Build every output before writing any, so a failure leaves no file.
-    let csv = out.as_ref().map(|f| {
-        let mut s = String::from("x");
-        for sh in &shapes.shapes {
-            let _ = write!(s, ",re_{0},im_{0}", sh.order);
-        }
-        s.push('\n');
-        for (j, x) in shapes.x.iter().enumerate() {
-            let _ = write!(s, "{x}");
-            for sh in &shapes.shapes {
-                let _ = write!(s, ",{},{}", sh.values[j].re, sh.values[j].im);
-            }
-            s.push('\n');
-        }
-        (f, s)
-    });
+    let csv = out.as_ref().map(|f| (f, shapes_csv(r)));
     let mut svg_out = None;
     if let Some(f) = &plot {
         let title = format!(
             "Mode shapes at Γ_l = {} ({})",
-            args.velocity.gamma_l,
+            r.gamma_l,
             super::sweep::case_label(case)
         );
-        let svg = figure(&title, &panels(&shapes), 900, 300).map_err(CliError::Compute)?;
+        let svg = figure(&title, &panels(r), 900, 300).map_err(CliError::Compute)?;
         svg_out = Some((f, svg));
     }
     // All or nothing: both files are staged, then renamed together.
@@ -226,78 +182,54 @@ pub fn run(args: &ShapesArgs) -> Result<u8, CliError> {
     }
     files.commit()?;
     if args.case.json {
-        let list: Vec<_> = shapes
-            .shapes
-            .iter()
-            .enumerate()
-            .map(|(k, s)| {
-                let e = error_of(k);
-                json!({
-                    "order": s.order,
-                    "error_estimate": {
-                        "omega": estimate_json(e.and_then(|e| e.omega)),
-                        "shape": estimate_json(e.and_then(|e| e.shape)),
-                    },
-                    "slot": s.slot.code().to_string(),
-                    "omega": {"re": s.omega.re, "im": s.omega.im},
-                    "hz": units.hz(s.omega.re),
-                    "x_max": s.x_max,
-                    "re": s.values.iter().map(|w| w.re).collect::<Vec<_>>(),
-                    "im": s.values.iter().map(|w| w.im).collect::<Vec<_>>(),
-                })
-            })
-            .collect();
-        print_json(json!({
-            "command": "shapes",
-            "case": case_json(&loaded),
-            "gamma_l": args.velocity.gamma_l,
-            "u_l_m_per_s": units.u_l(args.velocity.gamma_l),
-            "x": shapes.x,
-            "shapes": list,
-            "estimate": ladder_json(&loaded, ladder.as_ref()),
-            "files": files_json(&[("csv", &out), ("plot", &plot)]),
-        }));
+        let mut value = command_json("shapes", r);
+        if let Some(obj) = value.as_object_mut() {
+            obj.insert(
+                "files".into(),
+                files_json(&[("csv", &out), ("plot", &plot)]),
+            );
+        }
+        print_json(value);
         return Ok(EXIT_OK);
     }
+    // The order table's Hz columns (`frequencies::order_row`).
+    let units = Units::of(case);
     out!("{}", case_header(&loaded));
     outln!(
         "\nMode shapes w_k(x) at Γ_l = {} (U_l = {} m/s), normalized to max |w| = 1, real at the \
 maximum\n",
-        args.velocity.gamma_l,
-        fmt_opt(units.u_l(args.velocity.gamma_l), 4)
+        r.gamma_l,
+        fmt_opt(r.u_l_m_per_s, 4)
     );
     let mut t = order_table("x_max (–)");
-    for s in &shapes.shapes {
+    for s in &r.shapes {
         t.row(order_row(s.order, s.slot, s.omega, &units, fmt(s.x_max, 4)));
     }
     out!("{}", t.render());
-    if let Some(l) = &ladder {
-        for (k, s) in shapes.shapes.iter().enumerate() {
-            let e = error_of(k);
+    if let Some(est) = &r.estimate {
+        for s in &r.shapes {
+            let e = &s.error_estimate;
             outln!(
                 "  order {}: ω{}, w(x){}",
                 s.order,
-                pm(&loaded, e.and_then(|e| e.omega)),
-                pm(&loaded, e.and_then(|e| e.shape))
+                pm(&loaded, e.omega),
+                pm(&loaded, e.shape)
             );
         }
-        outln!(
-            "Errors estimated from {} (docs/model.md §17).",
-            l.describe()
-        );
+        outln!("Errors estimated from {} (docs/model.md §17).", est.ladder);
     }
     outln!();
     let mut headers = vec!["x (–)".to_string()];
-    for s in &shapes.shapes {
+    for s in &r.shapes {
         headers.push(format!("Re w_{}", s.order));
         headers.push(format!("Im w_{}", s.order));
     }
     let mut t = Table::new(headers.as_slice());
-    for (j, x) in shapes.x.iter().enumerate() {
+    for (j, x) in r.x.iter().enumerate() {
         let mut row = vec![fmt(*x, 4)];
-        for s in &shapes.shapes {
-            row.push(format!("{:.6}", s.values[j].re));
-            row.push(format!("{:.6}", s.values[j].im));
+        for s in &r.shapes {
+            row.push(format!("{:.6}", s.re[j]));
+            row.push(format!("{:.6}", s.im[j]));
         }
         t.row(row);
     }

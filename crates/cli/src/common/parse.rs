@@ -113,6 +113,15 @@ pub fn order_count(s: &str) -> Result<usize, String> {
     }
 }
 
+/// A count of points x/L in [0, 1] (`--points` of `shapes` and
+/// `response`): an integer in [2, 100000].
+pub fn point_count(s: &str) -> Result<usize, String> {
+    match s.trim().parse::<usize>() {
+        Ok(v) if (2..=pipedyn::options::MAX_POINTS).contains(&v) => Ok(v),
+        _ => Err("must be an integer in [2, 100000]".into()),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
