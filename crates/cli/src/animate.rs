@@ -121,10 +121,7 @@ stroke-linejoin=\"round\" points=\""
             let _ = write!(s, "{px:.2},{py:.2} ");
         }
         let _ = writeln!(s, "\"/>");
-        let t = p
-            .t_s
-            .map(|t| format!(", t = {t:.4} s"))
-            .unwrap_or_default();
+        let t = p.t_s.map(|t| format!(", t = {t:.4} s")).unwrap_or_default();
         let _ = writeln!(
             s,
             "<text x=\"{}\" y=\"80\" font-size=\"14\" text-anchor=\"middle\">τ = {tau:.3}{t}</text>",

@@ -205,7 +205,10 @@ fn the_pinned_response_is_the_closed_form() {
     };
     let r = response(&p, &options).unwrap();
     let initial = r.initial.as_ref().unwrap();
-    assert_eq!((initial.w0.as_str(), initial.v0.as_str()), ("mode:1", "zero"));
+    assert_eq!(
+        (initial.w0.as_str(), initial.v0.as_str()),
+        ("mode:1", "zero")
+    );
     assert_eq!(r.v0, VelocityEcho::Text("zero".into()));
     // X̃_1 = √2 sin(πx): w(1/2, 0) = √2.
     assert!((r.w[0] - 2f64.sqrt()).abs() < 1e-12);
@@ -226,7 +229,11 @@ fn the_pinned_shapes_are_sines() {
     .unwrap();
     for (k, s) in r.shapes.iter().enumerate() {
         let kp = (k + 1) as f64 * PI;
-        assert!((s.omega.re - kp * kp).abs() < 1e-8 * kp * kp, "ω = {:?}", s.omega);
+        assert!(
+            (s.omega.re - kp * kp).abs() < 1e-8 * kp * kp,
+            "ω = {:?}",
+            s.omega
+        );
         assert!(!s.is_complex());
         for (x, re) in r.x.iter().zip(&s.re) {
             assert!((re.abs() - (kp * x).sin().abs()).abs() < 1e-9, "{x}: {re}");

@@ -99,7 +99,6 @@ pub struct ResponseArgs {
     case: CaseArgs,
 }
 
-
 /// A time-trace panel: w(`at`, τ) against τ, with t in s on top where
 /// `time_scale` (s per unit τ) is known and w·L in mm on the right where
 /// the pipe's `length` (m) is.

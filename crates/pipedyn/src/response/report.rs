@@ -225,9 +225,9 @@ impl ResponseReport {
 /// error.
 pub fn response_error(e: ResponseError) -> AnalysisError {
     match e {
-        ResponseError::OutOfRange { .. } | ResponseError::Case(_) | ResponseError::Invalid { .. } => {
-            AnalysisError::Input(e.to_string())
-        }
+        ResponseError::OutOfRange { .. }
+        | ResponseError::Case(_)
+        | ResponseError::Invalid { .. } => AnalysisError::Input(e.to_string()),
         _ => AnalysisError::Compute(e.to_string()),
     }
 }
@@ -417,10 +417,7 @@ pub fn response(
             profiles.clone()
         },
     });
-    let field = options.field.then(|| Field {
-        x: xs,
-        profiles,
-    });
+    let field = options.field.then_some(Field { x: xs, profiles });
     // The paper's form keeps its report: v0 as a number, no `initial`.
     let paper_v0 = match (w0, v0) {
         (InitialShape::Zero, InitialShape::Sine { k: 1, amplitude }) => Some(*amplitude),
@@ -437,9 +434,7 @@ pub fn response(
         v0_shape: v0.describe(),
         v0_projection_error: err_v0,
     });
-    let ladder = prepared
-        .estimate
-        .then(|| Ladder::of(case, case.orders()));
+    let ladder = prepared.estimate.then(|| Ladder::of(case, case.orders()));
     Ok(ResponseReport {
         case: CaseSummary::of(prepared),
         gamma_l,

@@ -135,7 +135,10 @@ mod tests {
         let e = InitialShape::parse("--w0", "sin:0").unwrap_err();
         assert!(e.message().starts_with("--w0 = 'sin:0' is invalid"), "{e}");
         let e = InitialShape::parse("w0", "/no/such/file.csv").unwrap_err();
-        assert!(e.message().starts_with("w0 = '/no/such/file.csv': cannot read"));
+        assert!(
+            e.message()
+                .starts_with("w0 = '/no/such/file.csv': cannot read")
+        );
     }
 
     #[test]

@@ -108,10 +108,7 @@ fn slot_code<S: Serializer>(slot: &Slot, s: S) -> Result<S::Ok, S::Error> {
 /// [`AnalysisError::Input`] for an option out of range (named: `gamma_l`,
 /// `orders`, `points`) or a case the shapes cannot take (collocation);
 /// [`AnalysisError::Compute`] if the eigensolver fails.
-pub fn shapes(
-    prepared: &Prepared,
-    options: &ShapesOptions,
-) -> Result<ShapesReport, AnalysisError> {
+pub fn shapes(prepared: &Prepared, options: &ShapesOptions) -> Result<ShapesReport, AnalysisError> {
     let gamma_l = options::gamma_l("gamma_l", options.gamma_l.unwrap_or(DEFAULT_GAMMA_L))?;
     let points = options::point_count("points", options.points.unwrap_or(DEFAULT_POINTS))?;
     let case = &prepared.case;
