@@ -3,7 +3,7 @@
 use std::fmt::Write as _;
 
 use clap::Args;
-use pipedyn::shapes::{ShapeEntry, ShapesOptions, ShapesReport, shapes};
+use pipedyn::shapes::{ShapesOptions, ShapesReport, shapes};
 use plotters::style::RGBColor;
 
 use crate::commands::frequencies::{order_row, order_table};
@@ -56,12 +56,9 @@ const IM_COLOR: RGBColor = RGBColor(214, 39, 40);
 const ENVELOPE_COLOR: RGBColor = RGBColor(140, 140, 140);
 const SNAPSHOT_COLOR: RGBColor = RGBColor(160, 190, 225);
 
-/// The points (x, f(w)) of one shape.
-fn curve(x: &[f64], s: &ShapeEntry, f: impl Fn(f64, f64) -> f64) -> Vec<(f64, f64)> {
-    x.iter()
-        .zip(s.re.iter().zip(&s.im))
-        .map(|(x, (re, im))| (*x, f(*re, *im)))
-        .collect()
+/// The points (x_j, y_j) of one curve.
+fn curve(x: &[f64], y: &[f64]) -> Vec<(f64, f64)> {
+    x.iter().copied().zip(y.iter().copied()).collect()
 }
 
 /// One panel per order.
@@ -73,20 +70,21 @@ fn panels(r: &ShapesReport) -> Vec<Panel> {
             if s.is_complex() {
                 for k in 0..8 {
                     let theta = k as f64 * std::f64::consts::PI / 4.0;
-                    let (sn, cs) = theta.sin_cos();
                     series.push(Series {
                         name: "Re[w e^(iθ)], θ = 0, π/4, …".into(),
                         color: SNAPSHOT_COLOR,
                         style: Style::Line,
-                        points: curve(&r.x, s, |re, im| re * cs - im * sn),
+                        points: curve(&r.x, &s.snapshot(theta)),
                     });
                 }
+                let modulus = s.modulus();
                 for sign in [1.0, -1.0] {
+                    let y: Vec<f64> = modulus.iter().map(|m| sign * m).collect();
                     series.push(Series {
                         name: "envelope ±|w| over one period".into(),
                         color: ENVELOPE_COLOR,
                         style: Style::Line,
-                        points: curve(&r.x, s, |re, im| sign * re.hypot(im)),
+                        points: curve(&r.x, &y),
                     });
                 }
             }
@@ -94,13 +92,13 @@ fn panels(r: &ShapesReport) -> Vec<Panel> {
                 name: "Re w".into(),
                 color: RE_COLOR,
                 style: Style::Line,
-                points: curve(&r.x, s, |re, _| re),
+                points: curve(&r.x, &s.re),
             });
             series.push(Series {
                 name: "Im w".into(),
                 color: IM_COLOR,
                 style: Style::Line,
-                points: curve(&r.x, s, |_, im| im),
+                points: curve(&r.x, &s.im),
             });
             Panel {
                 caption: format!(

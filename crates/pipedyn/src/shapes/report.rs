@@ -73,6 +73,27 @@ impl ShapeEntry {
     pub fn is_complex(&self) -> bool {
         self.im.iter().any(|v| v.abs() > 1e-6)
     }
+
+    /// |w_k(x_j)|: the envelope of the motion Re[w_k e^(iωτ)] over one
+    /// period.
+    pub fn modulus(&self) -> Vec<f64> {
+        self.re
+            .iter()
+            .zip(&self.im)
+            .map(|(a, b)| a.hypot(*b))
+            .collect()
+    }
+
+    /// Re[w_k(x_j) e^(iθ)]: the deflected shape at phase θ (rad) of one
+    /// period.
+    pub fn snapshot(&self, theta: f64) -> Vec<f64> {
+        let (sn, cs) = theta.sin_cos();
+        self.re
+            .iter()
+            .zip(&self.im)
+            .map(|(a, b)| a * cs - b * sn)
+            .collect()
+    }
 }
 
 /// The mode shapes of a case at one Γ_l.
