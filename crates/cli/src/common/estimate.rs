@@ -41,14 +41,6 @@ pub fn warn_all(warnings: &[String]) {
     }
 }
 
-/// Warns if `what`'s estimate exceeds `solver.tolerance`
-/// (`pipedyn::estimate::check`).
-pub fn check(loaded: &Prepared, what: &str, e: Option<ErrorEstimate>, has_value: bool) {
-    let mut out = Vec::new();
-    pipedyn::estimate::check(&mut out, loaded, what, e, has_value);
-    warn_all(&out);
-}
-
 /// Warns once for the worst of many estimates
 /// (`pipedyn::estimate::check_worst`).
 pub fn check_worst(loaded: &Prepared, items: &[(String, Option<ErrorEstimate>)]) {

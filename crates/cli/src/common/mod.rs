@@ -23,7 +23,7 @@ pub mod table;
 pub use case_args::{CaseArgs, case_header, case_json, discretization_label};
 pub use error::{CliError, EXIT_COMPUTE, EXIT_INPUT, EXIT_OK, EXIT_TOLERANCE};
 pub use estimate::{
-    check as check_estimate, check_worst, check_worst_of, estimate_json, ladder_json, pm, warn_all,
+    check_worst, check_worst_of, estimate_json, ladder_json, pm, warn_all,
 };
 pub use flags::{
     CriticalSearchArgs, GammaLArg, GammaMaxArg, OutputArgs, OutputFiles, files_json, report_written,
@@ -32,7 +32,7 @@ pub use format::{csv_field, csv_num, fmt, fmt_opt, num};
 pub use json::{command_json, print_json, to_json};
 pub use onset::{OnsetColumns, add_onset, onset_json};
 pub use parse::{
-    ModeList, Values, finite, gamma_values, mode_list, non_negative_values, order_count, positive,
+    ModeList, Values, gamma_values, mode_list, non_negative_values, order_count, positive,
     unit_interval,
 };
 pub use pipedyn::units::Units;

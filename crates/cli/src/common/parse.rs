@@ -38,15 +38,6 @@ pub fn positive(s: &str) -> Result<f64, String> {
     }
 }
 
-/// Any finite number.
-pub fn finite(s: &str) -> Result<f64, String> {
-    match s.trim().parse::<f64>() {
-        Ok(v) if v.is_finite() => Ok(v),
-        Ok(_) => Err("must be a finite number".into()),
-        Err(_) => Err("not a number; must be a finite number".into()),
-    }
-}
-
 /// A position x/L in [0, 1].
 pub fn unit_interval(s: &str) -> Result<f64, String> {
     match s.trim().parse::<f64>() {
@@ -110,6 +101,15 @@ pub fn order_count(s: &str) -> Result<usize, String> {
     match s.trim().parse::<usize>() {
         Ok(v) if (1..=200).contains(&v) => Ok(v),
         _ => Err("must be an integer in [1, 200]".into()),
+    }
+}
+
+/// A count of points x/L in [0, 1] (`--points` of `shapes` and
+/// `response`): an integer in [2, 100000].
+pub fn point_count(s: &str) -> Result<usize, String> {
+    match s.trim().parse::<usize>() {
+        Ok(v) if (2..=pipedyn::options::MAX_POINTS).contains(&v) => Ok(v),
+        _ => Err("must be an integer in [2, 100000]".into()),
     }
 }
 
