@@ -1,14 +1,19 @@
 //! One point of a map: what it searches ([`Search`]), what it found
 //! ([`Onset`]) or why it failed ([`MapPointError`]).
 
+use serde::Serialize;
+
 use super::{Axis, override_text};
 use crate::accuracy::{Discretization, SolveError};
 use crate::case::{Case, CaseError, Method};
 use crate::estimate::{ErrorEstimate, Ladder};
 use crate::stability::{Instability, StabilityError, critical_gamma, first_instability};
+use crate::units::Units;
 
-/// What each point of a map searches for on [0, `gamma_max`].
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+/// What each point of a map searches for on [0, `gamma_max`]; serialized
+/// as `first_instability` or `first_divergence`.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize)]
+#[serde(rename_all = "snake_case")]
 pub enum Search {
     /// The first loss of stability of any kind (divergence or flutter):
     /// [`first_instability`] on the point's [`Discretization`], with kind,
@@ -87,6 +92,16 @@ impl From<SolveError> for MapPointError {
     }
 }
 
+/// What one grid point found, as [`point`] returns it.
+pub(super) struct Found {
+    /// The onset, `None` if stable, or why the point failed.
+    pub onset: Result<Option<Onset>, MapPointError>,
+    /// The onset's error estimate, where made.
+    pub error_estimate: Option<ErrorEstimate>,
+    /// U_l,cr (m/s) on the point's own case, where it has units.
+    pub u_l_cr_m_per_s: Option<f64>,
+}
+
 /// One grid point: `search` on `case` with `x` = `xv` and `y` = `yv`, and,
 /// with `estimate`, the onset's error estimate on the same variant.
 pub(super) fn point(
@@ -96,20 +111,34 @@ pub(super) fn point(
     gamma_max: f64,
     search: Search,
     estimate: bool,
-) -> (Result<Option<Onset>, MapPointError>, Option<ErrorEstimate>) {
+) -> Found {
     let variant = match case.with_overrides(&[
         (x.key.clone(), override_text(xv)),
         (y.key.clone(), override_text(yv)),
     ]) {
         Ok(v) => v,
-        Err(e) => return (Err(e.into()), None),
+        Err(e) => {
+            return Found {
+                onset: Err(e.into()),
+                error_estimate: None,
+                u_l_cr_m_per_s: None,
+            };
+        }
     };
     let onset = search_case(&variant, gamma_max, search);
-    let error = match (&onset, estimate) {
+    let error_estimate = match (&onset, estimate) {
         (Ok(Some(o)), true) => onset_error(&variant, gamma_max, search, Some(o)),
         _ => None,
     };
-    (onset, error)
+    let u_l_cr_m_per_s = match &onset {
+        Ok(Some(o)) => Units::of(&variant).u_l(o.gamma_l()),
+        _ => None,
+    };
+    Found {
+        onset,
+        error_estimate,
+        u_l_cr_m_per_s,
+    }
 }
 
 /// `search` on one case (its own solver.method and solver.modes).
