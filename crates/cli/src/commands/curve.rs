@@ -4,23 +4,21 @@
 use std::fmt::Write as _;
 
 use clap::Args;
-use pipedyn::Case;
-use pipedyn::accuracy::Discretization;
-use pipedyn::curve::{CurveChange, KeyScan, StabilityCurve, key_changes, stability_curve_with};
-use pipedyn::map::{Axis, override_text};
-use pipedyn::stability::{StabilityState, StabilityTransition, stability_changes};
-use serde_json::Value;
+use pipedyn::curve::{CurveChange, CurveOptions, CurveScan, curve, curve_cost};
+use pipedyn::map::Axis;
+use pipedyn::stability::{StabilityState, StabilityTransition};
+use pipedyn::{AnalysisError, Case, Prepared};
 
 use crate::commands::map::{key_label, key_symbol};
 use crate::common::csv_num;
 use crate::common::parse::{gamma_l_value, gamma_max_value};
 use crate::common::{
-    CaseArgs, CliError, EXIT_OK, OutputArgs, Table, case_header, case_json, check_worst, csv_field,
-    files_json, num, positive, print_json, report_written, to_json,
+    CaseArgs, CliError, EXIT_OK, OutputArgs, Table, case_header, command_json, csv_field,
+    files_json, num, positive, print_json, report_written, warn_all,
 };
 use crate::outputs::Outputs;
 use crate::plot::chart::{Fill, Mark, Region, StabilityChart, stability_chart};
-use crate::progress::{announce, estimate, progress, threads, timed};
+use crate::progress::{announce, estimate, progress, threads};
 
 /// The long help of the subcommand.
 pub const LONG_ABOUT: &str = "Where the stability of the case changes over one case parameter: for each\n\
@@ -69,64 +67,28 @@ fn axis(s: &str) -> Result<Axis, String> {
     Axis::parse(s).map_err(|e| e.to_string())
 }
 
-/// The result of either mode.
-enum Computed {
-    Curve(StabilityCurve),
-    Fixed(KeyScan),
-}
-
-impl Computed {
-    fn changes(&self) -> Vec<CurveChange> {
-        match self {
-            Computed::Curve(c) => c.changes(),
-            Computed::Fixed(s) => s.changes.clone(),
-        }
-    }
-    fn failures(&self) -> usize {
-        match self {
-            Computed::Curve(c) => c.failures(),
-            Computed::Fixed(s) => s.failures(),
-        }
-    }
-    fn json(&self) -> Value {
-        match self {
-            Computed::Curve(c) => to_json(c),
-            Computed::Fixed(s) => to_json(s),
-        }
-    }
-}
-
-/// Times one search on the base case and says how long the run will take.
-fn announce_cost(case: &Case, count: usize, gamma: Result<f64, f64>, json: bool) {
-    let Ok(model) = Discretization::of(case) else {
+/// Says how long the run will take (`pipedyn::curve::curve_cost`: one
+/// value timed on the base case).
+fn announce_cost(loaded: &Prepared, options: &CurveOptions, json: bool) {
+    if json {
         return;
-    };
-    let per_value = match gamma {
-        Ok(gamma_max) => timed(|| stability_changes(&model, gamma_max)).1,
-        // A fixed Γ_l: a case build and one solve per value and per
-        // bisection step (about 30 per change).
-        Err(gamma_l) => {
-            timed(|| {
-                Discretization::of(case).map(|m| {
-                    let mut an = pipedyn::stability::StabilityAnalyzer::new(&m);
-                    an.frequencies(gamma_l).map(|f| f.len()).ok()
-                })
-            })
-            .1
-        }
+    }
+    let Some(cost) = curve_cost(loaded, options) else {
+        return;
     };
     let threads = threads();
     announce(
-        estimate(count as f64, per_value, threads),
+        estimate(cost.units as f64, cost.per_unit, threads),
         &format!(
-            "{count} values × {:.2} s on {threads} threads",
-            per_value.as_secs_f64()
+            "{} values × {:.2} s on {threads} threads",
+            cost.units,
+            cost.per_unit.as_secs_f64()
         ),
         json,
     );
 }
 
-/// Runs the subcommand.
+/// Runs the subcommand: `pipedyn::curve::curve`, rendered.
 pub fn run(args: &CurveArgs) -> Result<u8, CliError> {
     let loaded = args.case.load()?;
     let files = args.output.check(&[])?;
@@ -135,80 +97,43 @@ pub fn run(args: &CurveArgs) -> Result<u8, CliError> {
     let json = args.case.json;
     let key = &args.x.key;
     // Name the flag of a bad value before any work.
-    for &v in &args.x.values {
-        case.with_override(key, &override_text(v))
-            .map_err(|e| CliError::Input(format!("--x: {e}")))?;
-    }
+    args.x
+        .check(case)
+        .map_err(|e| CliError::Input(format!("--x: {e}")))?;
     let count = args.x.len();
-    let computed = match args.gamma_l {
-        Some(g) => {
-            announce_cost(case, count, Err(g), json);
-            let bar = progress(count, json, "curve values");
-            let r = key_changes(case, key, &args.x.values, g, args.resolution, || bar.inc(1));
-            bar.finish_and_clear();
-            let mut r = r.map_err(|e| CliError::Input(format!("--x: {e}")))?;
-            if loaded.estimate {
-                pipedyn::estimate::estimate_key_scan(case, &mut r, &args.x.values);
-            }
-            Computed::Fixed(r)
-        }
-        None => {
-            let gamma_max = args.gamma_max.unwrap_or(case.gamma_max());
-            announce_cost(case, count, Ok(gamma_max), json);
-            let bar = progress(count, json, "curve values");
-            let r = stability_curve_with(case, key, &args.x.values, gamma_max, || bar.inc(1));
-            bar.finish_and_clear();
-            let mut r = r.map_err(|e| CliError::Input(format!("--x: {e}")))?;
-            if loaded.estimate {
-                pipedyn::estimate::estimate_curve(case, &mut r);
-            }
-            Computed::Curve(r)
-        }
+    let options = CurveOptions {
+        x: args.x.clone(),
+        gamma_max: args.gamma_max,
+        gamma_l: args.gamma_l,
+        resolution: args.resolution,
     };
-    if loaded.estimate {
-        let as_estimate = |e: Option<f64>| {
-            e.map(|error| pipedyn::estimate::ErrorEstimate {
-                error,
-                converging: true,
-            })
-        };
-        let items: Vec<_> = computed
-            .changes()
-            .iter()
-            .map(|c| {
-                (
-                    format!(
-                        "the {} at {} = {}, Γ_l = {:.4}",
-                        c.transition.name(),
-                        key,
-                        num(c.value),
-                        c.gamma_l
-                    ),
-                    as_estimate(c.error_estimate),
-                )
-            })
-            .collect();
-        check_worst(&loaded, &items);
-    }
-    let title = title(&computed, case);
+    announce_cost(&loaded, &options, json);
+    let bar = progress(count, json, "curve values");
+    let report = curve(&loaded, &options, Some(&|_, _| bar.inc(1)));
+    bar.finish_and_clear();
+    let report = report.map_err(|e| match e {
+        AnalysisError::Input(m) => CliError::Input(format!("--x: {m}")),
+        AnalysisError::Compute(m) => CliError::Compute(m),
+    })?;
+    warn_all(&report.warnings);
+    let computed = &report.scan;
+    let title = title(computed, case);
     let svg = plot
         .as_ref()
-        .map(|_| figure(&computed, &title))
+        .map(|_| figure(computed, &title))
         .transpose()?;
     let mut staged = Outputs::new();
     if let Some(f) = &out {
-        staged.stage(&f.0, to_csv(&computed).as_bytes())?;
+        staged.stage(&f.0, to_csv(computed).as_bytes())?;
     }
     if let (Some(f), Some(svg)) = (&plot, &svg) {
         staged.stage(&f.0, svg.as_bytes())?;
     }
     staged.commit()?;
     if json {
-        let mut v = computed.json();
-        if let Value::Object(map) = &mut v {
-            map.insert("command".into(), "curve".into());
-            map.insert("case".into(), case_json(&loaded));
-            map.insert(
+        let mut v = command_json("curve", &report);
+        if let Some(obj) = v.as_object_mut() {
+            obj.insert(
                 "files".into(),
                 files_json(&[("csv", &out), ("plot", &plot)]),
             );
@@ -216,7 +141,7 @@ pub fn run(args: &CurveArgs) -> Result<u8, CliError> {
         print_json(v);
     } else {
         out!("{}", case_header(&loaded));
-        out!("{}", text(&computed));
+        out!("{}", text(computed));
         report_written(&[("CSV", &out), ("stability chart", &plot)]);
     }
     let failed = computed.failures();
@@ -229,15 +154,15 @@ pub fn run(args: &CurveArgs) -> Result<u8, CliError> {
 }
 
 /// `Stability changes over β (N_W = 20, Γ_l ≤ 20)`.
-fn title(c: &Computed, case: &Case) -> String {
+fn title(c: &CurveScan, case: &Case) -> String {
     let d = crate::common::discretization_label(case);
     match c {
-        Computed::Curve(r) => format!(
+        CurveScan::Curve(r) => format!(
             "Stability chart: Γ_l of every stability change over {} ({d}, Γ_l ≤ {})",
             symbol(&r.key),
             num(r.gamma_max)
         ),
-        Computed::Fixed(r) => format!(
+        CurveScan::Fixed(r) => format!(
             "Stability along {} at Γ_l = {} ({d})",
             symbol(&r.key),
             num(r.gamma_l)
@@ -268,10 +193,10 @@ fn pm_of(e: Option<f64>, estimated: bool) -> String {
 }
 
 /// The readable table.
-fn text(c: &Computed) -> String {
+fn text(c: &CurveScan) -> String {
     let mut s = String::new();
     match c {
-        Computed::Curve(r) => {
+        CurveScan::Curve(r) => {
             let _ = writeln!(
                 s,
                 "\nStability changes on Γ_l ∈ [0, {}] (–) for each value of {}; ω of the root that changes (Im ω < 0: growth)",
@@ -334,7 +259,7 @@ fn text(c: &Computed) -> String {
                 }
             }
         }
-        Computed::Fixed(r) => {
+        CurveScan::Fixed(r) => {
             let _ = writeln!(
                 s,
                 "\nStability at Γ_l = {} (–) along {}: each change located to {:.1e}",
@@ -387,10 +312,10 @@ fn text(c: &Computed) -> String {
 
 /// CSV: one row per change, one per value without a change (transition
 /// `none`, its state in `from` and `to`), one per failed value.
-fn to_csv(c: &Computed) -> String {
+fn to_csv(c: &CurveScan) -> String {
     let (key, fixed) = match c {
-        Computed::Curve(r) => (&r.key, None),
-        Computed::Fixed(r) => (&r.key, Some(r.gamma_l)),
+        CurveScan::Curve(r) => (&r.key, None),
+        CurveScan::Fixed(r) => (&r.key, Some(r.gamma_l)),
     };
     let mut s = format!(
         "{},gamma_l,transition,kind,from,to,re_omega,im_omega,error_estimate,error\n",
@@ -412,7 +337,7 @@ fn to_csv(c: &Computed) -> String {
         );
     };
     match c {
-        Computed::Curve(r) => {
+        CurveScan::Curve(r) => {
             let all = c.changes();
             for p in &r.points {
                 match &p.result {
@@ -430,7 +355,7 @@ fn to_csv(c: &Computed) -> String {
                 }
             }
         }
-        Computed::Fixed(r) => {
+        CurveScan::Fixed(r) => {
             let g = fixed.unwrap_or(r.gamma_l);
             for ch in &r.changes {
                 change_row(&mut s, ch);
@@ -511,11 +436,11 @@ fn edges(v: &[f64]) -> Vec<f64> {
 }
 
 /// The stability chart.
-fn figure(c: &Computed, title: &str) -> Result<String, CliError> {
+fn figure(c: &CurveScan, title: &str) -> Result<String, CliError> {
     let mut regions = Vec::new();
     let mut marks = Vec::new();
     let (key, x_range, y_range) = match c {
-        Computed::Curve(r) => {
+        CurveScan::Curve(r) => {
             let mut pts: Vec<_> = r.points.iter().collect();
             pts.sort_by(|a, b| a.value.total_cmp(&b.value));
             let xs: Vec<f64> = pts.iter().map(|p| p.value).collect();
@@ -550,7 +475,7 @@ fn figure(c: &Computed, title: &str) -> Result<String, CliError> {
             }
             (&r.key, (e[0], e[e.len() - 1]), (0.0, r.gamma_max))
         }
-        Computed::Fixed(r) => {
+        CurveScan::Fixed(r) => {
             // A band around the fixed Γ_l, split at the changes.
             let xs: Vec<f64> = r.points.iter().map(|p| p.value).collect();
             let e = edges(&xs);

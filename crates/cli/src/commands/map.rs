@@ -4,27 +4,22 @@
 use std::fmt::Write as _;
 
 use clap::Args;
-use pipedyn::Case;
-use pipedyn::accuracy::Discretization;
 use pipedyn::case::Method;
-use pipedyn::map::{
-    Axis, CriticalMap, MAX_MAP_POINTS, MapPoint, Search, critical_map_estimated, critical_map_with,
-    override_text,
-};
+use pipedyn::map::{Axis, MAX_MAP_POINTS, MapOptions, MapReport, Search, map, map_cost};
 use pipedyn::stability::InstabilityKind;
-use serde_json::json;
+use pipedyn::{AnalysisError, Case, Prepared};
 
 use crate::common::onset::short;
 use crate::common::{
-    CliError, EXIT_COMPUTE, EXIT_OK, OnsetColumns, Table, Units, add_onset, case_header, case_json,
-    check_worst_of, csv_field, csv_num, estimate_json, ladder_json, num, print_json, warn,
+    CliError, EXIT_COMPUTE, EXIT_OK, OnsetColumns, Table, case_header, command_json, csv_field,
+    csv_num, num, print_json, warn, warn_all,
 };
 use crate::common::{
     CriticalSearchArgs, OutputFiles, discretization_label, files_json, report_written,
 };
 use crate::outputs::Outputs;
 use crate::plot::{Cell, HeatMap, heat_map};
-use crate::progress::{announce, estimate, progress, threads, timed};
+use crate::progress::{announce, estimate, progress, threads};
 
 /// The long help of the subcommand.
 pub const LONG_ABOUT: &str = "The first loss of stability Γ_l,cr (–) over a grid of two case parameters, in\n\
@@ -108,14 +103,14 @@ pub fn key_label(key: &str) -> String {
 }
 
 /// The heat-map cells of a map.
-pub fn cells(map: &CriticalMap) -> Vec<Cell> {
+pub fn cells(map: &MapReport) -> Vec<Cell> {
     map.points
         .iter()
-        .map(|p| match (p.gamma_l_cr(), p.instability()) {
-            (Ok(Some(g)), Some(i)) if i.kind == InstabilityKind::Flutter => Cell::Marked(g),
-            (Ok(Some(g)), _) => Cell::Value(g),
-            (Ok(None), _) => Cell::Empty,
-            (Err(_), _) => Cell::Failed,
+        .map(|p| match (p.failed(), p.gamma_l_cr, p.kind()) {
+            (true, _, _) => Cell::Failed,
+            (false, Some(g), Some(InstabilityKind::Flutter)) => Cell::Marked(g),
+            (false, Some(g), _) => Cell::Value(g),
+            (false, None, _) => Cell::Empty,
         })
         .collect()
 }
@@ -131,7 +126,7 @@ pub fn key_symbol(key: &str) -> String {
 
 /// `First divergence velocity Γ_l,cr over r1 × r2 (N_W = 10, Γ_l ≤ 30)`,
 /// or `First instability Γ_l,cr over …` for [`Search::FirstInstability`].
-pub fn map_title(map: &CriticalMap, case: &Case) -> String {
+pub fn map_title(map: &MapReport, case: &Case) -> String {
     let mut context = Vec::new();
     if let Some(e) = case.state().eps_g()
         && map.x.key != "fluid.eps_g"
@@ -161,7 +156,7 @@ pub fn map_title(map: &CriticalMap, case: &Case) -> String {
 }
 
 /// The heat map of a map.
-pub fn map_figure(map: &CriticalMap, title: &str) -> Result<String, CliError> {
+pub fn map_figure(map: &MapReport, title: &str) -> Result<String, CliError> {
     let xl = key_label(&map.x.key);
     let yl = key_label(&map.y.key);
     let cells = cells(map);
@@ -189,74 +184,45 @@ pub fn map_figure(map: &CriticalMap, title: &str) -> Result<String, CliError> {
     .map_err(CliError::Compute)
 }
 
-/// Computes a map with a progress bar; bad axes are input errors.
-pub fn compute(
-    case: &Case,
-    x: &Axis,
-    y: &Axis,
-    gamma_max: f64,
-    search: Search,
-    json: bool,
-    with_estimates: bool,
-) -> Result<CriticalMap, CliError> {
+/// Computes a map (`pipedyn::map::map`) with its cost announced and a
+/// progress bar; a bad axis value names its flag, any other bad input
+/// `--x/--y`.
+pub fn compute(loaded: &Prepared, options: &MapOptions, json: bool) -> Result<MapReport, CliError> {
     // Name the flag of a bad axis value before the library checks the grid.
-    for (flag, a) in [("--x", x), ("--y", y)] {
-        for &v in &a.values {
-            case.with_override(&a.key, &override_text(v))
-                .map_err(|e| CliError::Input(format!("{flag}: {e}")))?;
-        }
+    for (flag, a) in [("--x", &options.x), ("--y", &options.y)] {
+        a.check(&loaded.case)
+            .map_err(|e| CliError::Input(format!("{flag}: {e}")))?;
     }
-    let count = x.len().saturating_mul(y.len());
-    if count <= MAX_MAP_POINTS {
-        // One search, timed on the base case, gives the estimate.
-        if let Ok(model) = Discretization::of(case) {
-            let (_, per_point) = timed(|| match search {
-                Search::FirstDivergence => model.critical_gamma(gamma_max).map(|_| ()),
-                Search::FirstInstability => {
-                    pipedyn::stability::first_instability(&model, gamma_max)
-                        .map(|_| ())
-                        .map_err(Into::into)
-                }
-            });
-            let threads = threads();
-            announce(
-                estimate(count as f64, per_point, threads),
-                &format!(
-                    "{count} grid points × {:.2} s on {threads} threads",
-                    per_point.as_secs_f64()
-                ),
-                json,
-            );
-        }
+    // One search, timed on the base case, gives the estimate (not needed
+    // where nothing is announced).
+    if !json && let Some(cost) = map_cost(loaded, options) {
+        let threads = threads();
+        announce(
+            estimate(cost.units as f64, cost.per_unit, threads),
+            &format!(
+                "{} grid points × {:.2} s on {threads} threads",
+                cost.units,
+                cost.per_unit.as_secs_f64()
+            ),
+            json,
+        );
     }
+    let count = options.x.len().saturating_mul(options.y.len());
     let bar = progress(count.min(MAX_MAP_POINTS), json, "map grid points");
-    let map = if with_estimates {
-        critical_map_estimated(case, x, y, gamma_max, search, || bar.inc(1))
-    } else {
-        critical_map_with(case, x, y, gamma_max, search, || bar.inc(1))
-    }
-    .map_err(|e| CliError::Input(format!("--x/--y: {e}")));
+    let report = map(loaded, options, Some(&|_, _| bar.inc(1)));
     bar.finish_and_clear();
-    map
-}
-
-fn u_cr(case: &Case, map: &CriticalMap, xv: f64, yv: f64, g: Option<f64>) -> Option<f64> {
-    let g = g?;
-    let variant = case
-        .with_overrides(&[
-            (map.x.key.clone(), override_text(xv)),
-            (map.y.key.clone(), override_text(yv)),
-        ])
-        .ok()?;
-    Units::of(&variant).u_l(g)
+    report.map_err(|e| match e {
+        AnalysisError::Input(m) => CliError::Input(format!("--x/--y: {m}")),
+        AnalysisError::Compute(m) => CliError::Compute(m),
+    })
 }
 
 /// The map as CSV, one row per point: the axes, Γ_l,cr, U_l,cr, then (for
 /// [`Search::FirstInstability`]) the onset's kind, order, ω and any other
 /// field of `Instability`, then the error.
-pub fn to_csv(case: &Case, map: &CriticalMap) -> String {
+pub fn to_csv(map: &MapReport) -> String {
     let onset = (map.search == Search::FirstInstability)
-        .then(|| OnsetColumns::of(map.points.iter().filter_map(MapPoint::instability)));
+        .then(|| OnsetColumns::of(map.points.iter().filter_map(|p| p.instability.as_ref())));
     let mut s = format!(
         "{},{},gamma_l_cr,error_estimate,u_l_cr_m_per_s,{}error\n",
         csv_field(&map.x.key),
@@ -266,149 +232,86 @@ pub fn to_csv(case: &Case, map: &CriticalMap) -> String {
     for p in &map.points {
         let onset = onset
             .as_ref()
-            .map_or(String::new(), |c| c.row(p.instability()) + ",");
-        match p.gamma_l_cr() {
-            Ok(g) => {
+            .map_or(String::new(), |c| c.row(p.instability.as_ref()) + ",");
+        match &p.error {
+            None => {
                 let _ = writeln!(
                     s,
                     "{},{},{},{},{},{onset}",
                     p.x,
                     p.y,
-                    csv_num(g),
+                    csv_num(p.gamma_l_cr),
                     csv_num(p.error_estimate.map(|e| e.error)),
-                    csv_num(u_cr(case, map, p.x, p.y, g))
+                    csv_num(p.u_l_cr_m_per_s)
                 );
             }
-            Err(e) => {
-                let _ = writeln!(s, "{},{},,,,{onset}{}", p.x, p.y, csv_field(&e.to_string()));
+            Some(e) => {
+                let _ = writeln!(s, "{},{},,,,{onset}{}", p.x, p.y, csv_field(e));
             }
         }
     }
     s
 }
 
-/// Runs the subcommand.
+/// Runs the subcommand: `pipedyn::map::map`, rendered.
 pub fn run(args: &MapArgs) -> Result<u8, CliError> {
-    let (loaded, OutputFiles { csv: out, plot }, gamma_max) = args.common.prepare()?;
-    let case = &loaded.case;
-    let search = if args.divergence_only {
-        Search::FirstDivergence
-    } else {
-        Search::FirstInstability
+    let (loaded, OutputFiles { csv: out, plot }, _) = args.common.prepare()?;
+    let json = args.common.case.json;
+    let options = MapOptions {
+        x: args.x.clone(),
+        y: args.y.clone(),
+        gamma_max: args.common.search.gamma_max,
+        search: if args.divergence_only {
+            Search::FirstDivergence
+        } else {
+            Search::FirstInstability
+        },
     };
-    let map = compute(
-        case,
-        &args.x,
-        &args.y,
-        gamma_max,
-        search,
-        args.common.case.json,
-        loaded.estimate,
-    )?;
-    // One warning for the worst cell (or the first one without an estimate).
-    let onsets: Vec<&MapPoint> = map
-        .points
-        .iter()
-        .filter(|p| matches!(p.gamma_l_cr(), Ok(Some(_))))
-        .collect();
-    let estimates: Vec<_> = onsets.iter().map(|p| p.error_estimate).collect();
-    check_worst_of(&loaded, &estimates, |i| {
-        let p = onsets[i];
-        format!("Γ_l,cr at {} = {}, {} = {}", map.x.key, p.x, map.y.key, p.y)
-    });
-    if map.failures() > 0 {
+    let map = compute(&loaded, &options, json)?;
+    warn_all(&map.warnings);
+    if map.failed > 0 {
         warn(&format!(
             "{} of {} grid points failed (marked in the output; exit 3)",
-            map.failures(),
+            map.failed,
             map.points.len()
         ));
     }
     // A cell that failed or could not be decided is never "stable": the
     // outputs mark it, and the exit status says the map is incomplete.
-    let code = if map.failures() > 0 {
+    let code = if map.failed > 0 {
         EXIT_COMPUTE
     } else {
         EXIT_OK
     };
-    // The ladder of the base case; each cell has its own (the same rungs
-    // unless an axis is solver.modes).
-    let ladder = loaded
-        .estimate
-        .then(|| pipedyn::estimate::Ladder::of(case, case.orders()));
-    let title = map_title(&map, case);
+    let title = map_title(&map, &loaded.case);
     let svg = plot
         .as_ref()
         .map(|_| map_figure(&map, &title))
         .transpose()?;
     let mut files = Outputs::new();
     if let Some(f) = &out {
-        files.stage(&f.0, to_csv(case, &map).as_bytes())?;
+        files.stage(&f.0, to_csv(&map).as_bytes())?;
     }
     if let (Some(f), Some(svg)) = (&plot, &svg) {
         files.stage(&f.0, svg.as_bytes())?;
     }
     files.commit()?;
-    if args.common.case.json {
-        let grid: Vec<Vec<Option<f64>>> = (0..map.y.len())
-            .map(|iy| {
-                (0..map.x.len())
-                    .map(|ix| map.get(ix, iy).and_then(|p| p.gamma_l_cr().ok().flatten()))
-                    .collect()
-            })
-            .collect();
-        let points: Vec<_> = map
-            .points
-            .iter()
-            .map(|p| {
-                let g = p.gamma_l_cr().ok().flatten();
-                let mut v = json!({
-                    "x": p.x,
-                    "y": p.y,
-                    "gamma_l_cr": g,
-                    "error_estimate": estimate_json(p.error_estimate),
-                    "u_l_cr_m_per_s": u_cr(case, &map, p.x, p.y, g),
-                    "error": p.gamma_l_cr().err().map(|e| e.to_string()),
-                });
-                if search == Search::FirstInstability {
-                    add_onset(&mut v, p.instability());
-                }
-                v
-            })
-            .collect();
-        let mut v = json!({
-            "command": "map",
-            "case": case_json(&loaded),
-            "gamma_max": gamma_max,
-            "x": { "key": map.x.key, "values": map.x.values },
-            "y": { "key": map.y.key, "values": map.y.values },
-            "gamma_l_cr": grid,
-            "points": points,
-            "failed": map.failures(),
-            "estimate": ladder_json(&loaded, ladder.as_ref()),
-            "files": files_json(&[("csv", &out), ("plot", &plot)]),
-        });
-        // --divergence-only prints exactly what earlier versions printed.
-        if search == Search::FirstInstability
-            && let Some(obj) = v.as_object_mut()
-        {
-            obj.insert("search".into(), json!("first_instability"));
-            let kinds: Vec<Vec<Option<&str>>> = (0..map.y.len())
-                .map(|iy| {
-                    (0..map.x.len())
-                        .map(|ix| map.get(ix, iy)?.instability().map(|i| i.kind.name()))
-                        .collect()
-                })
-                .collect();
-            obj.insert("kind".into(), json!(kinds));
+    if json {
+        let mut v = command_json("map", &map);
+        if let Some(obj) = v.as_object_mut() {
+            obj.insert(
+                "files".into(),
+                files_json(&[("csv", &out), ("plot", &plot)]),
+            );
         }
         print_json(v);
         return Ok(code);
     }
     out!("{}", case_header(&loaded));
-    match search {
+    match map.search {
         Search::FirstDivergence => outln!(
             "\nΓ_l,cr (–) on [0, {}]; rows: {} (y), columns: {} (x); \"none\": no divergence; \"failed\": see below",
-            num(gamma_max),
+            num(map.gamma_max),
             map.y.key,
             map.x.key
         ),
@@ -416,7 +319,7 @@ pub fn run(args: &MapArgs) -> Result<u8, CliError> {
             "\nΓ_l,cr (–) of the first instability on [0, {}]; rows: {} (y), columns: {} (x); \
              D divergence, F flutter, with the mode that goes unstable, m1, m2, … (its order and ω at onset: --json, --out); \
              \"none\": stable; \"failed\": see below",
-            num(gamma_max),
+            num(map.gamma_max),
             map.y.key,
             map.x.key
         ),
@@ -427,43 +330,35 @@ pub fn run(args: &MapArgs) -> Result<u8, CliError> {
     for (iy, yv) in map.y.values.iter().enumerate() {
         let mut row = vec![num(*yv)];
         for ix in 0..map.x.len() {
-            let p = map.get(ix, iy);
-            row.push(
-                match (
-                    p.map(MapPoint::gamma_l_cr),
-                    p.and_then(MapPoint::instability),
-                ) {
-                    (Some(Ok(Some(g))), Some(i)) => format!("{g:.4} {}", short(i)),
-                    (Some(Ok(Some(g))), None) => format!("{g:.4}"),
-                    (Some(Ok(None)), _) => "none".into(),
-                    _ => "failed".into(),
+            row.push(match map.get(ix, iy) {
+                Some(p) if !p.failed() => match (p.gamma_l_cr, &p.instability) {
+                    (Some(g), Some(i)) => format!("{g:.4} {}", short(i)),
+                    (Some(g), None) => format!("{g:.4}"),
+                    (None, _) => "none".into(),
                 },
-            );
+                _ => "failed".into(),
+            });
         }
         t.row(row);
     }
     out!("{}", t.render());
     for p in &map.points {
-        if let Err(e) = p.gamma_l_cr() {
+        if let Some(e) = &p.error {
             outln!("  failed at x = {}, y = {}: {e}", p.x, p.y);
         }
     }
-    if let Some(l) = &ladder {
-        let worst = map
-            .points
-            .iter()
-            .filter_map(|p| p.error_estimate.map(|e| (e.error, p.x, p.y)))
-            .max_by(|a, b| a.0.total_cmp(&b.0));
-        if let Some((e, xv, yv)) = worst {
-            outln!(
-                "Largest estimated error of Γ_l,cr: {e:.1e} (at {} = {}, {} = {}); from {} (docs/model.md §17).",
-                map.x.key,
-                num(xv),
-                map.y.key,
-                num(yv),
-                l.describe()
-            );
-        }
+    if let (Some(est), Some(worst)) = (&map.estimate, map.largest_error())
+        && let Some(e) = worst.error_estimate
+    {
+        outln!(
+            "Largest estimated error of Γ_l,cr: {:.1e} (at {} = {}, {} = {}); from {} (docs/model.md §17).",
+            e.error,
+            map.x.key,
+            num(worst.x),
+            map.y.key,
+            num(worst.y),
+            est.ladder
+        );
     }
     report_written(&[("CSV", &out), ("heat map", &plot)]);
     Ok(code)

@@ -4,7 +4,7 @@
 use std::path::{Path, PathBuf};
 
 use clap::Args;
-use pipedyn::map::{Axis, Search};
+use pipedyn::map::{Axis, MapOptions, Search};
 use pipedyn::paper::{
     FIGURES, FigureSpec, Reproduction, TableId, figure3, figure10, paper_case, reproduce,
 };
@@ -206,23 +206,22 @@ fn figure3_svg(dir: &Path, bar: &Progress, outs: &mut Outputs) -> Result<Vec<Pat
 fn critical_map(dir: &Path, bar: &Progress, outs: &mut Outputs) -> Result<Vec<PathBuf>, CliError> {
     let case = paper_case(0.5, 0.5, 0.5)?;
     let axis = |key: &str| Axis::new(key, linspace(0.0, 1.0, 21));
-    let m = map::compute(
-        &case,
-        &axis("boundary.top.r"),
-        &axis("boundary.bottom.r"),
-        30.0,
+    // The paper's figure: its cells are compared with Table 1, not
+    // estimated.
+    let prepared = pipedyn::Prepared::new(case.clone(), "paper case", false)?;
+    let options = MapOptions {
+        x: axis("boundary.top.r"),
+        y: axis("boundary.bottom.r"),
+        gamma_max: Some(30.0),
         // The paper's quantity (Table 1), and the figure it has always been.
-        Search::FirstDivergence,
-        true,
-        // The paper's figure: its cells are compared with Table 1, not
-        // estimated.
-        false,
-    )?;
+        search: Search::FirstDivergence,
+    };
+    let m = map::compute(&prepared, &options, true)?;
     let svg = map::map_figure(&m, &map::map_title(&m, &case))?;
     let p = dir.join("map-r1-r2.svg");
     outs.stage(&p, svg.as_bytes())?;
     let c = dir.join("map-r1-r2.csv");
-    outs.stage(&c, map::to_csv(&case, &m).as_bytes())?;
+    outs.stage(&c, map::to_csv(&m).as_bytes())?;
     bar.inc(1);
     Ok(vec![p, c])
 }

@@ -1,54 +1,49 @@
 //! A first instability (`pipedyn::stability::Instability`) in JSON and CSV,
 //! for `map` and `compare-slip`.
 //!
-//! The fields are copied from the struct's own serde form, never listed by
-//! hand: a field added to `Instability` reaches every JSON object and CSV
-//! row without an edit here. `gamma_l` is left out (each output names it
-//! `gamma_l_cr`); a nested object (ω's `{re, im}`) becomes one CSV column
-//! per entry (`omega_re`, `omega_im`). ω = re + i·im, Im ω < 0 is growth.
+//! The fields are the facade's [`OnsetFields`] (the struct's own serde
+//! form, never listed by hand): a field added to `Instability` reaches
+//! every JSON object and CSV row without an edit here. `gamma_l` is left
+//! out (each output names it `gamma_l_cr`); a nested object (ω's
+//! `{re, im}`) becomes one CSV column per entry (`omega_re`, `omega_im`).
+//! ω = re + i·im, Im ω < 0 is growth.
 
+use pipedyn::map::OnsetFields;
 use pipedyn::stability::Instability;
 use serde_json::{Map, Value};
 
 use super::format::{csv_field, csv_num};
 
-/// The fields every onset has in JSON, `null` where a point has none.
-const ALWAYS: [&str; 3] = ["kind", "order", "omega"];
-
 /// The CSV columns that always come first, in this order.
 const FIRST_COLUMNS: [&str; 4] = ["kind", "order", "omega_re", "omega_im"];
 
 /// The fields of `onset` as JSON (without `gamma_l`); `kind`, `order` and
-/// `omega` are `null` without one.
+/// `omega` are `null` without one ([`OnsetFields`]).
 pub fn onset_json(onset: Option<&Instability>) -> Map<String, Value> {
-    let mut out: Map<String, Value> = ALWAYS
-        .iter()
-        .map(|k| (k.to_string(), Value::Null))
-        .collect();
-    if let Some(i) = onset {
-        out.extend(fields(i));
+    let mut object = Value::Object(Map::new());
+    // Through `common`'s re-export, which every command imports from.
+    super::add_onset(&mut object, onset);
+    match object {
+        Value::Object(m) => m,
+        _ => Map::new(),
     }
-    out
 }
 
 /// Adds the fields of `onset` to a JSON object (keys it already has win).
 pub fn add_onset(object: &mut Value, onset: Option<&Instability>) {
-    if let Some(obj) = object.as_object_mut() {
-        for (k, v) in onset_json(onset) {
+    // A map always serializes to an object.
+    if let (Some(obj), Ok(Value::Object(fields))) = (
+        object.as_object_mut(),
+        serde_json::to_value(OnsetFields::of(onset)),
+    ) {
+        for (k, v) in fields {
             obj.entry(k).or_insert(v);
         }
     }
 }
 
 fn fields(i: &Instability) -> Map<String, Value> {
-    match serde_json::to_value(i) {
-        Ok(Value::Object(mut m)) => {
-            m.remove("gamma_l");
-            m
-        }
-        // A struct always serializes to an object.
-        _ => Map::new(),
-    }
+    onset_json(Some(i))
 }
 
 /// The CSV cells of one onset: flattened fields, `omega` → `omega_re`,
@@ -168,7 +163,7 @@ mod tests {
         assert_eq!(j["omega"]["im"], f.omega.im);
         assert!(!j.contains_key("gamma_l"));
         let none = onset_json(None);
-        assert!(ALWAYS.iter().all(|k| none[*k].is_null()));
+        assert!(OnsetFields::ALWAYS.iter().all(|k| none[*k].is_null()));
         let cols = OnsetColumns::of([&f]);
         let header = cols.header();
         assert!(
