@@ -54,7 +54,12 @@ fn map_corners_are_table_1s_ss_and_cc_and_its_centre_table_5s_v_cr1() {
     assert!(centre.u_l_cr_m_per_s.unwrap() > 0.0);
     assert_eq!(centre.gamma_l_cr, Some(g(1, 1)));
     let kinds = report.kind.as_ref().unwrap();
-    assert!(kinds.iter().flatten().all(|k| *k == Some(InstabilityKind::Divergence)));
+    assert!(
+        kinds
+            .iter()
+            .flatten()
+            .all(|k| *k == Some(InstabilityKind::Divergence))
+    );
     // The serde form is the command line's JSON: `search` and `kind` only
     // for a first-instability map, onset fields in each point.
     let v = serde_json::to_value(&report).unwrap();
@@ -92,18 +97,27 @@ fn bad_map_options_name_the_option() {
         ..MapOptions::default()
     };
     let e = map(&prepared, &bad_x, None).unwrap_err();
-    assert!(e.is_input() && e.message().starts_with("x: boundary.top.r = 1.5"), "{e}");
+    assert!(
+        e.is_input() && e.message().starts_with("x: boundary.top.r = 1.5"),
+        "{e}"
+    );
     let bad_g = MapOptions {
         gamma_max: Some(-1.0),
         ..MapOptions::default()
     };
     let e = map(&prepared, &bad_g, None).unwrap_err();
-    assert!(e.message().starts_with("gamma_max = -1 is out of range"), "{e}");
+    assert!(
+        e.message().starts_with("gamma_max = -1 is out of range"),
+        "{e}"
+    );
     let same = MapOptions {
         y: Axis::new("boundary.top.lambda", vec![1.0]),
         ..MapOptions::default()
     };
-    assert!(matches!(map(&prepared, &same, None), Err(AnalysisError::Input(_))));
+    assert!(matches!(
+        map(&prepared, &same, None),
+        Err(AnalysisError::Input(_))
+    ));
 }
 
 #[test]
@@ -137,7 +151,13 @@ fn curve_over_eps_g_finds_table_1s_simply_supported_onsets() {
         );
     }
     // Every change carries an estimate.
-    assert!(report.scan.changes().iter().all(|c| c.error_estimate.is_some()));
+    assert!(
+        report
+            .scan
+            .changes()
+            .iter()
+            .all(|c| c.error_estimate.is_some())
+    );
     assert_eq!(serde_json::to_value(&report).unwrap()["mode"], "gamma-max");
 }
 
@@ -183,7 +203,10 @@ fn bad_curve_options_name_the_option() {
         gamma_l: Some(-1.0),
         ..CurveOptions::default()
     });
-    assert!(e.message().starts_with("gamma_l = -1 is out of range"), "{e}");
+    assert!(
+        e.message().starts_with("gamma_l = -1 is out of range"),
+        "{e}"
+    );
     let e = with(CurveOptions {
         x: x.clone(),
         gamma_l: Some(3.0),
@@ -201,5 +224,8 @@ fn bad_curve_options_name_the_option() {
         x: Axis::new("fluid.eps_g", vec![1.5]),
         ..CurveOptions::default()
     });
-    assert!(e.is_input() && e.message().starts_with("x: fluid.eps_g = 1.5"), "{e}");
+    assert!(
+        e.is_input() && e.message().starts_with("x: fluid.eps_g = 1.5"),
+        "{e}"
+    );
 }

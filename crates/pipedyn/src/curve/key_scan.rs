@@ -10,9 +10,9 @@ use serde::{Serialize, Serializer};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 use super::{CurveChange, CurveError, check_input, variant};
-use crate::map::ProgressFn;
 use crate::accuracy::SolveError;
 use crate::case::Case;
+use crate::map::ProgressFn;
 use crate::stability::{
     ComplexFrequency, InstabilityKind, MAX_GAMMA_L, StabilityAnalyzer, StabilityState, StatePoint,
     change_between, log_determinant, state_at,
@@ -146,7 +146,7 @@ fn decided(p: &StatePoint, gamma_l: f64) -> Result<StabilityState, SolveError> {
 ///
 /// # Errors
 ///
-/// [`CurveError`] for bad input as for [`stability_curve_with`];
+/// [`CurveError`] for bad input as for [`stability_curve_with`](super::stability_curve_with);
 /// `gamma_l` outside [0, 1e6], `resolution` not a finite number > 0.
 pub fn key_changes(
     case: &Case,

@@ -9,13 +9,10 @@
 //! one struct and writes its fields into the enclosing map; it never builds
 //! a JSON value.
 
-use serde::ser::{self, Impossible, SerializeMap, SerializeStruct, Serializer};
 use serde::Serialize;
+use serde::ser::{self, Impossible, SerializeMap, SerializeStruct, Serializer};
 
 use crate::stability::Instability;
-
-/// The fields every onset has, `null` without one.
-pub const ALWAYS: [&str; 3] = ["kind", "order", "omega"];
 
 /// The field of [`Instability`] that reports leave out (they call it
 /// `gamma_l_cr`).
@@ -35,6 +32,9 @@ pub struct OnsetFields<'a> {
 }
 
 impl<'a> OnsetFields<'a> {
+    /// The fields every onset has, `null` without one.
+    pub const ALWAYS: [&'static str; 3] = ["kind", "order", "omega"];
+
     /// The fields of `onset` (none taken).
     pub fn of(onset: Option<&'a Instability>) -> Self {
         Self { onset, taken: &[] }
@@ -55,7 +55,7 @@ impl<'a> OnsetFields<'a> {
                 written: &mut written,
             })?;
         }
-        for key in ALWAYS {
+        for key in Self::ALWAYS {
             if !written.contains(&key) && !self.taken.contains(&key) {
                 map.serialize_entry(key, &None::<()>)?;
             }

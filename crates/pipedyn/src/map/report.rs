@@ -246,9 +246,7 @@ impl MapReport {
             format!("Γ_l,cr at {} = {}, {} = {}", x.key, c.x, y.key, c.y)
         });
         let case = &prepared.case;
-        let ladder = prepared
-            .estimate
-            .then(|| Ladder::of(case, case.orders()));
+        let ladder = prepared.estimate.then(|| Ladder::of(case, case.orders()));
         MapReport {
             case: CaseSummary::of(prepared),
             gamma_max,
@@ -366,4 +364,17 @@ pub fn map_cost(prepared: &Prepared, options: &MapOptions) -> Option<RunCost> {
         units,
         per_unit: t0.elapsed(),
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_default_grid_is_the_command_lines() {
+        let o = MapOptions::default();
+        assert_eq!(o.x, Axis::parse("boundary.top.r=0:1:0.1").unwrap());
+        assert_eq!(o.y, Axis::parse("boundary.bottom.r=0:1:0.1").unwrap());
+        assert_eq!(o.search, Search::FirstInstability);
+    }
 }
