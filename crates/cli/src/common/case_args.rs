@@ -9,12 +9,9 @@ use clap::Args;
 use pipedyn::case::Method;
 use pipedyn::flow::FlowSpec;
 use pipedyn::prepared::BUILT_IN_SOURCE;
-use pipedyn::report::CaseSummary;
 use pipedyn::{Case, FU2025_CASE, Prepared};
-use serde_json::Value;
 
 use super::error::CliError;
-use super::json::to_json;
 use crate::stdio::warn;
 
 /// The options every subcommand takes.
@@ -76,11 +73,6 @@ impl CaseArgs {
         }
         Ok(prepared)
     }
-}
-
-/// The case summary (`pipedyn::report::CaseSummary`), as JSON.
-pub fn case_json(loaded: &Prepared) -> Value {
-    to_json(&CaseSummary::of(loaded))
 }
 
 /// The discretization a case computes with, as labels say it:

@@ -20,17 +20,15 @@ pub mod onset;
 pub mod parse;
 pub mod table;
 
-pub use case_args::{CaseArgs, case_header, case_json, discretization_label};
+pub use case_args::{CaseArgs, case_header, discretization_label};
 pub use error::{CliError, EXIT_COMPUTE, EXIT_INPUT, EXIT_OK, EXIT_TOLERANCE};
-pub use estimate::{
-    check_worst, check_worst_of, estimate_json, ladder_json, pm, warn_all,
-};
+pub use estimate::{pm, warn_all};
 pub use flags::{
     CriticalSearchArgs, GammaLArg, GammaMaxArg, OutputArgs, OutputFiles, files_json, report_written,
 };
 pub use format::{csv_field, csv_num, fmt, fmt_opt, num};
 pub use json::{command_json, print_json, to_json};
-pub use onset::{OnsetColumns, add_onset, onset_json};
+pub use onset::{OnsetColumns, add_onset};
 pub use parse::{
     ModeList, Values, gamma_values, mode_list, non_negative_values, order_count, positive,
     unit_interval,
