@@ -217,6 +217,11 @@ fn divergence_only_prints_the_old_default_map_plus_its_estimates() {
     let mut now = json(&["map", "--divergence-only"]);
     let obj = now.as_object_mut().unwrap();
     assert!(obj.remove("estimate").unwrap()["ladder"].is_string());
+    // Issue 23 adds the case's terms and pipe length to every summary
+    // (declared in xtask's same-output); the rest is the old map.
+    let summary = obj["case"].as_object_mut().unwrap();
+    assert_eq!(summary.remove("terms").unwrap(), serde_json::json!([]));
+    assert!(summary.remove("length_m").unwrap().as_f64().is_some());
     for p in obj["points"].as_array_mut().unwrap() {
         let e = p.as_object_mut().unwrap().remove("error_estimate").unwrap();
         assert!(e.as_f64().is_some_and(|e| e < 1e-3), "{e}");
