@@ -4,6 +4,7 @@
 //! events, the case and the estimate summary as Python objects.
 
 use numpy::{Complex64, PyArray1, PyArrayMethods};
+use pipedyn::study::{SampleValue, Samples, StudyAnalysis, StudyOptions, study as run_study};
 use pipedyn::sweep::{SweepOptions, sweep as run};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -114,6 +115,98 @@ pub fn sweep_arrays<'py>(
     d.set_item("mode_kind", mode_kind)?;
     d.set_item("failed", failed)?;
     d.set_item("events", to_py(py, &r.events)?)?;
+    d.set_item("case", to_py(py, &r.case)?)?;
+    d.set_item("estimate", to_py(py, &r.estimate)?)?;
+    d.set_item("warnings", r.warnings.clone())?;
+    Ok(d)
+}
+
+/// A sample value from Python: a number, or a text (a slip model's name,
+/// any TOML value).
+fn sample_value(key: &str, i: usize, v: &Bound<'_, PyAny>) -> PyResult<SampleValue> {
+    if let Ok(s) = v.cast::<pyo3::types::PyString>() {
+        return Ok(SampleValue::Text(s.to_cow()?.into_owned()));
+    }
+    if let Ok(b) = v.cast::<pyo3::types::PyBool>() {
+        return Ok(SampleValue::Text(if b.is_true() { "true" } else { "false" }.into()));
+    }
+    v.extract::<f64>().map(SampleValue::Number).map_err(|_| {
+        pyo3::exceptions::PyValueError::new_err(format!(
+            "samples[{key:?}][{i}] must be a number or a str, not {}",
+            v.get_type().name().map_or("?".into(), |n| n.to_string())
+        ))
+    })
+}
+
+/// `pipedyn::study::study` over columns `(key, values)`: the per-sample
+/// results as NumPy arrays (`gamma_l_cr`, `u_l_cr_m_per_s`, `omega`
+/// complex, `error_estimate` float with NaN where none; `order`, `mode`
+/// int with 0 where none; `kind` and `message` lists), with `summary`,
+/// `case`, `estimate`, `warnings`.
+#[pyfunction]
+#[pyo3(signature = (case, columns, analysis = "critical", gamma_max = None, estimate = true))]
+pub fn study<'py>(
+    py: Python<'py>,
+    case: &NativeCase,
+    columns: Vec<(String, Vec<Bound<'py, PyAny>>)>,
+    analysis: &str,
+    gamma_max: Option<f64>,
+    estimate: bool,
+) -> PyResult<Bound<'py, PyDict>> {
+    let analysis = match analysis {
+        "critical" => StudyAnalysis::Critical,
+        "divergence" => StudyAnalysis::Divergence,
+        other => {
+            return Err(pyo3::exceptions::PyValueError::new_err(format!(
+                "analysis = {other:?} is not one of \"critical\", \"divergence\""
+            )));
+        }
+    };
+    let mut cols = Vec::with_capacity(columns.len());
+    for (key, values) in &columns {
+        let vals = values
+            .iter()
+            .enumerate()
+            .map(|(i, v)| sample_value(key, i, v))
+            .collect::<PyResult<Vec<_>>>()?;
+        cols.push((key.clone(), vals));
+    }
+    let samples = Samples::from_columns(cols)
+        .map_err(|e| pyo3::exceptions::PyValueError::new_err(format!("samples: {e}")))?;
+    let p = case.prepared(py, estimate)?;
+    let options = StudyOptions {
+        analysis,
+        gamma_max,
+        estimate: Some(estimate),
+    };
+    let r = py
+        .detach(|| run_study(&p, &samples, &options, None))
+        .map_err(analysis_err)?;
+    let d = PyDict::new(py);
+    let omega: Vec<Complex64> = r
+        .omega_re
+        .iter()
+        .zip(&r.omega_im)
+        .map(|(&a, &b)| Complex64::new(a, b))
+        .collect();
+    d.set_item("gamma_l_cr", PyArray1::from_vec(py, r.gamma_l_cr.clone()))?;
+    d.set_item(
+        "u_l_cr_m_per_s",
+        PyArray1::from_vec(py, r.u_l_cr_m_per_s.clone()),
+    )?;
+    d.set_item("omega", PyArray1::from_vec(py, omega))?;
+    d.set_item(
+        "error_estimate",
+        PyArray1::from_vec(py, r.error_estimate.clone()),
+    )?;
+    let ints = |v: &[usize]| v.iter().map(|&x| x as i64).collect::<Vec<i64>>();
+    d.set_item("order", PyArray1::from_vec(py, ints(&r.order)))?;
+    d.set_item("mode", PyArray1::from_vec(py, ints(&r.mode)))?;
+    d.set_item("kind", to_py(py, &r.kind)?)?;
+    d.set_item("message", r.message.clone())?;
+    d.set_item("summary", to_py(py, &r.summary)?)?;
+    d.set_item("analysis", to_py(py, &r.analysis)?)?;
+    d.set_item("gamma_max", r.gamma_max)?;
     d.set_item("case", to_py(py, &r.case)?)?;
     d.set_item("estimate", to_py(py, &r.estimate)?)?;
     d.set_item("warnings", r.warnings.clone())?;

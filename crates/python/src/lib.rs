@@ -28,6 +28,7 @@ mod analyses;
 mod arrays;
 mod case;
 mod convert;
+mod studies;
 
 // Plugin crates linked in by a cargo feature (docs/plugins.md): naming the
 // crate keeps it, and its `inventory` registrations, in the module.
@@ -129,6 +130,11 @@ fn _pipedyn(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(analyses::frequencies, m)?)?;
     m.add_function(wrap_pyfunction!(analyses::events, m)?)?;
     m.add_function(wrap_pyfunction!(arrays::sweep_arrays, m)?)?;
+    m.add_function(wrap_pyfunction!(arrays::study, m)?)?;
+    m.add_function(wrap_pyfunction!(studies::map, m)?)?;
+    m.add_function(wrap_pyfunction!(studies::curve, m)?)?;
+    m.add_function(wrap_pyfunction!(studies::response, m)?)?;
+    m.add_function(wrap_pyfunction!(studies::shapes, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())
 }

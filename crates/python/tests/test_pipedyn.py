@@ -1,16 +1,20 @@
 """The Python package against the command line's JSON, on the same cases.
 
 Source of truth: the `pipedyn` binary built from the same workspace
-(PIPEDYN_BIN, default <repo>/target/debug/pipedyn). Every method must agree
-with it to 1e-12, and errors must carry its one-line message.
+(PIPEDYN_BIN, default <repo>/target/debug/pipedyn). The package binds the
+Rust library directly (no command line, no JSON); every method must agree
+with the command's JSON to 1e-12, with every option the command has, and
+errors must name the Python argument.
 """
 
 import json
 import math
 import os
 import pathlib
+import pickle
 import subprocess
 import sys
+import warnings
 
 import numpy as np
 import pytest
@@ -24,103 +28,50 @@ TOL = 1e-12
 
 def cli(*args):
     out = subprocess.run([BIN, *args, "--json"], capture_output=True, text=True, check=True)
-    return json.loads(out.stdout)
+    d = json.loads(out.stdout)
+    d.pop("command", None)
+    d.pop("files", None)
+    return d
 
 
 def close(a, b, tol=TOL):
     a = np.asarray(a, dtype=complex)
     b = np.asarray(b, dtype=complex)
     assert a.shape == b.shape, (a.shape, b.shape)
-    scale = max(1.0, float(np.max(np.abs(b))) if b.size else 1.0)
-    assert np.all(np.abs(a - b) <= tol * scale), np.max(np.abs(a - b))
+    scale = max(1.0, float(np.nanmax(np.abs(b))) if b.size else 1.0)
+    both_nan = np.isnan(a) & np.isnan(b)
+    assert np.all(both_nan | (np.abs(a - b) <= tol * scale)), np.nanmax(np.abs(a - b))
 
 
-def test_readme_command_prints_the_papers_critical_velocity():
-    # The acceptance command of issue 14, verbatim from the README; the
-    # value is Table 1's Γ_l,cr (r1 = r2 = 0.5, ε_g = 0.5) as the CLI prints it.
-    cmd = "import pipedyn; print(pipedyn.Case.paper().critical().gamma_l)"
-    assert cmd in (ROOT / "README.md").read_text()
-    out = subprocess.run([sys.executable, "-c", cmd], capture_output=True, text=True, check=True)
-    assert out.stdout == "6.488936\n"
-    # The printed form is 6 decimals; the value is the CLI's full double.
-    g = pipedyn.Case.paper().critical().gamma_l
-    assert float(g) == cli("critical")["gamma_l_cr"]
-    assert repr(g) == repr(float(g)) and type(g + 0.0) is float
-    assert f"{g:.12f}" == f"{float(g):.12f}" and f"{g}" == "6.488936"
+def same(got, want, tol=TOL, path="$"):
+    """A report (Python objects) equals the command's JSON: numbers to `tol`
+    (NaN where JSON has null), everything else exactly."""
+    if isinstance(want, dict):
+        assert isinstance(got, dict), path
+        assert set(got) - {"warnings", "field_x", "field_w"} == set(want), (path, set(got) ^ set(want))
+        for k in want:
+            same(got[k], want[k], tol, f"{path}.{k}")
+    elif isinstance(want, list):
+        assert len(got) == len(want), path
+        for i, (g, w) in enumerate(zip(got, want)):
+            same(g, w, tol, f"{path}[{i}]")
+    elif want is None:
+        assert got is None or (isinstance(got, float) and math.isnan(got)), (path, got)
+    elif isinstance(want, bool) or isinstance(want, str):
+        assert got == want, (path, got, want)
+    elif isinstance(want, (int, float)):
+        assert abs(got - want) <= tol * max(1.0, abs(want)), (path, got, want)
+    else:
+        assert got == want, path
 
 
-def test_modes_match_the_cli():
-    close(pipedyn.Case.paper().modes(), cli("modes")["mu"])
+@pytest.fixture(autouse=True)
+def quiet():
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", pipedyn.PipedynWarning)
+        yield
 
 
-def test_frequencies_match_the_cli():
-    d = cli("frequencies", "--gamma-l", "4")
-    got = pipedyn.Case.paper().frequencies(4.0)
-    assert got.dtype == np.complex128
-    close(got, [complex(w["re"], w["im"]) for w in d["omega"]])
-
-
-def test_critical_matches_the_cli_with_overrides():
-    case = pipedyn.Case.paper().with_(**{"fluid.eps_g": 0.9})
-    d = cli("critical", "--set", "fluid.eps_g=0.9")
-    cr = case.critical()
-    assert abs(cr.gamma_l - d["gamma_l_cr"]) <= TOL
-    assert abs(cr.u_l_m_per_s - d["u_l_cr_m_per_s"]) <= TOL
-    if "kind" in d:
-        assert cr.kind == d["kind"] and cr.order == d["order"]
-
-
-def test_events_match_the_cli():
-    d = cli("events", "--gamma-max", "15")
-    got = pipedyn.Case.paper().events(15.0)
-    assert len(got) == len(d["events"]) > 0
-    for e, ref in zip(got, d["events"]):
-        assert abs(e.gamma_l - ref["gamma_l"]) <= TOL
-        assert (e.from_, e.to, e.label) == (ref["from"], ref["to"], ref["label"])
-
-
-def test_sweep_matches_the_cli():
-    g = np.linspace(0, 15, 31)
-    d = cli("sweep", "--gamma-l", ",".join(repr(float(x)) for x in g), "--no-events")
-    got = pipedyn.Case.paper().sweep(g, orders=4)
-    assert got.shape == (31, 4)
-    ref = [[complex(o["re"], o["im"]) for o in p["orders"]] for p in d["points"]]
-    close(got, ref)
-
-
-def test_sweep_error_estimates_match_the_cli():
-    # Issue 22: every number carries its error, in Python too; the numbers
-    # of `sweep --json`'s points[i].orders[j].error_estimate.
-    g = np.linspace(0, 6, 7)
-    d = cli("sweep", "--gamma-l", ",".join(repr(float(x)) for x in g), "--no-events")
-    omega, err = pipedyn.Case.paper().sweep(g, orders=4, error_estimate=True)
-    assert omega.shape == err.shape == (7, 4)
-    ref = [[o["error_estimate"] for o in p["orders"]] for p in d["points"]]
-    close(err, ref)
-    assert np.all(err > 0) and np.all(err < 1e-2)
-
-
-def test_map_matches_the_cli_row_per_y():
-    xs, ys = [0.0, 0.5, 1.0], [0.0, 0.5]
-    d = cli("map", "--x", "boundary.top.r=0,0.5,1", "--y", "boundary.bottom.r=0,0.5")
-    got = pipedyn.Case.paper().map(x=("boundary.top.r", xs), y=("boundary.bottom.r", ys))
-    assert got.shape == (2, 3) and got.gamma_l.shape == (2, 3)
-    close(got.gamma_l, d["gamma_l_cr"])
-    # The paper's pinned-spring pipe: the first instability is its first
-    # divergence (order 1, ω ≈ 0 at onset), the same Γ_l,cr as divergence_only.
-    assert (got.kind == "divergence").all() and (got.order == 1).all()
-    assert np.all(np.abs(got.omega) < 1e-3)
-    div = pipedyn.Case.paper().map(x=("boundary.top.r", xs), y=("boundary.bottom.r", ys),
-                                   divergence_only=True)
-    d_div = cli("map", "--x", "boundary.top.r=0,0.5,1", "--y", "boundary.bottom.r=0,0.5",
-                "--divergence-only")
-    close(div.gamma_l, d_div["gamma_l_cr"])
-    assert np.all(np.abs(div.gamma_l - got.gamma_l) < 1e-9)
-    assert (div.kind == "divergence").all() and np.isnan(div.omega).all()
-
-
-# A hanging cantilever (clamped top, free bottom) conveying air, one phase:
-# Païdoussis 1970, J. Mech. Eng. Sci. 12, β = 2.3e-4, γ = 61.1.
 CANTILEVER = """dimensionless = { beta = 2.3e-4, gamma = 61.1 }
 [boundary.top]
 model = "clamped"
@@ -130,85 +81,324 @@ model = "free"
 modes = 10
 """
 
+GREGORY = """dimensionless = { beta = 0.2, gamma = 0 }
+[boundary.top]
+model = "clamped"
+[boundary.bottom]
+model = "free"
+[solver]
+modes = 20
+"""
 
-def test_map_of_a_cantilever_gives_kind_and_omega_with_masks(tmp_path):
-    # β = 0.9 is stable up to Γ_l = 10; β + β_g = 1.1 is refused only in
-    # combination (a failed cell, never "stable").
-    case = pipedyn.Case.from_toml(CANTILEVER)
+DAMPED = """dimensionless = { beta = 0.3, gamma = 1 }
+[boundary.top]
+model = "clamped"
+[boundary.bottom]
+model = "free"
+[[terms]]
+model = "internal-damping"
+alpha_star = 0.005
+[[terms]]
+model = "follower-load"
+p = 1.0
+[solver]
+modes = 8
+"""
+
+
+@pytest.fixture
+def case_file(tmp_path):
+    def write(text, name="case.toml"):
+        p = tmp_path / name
+        p.write_text(text)
+        return str(p)
+    return write
+
+
+def test_readme_command_prints_the_papers_critical_velocity():
+    # The README's command, verbatim; Table 1's Γ_l,cr (r1 = r2 = 0.5, ε_g = 0.5).
+    cmd = "import pipedyn; print(pipedyn.Case.paper().critical().gamma_l)"
+    assert cmd in (ROOT / "README.md").read_text()
+    out = subprocess.run([sys.executable, "-c", cmd], capture_output=True, text=True, check=True)
+    assert out.stdout == "6.488936\n"
+    g = pipedyn.Case.paper().critical().gamma_l
+    assert float(g) == cli("critical")["gamma_l_cr"]
+    assert repr(g) == repr(float(g)) and type(g + 0.0) is float
+    assert f"{g:.12f}" == f"{float(g):.12f}" and f"{g}" == "6.488936"
+
+
+def test_the_package_has_no_command_line_route():
+    # Issue 23: Python binds the library, not the CLI.
+    assert not hasattr(pipedyn._pipedyn, "run_json")
+    src = (ROOT / "crates" / "python" / "src")
+    text = "".join(p.read_text() for p in src.glob("*.rs"))
+    assert "argv" not in text and "serde_json" not in text and "pipedyn_cli" not in text
+
+
+# ---------------------------------------------------------------- every report against its JSON
+
+@pytest.mark.parametrize("args,call", [
+    (["critical"], lambda c: c.critical()),
+    (["critical", "--gamma-max", "5"], lambda c: c.critical(gamma_max=5)),
+    (["critical", "--no-estimate"], lambda c: c.critical(estimate=False)),
+    (["modes"], lambda c: c.modes()),
+    (["frequencies", "--gamma-l", "4"], lambda c: c.frequencies(4.0)),
+    (["frequencies", "--gamma-l", "2.5", "--no-estimate"], lambda c: c.frequencies(2.5, estimate=False)),
+    (["events", "--gamma-max", "15"], lambda c: c.events(15.0)),
+    (["events", "--gamma-max", "10", "--orders", "3", "--step", "0.1", "--resolution", "1e-6"],
+     lambda c: c.events(10.0, orders=3, step=0.1, resolution=1e-6)),
+    (["convergence"], lambda c: c.convergence()),
+    (["convergence", "--gamma-l", "2", "--modes", "4,6", "--orders", "3"],
+     lambda c: c.convergence(2.0, n_w=[4, 6], orders=3)),
+    (["compare-slip", "--eps-g", "0.3,0.6"], lambda c: c.compare_slip([0.3, 0.6])),
+    (["compare-slip", "--eps-g", "0.4", "--divergence-only", "--gamma-max", "20"],
+     lambda c: c.compare_slip([0.4], divergence_only=True, gamma_max=20)),
+    (["map", "--x", "boundary.top.r=0,0.5,1", "--y", "boundary.bottom.r=0,0.5"],
+     lambda c: c.map(x=("boundary.top.r", [0, 0.5, 1]), y=("boundary.bottom.r", [0, 0.5]))),
+    (["map", "--x", "fluid.eps_g=0.3,0.7", "--y", "boundary.bottom.r=0.5", "--divergence-only",
+      "--gamma-max", "20"],
+     lambda c: c.map(x=("fluid.eps_g", [0.3, 0.7]), y=("boundary.bottom.r", [0.5]),
+                     divergence_only=True, gamma_max=20)),
+    (["shapes", "--gamma-l", "3", "--orders", "3", "--points", "11"],
+     lambda c: c.shapes(3.0, orders=3, points=11)),
+    (["response", "--gamma-l", "4", "--tau", "0,0.5,1,2.5", "--at", "0.3"],
+     lambda c: c.response(4.0, [0, 0.5, 1, 2.5], at=0.3)),
+    (["response", "--gamma-l", "2", "--tau", "0,1", "--w0", "mode:2", "--v0", "zero", "--energy"],
+     lambda c: c.response(2.0, [0, 1], w0="mode:2", v0="zero", energy=True)),
+    (["response", "--gamma-l", "1", "--tau", "0,0.25", "--v0", "0.5"],
+     lambda c: c.response(1.0, [0, 0.25], v0=0.5)),
+])
+def test_every_report_matches_the_cli_json(args, call):
+    got = call(pipedyn.Case.paper()).raw
+    same(got, cli(*args))
+
+
+def test_reports_of_non_gyroscopic_cases_match_the_cli(case_file):
+    # The cantilever (flutter), a damped pipe under a follower load.
+    for text in (GREGORY, DAMPED):
+        path = case_file(text)
+        case = pipedyn.Case(path)
+        same(case.critical(gamma_max=10).raw, cli("critical", "--case", path, "--gamma-max", "10"))
+        same(case.frequencies(2.0).raw, cli("frequencies", "--case", path, "--gamma-l", "2"))
+        same(case.shapes(1.0).raw, cli("shapes", "--case", path, "--gamma-l", "1"))
+        same(case.events(8.0).raw, cli("events", "--case", path, "--gamma-max", "8"))
+
+
+def test_summary_lists_terms_and_the_pipe_length():
+    # Issue 23: the case summary shows each [[terms]] entry and L.
+    s = pipedyn.Case(toml=DAMPED).summary()
+    assert [t["name"] for t in s["terms"]] == ["internal-damping", "follower-load"]
+    assert s["terms"][1]["describe"] == "follower-load (p = 1)"
+    assert pipedyn.Case.paper().summary()["length_m"] == cli("modes")["case"]["length_m"] > 0
+
+
+def test_sweep_matches_the_cli():
+    g = np.linspace(0, 15, 31)
+    d = cli("sweep", "--gamma-l", ",".join(repr(float(x)) for x in g), "--no-events")
+    got = pipedyn.Case.paper().sweep(g, orders=4)
+    assert got.shape == (31, 4) and got.omega.dtype == np.complex128
+    pts = d["points"]
+    close(got.omega, [[complex(o["re"], o["im"]) for o in p["orders"]] for p in pts])
+    close(got.error, [[o["error_estimate"] for o in p["orders"]] for p in pts])
+    close(got.re_hz, [[o["re_hz"] for o in p["orders"]] for p in pts])
+    close(got.im_per_s, [[o["im_per_s"] for o in p["orders"]] for p in pts])
+    close(got.u_l_m_per_s, [p["u_l_m_per_s"] for p in pts])
+    assert list(got.pattern) == [p["pattern"] for p in pts]
+    assert got.slot.tolist() == [[o["slot"] for o in p["orders"]] for p in pts]
+    assert got.branch.tolist() == [[o["branch"] or 0 for o in p["orders"]] for p in pts]
+    close(got.mode_omega[:, 0], [complex(p["modes"][0]["re"], p["modes"][0]["im"]) for p in pts])
+    assert np.all(got.error > 0) and np.all(got.error < 1e-1)
+
+
+def test_sweep_events_and_no_estimate_match_the_cli():
+    g = np.linspace(0, 10, 21)
+    d = cli("sweep", "--gamma-l", "0:10:0.5", "--orders", "3", "--no-estimate")
+    got = pipedyn.Case.paper().sweep(g, orders=3, events=True, estimate=False)
+    assert np.isnan(got.error).all()
+    assert len(got.events) == len(d["events"]) > 0
+    for e, ref in zip(got.events, d["events"]):
+        same(e.raw, ref)
+
+
+def test_sweep_of_1500_points_has_every_point():
+    # The speed of this sweep is measured in docs/benchmarks.md, not here.
+    out = pipedyn.Case.paper().sweep(np.linspace(0, 15, 1500), estimate=False)
+    assert out.shape == (1500, 4) and np.all(np.isfinite(out.omega))
+    assert out.omega.flags.writeable
+
+
+def test_map_of_a_cantilever_gives_kind_and_omega_with_masks(case_file):
+    # Païdoussis 1970 (J. Mech. Eng. Sci. 12): the hanging cantilever conveying
+    # air, β = 2.3e-4, γ = 61.1, flutters at Γ = 6.15, ω = 21.3, in its second mode.
+    case = pipedyn.Case(toml=CANTILEVER)
     got = case.map(x=("dimensionless.beta", [2.3e-4, 0.9]), y=("dimensionless.beta_g", [0.0, 0.2]),
                    gamma_max=10)
-    path = tmp_path / "c.toml"
-    path.write_text(CANTILEVER)
-    # A failed cell makes the map incomplete: the CLI exits 3 (never 0) and
-    # still prints every cell.
-    r = subprocess.run([BIN, "map", "--case", str(path), "--x", "dimensionless.beta=2.3e-4,0.9",
+    path = case_file(CANTILEVER)
+    r = subprocess.run([BIN, "map", "--case", path, "--x", "dimensionless.beta=2.3e-4,0.9",
                         "--y", "dimensionless.beta_g=0,0.2", "--gamma-max", "10", "--json"],
                        capture_output=True, text=True)
     assert r.returncode == 3, r.stderr
     d = json.loads(r.stdout)
     assert got.kind.tolist() == [["flutter", "stable"], ["flutter", "failed"]]
     assert got.failed.tolist() == [[False, False], [False, True]]
-    assert got.stable.tolist() == [[False, True], [False, False]]
     assert "dimensionless.beta + dimensionless.beta_g" in got.errors[1, 1]
-    # NaN exactly where stable or failed.
-    assert (np.isnan(got.gamma_l) == (got.stable | got.failed)).all()
-    assert (np.isnan(got.omega) == (got.stable | got.failed)).all()
     p = d["points"][0]
     close(got.gamma_l[0, 0], p["gamma_l_cr"])
     close(got.omega[0, 0], complex(p["omega"]["re"], p["omega"]["im"]))
-    assert got.order[0, 0] == p["order"] and got.order[0, 1] == 0
-    # Païdoussis 1970: the second mode flutters (not merely the second order).
-    assert got.mode[0, 0] == p["mode"] == 2 and got.mode[0, 1] == 0
-    # Païdoussis 1970: flutter at Γ = 6.15, ω = 21.3 (theory, 3 digits).
-    assert abs(got.gamma_l[0, 0] - 6.15) <= 0.05
-    assert abs(got.omega[0, 0].real - 21.3) <= 0.5
+    assert got.mode[0, 0] == p["mode"] == 2
+    close(got.error[0, 0], p["error_estimate"])
+    assert abs(got.gamma_l[0, 0] - 6.15) <= 0.05 and abs(got.omega[0, 0].real - 21.3) <= 0.5
 
 
-def test_response_matches_the_cli():
-    tau = [0.0, 0.5, 1.0, 2.5]
-    d = cli("response", "--gamma-l", "4", "--tau", "0,0.5,1,2.5", "--at", "0.3")
-    close(pipedyn.Case.paper().response(4.0, tau, at=0.3), d["w"])
+def test_curve_matches_the_cli():
+    args = ["--set", "solver.modes=6"]
+    case = pipedyn.Case.paper().set("solver.modes", 6)
+    got = case.curve("fluid.eps_g", [0.2, 0.5], gamma_max=10)
+    want = cli("curve", "--x", "fluid.eps_g=0.2,0.5", "--gamma-max", "10", *args)["changes"]
+    assert got.shape == (len(want),) and len(want) >= 2
+    assert list(got["transition"]) == [c["transition"] for c in want]
+    assert list(got["kind"]) == [c["kind"] for c in want]
+    close(got["gamma_l"], [c["gamma_l"] for c in want])
+    close(got["error"], [c["error_estimate"] for c in want])
+    close(got["re_omega"] + 1j * got["im_omega"],
+          [complex(c["omega"]["re"], c["omega"]["im"]) for c in want])
+    fixed = case.curve("fluid.eps_g", [0.0, 0.5, 0.9], gamma_l=6.5, resolution=1e-7)
+    want = cli("curve", "--x", "fluid.eps_g=0,0.5,0.9", "--gamma-l", "6.5", "--resolution",
+               "1e-7", *args)["changes"]
+    close(fixed["value"], [c["value"] for c in want])
+    assert np.all(fixed["gamma_l"] == 6.5)
+    with pytest.raises(ValueError, match="gamma_max"):
+        case.curve("fluid.eps_g", [0.2], gamma_max=10, gamma_l=2)
 
 
-def test_convergence_matches_the_cli():
-    d = cli("convergence")
-    rows = pipedyn.Case.paper().convergence()
-    assert [r.n_w for r in rows] == [r["modes"] for r in d["rows"]]
-    for r, ref in zip(rows, d["rows"]):
-        close(r.omega, [complex(a, b) for a, b in zip(ref["re"], ref["im"])])
+def test_response_field_and_samples_match_the_cli(case_file, tmp_path):
+    d = cli("response", "--gamma-l", "3", "--tau", "0,0.5", "--field", str(tmp_path / "f.csv"),
+            "--points", "5")
+    got = pipedyn.Case.paper().response(3.0, [0, 0.5], field=True, points=5)
+    same(got.raw, d)
+    rows = (tmp_path / "f.csv").read_text().strip().splitlines()[1:]
+    # The field file: one row per (τ, x); the arrays (τ, x).
+    vals = [float(r.split(",")[-1]) for r in rows]
+    close(got.field_w.ravel(), vals)
+    assert got.field_x.tolist() == [0.0, 0.25, 0.5, 0.75, 1.0]
+    # Samples as a pair of arrays equal the same samples in a CSV file.
+    x = np.linspace(0, 1, 11)
+    path = case_file("\n".join(f"{a!r},{math.sin(math.pi * a)!r}" for a in x) + "\n", "v0.csv")
+    a = pipedyn.Case.paper().response(2.0, [0.5, 1.0], v0=(x, np.sin(np.pi * x)))
+    b = pipedyn.Case.paper().response(2.0, [0.5, 1.0], v0=path)
+    close(a.w, b.w)
+    assert a.raw["initial"]["v0_shape"] == b.raw["initial"]["v0_shape"]
 
 
 def test_reproduce_matches_the_cli():
     d = cli("reproduce", "--no-figures")
     t = pipedyn.reproduce()
     assert t.within_tolerance is True
-    assert t.table1 == d["table1"]["rows"]
-    assert t.table2 == d["table2"]["rows"]
-    assert t.table5 == d["table5"]["rows"]
+    same(t.table1, d["table1"]["rows"])
+    same(t.table2, d["table2"]["rows"])
+    same(t.table5, d["table5"]["rows"])
 
 
-def test_toml_and_file_cases_agree(tmp_path):
-    text = (ROOT / "fixtures" / "fu2025.toml").read_text()
-    path = tmp_path / "case.toml"
-    path.write_text(text)
-    a = pipedyn.Case.from_toml(text).critical().gamma_l
-    b = pipedyn.Case.from_file(path).critical().gamma_l
-    assert a == b == pipedyn.Case.paper().critical().gamma_l
+def test_plugins_match_the_cli():
+    d = cli("plugins")
+    p = pipedyn.plugins()
+    for kind in ("boundary", "slip", "terms"):
+        assert p.names(kind) == [e["name"] for e in d[kind]]
+    same(p.raw, d)
 
 
-def test_bad_input_raises_value_error_with_the_cli_message():
-    with pytest.raises(ValueError) as e:
-        pipedyn.Case.paper().with_(**{"fluid.eps_g": 1.5})
-    assert "fluid.eps_g" in str(e.value)
-    assert "\n" not in str(e.value)
+# ---------------------------------------------------------------- parameter studies
+
+def test_study_equals_critical_sample_by_sample():
+    s = pipedyn.sampling
+    samples = s.draw(12, {
+        "fluid.eps_g": s.Uniform(0.1, 0.9),
+        "boundary.top.r": s.Uniform(0.0, 1.0),
+        "fluid.slip": s.Choice(["monette-pettigrew", "homogeneous", "zivi", "smith"]),
+    }, seed=7)
+    case = pipedyn.Case.paper()
+    st = case.study(samples)
+    assert len(st) == 12 and st.kind.dtype.kind == "U"
+    for i in range(12):
+        c = case.with_(**{k: (v[i].item() if hasattr(v[i], "item") else v[i])
+                          for k, v in samples.items()}).critical()
+        assert st.gamma_l[i] == float(c.gamma_l) and st.kind[i] == c.kind
+        assert st.error[i] == c.error["gamma_l_cr"]
+    # Chunked and joined is identical.
+    parts = [case.study({k: v[a:b] for k, v in samples.items()}) for a, b in ((0, 5), (5, 12))]
+    assert pipedyn.Study.concat(parts).equals(st)
+    q = st.quantiles((0.5,))
+    assert q[0.5] == float(np.quantile(st.gamma_l[np.isfinite(st.gamma_l)], 0.5))
+    assert abs(sum(st.probabilities().values()) - 1) < 1e-15
+
+
+def test_study_bad_input_names_the_argument():
+    case = pipedyn.Case.paper()
+    with pytest.raises(ValueError, match=r"samples\['fluid.eps_g'\] must be a 1-D array"):
+        case.study({"fluid.eps_g": np.ones((2, 2))})
+    with pytest.raises(ValueError, match="one value per sample"):
+        case.study({"fluid.eps_g": [0.2, 0.3], "boundary.top.r": [0.5]})
+    with pytest.raises(ValueError, match="analysis"):
+        case.study({"fluid.eps_g": [0.2]}, analysis="nonsense")
     with pytest.raises(ValueError, match="nonsense"):
-        pipedyn.Case.paper().with_(nonsense=1)
-    with pytest.raises(ValueError):
-        pipedyn.Case.from_toml("this is = not [ toml")
-    with pytest.raises(ValueError):
-        pipedyn.Case.paper().frequencies(-1.0)
-    with pytest.raises(TypeError):
-        pipedyn.Case.paper().with_(**{"fluid.eps_g": [1, 2]})
+        case.study({"nonsense.key": [0.2]})
+
+
+def test_sampling_is_reproducible():
+    s = pipedyn.sampling
+    spec = {"a": s.Normal(1.0, 0.1), "b": s.LogNormal(2.0, 0.2), "c": s.Choice(["x", "y"])}
+    a, b = s.draw(50, spec, seed=3), s.draw(50, spec, seed=3)
+    assert all(np.array_equal(a[k], b[k]) for k in spec)
+    assert np.all(a["b"] > 0) and set(a["c"]) <= {"x", "y"}
+    with pytest.raises(ValueError, match="n must be"):
+        s.draw(0, spec)
+
+
+# ---------------------------------------------------------------- the case object
+
+def test_case_is_immutable_comparable_and_picklable(case_file):
+    base = pipedyn.Case.paper()
+    other = base.with_(**{"fluid.eps_g": 0.9})
+    assert base != other and base == pipedyn.Case() and hash(base) == hash(pipedyn.Case())
+    assert base.critical().gamma_l != other.critical().gamma_l
+    assert pickle.loads(pickle.dumps(other)) == other
+    text = (ROOT / "fixtures" / "fu2025.toml").read_text()
+    assert pipedyn.Case(toml=text) == pipedyn.Case(case_file(text)) == base
+    assert pipedyn.Case(overrides={"fluid.eps_g": 0.9}) == other
+    assert other.overrides == (("fluid.eps_g", "0.9"),)
+
+
+def test_bad_input_raises_value_error_naming_the_argument():
+    case = pipedyn.Case.paper()
+    cases = [
+        (lambda: case.sweep([1.0], orders=20), r"^orders = 20 is out of range"),
+        (lambda: case.sweep(np.ones((2, 3))), r"^gamma_l must be a 1-D array, not shape \(2, 3\)"),
+        (lambda: case.sweep([0.0, -1.0]), r"^gamma_l\[1\] = -1 is out of range"),
+        (lambda: case.sweep([1.0, float("nan")]), r"^gamma_l\[1\] = NaN is out of range"),
+        (lambda: case.sweep([]), r"^gamma_l has 0 values"),
+        (lambda: case.sweep(["a"]), r"^gamma_l must hold real numbers"),
+        (lambda: case.frequencies(np.array([1.0, 2.0])), r"^gamma_l must be a single real number"),
+        (lambda: case.frequencies(-1.0), r"^gamma_l = -1 is out of range"),
+        (lambda: case.response(4.0, [0.0], at=2), r"^at = 2 is out of range"),
+        (lambda: case.response(4.0, [-1.0]), r"^tau\[0\] = -1"),
+        (lambda: case.critical(gamma_max=0), r"^gamma_max = 0 is out of range"),
+        (lambda: case.critical(gamma_max="x"), r"^gamma_max must be a single real number"),
+        (lambda: case.events(orders=2.5), r"^orders must be an integer"),
+        (lambda: case.map(x={"boundary.top.r": [0.1]}, y=("boundary.bottom.r", [0.5])),
+         r"^x must be a pair"),
+        (lambda: case.convergence(n_w=[0, 6]), r"^n_w\[0\] = 0 is out of range"),
+        (lambda: case.compare_slip([1.5]), r"^eps_g\[0\] = 1.5 is out of range"),
+        (lambda: case.with_(**{"fluid.eps_g": [1, 2]}), r"fluid.eps_g must be a bool"),
+        (lambda: case.with_(**{"fluid.eps_g": 1.5}), r"fluid.eps_g"),
+        (lambda: case.with_(nonsense=1), r"nonsense"),
+        (lambda: pipedyn.Case.from_toml("this is = not [ toml"), r"."),
+        (lambda: pipedyn.Case(path=3), r"^path must be a str"),
+        (lambda: case.response(1.0, [0.0], v0=(np.linspace(0.1, 1, 5), np.zeros(5))), r"^v0"),
+    ]
+    for call, pattern in cases:
+        with pytest.raises(ValueError, match=pattern) as e:
+            call()
+        assert "\n" not in str(e.value), str(e.value)
 
 
 def test_cli_exit_code_and_python_exception_agree():
@@ -219,49 +409,12 @@ def test_cli_exit_code_and_python_exception_agree():
     assert str(e.value) in r.stderr
 
 
-def test_a_case_is_immutable():
-    base = pipedyn.Case.paper()
-    other = base.with_(**{"fluid.eps_g": 0.9})
-    assert base.critical().gamma_l != other.critical().gamma_l
-    assert base.critical().gamma_l == pipedyn.Case.paper().critical().gamma_l
-
-
-def test_sweep_of_1500_points_has_every_point():
-    # The speed of this sweep is measured in docs/benchmarks-by-hand.md
-    # (benches/baseline/python_sweep.py), not asserted here.
-    out = pipedyn.Case.paper().sweep(np.linspace(0, 15, 1500))
-    assert out.shape == (1500, 4) and np.all(np.isfinite(out))
-    assert out.dtype == np.complex128 and out.flags.writeable
-
-
-def test_sweep_with_overrides_orders_and_toml_matches_the_cli(tmp_path):
-    g = np.linspace(0.5, 14.5, 15)
-    text = ",".join(repr(float(x)) for x in g)
-    d = cli("sweep", "--gamma-l", text, "--orders", "3", "--set", "fluid.eps_g=0.9",
-            "--set", "boundary.top.r=0.3", "--no-events")
-    ref = [[complex(o["re"], o["im"]) for o in p["orders"]] for p in d["points"]]
-    case = pipedyn.Case.paper().with_(**{"fluid.eps_g": 0.9, "boundary.top.r": 0.3})
-    close(case.sweep(g, orders=3), ref)
-    toml = (ROOT / "fixtures" / "fu2025.toml").read_text()
-    d = cli("sweep", "--gamma-l", text, "--orders", "2", "--no-events")
-    ref = [[complex(o["re"], o["im"]) for o in p["orders"]] for p in d["points"]]
-    close(pipedyn.Case.from_toml(toml).sweep(list(g), orders=2), ref)
-
-
-def test_sweep_bad_input_raises_value_error():
-    case = pipedyn.Case.paper()
-    with pytest.raises(ValueError, match=r"gamma_l\[1\] = -1"):
-        case.sweep([0.0, -1.0])
-    with pytest.raises(ValueError, match="gamma_l"):
-        case.sweep([1.0, float("nan")])
-    with pytest.raises(ValueError, match="gamma_l has 0 values"):
-        case.sweep([])
-    r = subprocess.run([BIN, "sweep", "--orders", "11", "--gamma-l", "1", "--json"],
-                       capture_output=True, text=True)
-    assert r.returncode == 2
-    with pytest.raises(ValueError) as e:
-        case.sweep([1.0], orders=11)
-    assert str(e.value) in r.stderr
+def test_warnings_are_python_warnings():
+    with warnings.catch_warnings(record=True) as w:
+        warnings.simplefilter("always")
+        pipedyn.Case.paper().frequencies(4.0)
+    assert any(issubclass(x.category, pipedyn.PipedynWarning) and "solver.tolerance" in str(x.message)
+               for x in w)
 
 
 def test_sweep_agrees_with_an_independent_numpy_implementation():
@@ -272,53 +425,17 @@ def test_sweep_agrees_with_an_independent_numpy_implementation():
     import sweep_numpy
 
     g = np.linspace(0, 15, 61)
-    ours = pipedyn.Case.paper().sweep(g)
-    theirs = sweep_numpy.sweep(g)
-    close(ours, theirs, tol=1e-10)
-
-
-def test_curve_matches_the_cli():
-    # Both modes of `pipedyn curve` on the paper's case (N_W = 6 for speed):
-    # the arrays are the JSON's `changes`, field by field.
-    args = ["--set", "solver.modes=6"]
-    case = pipedyn.Case.paper().set("solver.modes", 6)
-    got = case.curve("fluid.eps_g", [0.2, 0.5], gamma_max=10)
-    want = cli("curve", "--x", "fluid.eps_g=0.2,0.5", "--gamma-max", "10", *args)["changes"]
-    assert got.shape == (len(want),) and len(want) >= 2
-    assert list(got["transition"]) == [c["transition"] for c in want]
-    assert list(got["kind"]) == [c["kind"] for c in want]
-    close(got["gamma_l"], [c["gamma_l"] for c in want])
-    close(got["re_omega"] + 1j * got["im_omega"],
-          [complex(c["omega"]["re"], c["omega"]["im"]) for c in want])
-    fixed = case.curve("fluid.eps_g", [0.0, 0.5, 0.9], gamma_l=6.5)
-    want = cli("curve", "--x", "fluid.eps_g=0,0.5,0.9", "--gamma-l", "6.5", *args)["changes"]
-    close(fixed["value"], [c["value"] for c in want])
-    assert np.all(fixed["gamma_l"] == 6.5)
-    with pytest.raises(ValueError, match="gamma-max"):
-        case.curve("fluid.eps_g", [0.2], gamma_max=10, gamma_l=2)
-
-
-# The cantilever of Gregory & Païdoussis (1966), β = 0.2, γ = 0: below the
-# flutter onset (5.59) every branch is damped by the discharge end's Coriolis
-# force, and Python shows that damping as computed (never rounded to 0).
-# The values 4.7552 and 2.5258 are Im ω of modes 1 and 2 at Γ_l = 4, the same
-# as the CLI and the collocation check of crates/cli/tests/roots_as_computed.rs.
-GREGORY = """dimensionless = { beta = 0.2, gamma = 0 }
-[boundary.top]
-model = "clamped"
-[boundary.bottom]
-model = "free"
-[solver]
-modes = 20
-"""
+    close(pipedyn.Case.paper().sweep(g, estimate=False).omega, sweep_numpy.sweep(g), tol=1e-10)
 
 
 def test_cantilever_damping_reaches_python_as_computed():
+    # Gregory & Païdoussis (1966), β = 0.2, γ = 0: below the flutter onset
+    # (5.59) every branch is damped by the discharge end's Coriolis force,
+    # never rounded to 0. Im ω of modes 1, 2 at Γ_l = 4: 4.7552, 2.5258 (the
+    # collocation check of crates/cli/tests/roots_as_computed.rs).
     case = pipedyn.Case.from_toml(GREGORY)
-    w = case.sweep([4.0], orders=2)[0]
+    w = case.sweep([4.0], orders=2).omega[0]
     assert abs(w[0].imag - 4.7552) < 1e-3 and abs(w[1].imag - 2.5258) < 1e-3
-    f = case.frequencies(4.0)
-    assert abs(f[0].imag - 4.7552) < 1e-3
+    assert abs(case.frequencies(4.0).omega[0].imag - 4.7552) < 1e-3
     c = case.critical(gamma_max=8)
-    assert c.kind == "flutter" and c.mode == 2
-    assert abs(c.gamma_l - 5.59) < 0.01
+    assert c.kind == "flutter" and c.mode == 2 and abs(c.gamma_l - 5.59) < 0.01

@@ -32,18 +32,12 @@ import pipedyn
 
 
 def _names(entries):
-    return {e["name"] for e in entries}
+    return {e.name for e in entries}
 
 
 def _terms():
-    """The registered terms: ``plugins()["terms"]`` where the package lists them,
-    else the command's own ``plugins --json`` run in-process."""
-    listed = pipedyn.plugins()
-    if "terms" in listed:
-        return listed["terms"]
-    import json
-
-    return json.loads(pipedyn._pipedyn.run_json(["plugins"]))["terms"]
+    """The registered terms (``pipedyn.plugins().terms``)."""
+    return pipedyn.plugins().terms
 
 
 BUILT_WITH_PLUGINS = "rotational-compliance" in _names(pipedyn.plugins()["boundary"])
@@ -106,7 +100,7 @@ def test_boundary_plugin_rotational_compliance_eigenvalues():
         f'model = "rotational-compliance"\nc = {c}\n',
         modes=8,
     )
-    mu = pipe.modes()
+    mu = pipe.modes().mu
     lam = 1.0 / c
 
     def f(m):
@@ -147,7 +141,7 @@ def test_slip_plugin_constant_slip_void_fraction_and_divergence():
     # k = 1 is homogeneous flow: the same frequencies, bit for bit.
     homogeneous = case(f'eps_g = {eps}\nslip = "homogeneous"\n', 'model = "simply-supported"\n', 6)
     one = pipe.with_(**{"fluid.slip_params.k": 1})
-    assert list(one.frequencies(2.0)) == list(homogeneous.frequencies(2.0))
+    assert list(one.frequencies(2.0).omega) == list(homogeneous.frequencies(2.0).omega)
 
 
 @pytest.mark.parametrize("k_star, g_star, mode", [(100.0, 2.0, 1), (500.0, 10.0, 2)])

@@ -10,7 +10,7 @@ import numpy as np
 
 from . import _args, _pipedyn, _results
 
-__all__ = ["Case", "PipedynWarning", "plugins"]
+__all__ = ["Case", "PipedynWarning", "plugins", "reproduce"]
 
 
 class PipedynWarning(UserWarning):
@@ -209,6 +209,142 @@ class Case:
         _warn(d["warnings"])
         return _results.Sweep.from_arrays(grid, d)
 
+    def map(self, x: Tuple[str, Iterable[float]], y: Tuple[str, Iterable[float]],
+            gamma_max: Optional[float] = None, *, divergence_only: bool = False,
+            estimate: bool = True) -> "_map.Map":
+        """The first loss of stability over a grid of two case keys (``pipedyn map``).
+
+        ``x`` and ``y`` are ``(key, values)``, e.g. ``("boundary.top.r",
+        np.linspace(0, 1, 11))``. Returns a :class:`pipedyn._map.Map` of arrays
+        of shape (len(y), len(x)). ``divergence_only=True``: the first det K = 0
+        alone (blind to flutter).
+        """
+        from . import _map
+
+        xk, xv = _axis(x, "x")
+        yk, yv = _axis(y, "y")
+        d = _pipedyn.map(self._native, xk, xv, yk, yv,
+                         gamma_max=_args.opt_number(gamma_max, "gamma_max"),
+                         divergence_only=_args.boolean(divergence_only, "divergence_only"),
+                         estimate=_args.boolean(estimate, "estimate"))
+        _warn(d["warnings"])
+        return _map.Map.from_json(d)
+
+    def curve(self, key: str, values: Iterable[float], gamma_max: Optional[float] = None,
+              gamma_l: Optional[float] = None, *, resolution: Optional[float] = None,
+              estimate: bool = True) -> np.ndarray:
+        """Every stability change over one case key (``pipedyn curve``): a structured array.
+
+        One row per change, fields ``value`` (the key's value), ``gamma_l``,
+        ``transition`` (``"onset"``, ``"restabilization"``, ``"kind-change"``),
+        ``kind`` (``"divergence"``, ``"flutter"``: the root that changes),
+        ``re_omega`` and ``im_omega`` (ω of that root at the change; Im ω < 0
+        is growth), ``mode`` and ``error`` (the estimate of ``gamma_l``, or of
+        ``value`` with ``gamma_l`` fixed). By default (or with
+        ``gamma_max``) every Γ_l on [0, gamma_max] for each value; with
+        ``gamma_l`` Γ_l is held fixed and each key value where the stability
+        changes is located by bisection (to ``resolution``). Values without a
+        change have no row. Raises ValueError for bad input (both
+        ``gamma_max`` and ``gamma_l``, an unknown key) and RuntimeError if a
+        value failed.
+
+        >>> c = Case.paper().curve("fluid.eps_g", [0.2, 0.5], gamma_max=10)
+        >>> str(c["transition"][0]), str(c["kind"][0])
+        ('onset', 'divergence')
+        """
+        if not isinstance(key, str):
+            raise ValueError(f"key must be a case key (str), not {type(key).__name__}")
+        d = _pipedyn.curve(self._native, key, _args.array1(values, "values").tolist(),
+                           gamma_max=_args.opt_number(gamma_max, "gamma_max"),
+                           gamma_l=_args.opt_number(gamma_l, "gamma_l"),
+                           resolution=_args.opt_number(resolution, "resolution"),
+                           estimate=_args.boolean(estimate, "estimate"))
+        _warn(d["warnings"])
+        if d.get("failed"):
+            raise RuntimeError(f"curve: {d['failed']} value(s) of {key} failed: "
+                               + "; ".join(str(p.get("error")) for p in d.get("points", [])
+                                           if p.get("error")))
+        return _results.curve_array(d)
+
+    def response(self, gamma_l: Optional[float] = None, tau: Optional[Iterable[float]] = None,
+                 at: Optional[float] = None, *, v0: Any = None, w0: Any = None,
+                 points: Optional[int] = None, field: bool = False, energy: bool = False,
+                 estimate: bool = True) -> "_results.Response":
+        """The exact free response w(X = at, τ) (``pipedyn response``).
+
+        ``gamma_l`` (default 4), ``tau`` the times (default 290…300 by 0.01),
+        ``at`` X = x/L (default 0.5). The initial shapes ``w0`` (displacement,
+        default zero) and ``v0`` (velocity, default sin(πx)) are each a number
+        A (A·sin(πx)), a text (``"zero"``, ``"sin:K"``, ``"mode:K"``, a CSV
+        file of (x/L, value) rows) or a pair ``(x, values)`` of samples with x
+        from 0 to 1. ``field=True`` adds w(x, τ) on ``points`` points,
+        ``energy=True`` the energies.
+        """
+        tau_arr = None if tau is None else _args.array1(tau, "tau").tolist()
+        kw = dict(gamma_l=_args.opt_number(gamma_l, "gamma_l"),
+                  at=_args.opt_number(at, "at"),
+                  w0=_shape(w0, "w0"), v0=_shape(v0, "v0"),
+                  points=_args.opt_integer(points, "points"),
+                  field=_args.boolean(field, "field"),
+                  energy=_args.boolean(energy, "energy"),
+                  estimate=_args.boolean(estimate, "estimate"))
+        d = _pipedyn.response(self._native, tau_arr, **kw)
+        _warn(d["warnings"])
+        return _results.Response.from_report(d)
+
+    def shapes(self, gamma_l: Optional[float] = None, *, orders: Optional[int] = None,
+               points: Optional[int] = None, estimate: bool = True) -> "_results.Shapes":
+        """The complex mode shapes of the lowest orders at one Γ_l (``pipedyn shapes``)."""
+        d = _pipedyn.shapes(self._native, gamma_l=_args.opt_number(gamma_l, "gamma_l"),
+                            orders=_args.opt_integer(orders, "orders"),
+                            points=_args.opt_integer(points, "points"),
+                            estimate=_args.boolean(estimate, "estimate"))
+        _warn(d["warnings"])
+        return _results.Shapes.from_report(d)
+
+    def study(self, samples: Mapping[str, Any], *, analysis: str = "critical",
+              gamma_max: Optional[float] = None, estimate: bool = True) -> "_results.Study":
+        """One scalar analysis over N samples of case keys, in parallel in Rust.
+
+        ``samples`` is ``{case key: 1-D array of N values}`` (numbers, or
+        strings such as slip model names; :mod:`pipedyn.sampling` draws
+        them); each sample is this case with that row's overrides.
+        ``analysis`` ``"critical"`` (the first loss of stability, with kind
+        and ω at onset) or ``"divergence"`` (the first det K = 0). A sample
+        that fails is ``"failed"`` with its message and does not stop the
+        others. The results are identical however the samples are chunked
+        (see examples/dask_study.py).
+        """
+        if not isinstance(samples, Mapping) or not samples:
+            raise ValueError("samples must be a non-empty mapping {case key: 1-D array}")
+        cols = {}
+        n = None
+        for k, v in samples.items():
+            if not isinstance(k, str):
+                raise ValueError(f"samples keys must be case keys (str), not {k!r}")
+            arr = np.asarray(v)
+            if arr.ndim != 1:
+                raise ValueError(f"samples[{k!r}] must be a 1-D array, not shape {arr.shape}")
+            if arr.dtype.kind not in "biufUSO":
+                raise ValueError(f"samples[{k!r}] must hold numbers or strings, not dtype "
+                                 f"{arr.dtype}")
+            if n is None:
+                n = arr.size
+            elif arr.size != n:
+                raise ValueError(f"samples[{k!r}] has {arr.size} values, the first key {n}: "
+                                 "every key needs one value per sample")
+            cols[k] = arr
+        if n == 0:
+            raise ValueError("samples has 0 rows: give at least one sample")
+        if not isinstance(analysis, str):
+            raise ValueError("analysis must be \"critical\" or \"divergence\"")
+        d = _pipedyn.study(self._native, [(k, v.tolist()) for k, v in cols.items()],
+                           analysis=analysis,
+                           gamma_max=_args.opt_number(gamma_max, "gamma_max"),
+                           estimate=_args.boolean(estimate, "estimate"))
+        _warn(d["warnings"])
+        return _results.Study.from_arrays(cols, d)
+
     def convergence(self, gamma_l: Optional[float] = None, *,
                     n_w: Optional[Iterable[int]] = None, orders: Optional[int] = None,
                     estimate: bool = True) -> "_results.Convergence":
@@ -262,3 +398,35 @@ def _overrides(overrides: Mapping[str, Any]) -> list:
 def plugins() -> "_results.Plugins":
     """Every registered boundary model, slip model and term (``pipedyn plugins``)."""
     return _results.Plugins.from_report(_pipedyn.plugins())
+
+
+def _axis(axis: Any, name: str) -> tuple:
+    if not (isinstance(axis, tuple) and len(axis) == 2 and isinstance(axis[0], str)):
+        raise ValueError(f"{name} must be a pair (case key, values), e.g. "
+                         f"(\"boundary.top.r\", [0, 0.5, 1])")
+    return axis[0], _args.array1(axis[1], f"{name}[1]").tolist()
+
+
+def _shape(v: Any, name: str) -> Any:
+    """An initial shape as the library takes it (None, a float, a str, or a pair of lists)."""
+    if v is None or isinstance(v, str):
+        return v
+    if isinstance(v, (PathLike,)):
+        return fspath(v)
+    if isinstance(v, tuple):
+        if len(v) != 2:
+            raise ValueError(f"{name} as samples must be a pair (x, values)")
+        return (_args.array1(v[0], f"{name}[0]").tolist(), _args.array1(v[1], f"{name}[1]").tolist())
+    return _args.number(v, name)
+
+
+def reproduce() -> "_results.Tables":
+    """Tables 1, 2 and 5 of the paper, computed and compared (``pipedyn reproduce``)."""
+    d = _pipedyn.reproduce()
+    return _results.Tables(
+        table1=d["table1"]["rows"],
+        table2=d["table2"]["rows"],
+        table5=d["table5"]["rows"],
+        within_tolerance=bool(d["within_tolerance"]),
+        raw=d,
+    )

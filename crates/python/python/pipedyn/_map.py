@@ -1,6 +1,7 @@
 """The result of :meth:`pipedyn.Case.map`: the first loss of stability over a grid.
 
-Built from ``pipedyn map --json`` (the same Rust code, in-process); every
+Built from the library's typed map report (the fields of ``pipedyn map
+--json``, handed over as Python objects); every
 array has shape ``(len(y), len(x))``, row ``i`` at ``y[i]``, column ``j`` at
 ``x[j]``. ω = Re ω + i·Im ω at onset (Im ω ≈ 0 there; Im ω < 0 is growth).
 """
@@ -36,7 +37,9 @@ class Map:
     - ``failed``: bool mask of the failed cells, whose reasons are in
       ``errors`` (str, None elsewhere); ``stable``: bool mask of the stable ones.
     - ``x``, ``y``: the axis values; ``x_key``, ``y_key``: their case keys.
-    - ``raw``: the command's JSON object.
+    - ``error``: each Γ_l,cr's error estimate (NaN where none);
+      ``u_l_m_per_s``: U_l,cr in m/s (NaN without units).
+    - ``raw``: the report's every field (the names of ``pipedyn map --json``).
     """
 
     x_key: str
@@ -54,6 +57,9 @@ class Map:
     gamma_max: float
     divergence_only: bool
     raw: dict = field(repr=False, compare=False, default_factory=dict)
+    error: np.ndarray = field(default_factory=lambda: np.zeros((0, 0)))
+    u_l_m_per_s: np.ndarray = field(default_factory=lambda: np.zeros((0, 0)))
+    warnings: tuple = ()
 
     @property
     def shape(self) -> tuple:
@@ -73,6 +79,8 @@ class Map:
         mode = np.zeros(shape, dtype=int)
         kind = np.full(shape, "stable", dtype="<U10")
         errors = np.full(shape, None, dtype=object)
+        error = np.full(shape, np.nan)
+        u_l = np.full(shape, np.nan)
         points = d["points"]
         if len(points) != xs.size * ys.size:
             raise RuntimeError(f"map: {len(points)} points for a {shape[0]} x {shape[1]} grid")
@@ -86,6 +94,10 @@ class Map:
             if g is None:
                 continue
             gamma[i, j] = g
+            if p.get("error_estimate") is not None:
+                error[i, j] = p["error_estimate"]
+            if p.get("u_l_cr_m_per_s") is not None:
+                u_l[i, j] = p["u_l_cr_m_per_s"]
             if divergence_only:
                 kind[i, j] = "divergence"
                 continue
@@ -113,4 +125,7 @@ class Map:
             gamma_max=float(d["gamma_max"]),
             divergence_only=divergence_only,
             raw=dict(d),
+            error=error,
+            u_l_m_per_s=u_l,
+            warnings=tuple(d.get("warnings", ())),
         )

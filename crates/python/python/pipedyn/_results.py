@@ -544,3 +544,226 @@ class Sweep:
             raw=raw,
             warnings=tuple(d["warnings"]),
         )
+
+
+#: The fields of :meth:`pipedyn.Case.curve`'s structured array.
+CURVE_DTYPE = [("value", "f8"), ("gamma_l", "f8"), ("transition", "U15"), ("kind", "U10"),
+               ("re_omega", "f8"), ("im_omega", "f8"), ("mode", "i8"), ("error", "f8")]
+
+
+def curve_array(d: dict) -> np.ndarray:
+    """The curve report's ``changes`` as a structured array (:data:`CURVE_DTYPE`)."""
+    return np.array([(c["value"], c["gamma_l"], c["transition"], c["kind"],
+                      c["omega"]["re"], c["omega"]["im"], c.get("mode") or 0,
+                      fnan(c.get("error_estimate"))) for c in d["changes"]], dtype=CURVE_DTYPE)
+
+
+@dataclass(frozen=True)
+class Response:
+    """The exact free response w(X = at, τ) (``pipedyn response``).
+
+    ``tau``, ``w`` (–), ``t_s`` (s) and ``w_m`` (m) (NaN without units),
+    ``at`` X = x/L, ``residual`` and ``cancellation`` of the modal solution,
+    ``error`` its error estimate, ``energy`` (with ``energy=True``) a
+    structured array of kinetic, strain, gravity, flow work and total per
+    τ, ``field_x``/``field_w`` (with ``field=True``) w(x, τ) of shape
+    (len(tau), points), ``initial`` how the initial shapes were given and
+    their projection errors. ``np.asarray(response)`` is ``w``.
+    """
+
+    gamma_l: float
+    u_l_m_per_s: Optional[float]
+    at: float
+    tau: np.ndarray
+    w: np.ndarray
+    t_s: np.ndarray
+    w_m: np.ndarray
+    residual: float
+    cancellation: float
+    error: Optional[float]
+    energy: Optional[np.ndarray]
+    field_x: Optional[np.ndarray]
+    field_w: Optional[np.ndarray]
+    initial: Optional[dict]
+    raw: dict = field(repr=False, compare=False, default_factory=dict)
+    warnings: Tuple[str, ...] = ()
+
+    def __array__(self, dtype=None, copy=None):
+        return self.w if dtype is None else self.w.astype(dtype)
+
+    @classmethod
+    def from_report(cls, d: dict) -> "Response":
+        energy = None
+        if d.get("energy") is not None:
+            names = list(d["energy"][0].keys()) if d["energy"] else ["tau", "kinetic", "strain",
+                                                                      "gravity", "total"]
+            energy = np.array([tuple(e[n] for n in names) for e in d["energy"]],
+                              dtype=[(n, "f8") for n in names])
+        return cls(
+            gamma_l=d["gamma_l"],
+            u_l_m_per_s=d["u_l_m_per_s"],
+            at=d["at"],
+            tau=np.asarray(d["tau"], dtype=float),
+            w=np.asarray(d["w"], dtype=float),
+            t_s=_float_array(d["t_s"]),
+            w_m=_float_array(d["w_m"]),
+            residual=d["residual"],
+            cancellation=d["cancellation"],
+            error=d["error_estimate"],
+            energy=energy,
+            field_x=d.get("field_x"),
+            field_w=d.get("field_w"),
+            initial=d.get("initial"),
+            raw={k: v for k, v in d.items() if k not in ("field_x", "field_w")},
+            warnings=tuple(d["warnings"]),
+        )
+
+
+@dataclass(frozen=True)
+class Shapes:
+    """The mode shapes at one Γ_l (``pipedyn shapes``).
+
+    ``x`` the grid (x/L), ``re``/``im`` arrays (orders, points) of each
+    order's complex shape, ``omega`` ω per order, ``hz`` Re ω in Hz,
+    ``slots``, ``x_max`` where |w| is largest, ``error`` the estimates
+    ``{"omega", "shape"}`` per order.
+    """
+
+    gamma_l: float
+    u_l_m_per_s: Optional[float]
+    x: np.ndarray
+    re: np.ndarray
+    im: np.ndarray
+    omega: np.ndarray
+    hz: np.ndarray
+    slots: Tuple[str, ...]
+    x_max: np.ndarray
+    error: Tuple[dict, ...]
+    raw: dict = field(repr=False, compare=False, default_factory=dict)
+    warnings: Tuple[str, ...] = ()
+
+    @classmethod
+    def from_report(cls, d: dict) -> "Shapes":
+        s = d["shapes"]
+        return cls(
+            gamma_l=d["gamma_l"],
+            u_l_m_per_s=d["u_l_m_per_s"],
+            x=np.asarray(d["x"], dtype=float),
+            re=np.array([e["re"] for e in s], dtype=float).reshape(len(s), -1),
+            im=np.array([e["im"] for e in s], dtype=float).reshape(len(s), -1),
+            omega=np.array([omega(e["omega"]) for e in s], dtype=complex),
+            hz=_float_array([e["hz"] for e in s]),
+            slots=tuple(e["slot"] for e in s),
+            x_max=np.array([e["x_max"] for e in s], dtype=float),
+            error=tuple(e["error_estimate"] for e in s),
+            raw=d,
+            warnings=tuple(d["warnings"]),
+        )
+
+
+@dataclass(frozen=True, eq=False)
+class Study:
+    """One scalar analysis over N samples of case keys (:meth:`pipedyn.Case.study`).
+
+    Arrays of length N, in sample order: ``gamma_l`` Γ_l,cr (NaN where
+    stable or failed), ``kind`` (``"divergence"``, ``"flutter"``,
+    ``"stable"``, ``"failed"``), ``omega`` ω at onset (NaN where none),
+    ``error`` the estimate of Γ_l,cr (NaN where none), ``u_l_m_per_s``,
+    ``order`` and ``mode`` (0 where none), ``messages`` why a sample failed
+    (None elsewhere); ``samples`` the inputs ``{key: array}``. A study
+    computed in pieces and joined with :meth:`concat` equals the whole one
+    (:meth:`equals`).
+    """
+
+    samples: dict
+    gamma_l: np.ndarray
+    kind: np.ndarray
+    omega: np.ndarray
+    error: np.ndarray
+    u_l_m_per_s: np.ndarray
+    order: np.ndarray
+    mode: np.ndarray
+    messages: Tuple[Optional[str], ...]
+    analysis: str = "critical"
+    summary: dict = field(default_factory=dict, repr=False)
+    warnings: Tuple[str, ...] = ()
+
+    def __len__(self) -> int:
+        return len(self.gamma_l)
+
+    def quantiles(self, q=(0.05, 0.25, 0.5, 0.75, 0.95)) -> dict:
+        """Quantiles of Γ_l,cr over the samples with an onset (NumPy's linear definition)."""
+        from .sampling import quantiles
+
+        return quantiles(self.gamma_l, q)
+
+    def probabilities(self) -> dict:
+        """The fraction of samples of each kind."""
+        from .sampling import probabilities
+
+        return probabilities(self.kind)
+
+    def equals(self, other: "Study") -> bool:
+        """True if every array is identical (NaN equal to NaN) and the samples are the same."""
+        def same(a, b):
+            a, b = np.asarray(a), np.asarray(b)
+            if a.shape != b.shape:
+                return False
+            if a.dtype.kind in "fc":
+                return bool(np.array_equal(a, b, equal_nan=True))
+            return bool(np.array_equal(a, b))
+        return (self.samples.keys() == other.samples.keys()
+                and all(same(self.samples[k], other.samples[k]) for k in self.samples)
+                and all(same(getattr(self, f), getattr(other, f))
+                        for f in ("gamma_l", "kind", "omega", "error", "u_l_m_per_s", "order",
+                                  "mode"))
+                and self.messages == other.messages)
+
+    @classmethod
+    def concat(cls, parts) -> "Study":
+        """The studies of consecutive chunks of samples joined, in order."""
+        parts = list(parts)
+        if not parts:
+            raise ValueError("parts is empty: give at least one Study")
+        keys = list(parts[0].samples)
+        return cls(
+            samples={k: np.concatenate([p.samples[k] for p in parts]) for k in keys},
+            gamma_l=np.concatenate([p.gamma_l for p in parts]),
+            kind=np.concatenate([p.kind for p in parts]),
+            omega=np.concatenate([p.omega for p in parts]),
+            error=np.concatenate([p.error for p in parts]),
+            u_l_m_per_s=np.concatenate([p.u_l_m_per_s for p in parts]),
+            order=np.concatenate([p.order for p in parts]),
+            mode=np.concatenate([p.mode for p in parts]),
+            messages=tuple(m for p in parts for m in p.messages),
+            analysis=parts[0].analysis,
+            warnings=tuple(w for p in parts for w in p.warnings),
+        )
+
+    @classmethod
+    def from_arrays(cls, samples: dict, d: dict) -> "Study":
+        return cls(
+            samples=samples,
+            gamma_l=d["gamma_l_cr"],
+            kind=np.asarray(d["kind"], dtype="U10"),
+            omega=d["omega"],
+            error=d["error_estimate"],
+            u_l_m_per_s=d["u_l_cr_m_per_s"],
+            order=d["order"],
+            mode=d["mode"],
+            messages=tuple(d["message"]),
+            analysis=d["analysis"],
+            summary=d["summary"],
+            warnings=tuple(d["warnings"]),
+        )
+
+
+@dataclass(frozen=True)
+class Tables:
+    """The paper's Tables 1, 2 and 5 as lists of rows (dicts), as ``reproduce --json``."""
+
+    table1: list
+    table2: list
+    table5: list
+    within_tolerance: bool
+    raw: dict = field(repr=False, compare=False, default_factory=dict)
