@@ -3,7 +3,10 @@
 
 use crate::error::StabilityError;
 use crate::structure::{STRUCTURE_RTOL, is_symmetric};
-use faer::{Mat, Side};
+use faer::diag::Diag;
+use faer::dyn_stack::{MemBuffer, MemStack};
+use faer::linalg::evd::{self, ComputeEigenvectors};
+use faer::{Mat, Par};
 use pipedyn_numeric::{brent, faer_call};
 use pipedyn_transform::SystemFamily;
 
@@ -14,20 +17,69 @@ pub fn min_stiffness_eigenvalue(
     work: &mut Mat<f64>,
 ) -> Result<f64, StabilityError> {
     model.stiffness_into(gamma_l, work);
-    let n = work.nrows();
-    let sym = Mat::from_fn(n, n, |i, j| 0.5 * (work[(i, j)] + work[(j, i)]));
-    if !sym.is_all_finite() {
-        return Err(StabilityError::NotFinite);
+    SymmetricEigen::new(work.nrows()).min_eigenvalue(work)
+}
+
+/// Reusable workspace of the smallest eigenvalue of a symmetric part:
+/// faer's self-adjoint eigensolver (`self_adjoint_eigenvalues`, the same
+/// call on the same matrix, so the same values) without its allocations.
+struct SymmetricEigen {
+    sym: Mat<f64>,
+    values: Diag<f64>,
+    buffer: MemBuffer,
+}
+
+impl SymmetricEigen {
+    fn new(n: usize) -> Self {
+        // faer's global parallelism: sequential (the crate is built
+        // without its rayon feature), as `self_adjoint_eigenvalues` uses.
+        let req = evd::self_adjoint_evd_scratch::<f64>(
+            n,
+            ComputeEigenvectors::No,
+            Par::Seq,
+            Default::default(),
+        );
+        Self {
+            sym: Mat::zeros(n, n),
+            values: Diag::zeros(n),
+            buffer: MemBuffer::new(req),
+        }
     }
-    let eig = faer_call(|| sym.self_adjoint_eigenvalues(Side::Lower));
-    let eig = eig.map_err(|_| StabilityError::NoConvergence)?;
-    Ok(eig[0])
+
+    /// The smallest eigenvalue of (K + Kᵀ)/2.
+    fn min_eigenvalue(&mut self, k: &Mat<f64>) -> Result<f64, StabilityError> {
+        let n = k.nrows();
+        if self.sym.nrows() != n {
+            *self = Self::new(n);
+        }
+        for j in 0..n {
+            for i in 0..n {
+                self.sym[(i, j)] = 0.5 * (k[(i, j)] + k[(j, i)]);
+            }
+        }
+        if !self.sym.is_all_finite() {
+            return Err(StabilityError::NotFinite);
+        }
+        let (sym, values, buffer) = (&self.sym, &mut self.values, &mut self.buffer);
+        let done = faer_call(|| {
+            evd::self_adjoint_evd(
+                sym.as_ref(),
+                values.as_mut(),
+                None,
+                Par::Seq,
+                MemStack::new(buffer),
+                Default::default(),
+            )
+        });
+        done.map_err(|_| StabilityError::NoConvergence)?;
+        Ok(values.column_vector()[0])
+    }
 }
 
 /// Number of intervals used to bracket the first sign change on the
 /// symmetric path. One would do (see [`critical_gamma`]); a few guard
 /// against rounding near a tangency.
-const BRACKETS: usize = 4;
+pub(crate) const BRACKETS: usize = 4;
 
 /// Grid step in Γ_l of the scans that bracket a sign change where no
 /// concavity argument applies: det K(Γ_l) for a non-symmetric K here, the
@@ -65,6 +117,25 @@ pub fn critical_gamma(
     model: &dyn SystemFamily,
     gamma_max: f64,
 ) -> Result<Option<f64>, StabilityError> {
+    critical_gamma_on_path(model, gamma_max).map(|(g, _)| g)
+}
+
+/// Which way [`critical_gamma`] found its result.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum DivergencePath {
+    /// The concavity shortcut: K symmetric and affine in Γ_l² at every
+    /// bracket point, so the result says where K stops being positive
+    /// definite (`Some(0.0)`: K(0) is not).
+    Symmetric,
+    /// The det K scan.
+    Determinant,
+}
+
+/// [`critical_gamma`] and the path that found it.
+pub(crate) fn critical_gamma_on_path(
+    model: &dyn SystemFamily,
+    gamma_max: f64,
+) -> Result<(Option<f64>, DivergencePath), StabilityError> {
     if !(gamma_max.is_finite() && gamma_max > 0.0 && gamma_max <= crate::MAX_GAMMA_L) {
         return Err(StabilityError::OutOfRange {
             field: "gamma_max".into(),
@@ -75,9 +146,10 @@ pub fn critical_gamma(
     let n = model.order();
     let mut work = Mat::zeros(n, n);
     if let Some(result) = symmetric_critical_gamma(model, gamma_max, &mut work)? {
-        return Ok(result);
+        return Ok((result, DivergencePath::Symmetric));
     }
     determinant_critical_gamma(model, gamma_max, &mut work)
+        .map(|g| (g, DivergencePath::Determinant))
 }
 
 /// The concavity path, or `None` if K is not symmetric and affine in Γ_l²
@@ -118,7 +190,11 @@ fn symmetric_critical_gamma(
             }
         }
     }
-    let mut f = |g: f64| min_stiffness_eigenvalue(model, g, work);
+    let mut eig = SymmetricEigen::new(model.order());
+    let mut f = |g: f64| {
+        model.stiffness_into(g, work);
+        eig.min_eigenvalue(work)
+    };
     let mut a = 0.0;
     let mut fa = f(a)?;
     if fa <= 0.0 {

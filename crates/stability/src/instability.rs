@@ -3,8 +3,11 @@
 
 use crate::analyzer::StabilityAnalyzer;
 use crate::classify::{OrderKind, RootKind, general_orders, max_growth};
-use crate::divergence::{SCAN_STEP, critical_gamma, root_in, scan_steps};
+use crate::divergence::{
+    DivergencePath, SCAN_STEP, critical_gamma, critical_gamma_on_path, root_in, scan_steps,
+};
 use crate::error::StabilityError;
+use crate::gyroscopic::gyroscopic_family;
 use crate::qep::ComplexFrequency;
 use pipedyn_transform::SystemFamily;
 use serde::Serialize;
@@ -67,8 +70,27 @@ pub struct Instability {
 /// 1. Divergence: [`critical_gamma`], the first Γ_l with det K = 0 (an
 ///    ω = 0 root), by the concavity shortcut where K is symmetric (checked)
 ///    and by a det K sign scan plus Brent otherwise.
-/// 2. Any instability before it: the largest growth rate g = −min Im ω is
-///    sampled every [`SCAN_STEP`] on [0, Γ_d] (Γ_d the divergence, or
+/// 2. Kelvin–Tait–Chetaev shortcut: if the family is gyroscopic
+///    conservative on all of [0, `gamma_max`] ([`gyroscopic_family`]:
+///    M = I, K = Kᵀ affine in Γ_l², C = −Cᵀ affine in Γ_l, checked on the
+///    matrices) and K(0) is positive definite (the concavity path of
+///    step 1 found Γ_d > 0 or none), every root is neutral while K stays
+///    positive definite, and a root grows on the imaginary axis as soon
+///    as it stops being so: the first instability is the divergence Γ_d
+///    itself (`None` if K stays positive definite up to `gamma_max`), and
+///    step 3 is skipped. Its kind, order and ω are read as in step 4; its
+///    mode is the lowest, mode 1: on [0, Γ_d) every root is real and the
+///    k-th positive root is a continuous function of Γ_l (the min–max
+///    characterization of a gyroscopic system with K > 0), so the root
+///    that reaches ω = 0 first continues the lowest root at Γ_l = 0,
+///    which [`crate::number_modes`] names 1. This is what the scan of
+///    step 3 finds (its samples are all stable, its last sample is Γ_d;
+///    [`first_instability_by_scan`] is kept as the reference), except that
+///    its branch tracker, which follows mode shapes, could name another
+///    mode if the two lowest roots came within an avoided crossing
+///    narrower than its step before Γ_d.
+/// 3. Any instability before Γ_d: the largest growth rate g = −min Im ω
+///    is sampled every [`SCAN_STEP`] on [0, Γ_d] (Γ_d the divergence, or
 ///    `gamma_max`). At the first sample with an unstable root (g beyond the
 ///    tolerance of [`crate::RootTolerance`]) the onset is located to 1e-12: by
 ///    Brent's method on g (general systems, where g crosses zero with a
@@ -76,12 +98,14 @@ pub struct Instability {
 ///    ends are gyroscopic or have a Hamiltonian-paired spectrum
 ///    ([`crate::conjugate_paired`]; stable roots there are exactly
 ///    neutral, g = 0, and flutter starts with a square-root branch).
-/// 3. The kind and order are read from the classification just above the
-///    onset, never assumed.
+/// 4. The kind and order are read from the classification just above the
+///    onset, never assumed; the mode by following every root from
+///    Γ_l = 0 ([`crate::modes_at`]).
 ///
-/// What it can miss: an unstable window narrower than [`SCAN_STEP`] (0.05)
-/// that lies entirely between two samples, and two roots crossing ω = 0
-/// within one step (see [`critical_gamma`]).
+/// What the scan can miss: an unstable window narrower than [`SCAN_STEP`]
+/// (0.05) that lies entirely between two samples, and two roots crossing
+/// ω = 0 within one step (see [`critical_gamma`]). The shortcut misses
+/// neither (there is no such window while K > 0).
 ///
 /// # Errors
 ///
@@ -89,17 +113,55 @@ pub struct Instability {
 /// sample of a system without the gyroscopic structure or a paired
 /// spectrum has a growth rate within the tolerance of zero and no unstable
 /// sample follows it
-/// directly; solver errors.
+/// directly, or where no root is unstable just above the onset; solver
+/// errors.
 pub fn first_instability(
     model: &dyn SystemFamily,
     gamma_max: f64,
 ) -> Result<Option<Instability>, StabilityError> {
+    let (divergence, path) = critical_gamma_on_path(model, gamma_max)?;
+    let positive_definite = path == DivergencePath::Symmetric && divergence != Some(0.0);
+    if positive_definite && gyroscopic_family(model, gamma_max) {
+        return match divergence {
+            Some(g) => {
+                let mut an = StabilityAnalyzer::new(model);
+                describe(&mut an, g, gamma_max, Naming::Lowest).map(Some)
+            }
+            None => Ok(None),
+        };
+    }
+    scan(model, gamma_max, divergence)
+}
+
+/// [`first_instability`] without the Kelvin–Tait–Chetaev shortcut: the
+/// growth-rate scan of step 3 on every system, and the mode by
+/// continuation (step 4). The reference the shortcut is tested against;
+/// the same result wherever the shortcut applies, at 20 to 100 times the
+/// cost.
+///
+/// # Errors
+///
+/// As [`first_instability`].
+pub fn first_instability_by_scan(
+    model: &dyn SystemFamily,
+    gamma_max: f64,
+) -> Result<Option<Instability>, StabilityError> {
     let divergence = critical_gamma(model, gamma_max)?;
+    scan(model, gamma_max, divergence)
+}
+
+/// Steps 3 and 4 of [`first_instability`] below the divergence
+/// `divergence` (or `gamma_max`).
+fn scan(
+    model: &dyn SystemFamily,
+    gamma_max: f64,
+    divergence: Option<f64>,
+) -> Result<Option<Instability>, StabilityError> {
     let end = divergence.unwrap_or(gamma_max);
     let mut an = StabilityAnalyzer::new(model);
     let first = sample(&mut an, 0.0)?;
     if first.unstable {
-        return describe(&mut an, 0.0, 0.0).map(Some);
+        return describe(&mut an, 0.0, 0.0, Naming::Track).map(Some);
     }
     if end > 0.0 {
         let steps = scan_steps(end)?;
@@ -112,7 +174,7 @@ pub fn first_instability(
             let sb = sample(&mut an, b)?;
             if sb.unstable {
                 let onset = locate(&mut an, last_stable, undecided, (b, sb))?;
-                return describe(&mut an, onset, b).map(Some);
+                return describe(&mut an, onset, b, Naming::Track).map(Some);
             }
             if sb.undecided {
                 undecided.get_or_insert((b, sb));
@@ -130,7 +192,7 @@ pub fn first_instability(
         }
     }
     match divergence {
-        Some(g) => describe(&mut an, g, gamma_max).map(Some),
+        Some(g) => describe(&mut an, g, gamma_max, Naming::Track).map(Some),
         None => Ok(None),
     }
 }
@@ -212,12 +274,24 @@ fn locate(
     root_in(&mut growth, a, next, ga, g_next)
 }
 
+/// How [`describe`] names the mode that goes unstable.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Naming {
+    /// By following every root from Γ_l = 0 ([`name_branch`]).
+    Track,
+    /// The Kelvin–Tait–Chetaev shortcut: a divergence is mode 1 (see
+    /// [`first_instability`], step 2); anything else is tracked.
+    Lowest,
+}
+
 /// Kind, order and ω of the instability that begins at `onset`, read just
-/// above it (at most up to `limit`, where the system is known unstable).
+/// above it (at most up to `limit`, where the system is known unstable),
+/// and its mode named as `naming` says.
 fn describe(
     an: &mut StabilityAnalyzer<'_>,
     onset: f64,
     limit: f64,
+    naming: Naming,
 ) -> Result<Instability, StabilityError> {
     let scale = onset.max(1.0);
     let mut probe = None;
@@ -255,7 +329,10 @@ fn describe(
             da.total_cmp(&db)
         })
         .unwrap_or(o.omega);
-    let (mode, coupled_with) = name_branch(an, probe_at, o.omega)?;
+    let (mode, coupled_with) = match naming {
+        Naming::Lowest if kind == InstabilityKind::Divergence => (1, None),
+        _ => name_branch(an, probe_at, o.omega)?,
+    };
     Ok(Instability {
         gamma_l: onset,
         kind,

@@ -78,6 +78,7 @@ mod classify;
 mod divergence;
 mod error;
 mod events;
+mod gyroscopic;
 mod hamiltonian;
 mod instability;
 mod pattern;
@@ -107,8 +108,9 @@ pub use divergence::{
 };
 pub use error::StabilityError;
 pub use events::{InstabilityEvent, Transition, instability_events, name_event_modes};
+pub use gyroscopic::gyroscopic_family;
 pub use hamiltonian::GyroscopicEigen;
-pub use instability::{Instability, InstabilityKind, first_instability};
+pub use instability::{Instability, InstabilityKind, first_instability, first_instability_by_scan};
 pub use pattern::{CLASSIFY_RTOL, OrderFrequency, Slot, SlotPattern, orders, pattern};
 pub use qep::{ComplexFrequency, Eigenpair, QepSolver, scaled_residual, sort_frequencies};
 pub use small_eig::{SMALL_EIG_MAX, SmallEigen};
