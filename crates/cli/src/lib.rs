@@ -126,6 +126,9 @@ enum Command {
     /// Complex mode shapes w_k(x) of the lowest orders at one Γ_l (table, CSV, figure)
     #[command(long_about = commands::shapes::LONG_ABOUT)]
     Shapes(commands::shapes::ShapesArgs),
+    /// One scalar analysis (first loss of stability, or first divergence) over the samples of a CSV file (summary, quantiles, CSV)
+    #[command(long_about = commands::study::LONG_ABOUT)]
+    Study(commands::study::StudyArgs),
     /// Tables 1, 2 and 5 against the paper, plus Figures 3 and 5–14 (exit 1 if out of tolerance)
     #[command(long_about = commands::reproduce::LONG_ABOUT)]
     Reproduce(commands::reproduce::ReproduceArgs),
@@ -219,6 +222,7 @@ fn dispatch(cli: &Cli) -> Result<u8, CliError> {
         Command::Response(a) => commands::response::run(a),
         Command::CompareSlip(a) => commands::compare_slip::run(a),
         Command::Shapes(a) => commands::shapes::run(a),
+        Command::Study(a) => commands::study::run(a),
         Command::Reproduce(a) => commands::reproduce::run(a),
         Command::Plugins(a) => commands::plugins::run(a),
     }

@@ -12,4 +12,5 @@ pub mod plugins;
 pub mod reproduce;
 pub mod response;
 pub mod shapes;
+pub mod study;
 pub mod sweep;

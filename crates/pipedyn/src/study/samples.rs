@@ -186,12 +186,7 @@ impl Samples {
                 return Err(SampleError {
                     row: Some(r),
                     column: None,
-                    message: format!(
-                        "{} values for {} columns ({})",
-                        row.len(),
-                        keys.len(),
-                        keys.join(", ")
-                    ),
+                    message: ragged(row.len(), &keys),
                 });
             }
         }
@@ -262,12 +257,7 @@ impl Samples {
                 return Err(SampleError {
                     row: Some(r),
                     column: None,
-                    message: format!(
-                        "{} values for {} columns ({})",
-                        record.len(),
-                        keys.len(),
-                        keys.join(", ")
-                    ),
+                    message: ragged(record.len(), &keys),
                 });
             }
             let mut row = Vec::with_capacity(keys.len());
@@ -362,10 +352,10 @@ impl Samples {
         self.keys.iter().zip(&self.rows[r]).find_map(|(key, v)| {
             let e = base.with_override(key, &v.override_text()).err()?;
             let mut message = e.to_string();
-            if let SampleValue::Text(t) = v
+            if matches!(v, SampleValue::Text(_))
                 && let Some(range) = valid_range(base, key)
             {
-                message = format!("`{t}` is not valid here ({message}); {key} must be {range}");
+                message = format!("{message}; {key} must be {range}");
             }
             Some(SampleError {
                 row: Some(r),
@@ -374,6 +364,16 @@ impl Samples {
             })
         })
     }
+}
+
+/// The message of a row with `n` values for `keys`.
+fn ragged(n: usize, keys: &[String]) -> String {
+    format!(
+        "{n} value{} for {} columns ({}); every row needs one value per column",
+        if n == 1 { "" } else { "s" },
+        keys.len(),
+        keys.join(", ")
+    )
 }
 
 /// The valid range `base` states for the numeric key `key` (what a NaN
