@@ -27,8 +27,17 @@ fn csv_in_summary_json_and_csv_out() {
     let out = dir.path().join("o.csv");
     let out_s = out.display().to_string();
     let r = ok(&["study", "--samples", &samples, "--out", &out_s, "--quiet"]);
-    assert!(r.stdout.contains("study: 4 samples of fluid.eps_g, boundary.top.r"), "{}", r.stdout);
-    assert!(r.stdout.contains("divergence        4  1.0000"), "{}", r.stdout);
+    assert!(
+        r.stdout
+            .contains("study: 4 samples of fluid.eps_g, boundary.top.r"),
+        "{}",
+        r.stdout
+    );
+    assert!(
+        r.stdout.contains("divergence        4  1.0000"),
+        "{}",
+        r.stdout
+    );
     assert!(r.stdout.contains("50 % quantile"), "{}", r.stdout);
     assert!(r.stdout.contains("wrote CSV: "), "{}", r.stdout);
     let csv = fs::read_to_string(&out).unwrap();
@@ -40,9 +49,18 @@ fn csv_in_summary_json_and_csv_out() {
     );
     assert_eq!(lines.len(), 5);
     // The paper's row: Γ_l,cr = 6.488936 (Table 1), as `critical` prints it.
-    assert!(lines[1].starts_with("0.5,0.5,0.5,monette-pettigrew,6.48893"), "{}", lines[1]);
+    assert!(
+        lines[1].starts_with("0.5,0.5,0.5,monette-pettigrew,6.48893"),
+        "{}",
+        lines[1]
+    );
     assert!(lines[3].starts_with("0.8,1,0,zivi,"), "{}", lines[3]);
-    assert!(lines.iter().skip(1).all(|l| l.contains(",divergence,1,1,") && l.ends_with(',')));
+    assert!(
+        lines
+            .iter()
+            .skip(1)
+            .all(|l| l.contains(",divergence,1,1,") && l.ends_with(','))
+    );
 
     let v = json(&["study", "--samples", &samples]);
     assert_eq!(v["command"], "study");
@@ -131,12 +149,24 @@ fn a_failed_sample_is_reported_and_exits_3() {
         "dimensionless.beta,dimensionless.beta_g\n0.3,0.1\n0.6,0.6\n",
     );
     let out = dir.path().join("o.csv").display().to_string();
-    let r = run(&["study", "--case", &case, "--samples", &samples, "--out", &out, "--no-estimate"]);
+    let r = run(&[
+        "study",
+        "--case",
+        &case,
+        "--samples",
+        &samples,
+        "--out",
+        &out,
+        "--no-estimate",
+    ]);
     assert_eq!(r.code, 3, "{}", r.stderr);
     assert!(r.stderr.contains("1 of 2 samples failed"), "{}", r.stderr);
     assert!(r.stdout.contains("failed            1"), "{}", r.stdout);
     let csv = fs::read_to_string(&out).unwrap();
-    assert!(csv.lines().nth(2).unwrap().starts_with("0.6,0.6,,failed,"), "{csv}");
+    assert!(
+        csv.lines().nth(2).unwrap().starts_with("0.6,0.6,,failed,"),
+        "{csv}"
+    );
 }
 
 #[test]
@@ -158,7 +188,11 @@ fn bad_samples_exit_2_with_one_line_and_no_file() {
         "fluid.eps_g\nabc\n",
         "row 1, column `fluid.eps_g`: fluid.eps_g: must be a number, found a string \"abc\"; fluid.eps_g must be in [0, 1)",
     );
-    bad("key.csv", "fluid.epsg\n0.5\n", "row 1, column `fluid.epsg`: unknown key `fluid.epsg`");
+    bad(
+        "key.csv",
+        "fluid.epsg\n0.5\n",
+        "row 1, column `fluid.epsg`: unknown key `fluid.epsg`",
+    );
     bad("empty.csv", "", "the file is empty");
     bad("header.csv", "fluid.eps_g\n", "no samples");
     bad(
@@ -166,8 +200,16 @@ fn bad_samples_exit_2_with_one_line_and_no_file() {
         "fluid.eps_g,boundary.top.r\n0.5,0.5\n0.3\n",
         "row 2: 1 value for 2 columns",
     );
-    bad("cell.csv", "fluid.eps_g,boundary.top.r\n0.5,\n", "row 1, column `boundary.top.r`: the value is empty");
-    bad("twice.csv", "fluid.eps_g,fluid.eps_g\n0.5,0.5\n", "column `fluid.eps_g`: the key appears twice");
+    bad(
+        "cell.csv",
+        "fluid.eps_g,boundary.top.r\n0.5,\n",
+        "row 1, column `boundary.top.r`: the value is empty",
+    );
+    bad(
+        "twice.csv",
+        "fluid.eps_g,fluid.eps_g\n0.5,0.5\n",
+        "column `fluid.eps_g`: the key appears twice",
+    );
     bad("slip.csv", "fluid.slip\nfoo\n", "unknown slip model `foo`");
     assert_bad(
         &["study", "--samples", "/nonexistent/s.csv"],
@@ -178,5 +220,8 @@ fn bad_samples_exit_2_with_one_line_and_no_file() {
         &["study", "--samples", &good, "--analysis", "flutter"],
         "expected `critical` or `divergence`",
     );
-    assert_bad(&["study", "--samples", &good, "--gamma-max", "-1"], "--gamma-max");
+    assert_bad(
+        &["study", "--samples", &good, "--gamma-max", "-1"],
+        "--gamma-max",
+    );
 }

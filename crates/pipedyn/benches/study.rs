@@ -13,6 +13,10 @@
 //! cargo bench -p pipedyn --bench study -- --compare 300  # shortcut vs full scan
 //! ```
 //!
+//! `--compare-wide N` does the same on N dimensionless cases far from the
+//! paper's (β_l in [0.05, 0.95], γ in [−5, 100], any r1, r2, N_W in
+//! {4, 8, 12, 16}, a gas phase up to 2 % of the mass moving 1 to 3 times faster).
+//!
 //! `--compare N` checks, on the first N samples, that
 //! `stability::first_instability` (with the Kelvin–Tait–Chetaev shortcut)
 //! equals `first_instability_by_scan` (the growth scan) exactly, and times
@@ -91,6 +95,10 @@ fn main() {
         compare(n.parse().expect("--compare N"));
         return;
     }
+    if let Some(n) = arg("--compare-wide") {
+        compare_wide(n.parse().expect("--compare-wide N"));
+        return;
+    }
     let n: usize = arg("--samples").map_or(10_000, |s| s.parse().expect("--samples N"));
     let estimate = !std::env::args().any(|a| a == "--no-estimate");
     let base = Prepared::paper();
@@ -147,5 +155,54 @@ fn compare(n: usize) {
         3 * n,
         fast.as_secs_f64() * 1e6 / (3 * n) as f64,
         full.as_secs_f64() * 1e6 / (3 * n) as f64
+    );
+}
+
+/// The shortcut against the full scan on `n` dimensionless cases.
+fn compare_wide(n: usize) {
+    let mut rng = Rng(0x2545_f491_4f6c_dd1d);
+    let (mut shortcut, mut same) = (0, 0);
+    let (mut onsets, mut stable, mut failed, mut higher) = (0, 0, 0, 0);
+    let mut gammas = Vec::new();
+    for _ in 0..n {
+        let beta = 0.05 + 0.9 * rng.uniform();
+        let beta_g = (1.0 - beta) * 0.02 * rng.uniform();
+        let gamma = -5.0 + 105.0 * rng.uniform();
+        let ratio = 1.0 + 2.0 * rng.uniform();
+        let (r1, r2) = (rng.uniform(), rng.uniform());
+        let modes = [4, 8, 12, 16][((rng.uniform() * 4.0) as usize).min(3)];
+        let text = format!(
+            "[dimensionless]\nbeta = {beta}\nbeta_g = {beta_g}\ngamma = {gamma}\n\
+             gas_velocity_ratio = {ratio}\n\
+             [boundary.top]\nmodel = \"rotational-spring\"\nr = {r1}\n\
+             [boundary.bottom]\nmodel = \"rotational-spring\"\nr = {r2}\n\
+             [solver]\nmodes = {modes}\n"
+        );
+        let case = pipedyn::Case::from_toml_str(&text).expect("case");
+        let model = Discretization::of(&case).expect("model");
+        shortcut += pipedyn::stability::gyroscopic_family(&model, 30.0) as usize;
+        let a = first_instability(&model, 30.0);
+        let b = first_instability_by_scan(&model, 30.0);
+        assert_eq!(a, b, "{text}");
+        same += 1;
+        match &a {
+            Ok(Some(i)) => {
+                onsets += 1;
+                gammas.push(i.gamma_l);
+                higher += (i.mode != 1) as usize;
+            }
+            Ok(None) => stable += 1,
+            Err(e) => {
+                failed += 1;
+                println!("failed: {e}");
+            }
+        }
+    }
+    gammas.sort_by(f64::total_cmp);
+    println!(
+        "{same} dimensionless cases identical ({shortcut} took the shortcut): {onsets} onsets \
+         (Γ_l,cr from {:.3} to {:.3}; {higher} of a mode other than 1), {stable} stable, {failed} failed",
+        gammas.first().unwrap_or(&f64::NAN),
+        gammas.last().unwrap_or(&f64::NAN)
     );
 }

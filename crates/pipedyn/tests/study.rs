@@ -47,7 +47,12 @@ fn samples() -> Samples {
             ]
         })
         .collect();
-    let keys = ["fluid.eps_g", "boundary.top.r", "boundary.bottom.r", "fluid.slip"];
+    let keys = [
+        "fluid.eps_g",
+        "boundary.top.r",
+        "boundary.bottom.r",
+        "fluid.slip",
+    ];
     Samples::new(keys.iter().map(|k| k.to_string()).collect(), rows).unwrap()
 }
 
@@ -77,7 +82,11 @@ fn the_parallel_study_equals_serial_critical_exactly() {
         let p = Prepared::new(variant, "row", true).unwrap();
         let c = critical(&p, &CriticalOptions::default()).unwrap();
         let what = format!("row {}: {:?}", r + 1, s.overrides(r));
-        assert_eq!(bits(report.gamma_l_cr[r]), bits(c.gamma_l_cr.unwrap()), "{what}");
+        assert_eq!(
+            bits(report.gamma_l_cr[r]),
+            bits(c.gamma_l_cr.unwrap()),
+            "{what}"
+        );
         assert_eq!(c.kind, Some(InstabilityKind::Divergence), "{what}");
         assert_eq!(report.order[r], c.order.unwrap(), "{what}");
         assert_eq!(report.mode[r], c.mode.unwrap(), "{what}");
@@ -258,7 +267,10 @@ fn bad_samples_are_input_errors_naming_row_and_column() {
     );
     let e = err("boundary.top.r\nabc\n");
     assert!(e.starts_with("row 1, column `boundary.top.r`"), "{e}");
-    assert!(e.ends_with("boundary.top.r must be a finite number in [0, 1]"), "{e}");
+    assert!(
+        e.ends_with("boundary.top.r must be a finite number in [0, 1]"),
+        "{e}"
+    );
     assert!(err("fluid.epsg\n0.5\n").contains("unknown key `fluid.epsg`"));
     assert!(err("").contains("empty"));
     assert!(err("fluid.eps_g\n").contains("no samples"));
@@ -282,7 +294,10 @@ fn bad_samples_are_input_errors_naming_row_and_column() {
         None,
     )
     .unwrap_err();
-    assert!(e.to_string().starts_with("gamma_max = -1 is out of range"), "{e}");
+    assert!(
+        e.to_string().starts_with("gamma_max = -1 is out of range"),
+        "{e}"
+    );
 }
 
 #[test]
@@ -299,8 +314,9 @@ fn a_sample_rejected_only_in_combination_fails_alone() {
         false,
     )
     .unwrap();
-    let s = Samples::from_csv("dimensionless.beta,dimensionless.beta_g\n0.3,0.1\n0.6,0.6\n0.2,0.2\n")
-        .unwrap();
+    let s =
+        Samples::from_csv("dimensionless.beta,dimensionless.beta_g\n0.3,0.1\n0.6,0.6\n0.2,0.2\n")
+            .unwrap();
     let calls = std::sync::atomic::AtomicUsize::new(0);
     let progress = |_: usize, total: usize| {
         assert_eq!(total, 3);
@@ -309,10 +325,18 @@ fn a_sample_rejected_only_in_combination_fails_alone() {
     let r = study(&base, &s, &StudyOptions::default(), Some(&progress)).unwrap();
     assert_eq!(calls.into_inner(), 3);
     assert_eq!(r.kind[1], SampleKind::Failed);
-    assert!(r.message[1].as_deref().unwrap().contains("beta"), "{:?}", r.message[1]);
+    assert!(
+        r.message[1].as_deref().unwrap().contains("beta"),
+        "{:?}",
+        r.message[1]
+    );
     assert!(r.gamma_l_cr[1].is_nan());
     assert_ne!(r.kind[0], SampleKind::Failed);
     assert_ne!(r.kind[2], SampleKind::Failed);
     assert_eq!(r.summary.counts.failed, 1);
-    assert!(r.warnings[0].starts_with("1 of 3 samples failed"), "{:?}", r.warnings);
+    assert!(
+        r.warnings[0].starts_with("1 of 3 samples failed"),
+        "{:?}",
+        r.warnings
+    );
 }

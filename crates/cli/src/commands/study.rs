@@ -9,9 +9,8 @@ use clap::Args;
 use pipedyn::study::{Samples, StudyAnalysis, StudyOptions, StudyReport, study};
 
 use crate::common::{
-    CaseArgs, CliError, EXIT_COMPUTE, EXIT_OK, GammaMaxArg, Table, case_header,
-    check_out_file, command_json, csv_field, csv_num, files_json, num, print_json,
-    report_written, warn_all,
+    CaseArgs, CliError, EXIT_COMPUTE, EXIT_OK, GammaMaxArg, Table, case_header, check_out_file,
+    command_json, csv_field, csv_num, files_json, num, print_json, report_written, warn_all,
 };
 use crate::outputs::Outputs;
 use crate::progress::{announce, estimate, progress, threads, timed};
@@ -177,7 +176,11 @@ fn render(r: &StudyReport, loaded: &pipedyn::Prepared) -> String {
     }
     text.push_str(&kinds.render());
     if s.onsets == 0 {
-        let _ = writeln!(text, "\nno sample has an onset up to Γ_l = {}", num(r.gamma_max));
+        let _ = writeln!(
+            text,
+            "\nno sample has an onset up to Γ_l = {}",
+            num(r.gamma_max)
+        );
         return text;
     }
     let _ = writeln!(
