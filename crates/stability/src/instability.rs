@@ -136,8 +136,8 @@ pub fn first_instability(
 /// [`first_instability`] without the Kelvin–Tait–Chetaev shortcut: the
 /// growth-rate scan of step 3 on every system, and the mode by
 /// continuation (step 4). The reference the shortcut is tested against;
-/// the same result wherever the shortcut applies, at 20 to 100 times the
-/// cost.
+/// the same result wherever the shortcut applies, at tens of times the
+/// cost (about 50× on the paper's case at N_W = 10).
 ///
 /// # Errors
 ///

@@ -43,7 +43,11 @@
 //!   concavity shortcut on λ_min(K) where K is symmetric and affine in Γ_l²
 //!   (checked), a det K scan plus Brent otherwise.
 //! - [`first_instability`]: the first Γ_l at which any root grows, with its
-//!   [`InstabilityKind`], order and ω ([`Instability`]).
+//!   [`InstabilityKind`], order and ω ([`Instability`]): for a family that
+//!   is gyroscopic conservative on the whole range ([`gyroscopic_family`],
+//!   checked on the matrices) with K(0) positive definite, the first
+//!   divergence itself (Kelvin–Tait–Chetaev), without a growth scan;
+//!   otherwise a growth-rate scan ([`first_instability_by_scan`]).
 //! - [`StabilityAnalyzer`]: one model at many Γ_l; [`StabilityAnalyzer::events`]
 //!   finds every pattern change on [0, Γ_max] by sampling and recursive
 //!   bisection; [`instability_events`] gives generic per-order onsets and
