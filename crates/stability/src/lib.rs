@@ -43,7 +43,11 @@
 //!   concavity shortcut on λ_min(K) where K is symmetric and affine in Γ_l²
 //!   (checked), a det K scan plus Brent otherwise.
 //! - [`first_instability`]: the first Γ_l at which any root grows, with its
-//!   [`InstabilityKind`], order and ω ([`Instability`]).
+//!   [`InstabilityKind`], order and ω ([`Instability`]): for a family that
+//!   is gyroscopic conservative on the whole range ([`gyroscopic_family`],
+//!   checked on the matrices) with K(0) positive definite, the first
+//!   divergence itself (Kelvin–Tait–Chetaev), without a growth scan;
+//!   otherwise a growth-rate scan ([`first_instability_by_scan`]).
 //! - [`StabilityAnalyzer`]: one model at many Γ_l; [`StabilityAnalyzer::events`]
 //!   finds every pattern change on [0, Γ_max] by sampling and recursive
 //!   bisection; [`instability_events`] gives generic per-order onsets and
@@ -78,6 +82,7 @@ mod classify;
 mod divergence;
 mod error;
 mod events;
+mod gyroscopic;
 mod hamiltonian;
 mod instability;
 mod pattern;
@@ -107,8 +112,9 @@ pub use divergence::{
 };
 pub use error::StabilityError;
 pub use events::{InstabilityEvent, Transition, instability_events, name_event_modes};
+pub use gyroscopic::gyroscopic_family;
 pub use hamiltonian::GyroscopicEigen;
-pub use instability::{Instability, InstabilityKind, first_instability};
+pub use instability::{Instability, InstabilityKind, first_instability, first_instability_by_scan};
 pub use pattern::{CLASSIFY_RTOL, OrderFrequency, Slot, SlotPattern, orders, pattern};
 pub use qep::{ComplexFrequency, Eigenpair, QepSolver, scaled_residual, sort_frequencies};
 pub use small_eig::{SMALL_EIG_MAX, SmallEigen};
