@@ -161,6 +161,13 @@ pub fn threads() -> usize {
     rayon::current_num_threads()
 }
 
+/// Times one unit of work `f`, returning its result and its duration.
+pub fn timed<T>(f: impl FnOnce() -> T) -> (T, Duration) {
+    let t0 = Instant::now();
+    let r = f();
+    (r, t0.elapsed())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

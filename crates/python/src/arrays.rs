@@ -128,7 +128,9 @@ fn sample_value(key: &str, i: usize, v: &Bound<'_, PyAny>) -> PyResult<SampleVal
         return Ok(SampleValue::Text(s.to_cow()?.into_owned()));
     }
     if let Ok(b) = v.cast::<pyo3::types::PyBool>() {
-        return Ok(SampleValue::Text(if b.is_true() { "true" } else { "false" }.into()));
+        return Ok(SampleValue::Text(
+            if b.is_true() { "true" } else { "false" }.into(),
+        ));
     }
     v.extract::<f64>().map(SampleValue::Number).map_err(|_| {
         pyo3::exceptions::PyValueError::new_err(format!(

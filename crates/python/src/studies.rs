@@ -98,8 +98,7 @@ fn initial(name: &str, v: &Bound<'_, PyAny>) -> PyResult<(InitialShape, Option<S
                 "{name}[1] (values) must be a 1-D sequence of numbers"
             ))
         })?;
-        let s = Samples::new(x, f)
-            .map_err(|e| PyValueError::new_err(format!("{name}: {e}")))?;
+        let s = Samples::new(x, f).map_err(|e| PyValueError::new_err(format!("{name}: {e}")))?;
         return Ok((InitialShape::Samples(s), Some("samples".to_string())));
     }
     let a: f64 = v.extract().map_err(|_| {
@@ -159,7 +158,11 @@ pub fn response<'py>(
     if let Some(f) = &r.field {
         let n = f.profiles.len();
         let m = f.x.len();
-        let w: Vec<f64> = f.profiles.iter().flat_map(|pr| pr.w.iter().copied()).collect();
+        let w: Vec<f64> = f
+            .profiles
+            .iter()
+            .flat_map(|pr| pr.w.iter().copied())
+            .collect();
         out.set_item("field_x", PyArray1::from_vec(py, f.x.clone()))?;
         out.set_item("field_w", PyArray1::from_vec(py, w).reshape([n, m])?)?;
     }
