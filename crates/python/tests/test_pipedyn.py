@@ -31,6 +31,7 @@ def cli(*args):
     d = json.loads(out.stdout)
     d.pop("command", None)
     d.pop("files", None)
+    d.pop("plot", None)  # convergence: the CLI-only path of --plot
     return d
 
 
@@ -283,7 +284,7 @@ def test_response_field_and_samples_match_the_cli(case_file, tmp_path):
     assert got.field_x.tolist() == [0.0, 0.25, 0.5, 0.75, 1.0]
     # Samples as a pair of arrays equal the same samples in a CSV file.
     x = np.linspace(0, 1, 11)
-    path = case_file("\n".join(f"{a!r},{math.sin(math.pi * a)!r}" for a in x) + "\n", "v0.csv")
+    path = case_file("x,v0\n" + "\n".join(f"{float(a)!r},{math.sin(math.pi * float(a))!r}" for a in x) + "\n", "v0.csv")
     a = pipedyn.Case.paper().response(2.0, [0.5, 1.0], v0=(x, np.sin(np.pi * x)))
     b = pipedyn.Case.paper().response(2.0, [0.5, 1.0], v0=path)
     close(a.w, b.w)
