@@ -32,7 +32,7 @@ os.makedirs(out_dir, exist_ok=True)
 # %%
 case = pipedyn.Case.paper().with_(**{"fluid.eps_g": 0.0})
 gamma = np.linspace(0.0, 15.0, 751)
-omega = case.sweep(gamma, orders=4)  # complex, shape (751, 4)
+omega = case.sweep(gamma, orders=4).omega  # complex, shape (751, 4)
 events = case.events(15.0)
 print(f"Γ_l,cr = {case.critical().gamma_l:.6f}")
 

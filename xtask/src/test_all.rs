@@ -8,7 +8,9 @@
 //! `pytest crates/python/tests` against the
 //! `pipedyn` binary of the Rust half, and runs `examples/notebook.py`
 //! headless (matplotlib's Agg backend), checking that its PNGs exist and
-//! are not empty.
+//! are not empty, then `examples/dask_study.py` on a 2-worker LocalCluster
+//! (identical to the serial study), and finally rebuilds the module with
+//! the `example-plugins` feature (docs/plugins.md) and runs its pytest.
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
@@ -22,6 +24,8 @@ const PY_TOOLS: &[&str] = &[
     "pytest>=7",
     "numpy>=1.21",
     "matplotlib>=3.5",
+    // examples/dask_study.py on a LocalCluster.
+    "dask[distributed]>=2023.1",
 ];
 
 /// `python -m pip install`, quietly and without the version check.
@@ -96,7 +100,7 @@ fn python_tests(root: &Path, venv: &Path) -> Result<(), String> {
         )?;
     }
     step(
-        "pip install maturin pytest numpy matplotlib",
+        "pip install maturin pytest numpy matplotlib dask[distributed]",
         Command::new(&py).args(PIP_INSTALL).args(PY_TOOLS),
     )?;
     // The README's install command; without build isolation so that the
@@ -158,6 +162,49 @@ fn python_tests(root: &Path, venv: &Path) -> Result<(), String> {
         }
         println!("ok: {} ({len} bytes)", path.display());
     }
+    // Issue 23: a study chunked over a dask.distributed LocalCluster of 2
+    // workers equals the serial study exactly (the script exits 1 if not).
+    step(
+        "examples/dask_study.py (LocalCluster, 2 workers, 2000 samples)",
+        Command::new(&py)
+            .args([
+                "examples/dask_study.py",
+                "--samples",
+                "2000",
+                "--workers",
+                "2",
+                "--chunks",
+                "8",
+            ])
+            .current_dir(root),
+    )?;
+    // Issue 23: a user's plugin crate reaches Python through the documented
+    // template (docs/plugins.md): the module rebuilt with the example
+    // plugins linked in, one pytest per plugin kind.
+    step(
+        "pip install ./crates/python --features example-plugins",
+        Command::new(&py)
+            .env("PATH", &path)
+            .env("VIRTUAL_ENV", venv)
+            .env("MATURIN_PEP517_ARGS", "--features example-plugins")
+            .args(PIP_INSTALL)
+            .args(["--no-build-isolation", "--force-reinstall", "--no-deps"])
+            .arg("./crates/python")
+            .current_dir(root),
+    )?;
+    step(
+        "pytest crates/python/tests/test_plugins_feature.py",
+        Command::new(&py)
+            .args([
+                "-m",
+                "pytest",
+                "-q",
+                "crates/python/tests/test_plugins_feature.py",
+            ])
+            .env("PIPEDYN_BIN", &bin)
+            .env("PIPEDYN_EXPECT_PLUGINS", "1")
+            .current_dir(root),
+    )?;
     println!("python: all passed");
     Ok(())
 }

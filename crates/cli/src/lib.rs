@@ -22,7 +22,6 @@ mod stdio;
 mod animate;
 mod commands;
 mod common;
-pub mod embed;
 mod outputs;
 mod plot;
 mod progress;

@@ -135,3 +135,29 @@ pub fn events<'py>(
         .map_err(analysis_err)?;
     report(py, &r, &r.warnings)
 }
+
+/// `pipedyn::paper::reproduce_report`: the paper's tables `tables` (a
+/// list of 1, 2, 5; default all), compared with the paper.
+#[pyfunction]
+#[pyo3(signature = (tables = None))]
+pub fn reproduce(py: Python<'_>, tables: Option<Vec<u32>>) -> PyResult<Bound<'_, PyAny>> {
+    use pipedyn::paper::{ReproduceOptions, TableId, reproduce_report};
+    let mut options = ReproduceOptions::default();
+    if let Some(t) = tables {
+        options.tables = t
+            .iter()
+            .enumerate()
+            .map(|(i, n)| {
+                TableId::parse(&n.to_string()).ok_or_else(|| {
+                    pyo3::exceptions::PyValueError::new_err(format!(
+                        "tables[{i}] = {n} is out of range: must be 1, 2 or 5"
+                    ))
+                })
+            })
+            .collect::<PyResult<Vec<_>>>()?;
+    }
+    let r = py
+        .detach(|| reproduce_report(&options, None))
+        .map_err(analysis_err)?;
+    crate::convert::to_py(py, &r)
+}

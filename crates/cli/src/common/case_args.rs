@@ -56,16 +56,10 @@ impl CaseArgs {
                 Case::from_file_with_overrides(path, &overrides)?,
                 path.display().to_string(),
             ),
-            None => match crate::embed::inline_case() {
-                Some(text) => (
-                    Case::from_toml_str_with_overrides(&text, &overrides)?,
-                    "inline case (TOML text)".to_string(),
-                ),
-                None => (
-                    Case::from_toml_str_with_overrides(FU2025_CASE, &overrides)?,
-                    BUILT_IN_SOURCE.to_string(),
-                ),
-            },
+            None => (
+                Case::from_toml_str_with_overrides(FU2025_CASE, &overrides)?,
+                BUILT_IN_SOURCE.to_string(),
+            ),
         };
         let prepared = Prepared::new(case, source, !self.no_estimate)?;
         for w in &prepared.warnings {

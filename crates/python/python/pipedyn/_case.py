@@ -420,13 +420,17 @@ def _shape(v: Any, name: str) -> Any:
     return _args.number(v, name)
 
 
-def reproduce() -> "_results.Tables":
-    """Tables 1, 2 and 5 of the paper, computed and compared (``pipedyn reproduce``)."""
-    d = _pipedyn.reproduce()
+def reproduce(tables: Optional[Iterable[int]] = None) -> "_results.Tables":
+    """Tables 1, 2 and 5 of the paper, computed and compared (``pipedyn reproduce``).
+
+    ``tables`` a selection of 1, 2 and 5 (default all); an unselected table's
+    rows are empty.
+    """
+    d = _pipedyn.reproduce(None if tables is None else _args.integers(tables, "tables"))
     return _results.Tables(
-        table1=d["table1"]["rows"],
-        table2=d["table2"]["rows"],
-        table5=d["table5"]["rows"],
+        table1=(d["table1"] or {}).get("rows", []),
+        table2=(d["table2"] or {}).get("rows", []),
+        table5=(d["table5"] or {}).get("rows", []),
         within_tolerance=bool(d["within_tolerance"]),
         raw=d,
     )
