@@ -2,21 +2,19 @@
 //! its Figures 3 and 5–14.
 
 use std::path::{Path, PathBuf};
+use std::sync::Mutex;
 
-use clap::Args;
-use pipedyn::events::find_events;
-use pipedyn::map::{Axis, MapOptions, Search};
 use pipedyn::paper::{
-    FIGURES, FigureSpec, Reproduction, TableId, figure3, figure10, paper_case, reproduce,
+    FigureData, Figure3Data, Figure10Data, FrequencyFigure, MapFigure, ReproduceOptions,
+    ReproduceReport, ReproduceStage, TableId, parse_tables, reproduce_report,
 };
-use pipedyn::stability::{StabilityAnalyzer, linspace};
-use rayon::prelude::*;
+use pipedyn::units::Units;
+use clap::Args;
 use serde_json::json;
 
 use super::{map, response, sweep};
 use crate::common::{
-    CliError, EXIT_OK, EXIT_TOLERANCE, Units, check_out_dir, join_lines, prepare_out_dir,
-    print_json, to_json,
+    CliError, EXIT_OK, EXIT_TOLERANCE, check_out_dir, prepare_out_dir, print_json, to_json,
 };
 use crate::outputs::Outputs;
 use crate::plot::{Panel, Series, Style, figure, order_color};
@@ -68,12 +66,9 @@ pub struct ReproduceArgs {
 pub struct Tables(Vec<TableId>);
 
 fn table_id(s: &str) -> Result<Tables, String> {
-    match s.trim() {
-        "all" => Ok(Tables(TableId::ALL.to_vec())),
-        t => TableId::parse(t)
-            .map(|id| Tables(vec![id]))
-            .ok_or_else(|| "must be 1, 2, 5 or all".to_string()),
-    }
+    parse_tables(s)
+        .map(Tables)
+        .ok_or_else(|| "must be 1, 2, 5 or all".to_string())
 }
 
 fn table_name(id: TableId) -> &'static str {
@@ -84,75 +79,55 @@ fn table_name(id: TableId) -> &'static str {
     }
 }
 
-/// Γ_l grid of Figures 5–14.
-const FIGURE_GAMMA: (f64, f64, usize) = (0.0, 15.0, 1501);
-
-fn paper_error(e: impl std::fmt::Display) -> CliError {
-    CliError::Compute(join_lines(&e.to_string()))
-}
-
-/// Writes one Figure 5–14 (and its CSV); returns the files written.
+/// Stages one Figure 5–14 (and its CSV); returns the files.
 fn frequency_figure(
-    spec: &FigureSpec,
+    fig: &FrequencyFigure,
     dir: &Path,
-    bar: &Progress,
     outs: &mut Outputs,
 ) -> Result<Vec<PathBuf>, CliError> {
-    let case = spec.case()?;
-    let model = case.model()?;
-    let units = Units::of(&case);
-    let (a, b, n) = FIGURE_GAMMA;
-    let grid = linspace(a, b, n);
-    let data = sweep::compute(&model, &grid, 4, &Progress::hidden());
-    let (events, _) = find_events(&model, b, 4, 0.05, 2e-5)?;
-    let svg = sweep::frequency_figure(spec.title, &data, &events, &units, sweep::Curves::Orders)?;
+    let spec = &fig.spec;
+    let units = Units::of(&fig.case);
+    let data = &fig.sweep;
+    let svg = sweep::frequency_figure(spec.title, data, &fig.events, &units, sweep::Curves::Orders)?;
     let mut files = Vec::new();
     let p = dir.join(format!("{}.svg", spec.id));
     outs.stage(&p, svg.as_bytes())?;
     files.push(p);
     let p = dir.join(format!("{}.csv", spec.id));
-    outs.stage(&p, sweep::to_csv(&data, &units).as_bytes())?;
+    outs.stage(&p, sweep::to_csv(data, &units).as_bytes())?;
     files.push(p);
     if spec.id == "fig07" {
         let svg = sweep::argand_figure(
             "Argand diagram of Figure 7 (ε_g = 0.5, r1 = r2 = 0.5, Γ_l ∈ [0, 15])",
-            &data,
+            data,
             &units,
         )?;
         let p = dir.join("fig07-argand.svg");
         outs.stage(&p, svg.as_bytes())?;
         files.push(p);
     }
-    bar.inc(1);
     Ok(files)
 }
 
 /// Figure 10: Re ω of the first four orders against ε_g at Γ_l = 4.
-fn figure10_svg(dir: &Path, bar: &Progress, outs: &mut Outputs) -> Result<Vec<PathBuf>, CliError> {
-    let spec = figure10();
+fn figure10_svg(
+    fig: &Figure10Data,
+    dir: &Path,
+    outs: &mut Outputs,
+) -> Result<Vec<PathBuf>, CliError> {
+    let spec = &fig.spec;
     let eps = &spec.eps_g;
     let mut panels = Vec::new();
-    for panel in &spec.panels {
-        let rows: Vec<Result<Vec<f64>, CliError>> = eps
-            .par_iter()
-            .map(|&e| {
-                let case = spec.case(panel, e)?;
-                let model = case.model()?;
-                let o = StabilityAnalyzer::new(&model).orders(spec.gamma_l)?;
-                Ok(o.iter().take(spec.orders).map(|x| x.omega.re).collect())
-            })
-            .collect();
-        let rows = rows.into_iter().collect::<Result<Vec<_>, _>>()?;
-        let series = (0..spec.orders)
-            .map(|k| Series {
+    for panel in &fig.panels {
+        let series = panel
+            .re
+            .iter()
+            .enumerate()
+            .map(|(k, re)| Series {
                 name: super::sweep::order_name(k),
                 color: order_color(k),
                 style: Style::Line,
-                points: eps
-                    .iter()
-                    .zip(&rows)
-                    .map(|(e, row)| (*e, row.get(k).copied().unwrap_or(f64::NAN)))
-                    .collect(),
+                points: eps.iter().copied().zip(re.iter().copied()).collect(),
             })
             .collect();
         panels.push(Panel {
@@ -167,71 +142,51 @@ fn figure10_svg(dir: &Path, bar: &Progress, outs: &mut Outputs) -> Result<Vec<Pa
     let svg = figure(spec.title, &panels, 1000, 440).map_err(CliError::Compute)?;
     let p = dir.join(format!("{}.svg", spec.id));
     outs.stage(&p, svg.as_bytes())?;
-    bar.inc(1);
     Ok(vec![p])
 }
 
 /// Figure 3: w(1/2, τ) on [290, 300] at Γ_l = 4, ε_g = 0.5.
-fn figure3_svg(dir: &Path, bar: &Progress, outs: &mut Outputs) -> Result<Vec<PathBuf>, CliError> {
-    let spec = figure3();
-    let (t0, t1, n) = spec.tau;
-    let taus = linspace(t0, t1, n);
+fn figure3_svg(fig: &Figure3Data, dir: &Path, outs: &mut Outputs) -> Result<Vec<PathBuf>, CliError> {
+    let spec = &fig.spec;
     let mut panels = Vec::new();
-    for panel in &spec.panels {
-        let case = panel.case()?;
-        let units = Units::of(&case);
-        let w = pipedyn::response::trace(&case, spec.gamma_l, spec.v0, spec.x, &taus)?;
+    for panel in &fig.panels {
         let series = vec![Series {
             name: String::new(),
             color: order_color(0),
             style: Style::Line,
-            points: taus.iter().copied().zip(w).collect(),
+            points: fig.tau.iter().copied().zip(panel.w.iter().copied()).collect(),
         }];
         panels.push(response::trace_panel(
             panel.caption.clone(),
             series,
-            units.time_scale(),
-            case.pipe().map(|p| p.length),
+            panel.time_scale,
+            panel.length,
             spec.x,
         ));
     }
     let svg = figure(spec.title, &panels, 1000, 330).map_err(CliError::Compute)?;
     let p = dir.join(format!("{}.svg", spec.id));
     outs.stage(&p, svg.as_bytes())?;
-    bar.inc(1);
     Ok(vec![p])
 }
 
 /// The first divergence Γ_l,cr over r1 × r2 at ε_g = 0.5.
-fn critical_map(dir: &Path, bar: &Progress, outs: &mut Outputs) -> Result<Vec<PathBuf>, CliError> {
-    let case = paper_case(0.5, 0.5, 0.5)?;
-    let axis = |key: &str| Axis::new(key, linspace(0.0, 1.0, 21));
-    // The paper's figure: its cells are compared with Table 1, not
-    // estimated.
-    let prepared = pipedyn::Prepared::new(case.clone(), "paper case", false)?;
-    let options = MapOptions {
-        x: axis("boundary.top.r"),
-        y: axis("boundary.bottom.r"),
-        gamma_max: Some(30.0),
-        // The paper's quantity (Table 1), and the figure it has always been.
-        search: Search::FirstDivergence,
-    };
-    let m = map::compute(&prepared, &options, true)?;
-    let svg = map::map_figure(&m, &map::map_title(&m, &case))?;
+fn critical_map(fig: &MapFigure, dir: &Path, outs: &mut Outputs) -> Result<Vec<PathBuf>, CliError> {
+    let m = &fig.map;
+    let svg = map::map_figure(m, &map::map_title(m, &fig.case))?;
     let p = dir.join("map-r1-r2.svg");
     outs.stage(&p, svg.as_bytes())?;
     let c = dir.join("map-r1-r2.csv");
-    outs.stage(&c, map::to_csv(&m).as_bytes())?;
-    bar.inc(1);
+    outs.stage(&c, map::to_csv(m).as_bytes())?;
     Ok(vec![p, c])
 }
 
 fn write_tables(
-    repro: &Reproduction,
-    ids: &[TableId],
+    report: &ReproduceReport,
     dir: &Path,
     outs: &mut Outputs,
 ) -> Result<Vec<PathBuf>, CliError> {
+    let repro = &report.tables;
     let mut files = Vec::new();
     let mut put = |name: String, text: String| -> Result<(), CliError> {
         let p = dir.join(name);
@@ -239,7 +194,7 @@ fn write_tables(
         files.push(p);
         Ok(())
     };
-    for id in ids {
+    for id in &report.requested {
         let name = table_name(*id);
         let (md, csv, js) = match id {
             TableId::One => match &repro.table1 {
@@ -265,92 +220,96 @@ fn write_tables(
     put("reproduction.md".into(), repro.to_markdown())?;
     put(
         "reproduction.json".into(),
-        serde_json::to_string_pretty(&summary_json(repro, &[])).unwrap_or_default() + "\n",
+        serde_json::to_string_pretty(&summary_json(report, &[])).unwrap_or_default() + "\n",
     )?;
     Ok(files)
 }
 
-fn summary_json(repro: &Reproduction, files: &[PathBuf]) -> serde_json::Value {
-    let mut v = to_json(repro);
-    if let Some(obj) = v.as_object_mut() {
-        obj.insert("failures".into(), json!(repro.failures()));
-        obj.insert("within_tolerance".into(), json!(repro.failures() == 0));
+/// The report's JSON, with the `files` written (where any).
+fn summary_json(report: &ReproduceReport, files: &[PathBuf]) -> serde_json::Value {
+    let mut v = to_json(report);
+    if let Some(obj) = v.as_object_mut()
+        && !files.is_empty()
+    {
         obj.insert(
-            "tolerance".into(),
-            json!({
-                "table1_abs": pipedyn::paper::tolerance::TABLE1,
-                "table2_rel": pipedyn::paper::tolerance::TABLE2,
-                "table5_abs": pipedyn::paper::tolerance::TABLE5,
-            }),
+            "files".into(),
+            json!(
+                files
+                    .iter()
+                    .map(|f| f.display().to_string())
+                    .collect::<Vec<_>>()
+            ),
         );
-        if !files.is_empty() {
-            obj.insert(
-                "files".into(),
-                json!(
-                    files
-                        .iter()
-                        .map(|f| f.display().to_string())
-                        .collect::<Vec<_>>()
-                ),
-            );
-        }
     }
     v
 }
 
 /// Stages every table and figure, then renames them all into `dir`.
-fn write_all(
-    repro: &Reproduction,
-    ids: &[TableId],
-    dir: &Path,
-    args: &ReproduceArgs,
-) -> Result<Vec<PathBuf>, CliError> {
+fn write_all(report: &ReproduceReport, dir: &Path) -> Result<Vec<PathBuf>, CliError> {
     let mut outs = Outputs::new();
-    let mut files = write_tables(repro, ids, dir, &mut outs)?;
-    if !args.no_figures {
-        let bar = progress(FIGURES.len() + 3, args.json, "figures");
-        for spec in &FIGURES {
-            files.extend(frequency_figure(spec, dir, &bar, &mut outs)?);
+    let mut files = write_tables(report, dir, &mut outs)?;
+    if let Some(FigureData {
+        frequency,
+        figure10,
+        figure3,
+        map,
+    }) = &report.figures
+    {
+        for fig in frequency {
+            files.extend(frequency_figure(fig, dir, &mut outs)?);
         }
-        files.extend(figure10_svg(dir, &bar, &mut outs)?);
-        files.extend(figure3_svg(dir, &bar, &mut outs)?);
-        files.extend(critical_map(dir, &bar, &mut outs)?);
-        bar.finish_and_clear();
+        files.extend(figure10_svg(figure10, dir, &mut outs)?);
+        files.extend(figure3_svg(figure3, dir, &mut outs)?);
+        files.extend(critical_map(map, dir, &mut outs)?);
     }
     outs.commit()?;
     Ok(files)
 }
 
-/// Runs the subcommand.
+/// Runs the subcommand: `pipedyn::paper::reproduce_report`, rendered.
 pub fn run(args: &ReproduceArgs) -> Result<u8, CliError> {
-    let mut ids: Vec<TableId> = Vec::new();
-    for t in &args.table {
-        for id in &t.0 {
-            if !ids.contains(id) {
-                ids.push(*id);
-            }
-        }
-    }
-    ids.sort_by_key(|id| table_name(*id));
     if let Some(dir) = &args.out {
         // Checked before any work; created only when there is something to write.
         check_out_dir("--out", dir)?;
     }
-    let bar = progress(ids.len(), args.json, "tables");
-    let mut repro = Reproduction::default();
-    for id in &ids {
-        let one = reproduce(&[*id]).map_err(paper_error)?;
-        repro.table1 = repro.table1.or(one.table1);
-        repro.table2 = repro.table2.or(one.table2);
-        repro.table5 = repro.table5.or(one.table5);
-        bar.inc(1);
+    let options = ReproduceOptions {
+        tables: args.table.iter().flat_map(|t| t.0.iter().copied()).collect(),
+        figures: args.out.is_some() && !args.no_figures,
+    };
+    // One bar per stage: "tables", then "figures".
+    let bar: Mutex<Option<(ReproduceStage, Progress)>> = Mutex::new(None);
+    let tick = |stage: ReproduceStage, done: usize, total: usize| {
+        let Ok(mut bar) = bar.lock() else {
+            return;
+        };
+        if bar.as_ref().map(|b| b.0) != Some(stage) {
+            if let Some((_, old)) = bar.take() {
+                old.finish_and_clear();
+            }
+            let what = match stage {
+                ReproduceStage::Tables => "tables",
+                ReproduceStage::Figures => "figures",
+            };
+            *bar = Some((stage, progress(total, args.json, what)));
+        }
+        if done > 0
+            && let Some((_, b)) = bar.as_ref()
+        {
+            b.inc(1);
+        }
+    };
+    let report = reproduce_report(&options, Some(&tick));
+    if let Ok(mut bar) = bar.lock()
+        && let Some((_, b)) = bar.take()
+    {
+        b.finish_and_clear();
     }
-    bar.finish_and_clear();
+    let report = report?;
     let mut files = Vec::new();
     if let Some(dir) = &args.out {
         let created = prepare_out_dir("--out", dir)?;
         crate::outputs::created_dir(created.then_some(dir.as_path()));
-        let written = write_all(&repro, &ids, dir, args);
+        let written = write_all(&report, dir);
         crate::outputs::created_dir(None);
         match written {
             Ok(list) => files = list,
@@ -363,22 +322,22 @@ pub fn run(args: &ReproduceArgs) -> Result<u8, CliError> {
             }
         }
     }
-    let code = if repro.failures() == 0 {
+    let code = if report.within_tolerance {
         EXIT_OK
     } else {
         EXIT_TOLERANCE
     };
     if args.json {
-        print_json(summary_json(&repro, &files));
+        print_json(summary_json(&report, &files));
         return Ok(code);
     }
-    out!("{}", repro.to_markdown());
-    if repro.failures() == 0 {
+    out!("{}", report.tables.to_markdown());
+    if report.within_tolerance {
         outln!("All entries within tolerance.");
     } else {
         outln!(
             "{} entries outside tolerance (exit code 1).",
-            repro.failures()
+            report.failures
         );
     }
     if !files.is_empty() {

@@ -11,7 +11,6 @@ use pipedyn::Case;
 use pipedyn::options::orders_within_modes;
 use pipedyn::paper::StabilityEvent;
 use pipedyn::sweep::{SweepOptions, SweepPoint, Tick, points, sweep};
-use pipedyn::transform::SystemFamily;
 
 use crate::common::{
     CaseArgs, CliError, EXIT_OK, Table, Units, Values, case_header, check_out_file, command_json,
@@ -61,18 +60,6 @@ pub struct SweepArgs {
 }
 
 pub use pipedyn::sweep::SweepData;
-
-/// [`pipedyn::sweep::compute`], ticking `bar` after each chunk of points.
-pub fn compute(model: &dyn SystemFamily, grid: &[f64], k: usize, bar: &Progress) -> SweepData {
-    let seen = AtomicUsize::new(0);
-    let tick = |t: Tick| {
-        if let Tick::Done { done, .. } = t {
-            let before = seen.swap(done, Ordering::Relaxed);
-            bar.inc(done.saturating_sub(before) as u64);
-        }
-    };
-    pipedyn::sweep::compute(model, grid, k, Some(&tick))
-}
 
 /// `r1 = 0.5, r2 = 0.5`-style description of the end conditions.
 pub fn ends_label(case: &Case) -> String {

@@ -37,5 +37,4 @@ pub use pipedyn::units::Units;
 pub use table::Table;
 
 pub use crate::outputs::{OutFile, check_out_dir, check_out_file, prepare_out_dir};
-pub use crate::stdio::join_lines;
 pub use crate::stdio::warn;

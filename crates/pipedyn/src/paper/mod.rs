@@ -22,14 +22,17 @@
 //! Files: [`fixtures`] (the embedded CSV, read by header), `model` (the
 //! paper's pipe and cases), `cell` (one compared entry), `render` (one
 //! Markdown/CSV renderer for all tables), `table1`, `table2`, `table5`,
-//! [`labels`], [`figures`].
+//! [`labels`], [`figures`], [`figure_data`] (the numbers each figure
+//! plots) and `report` (the typed reproduction, [`reproduce_report`]).
 
 mod cell;
+pub mod figure_data;
 pub mod figures;
 pub mod fixtures;
 pub mod labels;
 mod model;
 mod render;
+mod report;
 mod table1;
 mod table2;
 mod table5;
@@ -38,10 +41,18 @@ pub use cell::Cell;
 pub use figures::{
     FIGURES, Figure3Spec, Figure10Panel, Figure10Spec, FigureSpec, PanelSpec, figure3, figure10,
 };
+pub use figure_data::{
+    FIGURE_COUNT, FIGURE_GAMMA, FIGURE_ORDERS, Figure3Data, Figure3PanelData, Figure10Data,
+    Figure10PanelData, FigureData, FrequencyFigure, MapFigure,
+};
 pub use fixtures::{TABLE1_CSV, TABLE2_CSV, TABLE3_CSV, TABLE5_CSV, TABLE5_ERRATA_CSV};
 pub use labels::{EventLabel, StabilityEvent, find_label, label_events};
 pub use model::{BoundaryRow, paper_case, paper_model, paper_state};
 pub use render::align_markdown;
+pub use report::{
+    ReproduceOptions, ReproduceProgress, ReproduceReport, ReproduceStage, Tolerances,
+    parse_tables, reproduce_report,
+};
 pub use table1::{Table1, Table1Row};
 pub use table2::{Table2, Table2Row};
 pub use table5::{Table5, Table5Row, table5_events, table5_mapping};
