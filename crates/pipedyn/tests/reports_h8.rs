@@ -52,8 +52,18 @@ fn reproduce_report_gives_the_first_divergence_at_r_one_half() {
 
     let figures = report.figures.as_ref().expect("figures");
     let map = &figures.map.map;
-    let ix = map.x.values.iter().position(|&r| r == 0.5).expect("x = 0.5");
-    let iy = map.y.values.iter().position(|&r| r == 0.5).expect("y = 0.5");
+    let ix = map
+        .x
+        .values
+        .iter()
+        .position(|&r| r == 0.5)
+        .expect("x = 0.5");
+    let iy = map
+        .y
+        .values
+        .iter()
+        .position(|&r| r == 0.5)
+        .expect("y = 0.5");
     let g = map.get(ix, iy).and_then(|c| c.gamma_l_cr).expect("a cell");
     assert!((g - GAMMA_L_CR).abs() < 1e-6, "map: {g}");
     assert_eq!(figures.frequency.len(), 9);

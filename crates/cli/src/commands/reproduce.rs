@@ -4,12 +4,12 @@
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 
+use clap::Args;
 use pipedyn::paper::{
-    FigureData, Figure3Data, Figure10Data, FrequencyFigure, MapFigure, ReproduceOptions,
+    Figure3Data, Figure10Data, FigureData, FrequencyFigure, MapFigure, ReproduceOptions,
     ReproduceReport, ReproduceStage, TableId, parse_tables, reproduce_report,
 };
 use pipedyn::units::Units;
-use clap::Args;
 use serde_json::json;
 
 use super::{map, response, sweep};
@@ -88,7 +88,8 @@ fn frequency_figure(
     let spec = &fig.spec;
     let units = Units::of(&fig.case);
     let data = &fig.sweep;
-    let svg = sweep::frequency_figure(spec.title, data, &fig.events, &units, sweep::Curves::Orders)?;
+    let svg =
+        sweep::frequency_figure(spec.title, data, &fig.events, &units, sweep::Curves::Orders)?;
     let mut files = Vec::new();
     let p = dir.join(format!("{}.svg", spec.id));
     outs.stage(&p, svg.as_bytes())?;
@@ -146,7 +147,11 @@ fn figure10_svg(
 }
 
 /// Figure 3: w(1/2, τ) on [290, 300] at Γ_l = 4, ε_g = 0.5.
-fn figure3_svg(fig: &Figure3Data, dir: &Path, outs: &mut Outputs) -> Result<Vec<PathBuf>, CliError> {
+fn figure3_svg(
+    fig: &Figure3Data,
+    dir: &Path,
+    outs: &mut Outputs,
+) -> Result<Vec<PathBuf>, CliError> {
     let spec = &fig.spec;
     let mut panels = Vec::new();
     for panel in &fig.panels {
@@ -154,7 +159,12 @@ fn figure3_svg(fig: &Figure3Data, dir: &Path, outs: &mut Outputs) -> Result<Vec<
             name: String::new(),
             color: order_color(0),
             style: Style::Line,
-            points: fig.tau.iter().copied().zip(panel.w.iter().copied()).collect(),
+            points: fig
+                .tau
+                .iter()
+                .copied()
+                .zip(panel.w.iter().copied())
+                .collect(),
         }];
         panels.push(response::trace_panel(
             panel.caption.clone(),
@@ -273,7 +283,11 @@ pub fn run(args: &ReproduceArgs) -> Result<u8, CliError> {
         check_out_dir("--out", dir)?;
     }
     let options = ReproduceOptions {
-        tables: args.table.iter().flat_map(|t| t.0.iter().copied()).collect(),
+        tables: args
+            .table
+            .iter()
+            .flat_map(|t| t.0.iter().copied())
+            .collect(),
         figures: args.out.is_some() && !args.no_figures,
     };
     // One bar per stage: "tables", then "figures".

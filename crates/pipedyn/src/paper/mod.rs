@@ -38,20 +38,20 @@ mod table2;
 mod table5;
 
 pub use cell::Cell;
-pub use figures::{
-    FIGURES, Figure3Spec, Figure10Panel, Figure10Spec, FigureSpec, PanelSpec, figure3, figure10,
-};
 pub use figure_data::{
     FIGURE_COUNT, FIGURE_GAMMA, FIGURE_ORDERS, Figure3Data, Figure3PanelData, Figure10Data,
     Figure10PanelData, FigureData, FrequencyFigure, MapFigure,
+};
+pub use figures::{
+    FIGURES, Figure3Spec, Figure10Panel, Figure10Spec, FigureSpec, PanelSpec, figure3, figure10,
 };
 pub use fixtures::{TABLE1_CSV, TABLE2_CSV, TABLE3_CSV, TABLE5_CSV, TABLE5_ERRATA_CSV};
 pub use labels::{EventLabel, StabilityEvent, find_label, label_events};
 pub use model::{BoundaryRow, paper_case, paper_model, paper_state};
 pub use render::align_markdown;
 pub use report::{
-    ReproduceOptions, ReproduceProgress, ReproduceReport, ReproduceStage, Tolerances,
-    parse_tables, reproduce_report,
+    ReproduceOptions, ReproduceProgress, ReproduceReport, ReproduceStage, Tolerances, parse_tables,
+    reproduce_report,
 };
 pub use table1::{Table1, Table1Row};
 pub use table2::{Table2, Table2Row};

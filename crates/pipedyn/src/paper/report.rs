@@ -127,7 +127,8 @@ pub fn reproduce_report(
     tick(ReproduceStage::Tables, 0, requested.len());
     let mut tables = Reproduction::default();
     for (i, id) in requested.iter().enumerate() {
-        let one = reproduce(&[*id]).map_err(|e| AnalysisError::Compute(one_line(&e.to_string())))?;
+        let one =
+            reproduce(&[*id]).map_err(|e| AnalysisError::Compute(one_line(&e.to_string())))?;
         tables.table1 = tables.table1.or(one.table1);
         tables.table2 = tables.table2.or(one.table2);
         tables.table5 = tables.table5.or(one.table5);
