@@ -23,6 +23,16 @@
 //!   where it changes ([`curve::key_changes`]).
 //! - [`accuracy`]: the discretization a case selects (`solver.method`),
 //!   GITT's error against the collocation reference, `solver.modes = "auto"`.
+//! - Every analysis as a typed function over a [`Prepared`] case, returning
+//!   a report that derives `Serialize` (its JSON is `pipedyn <command>
+//!   --json`) or an [`AnalysisError`] (`Input` or `Compute`):
+//!   [`critical::critical`], [`frequencies::frequencies`], [`modes::modes`],
+//!   [`events::events`], [`sweep::sweep`], [`map::map`], [`curve::curve`],
+//!   [`response::response`], [`shapes::shapes`],
+//!   [`convergence::convergence`], [`compare_slip::compare_slip`],
+//!   [`study::study`], [`registry::plugins`] and
+//!   [`paper::reproduce_report`]. Options are plain structs with `Default`;
+//!   each option is range-checked by name ([`options`]).
 //!
 //! The case-file schema and the override rules are documented in [`case`].
 //!
@@ -52,11 +62,13 @@
 //!
 //! ## Plugins
 //!
-//! Boundary models and slip models are looked up by name in registries that
-//! other crates extend with `inventory::submit!` (see
-//! [`eigen::BoundaryModelEntry`] and [`flow::SlipModelEntry`]).
-//! inventory drops unreferenced crates at link time: a binary that uses a
-//! plugin crate must reference it, e.g. `use my_plugin as _;`.
+//! Boundary models, slip models and terms are looked up by name in
+//! registries that other crates extend: [`plugin`] re-exports everything a
+//! plugin crate needs (`use pipedyn::plugin::*;`) and the macros
+//! `register_boundary!`, `register_slip!` and `register_term!`.
+//! inventory drops unreferenced crates at link time: a binary or Python
+//! module that uses a plugin crate must reference it, e.g.
+//! `use my_plugin as _;` (docs/plugins.md).
 
 pub mod accuracy;
 pub mod case;

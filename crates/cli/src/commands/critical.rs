@@ -16,9 +16,10 @@ pub const LONG_ABOUT: &str = "First loss of stability Γ_l,cr (–): the smalles
 the system grows (Im ω < 0; docs/model.md §10), with its kind (divergence: Re ω = 0, e.g.\n\
 buckling when K stops being positive definite, Table 1 of the paper; flutter: Re ω ≠ 0, e.g.\n\
 the hanging cantilever), its mode order and ω at onset, and U_l,cr in m/s. For the paper's\n\
-gyroscopic conservative pipe this is the first divergence. The first divergence alone (det K = 0)\n\
-is also reported. `null` / \"none\" if the system stays stable up to --gamma-max. The growth\n\
-scan samples every 0.05 in Γ_l before refining: an unstable window narrower than that can be\n\
+gyroscopic conservative pipe with K(0) > 0 this is the first divergence, found directly (the\n\
+Kelvin–Tait–Chetaev shortcut, docs/model.md §12). The first divergence alone (det K = 0) is also\n\
+reported. `null` / \"none\" if the system stays stable up to --gamma-max. Any other system is\n\
+scanned every 0.05 in Γ_l before refining: an unstable window narrower than that can be\n\
 missed. A system whose neutral roots cannot be classified is refused (exit 3), never guessed.";
 
 /// First loss of stability Γ_l,cr.

@@ -1,29 +1,64 @@
-"""Type stub of the native module pipedyn._pipedyn (Rust, PyO3)."""
+"""Type stub of the native module pipedyn._pipedyn (Rust, PyO3).
 
-from typing import List, Optional, Sequence, Tuple
+Each analysis takes a :class:`NativeCase` and the facade's options by name,
+runs with the GIL released and returns the library's typed report as Python
+objects (dicts, lists, floats; None where a value does not exist), plus a
+``warnings`` list; :func:`sweep_arrays` and :func:`study` return NumPy
+arrays. Bad input raises ValueError naming the argument, a failed
+computation RuntimeError.
+"""
+
+from typing import Any, Dict, List, Optional, Sequence, Tuple, Union
 
 __version__: str
 
-def run_json(args: Sequence[str], case_toml: Optional[str] = None) -> str:
-    """Runs ``pipedyn <args> --json`` in-process (GIL released); returns the JSON text.
+class NativeCase:
+    @staticmethod
+    def paper() -> "NativeCase": ...
+    @staticmethod
+    def from_file(path: str) -> "NativeCase": ...
+    @staticmethod
+    def from_toml(text: str) -> "NativeCase": ...
+    def with_overrides(self, overrides: Sequence[Tuple[str, str]]) -> "NativeCase": ...
+    def summary(self) -> Dict[str, Any]: ...
+    def preparation_warnings(self) -> List[str]: ...
+    def to_toml(self) -> str: ...
+    @property
+    def source(self) -> str: ...
+    @property
+    def overrides(self) -> List[Tuple[str, str]]: ...
 
-    Raises ValueError for bad input (exit code 2) and RuntimeError for a failed
-    computation, with the command line's one-line message.
-    """
+Report = Dict[str, Any]
+Shape = Union[None, float, str, Tuple[Sequence[float], Sequence[float]]]
 
-def sweep(
-    case_args: Sequence[str],
-    case_toml: Optional[str],
-    gamma: bytes,
-    orders: Optional[int] = None,
-    estimate: bool = False,
-) -> Tuple[int, bytearray, bytearray, List[Tuple[int, str]]]:
-    """ω of the lowest orders along Γ_l, as ``pipedyn sweep --no-events`` (GIL released).
-
-    ``gamma`` is the grid as native-endian float64 bytes. Returns ``(orders,
-    omega, errors, failed)``: ``omega`` holds ``len(gamma) // 8 × orders``
-    complex128 values (row per Γ_l, NaN where a point failed); ``errors``,
-    with ``estimate``, as many float64 error estimates (NaN where none could
-    be made; empty without); ``failed`` lists ``(index, message)`` of the
-    failed points.
-    """
+def critical(case: NativeCase, gamma_max: Optional[float] = None, estimate: bool = True) -> Report: ...
+def modes(case: NativeCase, estimate: bool = True) -> Report: ...
+def frequencies(case: NativeCase, gamma_l: Optional[float] = None, estimate: bool = True) -> Report: ...
+def events(case: NativeCase, gamma_max: Optional[float] = None, orders: Optional[int] = None,
+           step: Optional[float] = None, resolution: Optional[float] = None,
+           estimate: bool = True) -> Report: ...
+def sweep_arrays(case: NativeCase, gamma_l: Sequence[float], orders: Optional[int] = None,
+                 events: bool = False, estimate: bool = True) -> Report: ...
+def map(case: NativeCase, x_key: str, x: Sequence[float], y_key: str, y: Sequence[float],
+        gamma_max: Optional[float] = None, divergence_only: bool = False,
+        estimate: bool = True) -> Report: ...
+def curve(case: NativeCase, key: str, values: Sequence[float], gamma_max: Optional[float] = None,
+          gamma_l: Optional[float] = None, resolution: Optional[float] = None,
+          estimate: bool = True) -> Report: ...
+def response(case: NativeCase, tau: Optional[Sequence[float]] = None,
+             gamma_l: Optional[float] = None, at: Optional[float] = None, w0: Shape = None,
+             v0: Shape = None, points: Optional[int] = None, field: bool = False,
+             energy: bool = False, estimate: bool = True) -> Report: ...
+def shapes(case: NativeCase, gamma_l: Optional[float] = None, orders: Optional[int] = None,
+           points: Optional[int] = None, estimate: bool = True) -> Report: ...
+def convergence(case: NativeCase, gamma_l: Optional[float] = None,
+                n_w: Optional[Sequence[int]] = None, orders: Optional[int] = None,
+                estimate: bool = True) -> Report: ...
+def compare_slip(case: NativeCase, eps_g: Optional[Sequence[float]] = None,
+                 divergence_only: bool = False, gamma_max: Optional[float] = None,
+                 estimate: bool = True) -> Report: ...
+def study(case: NativeCase, columns: Sequence[Tuple[str, Sequence[Union[float, str]]]],
+          analysis: str = "critical", gamma_max: Optional[float] = None,
+          estimate: bool = True) -> Report: ...
+def plugins() -> Report: ...
+def reproduce(tables: Optional[Sequence[int]] = None) -> Report: ...
