@@ -1,28 +1,29 @@
 #!/usr/bin/env python3
-"""Times `Case.sweep(np.linspace(0, 15, 1500))` against plain NumPy, in one run.
+"""Times `Case.sweep(np.linspace(0, 15, 1500))` against the Rust library's own sweep, and NumPy.
 
-Issue 14's speed figures (docs/benchmarks-by-hand.md, section "Python"):
+Issue 23's criterion (docs/benchmarks-by-hand.md, section "Python"):
+`Case.sweep` over 1500 points costs at most 1.2× the Rust library's own
+sweep of the same points, measured in one run:
 
-- pipedyn: `pipedyn.Case.paper().sweep(grid)` (the native array route: Rust
-  computes the points in parallel with the GIL released), and for reference
-  the same sweep through the JSON route (`_pipedyn.run_json`, what `sweep`
-  used before);
-- NumPy: benches/baseline/sweep_numpy.py, an independent implementation of
-  the same sweep (model, GITT matrices, one `numpy.linalg.eigvals` per
-  point, the paper's order classification), in its loop form and its
-  batched form (one `eigvals` over the whole stack).
+- Rust: `pipedyn::sweep::sweep` timed in-process by
+  `crates/pipedyn/examples/sweep_timing.rs` (release build; pass its path
+  with `--rust-timer`), the same options (4 orders, no events, with or
+  without estimates);
+- Python: `pipedyn.Case.paper().sweep(grid, estimate=…)`, the native
+  binding (the GIL released, NumPy arrays out).
 
-Every figure includes building the model (the eigenfunctions and GITT
-matrices), as `Case.sweep` rebuilds it per call. Each is the median of
-`--repeats` timed calls after one warm-up call. It also reports how far the
-NumPy result is from pipedyn's (largest |Δω| relative to max |ω|) and how
-many points classify differently, so the comparison is of the same numbers.
+The two alternate round by round (`--rounds`), so that both see the same
+load; each round is the median of `--repeats` calls after one warm-up.
+For reference it also times benches/baseline/sweep_numpy.py, an
+independent NumPy implementation of the same sweep, and reports how far
+its numbers are from pipedyn's.
 
 Run from the repository root, in the venv where `pip install ./crates/python`
-installed the package, with NumPy on one BLAS thread:
+installed the package (release build), with NumPy on one BLAS thread:
 
+    cargo build --release -p pipedyn --example sweep_timing
     OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 MKL_NUM_THREADS=1 \\
-        python benches/baseline/python_sweep.py
+        python benches/baseline/python_sweep.py --rust-timer target/release/examples/sweep_timing
 
 Prints one JSON object and, with `--markdown`, the table rows of
 docs/benchmarks-by-hand.md.
@@ -41,7 +42,7 @@ import time
 import numpy as np
 
 import pipedyn
-from pipedyn import _pipedyn
+import subprocess
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 import sweep_numpy  # noqa: E402
@@ -75,7 +76,10 @@ def load():
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--points", type=int, default=1500)
-    ap.add_argument("--repeats", type=int, default=21, help="timed calls of pipedyn (median)")
+    ap.add_argument("--repeats", type=int, default=11, help="timed calls per round (median)")
+    ap.add_argument("--rounds", type=int, default=5, help="alternating Rust/Python rounds")
+    ap.add_argument("--rust-timer", default="target/release/examples/sweep_timing",
+                    help="the sweep_timing example binary (release)")
     ap.add_argument("--numpy-repeats", type=int, default=3, help="timed calls of NumPy (median)")
     ap.add_argument("--markdown", action="store_true", help="also print docs/benchmarks-by-hand.md rows")
     ap.add_argument("--wait-idle", type=float, default=0.0, metavar="SECONDS",
@@ -88,21 +92,27 @@ def main():
     grid = np.linspace(0, 15, args.points)
     case = pipedyn.Case.paper()
     load_before = load()
-    t_native, c_native, ours = median_seconds(lambda: case.sweep(grid), args.repeats)
-    text = ",".join(repr(float(g)) for g in grid)
-    t_json, c_json, _ = median_seconds(
-        lambda: json.loads(_pipedyn.run_json(["sweep", "--gamma-l", text, "--orders", "4", "--no-events"])),
-        max(3, args.repeats // 3),
-    )
+    ratios = {}
+    rounds = {}
+    for estimate in (False, True):
+        rs, ps = [], []
+        for _ in range(args.rounds):
+            r = subprocess.run([args.rust_timer, str(args.points), str(args.repeats),
+                                "1" if estimate else "0"], capture_output=True, text=True,
+                               check=True)
+            rs.append(json.loads(r.stdout)["median_s"])
+            t, _, ours = median_seconds(lambda: case.sweep(grid, estimate=estimate),
+                                        args.repeats)
+            ps.append(t)
+        key = "estimate" if estimate else "no_estimate"
+        rounds[key] = {"rust_s": rs, "python_s": ps}
+        ratios[key] = statistics.median(p / r for p, r in zip(ps, rs))
+    ours = case.sweep(grid, estimate=False).omega
     t_loop, c_loop, theirs = median_seconds(lambda: sweep_numpy.sweep(grid), args.numpy_repeats)
-    t_batch, c_batch, batched = median_seconds(lambda: sweep_numpy.sweep_batched(grid), args.numpy_repeats)
     load_after = load()
 
     scale = float(np.nanmax(np.abs(ours)))
     dev = float(np.nanmax(np.abs(theirs - ours))) / scale
-    dev_batched = float(np.nanmax(np.abs(batched - ours))) / scale
-    # Points where some order differs by more than 1e-6 of max |ω| (a
-    # root classified differently right at a coalescence would show here).
     differ = int(np.sum(np.any((np.abs(theirs - ours) > 1e-6 * scale), axis=1)))
     out = {
         "date_utc": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M"),
@@ -116,29 +126,19 @@ def main():
         },
         "points": args.points,
         "orders": ours.shape[1],
-        "wall_s": {"pipedyn_native": t_native, "pipedyn_json_route": t_json,
-                   "numpy_loop": t_loop, "numpy_batched": t_batch},
-        "cpu_s": {"pipedyn_native": c_native, "pipedyn_json_route": c_json,
-                  "numpy_loop": c_loop, "numpy_batched": c_batch},
-        "numpy_loop_over_native_wall": t_loop / t_native,
-        "numpy_batched_over_native_wall": t_batch / t_native,
-        "numpy_loop_over_native_cpu": c_loop / c_native,
-        "numpy_batched_over_native_cpu": c_batch / c_native,
-        "max_rel_deviation_loop": dev,
-        "max_rel_deviation_batched": dev_batched,
+        "rounds": rounds,
+        "python_over_rust": ratios,
+        "numpy_loop_s": t_loop,
+        "max_rel_deviation_numpy": dev,
         "points_differing_beyond_1e-6": differ,
     }
     print(json.dumps(out, indent=1))
     if args.markdown:
         ms = lambda s: f"{1e3 * s:.1f} ms"  # noqa: E731
-        rows = [
-            ("`Case.sweep` (native array route, 2 threads)", t_native, c_native),
-            ("the same through the JSON route (`_pipedyn.run_json`)", t_json, c_json),
-            ("NumPy, one `eigvals` per point (`sweep_numpy.sweep`)", t_loop, c_loop),
-            ("NumPy, one batched `eigvals` (`sweep_numpy.sweep_batched`)", t_batch, c_batch),
-        ]
-        for name, t, c in rows:
-            print(f"| {name} | {ms(t)} | {t / t_native:.1f}× | {ms(c)} | {c / c_native:.1f}× |")
+        for key in ("no_estimate", "estimate"):
+            r, p = rounds[key]["rust_s"], rounds[key]["python_s"]
+            print(f"| {key.replace('_', ' ')} | {ms(statistics.median(r))} | "
+                  f"{ms(statistics.median(p))} | {ratios[key]:.3f}× |")
     return 0
 
 

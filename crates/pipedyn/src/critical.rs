@@ -3,7 +3,9 @@
 //! its kind, mode order and ω at onset, U_l,cr in m/s, the first divergence
 //! (det K = 0) and the error estimate of each (docs/model.md §17).
 
-use pipedyn_stability::{ComplexFrequency, InstabilityKind, StabilityError, first_instability};
+use pipedyn_stability::{
+    ComplexFrequency, Instability, InstabilityKind, StabilityError, first_instability,
+};
 use serde::Serialize;
 
 use crate::accuracy::Discretization;
@@ -76,6 +78,23 @@ pub struct CriticalEstimates {
     pub gamma_l_divergence: Option<ErrorEstimate>,
 }
 
+/// [`first_instability`] on `model`, with neutral roots whose sign of
+/// Im ω cannot be decided refused as a failed computation — never
+/// reported as "stable" (a script must not read them so).
+pub(crate) fn decided_first_instability(
+    model: &Discretization,
+    gamma_max: f64,
+) -> Result<Option<Instability>, AnalysisError> {
+    match first_instability(model, gamma_max) {
+        Ok(first) => Ok(first),
+        Err(e @ StabilityError::Undecided { .. }) => Err(AnalysisError::Compute(format!(
+            "the first loss of stability cannot be decided for this system ({e}); \
+             try more modes (solver.modes) or another solver.method"
+        ))),
+        Err(e) => Err(e.into()),
+    }
+}
+
 /// The first loss of stability of `prepared` on [0, `gamma_max`].
 ///
 /// # Errors
@@ -93,16 +112,7 @@ pub fn critical(
     };
     let model = Discretization::of(&prepared.case)?;
     let units = Units::of(&prepared.case);
-    let first = match first_instability(&model, gamma_max) {
-        Ok(first) => first,
-        Err(e @ StabilityError::Undecided { .. }) => {
-            return Err(AnalysisError::Compute(format!(
-                "the first loss of stability cannot be decided for this system ({e}); \
-                 try more modes (solver.modes) or another solver.method"
-            )));
-        }
-        Err(e) => return Err(e.into()),
-    };
+    let first = decided_first_instability(&model, gamma_max)?;
     let divergence = model.critical_gamma(gamma_max)?;
     let errors = if prepared.estimate {
         Some(estimate::critical_errors(

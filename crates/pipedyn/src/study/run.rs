@@ -62,16 +62,7 @@ fn critical(
     gamma_max: f64,
     estimate: bool,
 ) -> Result<Outcome, AnalysisError> {
-    let first = match first_instability(model, gamma_max) {
-        Ok(first) => first,
-        Err(e @ StabilityError::Undecided { .. }) => {
-            return Err(AnalysisError::Compute(format!(
-                "the first loss of stability cannot be decided for this system ({e}); \
-                 try more modes (solver.modes) or another solver.method"
-            )));
-        }
-        Err(e) => return Err(e.into()),
-    };
+    let first = crate::critical::decided_first_instability(model, gamma_max)?;
     // `critical` also locates the first divergence here; on GITT that is
     // the computation `first_instability` starts with (its errors already
     // surfaced), on collocation its own test, which may fail on its own.
