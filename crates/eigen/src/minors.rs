@@ -9,13 +9,24 @@ fn det3(m: [[f64; 3]; 3]) -> f64 {
         + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])
 }
 
+/// The three indices of 0..4 other than `k`, ascending.
+fn others(k: usize) -> [usize; 3] {
+    let mut out = [0; 3];
+    let mut n = 0;
+    for i in (0..4).filter(|&i| i != k) {
+        out[n] = i;
+        n += 1;
+    }
+    out
+}
+
 /// Cofactor vector of row `k`: v_j = (−1)^j det(B without row k, column j).
 /// B·v vanishes in every row but k, where it equals ±det B.
 pub(crate) fn cofactors(m: &[[f64; 4]; 4], k: usize) -> [f64; 4] {
-    let rows: Vec<usize> = (0..4).filter(|&r| r != k).collect();
+    let rows = others(k);
     let mut v = [0.0; 4];
     for (j, vj) in v.iter_mut().enumerate() {
-        let cols: Vec<usize> = (0..4).filter(|&c| c != j).collect();
+        let cols = others(j);
         let mut minor = [[0.0; 3]; 3];
         for (a, &r) in rows.iter().enumerate() {
             for (b, &c) in cols.iter().enumerate() {

@@ -39,6 +39,29 @@ pub struct BeamModes {
     shapes: Vec<Shape>,
     top: String,
     bottom: String,
+    /// The basis values at the nodes of the rule [`solve`] normalized with.
+    table: NodeTable,
+}
+
+/// (sin μx, cos μx, e^(−μx), e^(−μ(1−x))) of every exponential mode at the
+/// nodes of one rule, tabulated once by [`solve`] (which needs them for the
+/// normalization) so that an assembly on the same nodes does not evaluate
+/// them again. A cache of values fully determined by μ and the nodes: it
+/// takes no part in equality.
+#[derive(Clone, Debug, Default)]
+struct NodeTable(Option<std::sync::Arc<NodeValues>>);
+
+#[derive(Debug)]
+struct NodeValues {
+    nodes: Vec<f64>,
+    /// Per mode (empty for a Krylov mode), per node.
+    values: Vec<Vec<[f64; 4]>>,
+}
+
+impl PartialEq for NodeTable {
+    fn eq(&self, _: &Self) -> bool {
+        true
+    }
 }
 
 /// Which basis a mode's [`BeamModes::coefficients`] refer to.
@@ -62,9 +85,33 @@ enum Shape {
 /// The four basis functions and their scaled derivatives Φ_k = X^(k)/μ^k at x,
 /// k = 0..=4, columns (sin, cos, e^(−μx), e^(−μ(1−x))).
 fn basis(mu: f64, x: f64) -> [[f64; 4]; 5] {
+    basis_of(raw_basis(mu, x))
+}
+
+/// (sin μx, cos μx, e^(−μx), e^(−μ(1−x))).
+fn raw_basis(mu: f64, x: f64) -> [f64; 4] {
     let (s, c) = (mu * x).sin_cos();
     let e0 = (-mu * x).exp();
     let e1 = (-mu * (1.0 - x)).exp();
+    [s, c, e0, e1]
+}
+
+/// [`basis`] at x = 0 and x = 1 from one sin_cos(μ) and one e^(−μ): the
+/// other values there are sin 0 = 0, cos 0 = 1 and e^(−0) = 1 exactly, and
+/// e^(−μ·1) = e^(−μ(1−0)), so the result is bit for bit [`basis`]'s.
+fn basis_at_ends(mu: f64) -> ([[f64; 4]; 5], [[f64; 4]; 5]) {
+    if !mu.is_finite() {
+        return (basis(mu, 0.0), basis(mu, 1.0));
+    }
+    let (s, c) = (mu * 1.0).sin_cos();
+    let e = (-mu * 1.0).exp();
+    // sin(μ·0) = ±0 with the sign of μ·0, that of μ.
+    let s0 = 0.0_f64.copysign(mu);
+    (basis_of([s0, 1.0, 1.0, e]), basis_of([s, c, e, 1.0]))
+}
+
+/// The basis rows of [`basis`] from the raw values.
+fn basis_of([s, c, e0, e1]: [f64; 4]) -> [[f64; 4]; 5] {
     [
         [s, c, e0, e1],
         [c, -s, -e0, e1],
@@ -72,6 +119,17 @@ fn basis(mu: f64, x: f64) -> [[f64; 4]; 5] {
         [-c, s, -e0, e1],
         [s, c, e0, e1],
     ]
+}
+
+/// [X, X', X'', X''', X''''] of the exponential mode `a` from its basis rows.
+fn exponential_derivatives(a: &[f64; 4], mu: f64, phi: &[[f64; 4]; 5]) -> [f64; 5] {
+    let mut out = [0.0; 5];
+    let mut f = 1.0;
+    for (k, o) in out.iter_mut().enumerate() {
+        *o = f * (0..4).map(|j| a[j] * phi[k][j]).sum::<f64>();
+        f *= mu;
+    }
+    out
 }
 
 /// One relation row scaled to the basis: Σ_k c_k σ^k μ^k Φ_k, normalized to
@@ -106,8 +164,7 @@ fn characteristic(
         model: bc.name().to_string(),
         mu,
     };
-    let p0 = basis(mu, 0.0);
-    let p1 = basis(mu, 1.0);
+    let (p0, p1) = basis_at_ends(mu);
     let rt = top.relations(mu);
     let rb = bottom.relations(mu);
     let mut m = [[0.0; 4]; 4];
@@ -247,11 +304,19 @@ pub fn solve(
     let rule = CompositeRule::for_wavenumber(all.last().map_or(0.0, |m| m.0));
     let mut mu_all = Vec::with_capacity(n);
     let mut shapes = Vec::with_capacity(n);
+    let mut values = Vec::with_capacity(n);
     for (mu, krylov) in all {
         mu_all.push(mu);
         shapes.push(match krylov {
-            Some(mode) => Shape::Krylov(normalized_krylov(mode, &rule)),
-            None => Shape::Exponential(exponential_shape(top, bottom, mu, &rule)?),
+            Some(mode) => {
+                values.push(Vec::new());
+                Shape::Krylov(normalized_krylov(mode, &rule))
+            }
+            None => {
+                let (a, raw) = exponential_shape(top, bottom, mu, &rule)?;
+                values.push(raw);
+                Shape::Exponential(a)
+            }
         });
     }
     let set = BeamModes {
@@ -259,6 +324,10 @@ pub fn solve(
         shapes,
         top: top.describe(),
         bottom: bottom.describe(),
+        table: NodeTable(Some(std::sync::Arc::new(NodeValues {
+            nodes: rule.nodes.clone(),
+            values,
+        }))),
     };
     set.check_orthonormal(&rule)?;
     Ok(set)
@@ -285,13 +354,14 @@ fn normalized_krylov(mode: KrylovMode, rule: &CompositeRule) -> KrylovMode {
 }
 
 /// The normalized exponential-basis coefficients at a root μ: the cofactor
-/// null vector, sign such that the larger of a0, a1 is positive.
+/// null vector, sign such that the larger of a0, a1 is positive; with the
+/// raw basis values at the rule's nodes.
 fn exponential_shape(
     top: &dyn BoundaryCondition,
     bottom: &dyn BoundaryCondition,
     mu: f64,
     rule: &CompositeRule,
-) -> Result<[f64; 4], EigenError> {
+) -> Result<([f64; 4], Vec<[f64; 4]>), EigenError> {
     let m = characteristic(top, bottom, mu)?;
     let mut best = [0.0; 4];
     let mut best_norm = -1.0;
@@ -303,8 +373,10 @@ fn exponential_shape(
             best_norm = norm;
         }
     }
-    let l2 = rule.integrate(|x| {
-        let phi = basis(mu, x);
+    let raw: Vec<[f64; 4]> = rule.nodes.iter().map(|&x| raw_basis(mu, x)).collect();
+    let mut at = raw.iter();
+    let l2 = rule.integrate(|_| {
+        let phi = basis_of(*at.next().expect("one value per node"));
         let v: f64 = (0..4).map(|j| best[j] * phi[0][j]).sum();
         v * v
     });
@@ -317,7 +389,7 @@ fn exponential_shape(
     if lead < 0.0 {
         scale = -scale;
     }
-    Ok(best.map(|c| c * scale))
+    Ok((best.map(|c| c * scale), raw))
 }
 
 impl BeamModes {
@@ -371,14 +443,31 @@ impl BeamModes {
             Shape::Exponential(a) => a,
             Shape::Krylov(m) => return krylov_derivatives(m, x),
         };
-        let phi = basis(mu, x);
-        let mut out = [0.0; 5];
-        let mut f = 1.0;
-        for (k, o) in out.iter_mut().enumerate() {
-            *o = f * (0..4).map(|j| a[j] * phi[k][j]).sum::<f64>();
-            f *= mu;
+        exponential_derivatives(a, mu, &basis(mu, x))
+    }
+
+    /// [`Self::derivatives`] of mode `i` at every node of `nodes`, in order:
+    /// `f(k, derivatives(i, nodes[k]))`, bit for bit, without evaluating
+    /// the basis again when `nodes` are those of the rule [`solve`]
+    /// normalized with.
+    pub fn derivatives_at_nodes(
+        &self,
+        i: usize,
+        nodes: &[f64],
+        mut f: impl FnMut(usize, [f64; 5]),
+    ) {
+        let mu = self.mu[i];
+        if let (Shape::Exponential(a), Some(t)) = (&self.shapes[i], &self.table.0)
+            && t.nodes == nodes
+        {
+            for (k, raw) in t.values[i].iter().enumerate() {
+                f(k, exponential_derivatives(a, mu, &basis_of(*raw)));
+            }
+            return;
         }
-        out
+        for (k, &x) in nodes.iter().enumerate() {
+            f(k, self.derivatives(i, x));
+        }
     }
 
     /// X̃_i(x) (mode `i` 0-based).

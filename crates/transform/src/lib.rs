@@ -108,13 +108,13 @@ impl GittOperators {
         let mut d1 = Mat::<f64>::zeros(q, n); // X_j'(x_q)
         let mut d2 = Mat::<f64>::zeros(q, n); // X_j''(x_q)
         for i in 0..n {
-            for (k, (&x, &w)) in rule.nodes.iter().zip(&rule.weights).enumerate() {
-                let d = modes.derivatives(i, x);
+            modes.derivatives_at_nodes(i, &rule.nodes, |k, d| {
+                let (x, w) = (rule.nodes[k], rule.weights[k]);
                 xw[(i, k)] = w * d[0];
                 xw_arm[(i, k)] = w * (x - 1.0) * d[0];
                 d1[(k, i)] = d[1];
                 d2[(k, i)] = d[2];
-            }
+            });
         }
         let mut a = Mat::<f64>::zeros(n, n);
         let mut b = Mat::<f64>::zeros(n, n);
@@ -236,11 +236,11 @@ impl GittOperators {
         let mut wd = Mat::<f64>::zeros(n, q);
         let mut d = Mat::<f64>::zeros(q, n);
         for i in 0..n {
-            for (k, (&x, &w)) in rule.nodes.iter().zip(&rule.weights).enumerate() {
-                let v = self.modes.derivatives(i, x)[m];
-                wd[(i, k)] = w * v;
+            self.modes.derivatives_at_nodes(i, &rule.nodes, |k, all| {
+                let v = all[m];
+                wd[(i, k)] = rule.weights[k] * v;
                 d[(k, i)] = v;
-            }
+            });
         }
         let mut raw = Mat::<f64>::zeros(n, n);
         faer_call(|| matmul(&mut raw, Accum::Replace, &wd, &d, 1.0, Par::Seq));
