@@ -11,13 +11,7 @@ fn det3(m: [[f64; 3]; 3]) -> f64 {
 
 /// The three indices of 0..4 other than `k`, ascending.
 fn others(k: usize) -> [usize; 3] {
-    let mut out = [0; 3];
-    let mut n = 0;
-    for i in (0..4).filter(|&i| i != k) {
-        out[n] = i;
-        n += 1;
-    }
-    out
+    [[1, 2, 3], [0, 2, 3], [0, 1, 3], [0, 1, 2]][k]
 }
 
 /// Cofactor vector of row `k`: v_j = (−1)^j det(B without row k, column j).
