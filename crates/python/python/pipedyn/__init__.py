@@ -26,10 +26,8 @@ from __future__ import annotations
 from . import _pipedyn, sampling
 from ._case import Case, PipedynWarning, plugins, reproduce
 from ._map import Map
+from ._parametric import CompareSlip, Convergence, ConvergenceRow, SlipModelRow, Study
 from ._results import (
-    CompareSlip,
-    Convergence,
-    ConvergenceRow,
     Critical,
     Event,
     Events,
@@ -41,8 +39,6 @@ from ._results import (
     Plugins,
     Response,
     Shapes,
-    SlipModelRow,
-    Study,
     Sweep,
     Tables,
 )

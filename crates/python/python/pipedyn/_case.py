@@ -8,7 +8,7 @@ from typing import Any, Iterable, Mapping, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
-from . import _args, _pipedyn, _results
+from . import _args, _parametric, _pipedyn, _results
 
 __all__ = ["Case", "PipedynWarning", "plugins", "reproduce"]
 
@@ -264,7 +264,7 @@ class Case:
             raise RuntimeError(f"curve: {d['failed']} value(s) of {key} failed: "
                                + "; ".join(str(p.get("error")) for p in d.get("points", [])
                                            if p.get("error")))
-        return _results.curve_array(d)
+        return _parametric.curve_array(d)
 
     def response(self, gamma_l: Optional[float] = None, tau: Optional[Iterable[float]] = None,
                  at: Optional[float] = None, *, v0: Any = None, w0: Any = None,
@@ -303,7 +303,7 @@ class Case:
         return _results.Shapes.from_report(d)
 
     def study(self, samples: Mapping[str, Any], *, analysis: str = "critical",
-              gamma_max: Optional[float] = None, estimate: bool = True) -> "_results.Study":
+              gamma_max: Optional[float] = None, estimate: bool = True) -> "_parametric.Study":
         """One scalar analysis over N samples of case keys, in parallel in Rust.
 
         ``samples`` is ``{case key: 1-D array of N values}`` (numbers, or
@@ -343,11 +343,11 @@ class Case:
                            gamma_max=_args.opt_number(gamma_max, "gamma_max"),
                            estimate=_args.boolean(estimate, "estimate"))
         _warn(d["warnings"])
-        return _results.Study.from_arrays(cols, d)
+        return _parametric.Study.from_arrays(cols, d)
 
     def convergence(self, gamma_l: Optional[float] = None, *,
                     n_w: Optional[Iterable[int]] = None, orders: Optional[int] = None,
-                    estimate: bool = True) -> "_results.Convergence":
+                    estimate: bool = True) -> "_parametric.Convergence":
         """ω and Γ_l,cr against the truncation order N_W, with the collocation reference.
 
         ``pipedyn convergence``: ``gamma_l`` where ω is compared (default 4),
@@ -362,11 +362,11 @@ class Case:
             estimate=_args.boolean(estimate, "estimate"),
         )
         _warn(d["warnings"])
-        return _results.Convergence.from_report(d)
+        return _parametric.Convergence.from_report(d)
 
     def compare_slip(self, eps_g: Optional[Iterable[float]] = None, *,
                      divergence_only: bool = False, gamma_max: Optional[float] = None,
-                     estimate: bool = True) -> "_results.CompareSlip":
+                     estimate: bool = True) -> "_parametric.CompareSlip":
         """Γ_l,cr against ε_g under every registered slip model (``pipedyn compare-slip``).
 
         ``eps_g`` the gas fractions, each in (0, 1) (default 0.05, 0.10, …,
@@ -381,7 +381,7 @@ class Case:
             estimate=_args.boolean(estimate, "estimate"),
         )
         _warn(d["warnings"])
-        return _results.CompareSlip.from_report(d)
+        return _parametric.CompareSlip.from_report(d)
 
 
 def _from_toml(text: str) -> Case:
