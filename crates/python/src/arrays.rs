@@ -4,6 +4,7 @@
 //! events, the case and the estimate summary as Python objects.
 
 use numpy::{Complex64, PyArray1, PyArrayMethods};
+use pipedyn::stability::RootKind;
 use pipedyn::study::{SampleValue, Samples, StudyAnalysis, StudyOptions, study as run_study};
 use pipedyn::sweep::{SweepOptions, sweep as run};
 use pyo3::prelude::*;
@@ -65,7 +66,7 @@ pub fn sweep_arrays<'py>(
     let mut u = vec![nan; n];
     let mut slot: Vec<Vec<String>> = Vec::with_capacity(n);
     let mut pattern: Vec<Option<String>> = Vec::with_capacity(n);
-    let mut mode_kind: Vec<Vec<Option<String>>> = Vec::with_capacity(n);
+    let mut mode_kind: Vec<Vec<Option<RootKind>>> = Vec::with_capacity(n);
     let mut failed: Vec<(usize, String)> = Vec::new();
     for (i, pt) in r.points.iter().enumerate() {
         u[i] = pt.u_l_m_per_s.unwrap_or(nan);
@@ -84,16 +85,7 @@ pub fn sweep_arrays<'py>(
         }
         slot.push(pt.orders.iter().map(|o| o.omega.slot.clone()).collect());
         pattern.push(pt.pattern.clone());
-        mode_kind.push(
-            pt.modes
-                .iter()
-                .map(|m| {
-                    m.kind
-                        .map(|kd| to_py(py, &kd).and_then(|v| v.extract::<String>()))
-                        .transpose()
-                })
-                .collect::<PyResult<Vec<_>>>()?,
-        );
+        mode_kind.push(pt.modes.iter().map(|m| m.kind).collect());
         if let Some(e) = &pt.error {
             failed.push((i, e.clone()));
         }
@@ -112,7 +104,8 @@ pub fn sweep_arrays<'py>(
     d.set_item("u_l_m_per_s", PyArray1::from_vec(py, u))?;
     d.set_item("slot", slot)?;
     d.set_item("pattern", pattern)?;
-    d.set_item("mode_kind", mode_kind)?;
+    // One conversion for the whole grid (the kinds' serde names).
+    d.set_item("mode_kind", to_py(py, &mode_kind)?)?;
     d.set_item("failed", failed)?;
     d.set_item("events", to_py(py, &r.events)?)?;
     d.set_item("case", to_py(py, &r.case)?)?;

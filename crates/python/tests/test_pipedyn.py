@@ -440,3 +440,16 @@ def test_cantilever_damping_reaches_python_as_computed():
     assert abs(case.frequencies(4.0).omega[0].imag - 4.7552) < 1e-3
     c = case.critical(gamma_max=8)
     assert c.kind == "flutter" and c.mode == 2 and abs(c.gamma_l - 5.59) < 0.01
+
+
+def test_study_divergence_analysis_names_every_kind_in_full():
+    # The first det K = 0 of each sample is `critical`'s first divergence;
+    # below it (gamma_max = 1) the kind is "no_divergence", never truncated.
+    case = pipedyn.Case.paper()
+    st = case.study({"fluid.eps_g": [0.3, 0.7]}, analysis="divergence")
+    for i, eps in enumerate((0.3, 0.7)):
+        want = case.with_(**{"fluid.eps_g": eps}).critical().gamma_l_divergence
+        assert st.gamma_l[i] == want and st.kind[i] == "divergence"
+    low = case.study({"fluid.eps_g": [0.3]}, analysis="divergence", gamma_max=1.0)
+    assert low.kind.tolist() == ["no_divergence"] and np.isnan(low.gamma_l[0])
+    assert low.probabilities()["no_divergence"] == 1.0

@@ -204,7 +204,8 @@ class Study:
 
     Arrays of length N, in sample order: ``gamma_l`` Γ_l,cr (NaN where
     stable or failed), ``kind`` (``"divergence"``, ``"flutter"``,
-    ``"stable"``, ``"failed"``), ``omega`` ω at onset (NaN where none),
+    ``"stable"``, ``"failed"``; with ``analysis="divergence"``:
+    ``"divergence"``, ``"no_divergence"``, ``"failed"``), ``omega`` ω at onset (NaN where none),
     ``error`` the estimate of Γ_l,cr (NaN where none), ``u_l_m_per_s``,
     ``order`` and ``mode`` (0 where none), ``messages`` why a sample failed
     (None elsewhere); ``samples`` the inputs ``{key: array}``. A study
@@ -282,7 +283,7 @@ class Study:
         return cls(
             samples=samples,
             gamma_l=d["gamma_l_cr"],
-            kind=np.asarray(d["kind"], dtype="U10"),
+            kind=np.asarray(d["kind"], dtype="U13"),
             omega=d["omega"],
             error=d["error_estimate"],
             u_l_m_per_s=d["u_l_cr_m_per_s"],

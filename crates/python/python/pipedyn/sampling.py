@@ -124,9 +124,13 @@ def quantiles(values: np.ndarray, q: Sequence[float] = (0.05, 0.25, 0.5, 0.75, 0
     return {float(x): float(np.quantile(v, x)) for x in q}
 
 
+#: The kinds of a study's samples: ``critical`` gives divergence, flutter,
+#: stable or failed; ``divergence`` gives divergence, no_divergence or failed.
+KINDS = ("divergence", "flutter", "stable", "no_divergence", "failed")
+
+
 def probabilities(kind: np.ndarray) -> dict:
-    """The fraction of samples of each kind (``divergence``, ``flutter``, ``stable``, ``failed``)."""
+    """The fraction of samples of each kind of :data:`KINDS`."""
     k = np.asarray(kind)
     n = max(k.size, 1)
-    return {name: float(np.count_nonzero(k == name)) / n
-            for name in ("divergence", "flutter", "stable", "failed")}
+    return {name: float(np.count_nonzero(k == name)) / n for name in KINDS}
