@@ -156,7 +156,7 @@ mod tests {
     #[test]
     fn the_work_runs_on_a_pool_thread_not_the_callers() {
         // The stack size itself is checked end to end under `ulimit -s 64`
-        // (tests/hostile.rs).
+        // (tests/hostile/).
         let pool = match build_pool(2) {
             Ok(p) => p,
             Err((_, why)) => panic!("no pool: {why}"),
