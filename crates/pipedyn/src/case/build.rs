@@ -27,8 +27,41 @@ pub(super) fn build(raw: Table) -> Result<Case, CaseError> {
     let top = build_end(&boundary.top, "top", &ctx)?;
     let bottom = build_end(&boundary.bottom, "bottom", &ctx)?;
 
-    let solver: SolverSchema =
-        CaseSchema::section(schema.solver.as_ref(), "solver")?.unwrap_or_default();
+    let solver = solver_settings(schema.solver.as_ref())?;
+    let terms = terms::build_terms(&raw, &TermContext::from_state(&state))?;
+
+    Ok(Case {
+        raw,
+        state,
+        flow_spec,
+        top: Arc::from(top),
+        bottom: Arc::from(bottom),
+        modes: solver.modes,
+        gamma_max: solver.gamma_max,
+        orders: solver.orders,
+        terms,
+        method: solver.method,
+        points: solver.points,
+        auto_modes: solver.auto_modes,
+        tolerance: solver.tolerance,
+    })
+}
+
+/// The settings `[solver]` gives, validated: everything of a [`Case`] that
+/// depends on that table alone (the flow, the ends and the terms do not).
+pub(super) struct SolverSettings {
+    pub modes: usize,
+    pub gamma_max: f64,
+    pub orders: usize,
+    pub method: Method,
+    pub points: usize,
+    pub auto_modes: bool,
+    pub tolerance: f64,
+}
+
+/// Validates the `[solver]` table (`None`: absent, every default).
+pub(super) fn solver_settings(table: Option<&Value>) -> Result<SolverSettings, CaseError> {
+    let solver: SolverSchema = CaseSchema::section(table, "solver")?.unwrap_or_default();
     let auto_modes = match &solver.modes {
         Some(Value::String(s)) if s == "auto" => true,
         Some(Value::String(s)) => {
@@ -114,18 +147,10 @@ pub(super) fn build(raw: Table) -> Result<Case, CaseError> {
         &format!("an integer in [1, {modes}] (at most solver.modes)"),
     )?
     .unwrap_or(DEFAULT_ORDERS.min(modes));
-    let terms = terms::build_terms(&raw, &TermContext::from_state(&state))?;
-
-    Ok(Case {
-        raw,
-        state,
-        flow_spec,
-        top: Arc::from(top),
-        bottom: Arc::from(bottom),
+    Ok(SolverSettings {
         modes,
         gamma_max,
         orders,
-        terms,
         method,
         points,
         auto_modes,

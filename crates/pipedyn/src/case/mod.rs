@@ -332,6 +332,30 @@ impl Case {
     pub fn with_overrides(&self, overrides: &[(String, String)]) -> Result<Case, CaseError> {
         let mut raw = self.raw.clone();
         apply_overrides(&mut raw, overrides)?;
+        if !overrides.is_empty() && overrides.iter().all(|(k, _)| is_solver_key(k)) {
+            // Only `[solver]` changed, and nothing else of a case depends on
+            // it (build.rs): revalidate that table and keep the flow state,
+            // ends and terms, which are what a full rebuild would make again
+            // from the unchanged tables. The ladders of the error estimates
+            // take this path once per companion (a full rebuild was 13 % of
+            // a study's time).
+            let solver = build::solver_settings(raw.get("solver"))?;
+            return Ok(Case {
+                raw,
+                state: self.state.clone(),
+                flow_spec: self.flow_spec,
+                top: Arc::clone(&self.top),
+                bottom: Arc::clone(&self.bottom),
+                modes: solver.modes,
+                gamma_max: solver.gamma_max,
+                orders: solver.orders,
+                method: solver.method,
+                points: solver.points,
+                auto_modes: solver.auto_modes,
+                tolerance: solver.tolerance,
+                terms: self.terms.clone(),
+            });
+        }
         Self::from_table(raw)
     }
 
@@ -585,5 +609,54 @@ mod tests {
         );
         assert_eq!(parse_value("1e400"), Value::Float(f64::INFINITY));
         assert_eq!(parse_value(""), Value::String(String::new()));
+    }
+
+    /// `with_overrides` on `[solver]` keys alone keeps the flow state,
+    /// ends and terms instead of rebuilding them: the case (and any error)
+    /// must be exactly what a full rebuild of the same table gives.
+    #[test]
+    fn solver_only_overrides_equal_a_full_rebuild() {
+        let base = Case::default_case();
+        let cantilever = Case::from_toml_str(
+            "[dimensionless]\nbeta = 0.2\ngamma = 10.0\n\
+             [boundary.top]\nmodel = \"clamped\"\n[boundary.bottom]\nmodel = \"free\"\n\
+             [[terms]]\nmodel = \"follower-load\"\np = 1.5\n",
+        )
+        .unwrap();
+        let sets: &[&[(&str, &str)]] = &[
+            &[("solver.modes", "6")],
+            &[
+                ("solver.modes", "8"),
+                ("solver.orders", "3"),
+                ("solver.method", "gitt"),
+            ],
+            &[("solver.method", "collocation"), ("solver.points", "40")],
+            &[("solver.modes", "auto")],
+            &[(" solver . tolerance ", "1e-5"), ("solver.gamma_max", "30")],
+            &[("solver.modes", "0")],
+            &[("solver.modes", "4"), ("solver.orders", "5")],
+            &[("solver.nonsense", "1")],
+            &[("solver.method", "\"fem\"")],
+            &[("solver.modes", "{ a = 1 }")],
+        ];
+        for case in [&base, &cantilever] {
+            for set in sets {
+                let overrides: Vec<(String, String)> = set
+                    .iter()
+                    .map(|(k, v)| (k.to_string(), v.to_string()))
+                    .collect();
+                let fast = case.with_overrides(&overrides);
+                let mut raw = case.raw.clone();
+                let full =
+                    apply_overrides(&mut raw, &overrides).and_then(|()| Case::from_table(raw));
+                assert_eq!(format!("{fast:?}"), format!("{full:?}"), "{set:?}");
+            }
+        }
+        assert!(is_solver_key("solver.modes") && is_solver_key(" solver . points"));
+        assert!(
+            !is_solver_key("solver")
+                && !is_solver_key("fluid.eps_g")
+                && !is_solver_key("solvers.x")
+        );
     }
 }

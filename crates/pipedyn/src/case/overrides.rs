@@ -286,3 +286,10 @@ fn table_at<'a>(raw: &'a Table, path: &[String]) -> Option<&'a Table> {
     }
     value.as_table()
 }
+
+/// Whether an override key sets something inside `[solver]` (`solver.modes`,
+/// ` solver . points`), as [`split_key`] reads it; `solver` alone replaces
+/// the whole table and is not one.
+pub(super) fn is_solver_key(key: &str) -> bool {
+    split_key(key).is_ok_and(|segs| segs.len() >= 2 && segs[0] == "solver")
+}
