@@ -212,7 +212,11 @@ fn python_tests(root: &Path, venv: &Path) -> Result<(), String> {
 /// Runs one step with inherited output; an error names the step.
 fn step(name: &str, cmd: &mut Command) -> Result<(), String> {
     println!("== {name}");
-    match cmd.status() {
+    let start = Instant::now();
+    let status = cmd.status();
+    // The wall time of each step, so that a CI log shows where its time goes.
+    println!("== {name}: {:.1} s", start.elapsed().as_secs_f64());
+    match status {
         Ok(s) if s.success() => Ok(()),
         Ok(s) => Err(format!("{name} failed ({s})")),
         Err(e) => Err(format!("{name} could not start: {e}")),
