@@ -13,7 +13,9 @@ liquid velocity. A complex frequency ω = Re ω + i·Im ω belongs to
 w̄ ∝ e^(iωτ): Re ω is the frequency, **Im ω < 0 is growth**.
 
 Errors: bad input raises :class:`ValueError` naming the argument, a failed
-computation :class:`RuntimeError`. Warnings (an error estimate above
+computation :class:`RuntimeError`; a wrong type (a bool, complex, a str or
+None where a number belongs, a float where an integer belongs) raises
+:class:`ArgumentTypeError`, both TypeError and ValueError. Warnings (an error estimate above
 ``solver.tolerance`` …) are :class:`PipedynWarning`.
 
 >>> import pipedyn
@@ -24,7 +26,7 @@ computation :class:`RuntimeError`. Warnings (an error estimate above
 from __future__ import annotations
 
 from . import _pipedyn, sampling
-from ._case import Case, PipedynWarning, plugins, reproduce
+from ._case import ArgumentTypeError, Case, PipedynWarning, plugins, reproduce
 from ._map import Map
 from ._parametric import CompareSlip, Convergence, ConvergenceRow, SlipModelRow, Study
 from ._results import (
@@ -44,6 +46,7 @@ from ._results import (
 )
 
 __all__ = [
+    "ArgumentTypeError",
     "Case",
     "CompareSlip",
     "Convergence",

@@ -2,15 +2,17 @@
 
 from __future__ import annotations
 
+import re as _re
 import warnings as _warnings
-from os import PathLike, fspath
+from os import PathLike, fsdecode, fspath, path as _path
 from typing import Any, Iterable, Mapping, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
 from . import _args, _parametric, _pipedyn, _results
+from ._args import ArgumentTypeError
 
-__all__ = ["Case", "PipedynWarning", "plugins", "reproduce"]
+__all__ = ["ArgumentTypeError", "Case", "PipedynWarning", "plugins", "reproduce"]
 
 
 class PipedynWarning(UserWarning):
@@ -38,7 +40,10 @@ class Case:
     with NumPy fields and ``raw``, the report's every field under the names
     of ``pipedyn <command> --json``). Warnings are :class:`PipedynWarning`.
     Bad input raises ValueError naming the argument; a failed computation
-    RuntimeError.
+    RuntimeError. A wrong type raises :class:`ArgumentTypeError` (both
+    TypeError and ValueError). A case file is read once, here: a later edit
+    of the file, or ``os.chdir``, changes nothing; :attr:`source` is its
+    absolute path, for display.
     """
 
     __slots__ = ("_native",)
@@ -49,19 +54,14 @@ class Case:
             raise ValueError("give path or toml, not both")
         if toml is not None:
             if not isinstance(toml, str):
-                raise ValueError(f"toml must be the TOML text as a str, not {type(toml).__name__}")
+                raise ArgumentTypeError(
+                    f"toml must be the TOML text as a str, not {type(toml).__name__}")
             native = _pipedyn.NativeCase.from_toml(toml)
         elif path is not None:
-            try:
-                p = fspath(path)
-            except TypeError:
-                raise ValueError(
-                    f"path must be a str or os.PathLike, not {type(path).__name__}"
-                ) from None
-            native = _pipedyn.NativeCase.from_file(p)
+            native = _pipedyn.NativeCase.from_file(_case_path(path))
         else:
             native = _pipedyn.NativeCase.paper()
-        if overrides:
+        if overrides is not None:
             native = native.with_overrides(_overrides(overrides))
         self._native = native
 
@@ -79,8 +79,12 @@ class Case:
         return cls()
 
     @classmethod
-    def from_file(cls, path: Union[str, PathLike]) -> "Case":
-        """A case file (TOML, SI units; the same format as ``--case``)."""
+    def from_file(cls, path: Union[str, bytes, PathLike]) -> "Case":
+        """A case file (TOML, SI units; the same format as ``--case``), read once, now.
+
+        ``Case(path)`` by name: the case is the file's text as it is at this
+        call; :attr:`source` is the file's absolute path (for display only).
+        """
         return cls(path)
 
     @classmethod
@@ -98,7 +102,7 @@ class Case:
 
     def set(self, key: str, value: Any) -> "Case":
         """A copy with one case key overridden (``with_`` for a single key)."""
-        return self.with_(**{key: value})
+        return self.with_(**{_args.key(key, "key"): value})
 
     def to_toml(self) -> str:
         """The case as TOML text: every key, after overrides."""
@@ -106,7 +110,7 @@ class Case:
 
     @property
     def source(self) -> str:
-        """Where the case came from (the paper, a path, TOML text)."""
+        """Where the case came from (the paper, a file's absolute path, TOML text); display only."""
         return self._native.source
 
     @property
@@ -145,14 +149,16 @@ class Case:
         ``pipedyn critical``. ``estimate=False`` skips the error estimates
         (``--no-estimate``).
         """
-        d = _pipedyn.critical(self._native, gamma_max=_args.opt_number(gamma_max, "gamma_max"),
-                              estimate=_args.boolean(estimate, "estimate"))
+        a = _args.Args()
+        d = a.call(_pipedyn.critical, self._native,
+                   gamma_max=a.opt_number(gamma_max, "gamma_max"),
+                   estimate=a.boolean(estimate, "estimate"))
         _warn(d["warnings"])
         return _results.Critical.from_report(d)
 
     def modes(self, *, estimate: bool = True) -> "_results.Modes":
         """The beam eigenvalues μ_i of the end conditions (``pipedyn modes``)."""
-        d = _pipedyn.modes(self._native, estimate=_args.boolean(estimate, "estimate"))
+        d = _pipedyn.modes(self._native, estimate=_args.Args().boolean(estimate, "estimate"))
         return _results.Modes.from_report(d)
 
     def frequencies(self, gamma_l: Optional[float] = None, *, estimate: bool = True
@@ -161,11 +167,14 @@ class Case:
 
         For many Γ_l use :meth:`sweep`.
         """
-        if gamma_l is not None and np.ndim(gamma_l) != 0:
-            raise ValueError("gamma_l must be a single real number; for many values use "
-                             "Case.sweep(gamma_l)")
-        d = _pipedyn.frequencies(self._native, gamma_l=_args.opt_number(gamma_l, "gamma_l"),
-                                 estimate=_args.boolean(estimate, "estimate"))
+        if isinstance(gamma_l, (list, tuple)) or (isinstance(gamma_l, np.ndarray)
+                                                  and gamma_l.ndim != 0):
+            raise ArgumentTypeError("gamma_l must be a single real number; for many values use "
+                                    "Case.sweep(gamma_l)")
+        a = _args.Args()
+        d = a.call(_pipedyn.frequencies, self._native,
+                   gamma_l=a.opt_number(gamma_l, "gamma_l"),
+                   estimate=a.boolean(estimate, "estimate"))
         _warn(d["warnings"])
         return _results.Frequencies.from_report(d)
 
@@ -178,13 +187,15 @@ class Case:
         orders are followed, ``step`` the coarse scan step, ``resolution`` the
         width each event is bracketed to.
         """
-        d = _pipedyn.events(
+        a = _args.Args()
+        d = a.call(
+            _pipedyn.events,
             self._native,
-            gamma_max=_args.opt_number(gamma_max, "gamma_max"),
-            orders=_args.opt_integer(orders, "orders"),
-            step=_args.opt_number(step, "step"),
-            resolution=_args.opt_number(resolution, "resolution"),
-            estimate=_args.boolean(estimate, "estimate"),
+            gamma_max=a.opt_number(gamma_max, "gamma_max"),
+            orders=a.opt_integer(orders, "orders"),
+            step=a.opt_number(step, "step"),
+            resolution=a.opt_number(resolution, "resolution"),
+            estimate=a.boolean(estimate, "estimate"),
         )
         _warn(d["warnings"])
         return _results.Events.from_report(d)
@@ -202,10 +213,11 @@ class Case:
         :class:`PipedynWarning` naming it.
         """
         grid = _args.array1(gamma_l, "gamma_l")
-        d = _pipedyn.sweep_arrays(self._native, grid.tolist(),
-                                  orders=_args.opt_integer(orders, "orders"),
-                                  events=_args.boolean(events, "events"),
-                                  estimate=_args.boolean(estimate, "estimate"))
+        a = _args.Args()
+        d = a.call(_pipedyn.sweep_arrays, self._native, grid.tolist(),
+                   orders=a.opt_integer(orders, "orders"),
+                   events=a.boolean(events, "events"),
+                   estimate=a.boolean(estimate, "estimate"))
         _warn(d["warnings"])
         return _results.Sweep.from_arrays(grid, d)
 
@@ -223,10 +235,11 @@ class Case:
 
         xk, xv = _axis(x, "x")
         yk, yv = _axis(y, "y")
-        d = _pipedyn.map(self._native, xk, xv, yk, yv,
-                         gamma_max=_args.opt_number(gamma_max, "gamma_max"),
-                         divergence_only=_args.boolean(divergence_only, "divergence_only"),
-                         estimate=_args.boolean(estimate, "estimate"))
+        a = _args.Args()
+        d = a.call(_pipedyn.map, self._native, xk, xv, yk, yv,
+                   gamma_max=a.opt_number(gamma_max, "gamma_max"),
+                   divergence_only=a.boolean(divergence_only, "divergence_only"),
+                   estimate=a.boolean(estimate, "estimate"))
         _warn(d["warnings"])
         return _map.Map.from_json(d)
 
@@ -252,13 +265,24 @@ class Case:
         >>> str(c["transition"][0]), str(c["kind"][0])
         ('onset', 'divergence')
         """
-        if not isinstance(key, str):
-            raise ValueError(f"key must be a case key (str), not {type(key).__name__}")
-        d = _pipedyn.curve(self._native, key, _args.array1(values, "values").tolist(),
-                           gamma_max=_args.opt_number(gamma_max, "gamma_max"),
-                           gamma_l=_args.opt_number(gamma_l, "gamma_l"),
-                           resolution=_args.opt_number(resolution, "resolution"),
-                           estimate=_args.boolean(estimate, "estimate"))
+        key = _args.key(key, "key")
+        a = _args.Args()
+        grid = _args.array1(values, "values").tolist()
+        try:
+            d = a.call(_pipedyn.curve, self._native, key, grid,
+                       gamma_max=a.opt_number(gamma_max, "gamma_max"),
+                       gamma_l=a.opt_number(gamma_l, "gamma_l"),
+                       resolution=a.opt_number(resolution, "resolution"),
+                       estimate=a.boolean(estimate, "estimate"))
+        except ValueError as e:
+            # The library names the key's axis `x` (the CLI's --x); here it is
+            # `key` (an unknown key) or `values`.
+            msg = str(e)
+            if msg.startswith("x: "):
+                rest = msg[3:]
+                raise ValueError(("key: " if rest.startswith("unknown key") else "values: ")
+                                 + rest) from None
+            raise
         _warn(d["warnings"])
         if d.get("failed"):
             raise RuntimeError(f"curve: {d['failed']} value(s) of {key} failed: "
@@ -281,24 +305,26 @@ class Case:
         ``energy=True`` the energies.
         """
         tau_arr = None if tau is None else _args.array1(tau, "tau").tolist()
-        kw = dict(gamma_l=_args.opt_number(gamma_l, "gamma_l"),
-                  at=_args.opt_number(at, "at"),
-                  w0=_shape(w0, "w0"), v0=_shape(v0, "v0"),
-                  points=_args.opt_integer(points, "points"),
-                  field=_args.boolean(field, "field"),
-                  energy=_args.boolean(energy, "energy"),
-                  estimate=_args.boolean(estimate, "estimate"))
-        d = _pipedyn.response(self._native, tau_arr, **kw)
+        a = _args.Args()
+        kw = dict(gamma_l=a.opt_number(gamma_l, "gamma_l"),
+                  at=a.opt_number(at, "at"),
+                  w0=_shape(a, w0, "w0"), v0=_shape(a, v0, "v0"),
+                  points=a.opt_integer(points, "points"),
+                  field=a.boolean(field, "field"),
+                  energy=a.boolean(energy, "energy"),
+                  estimate=a.boolean(estimate, "estimate"))
+        d = a.call(_pipedyn.response, self._native, tau_arr, **kw)
         _warn(d["warnings"])
         return _results.Response.from_report(d)
 
     def shapes(self, gamma_l: Optional[float] = None, *, orders: Optional[int] = None,
                points: Optional[int] = None, estimate: bool = True) -> "_results.Shapes":
         """The complex mode shapes of the lowest orders at one Γ_l (``pipedyn shapes``)."""
-        d = _pipedyn.shapes(self._native, gamma_l=_args.opt_number(gamma_l, "gamma_l"),
-                            orders=_args.opt_integer(orders, "orders"),
-                            points=_args.opt_integer(points, "points"),
-                            estimate=_args.boolean(estimate, "estimate"))
+        a = _args.Args()
+        d = a.call(_pipedyn.shapes, self._native, gamma_l=a.opt_number(gamma_l, "gamma_l"),
+                   orders=a.opt_integer(orders, "orders"),
+                   points=a.opt_integer(points, "points"),
+                   estimate=a.boolean(estimate, "estimate"))
         _warn(d["warnings"])
         return _results.Shapes.from_report(d)
 
@@ -315,19 +341,28 @@ class Case:
         others. The results are identical however the samples are chunked
         (see examples/dask_study.py).
         """
-        if not isinstance(samples, Mapping) or not samples:
-            raise ValueError("samples must be a non-empty mapping {case key: 1-D array}")
+        if not isinstance(samples, Mapping):
+            raise ArgumentTypeError("samples must be a mapping {case key: 1-D array}, not "
+                                    f"{type(samples).__name__}")
+        if not samples:
+            raise ValueError("samples has no keys: must be a non-empty mapping "
+                             "{case key: 1-D array}")
         cols = {}
         n = None
         for k, v in samples.items():
             if not isinstance(k, str):
-                raise ValueError(f"samples keys must be case keys (str), not {k!r}")
-            arr = np.asarray(v)
+                raise ArgumentTypeError(f"samples keys must be case keys (str), not {k!r}")
+            arr = _args._asarray(v, f"samples[{k!r}]", "numbers or strings")
             if arr.ndim != 1:
                 raise ValueError(f"samples[{k!r}] must be a 1-D array, not shape {arr.shape}")
             if arr.dtype.kind not in "biufUSO":
-                raise ValueError(f"samples[{k!r}] must hold numbers or strings, not dtype "
-                                 f"{arr.dtype}")
+                raise ArgumentTypeError(f"samples[{k!r}] must hold numbers or strings, not "
+                                        f"dtype {arr.dtype}")
+            if arr.dtype.kind == "O":
+                for i, x in enumerate(arr):
+                    if isinstance(x, int) and not isinstance(x, bool) and abs(x) >= 2**1024:
+                        raise ValueError(f"samples[{k!r}][{i}] = {_args.shown(x)} is out of "
+                                         "range: must be a finite number")
             if n is None:
                 n = arr.size
             elif arr.size != n:
@@ -337,11 +372,23 @@ class Case:
         if n == 0:
             raise ValueError("samples has 0 rows: give at least one sample")
         if not isinstance(analysis, str):
-            raise ValueError("analysis must be \"critical\" or \"divergence\"")
-        d = _pipedyn.study(self._native, [(k, v.tolist()) for k, v in cols.items()],
-                           analysis=analysis,
-                           gamma_max=_args.opt_number(gamma_max, "gamma_max"),
-                           estimate=_args.boolean(estimate, "estimate"))
+            raise ArgumentTypeError("analysis must be \"critical\" or \"divergence\", not "
+                                    f"{type(analysis).__name__}")
+        a = _args.Args()
+        try:
+            d = a.call(_pipedyn.study, self._native,
+                       [(k, v.tolist()) for k, v in cols.items()],
+                       analysis=analysis,
+                       gamma_max=a.opt_number(gamma_max, "gamma_max"),
+                       estimate=a.boolean(estimate, "estimate"))
+        except ValueError as e:
+            # The library counts a sample as a CSV row (`row 1, column `k``, 1-based);
+            # here it is samples[k][0].
+            m = _re.match(r"row (\d+), column `(.*?)`: (.*)", str(e))
+            if m:
+                raise ValueError(f"samples[{m.group(2)!r}][{int(m.group(1)) - 1}]: "
+                                 f"{m.group(3)}") from None
+            raise
         _warn(d["warnings"])
         return _parametric.Study.from_arrays(cols, d)
 
@@ -354,12 +401,14 @@ class Case:
         ``n_w`` the truncation orders (``--modes``; default 6, 8, 10, 12),
         ``orders`` how many orders (default 4).
         """
-        d = _pipedyn.convergence(
+        a = _args.Args()
+        d = a.call(
+            _pipedyn.convergence,
             self._native,
-            gamma_l=_args.opt_number(gamma_l, "gamma_l"),
-            n_w=None if n_w is None else _args.integers(n_w, "n_w"),
-            orders=_args.opt_integer(orders, "orders"),
-            estimate=_args.boolean(estimate, "estimate"),
+            gamma_l=a.opt_number(gamma_l, "gamma_l"),
+            n_w=None if n_w is None else a.integers(n_w, "n_w"),
+            orders=a.opt_integer(orders, "orders"),
+            estimate=a.boolean(estimate, "estimate"),
         )
         _warn(d["warnings"])
         return _parametric.Convergence.from_report(d)
@@ -373,12 +422,14 @@ class Case:
         0.95); ``divergence_only`` searches det K = 0 alone (blind to flutter;
         it ignores ``[[terms]]``); ``gamma_max`` the upper end of each search.
         """
-        d = _pipedyn.compare_slip(
+        a = _args.Args()
+        d = a.call(
+            _pipedyn.compare_slip,
             self._native,
             eps_g=None if eps_g is None else _args.array1(eps_g, "eps_g").tolist(),
-            divergence_only=_args.boolean(divergence_only, "divergence_only"),
-            gamma_max=_args.opt_number(gamma_max, "gamma_max"),
-            estimate=_args.boolean(estimate, "estimate"),
+            divergence_only=a.boolean(divergence_only, "divergence_only"),
+            gamma_max=a.opt_number(gamma_max, "gamma_max"),
+            estimate=a.boolean(estimate, "estimate"),
         )
         _warn(d["warnings"])
         return _parametric.CompareSlip.from_report(d)
@@ -388,11 +439,22 @@ def _from_toml(text: str) -> Case:
     return Case(toml=text)
 
 
+def _case_path(path: Any) -> str:
+    """A case file's path as the native side takes it: absolute (so that the
+    case's source stays true after ``os.chdir``), bytes decoded as the OS does."""
+    if isinstance(path, (str, bytes, PathLike)):
+        p = fspath(path)
+        return _path.abspath(fsdecode(p))
+    raise ArgumentTypeError(
+        f"path must be a str, bytes or os.PathLike, not {type(path).__name__}")
+
+
 def _overrides(overrides: Mapping[str, Any]) -> list:
     if not isinstance(overrides, Mapping):
-        raise ValueError(f"overrides must be a mapping of case keys to values, not "
-                         f"{type(overrides).__name__}")
-    return [(str(k), _args.toml_value(v, str(k))) for k, v in overrides.items()]
+        raise ArgumentTypeError(f"overrides must be a mapping of case keys to values, not "
+                                f"{type(overrides).__name__}")
+    return [(_args.key(k, "overrides key"), _args.toml_value(v, k))
+            for k, v in overrides.items()]
 
 
 def plugins() -> "_results.Plugins":
@@ -402,22 +464,24 @@ def plugins() -> "_results.Plugins":
 
 def _axis(axis: Any, name: str) -> tuple:
     if not (isinstance(axis, tuple) and len(axis) == 2 and isinstance(axis[0], str)):
-        raise ValueError(f"{name} must be a pair (case key, values), e.g. "
-                         f"(\"boundary.top.r\", [0, 0.5, 1])")
+        raise ArgumentTypeError(f"{name} must be a pair (case key, values), e.g. "
+                                f"(\"boundary.top.r\", [0, 0.5, 1]), not "
+                                f"{type(axis).__name__}")
     return axis[0], _args.array1(axis[1], f"{name}[1]").tolist()
 
 
-def _shape(v: Any, name: str) -> Any:
+def _shape(a: "_args.Args", v: Any, name: str) -> Any:
     """An initial shape as the library takes it (None, a float, a str, or a pair of lists)."""
     if v is None or isinstance(v, str):
         return v
-    if isinstance(v, (PathLike,)):
-        return fspath(v)
+    if isinstance(v, PathLike):
+        p = fspath(v)
+        return fsdecode(p)
     if isinstance(v, tuple):
         if len(v) != 2:
-            raise ValueError(f"{name} as samples must be a pair (x, values)")
+            raise ValueError(f"{name} as samples must be a pair (x, values), not {len(v)} items")
         return (_args.array1(v[0], f"{name}[0]").tolist(), _args.array1(v[1], f"{name}[1]").tolist())
-    return _args.number(v, name)
+    return a.number(v, name)
 
 
 def reproduce(tables: Optional[Iterable[int]] = None) -> "_results.Tables":
@@ -426,7 +490,9 @@ def reproduce(tables: Optional[Iterable[int]] = None) -> "_results.Tables":
     ``tables`` a selection of 1, 2 and 5 (default all); an unselected table's
     rows are empty.
     """
-    d = _pipedyn.reproduce(None if tables is None else _args.integers(tables, "tables"))
+    a = _args.Args()
+    d = a.call(_pipedyn.reproduce,
+               None if tables is None else a.integers(tables, "tables", limit=_args.U32_MAX))
     return _results.Tables(
         table1=(d["table1"] or {}).get("rows", []),
         table2=(d["table2"] or {}).get("rows", []),
