@@ -6,6 +6,13 @@ objects (dicts, lists, floats; None where a value does not exist), plus a
 ``warnings`` list; :func:`sweep_arrays` and :func:`study` return NumPy
 arrays. Bad input raises ValueError naming the argument, a failed
 computation RuntimeError.
+
+The native functions take exact types (``int`` counts within 0…2^64 − 1,
+``float`` values, ``bool`` flags, lists of them); ``pipedyn.Case`` checks
+every argument first (``_args.py``: wrong types raise ArgumentTypeError,
+integers the native types cannot hold go over as stand-ins that the range
+checks refuse). :meth:`NativeCase.from_file` reads the file once; the
+package passes it an absolute path.
 """
 
 from typing import Any, Dict, List, Optional, Sequence, Tuple, Union
