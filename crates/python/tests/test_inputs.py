@@ -461,3 +461,54 @@ def test_a_case_file_is_read_once_at_construction(tmp_path, monkeypatch):
     # A path that does not exist (now) is a ValueError naming it.
     with pytest.raises(ValueError, match=r"cannot read case file .*c\.toml"):
         pipedyn.Case("c.toml")
+
+
+# ---------------------------------------------------------------- sampling
+
+def test_sampling_refuses_hostile_input_with_value_errors_naming_it():
+    """Issue 24 class 8: Choice("ab") raised IndexError, Uniform("0", 1) and
+    Normal(0, 10**400) a bare TypeError, draw(10**400) NumPy's unnamed error,
+    seed=1.5 a bare TypeError; now each is a ValueError naming the argument."""
+    s = pipedyn.sampling
+    u = s.Uniform(0, 1)
+    cases = [
+        (lambda: s.draw(10**400, {"a": u}), r"^n must be an integer in \[1, 2\^63\), not 1e\+400"),
+        (lambda: s.draw(-3, {"a": u}), r"^n must be an integer in \[1, 2\^63\), not -3"),
+        (lambda: s.draw(2.0, {"a": u}), r"^n must be an integer .*not the float 2\.0"),
+        (lambda: s.draw(True, {"a": u}), r"^n must be an integer, not a bool"),
+        (lambda: s.draw(5, {"a": u}, seed=-1), r"^seed must be an integer >= 0, not -1"),
+        (lambda: s.draw(5, {"a": u}, seed=1.5), r"^seed must be an integer"),
+        (lambda: s.draw(5, [("a", u)]), r"^spec must be a mapping"),
+        (lambda: s.draw(5, {1: u}), r"^spec keys must be case keys"),
+        (lambda: s.draw(5, {"a": 3}), r"^spec\['a'\] must be Uniform"),
+        (lambda: s.Uniform("0", 1), r"^Uniform\.low must be a single real number"),
+        (lambda: s.Uniform(0, 1 + 1j), r"^Uniform\.high must be a real number, not complex"),
+        (lambda: s.Uniform(1, 0), r"^Uniform\(low=1\.0, high=0\.0\): need finite low < high"),
+        (lambda: s.Normal(0, True), r"^Normal\.std must be a real number, not a bool"),
+        (lambda: s.Normal(0, 10**400), r"^Normal\(mean=0\.0, std=inf\): need finite"),
+        (lambda: s.LogNormal(-1, 0.1), r"^LogNormal\(median=-1\.0"),
+        (lambda: s.Choice("ab"), r"^Choice\.options must be a list of strings or of numbers"),
+        (lambda: s.Choice([]), r"^Choice\(options=\[\]\): give at least one option"),
+        (lambda: s.Choice([1, "a"]), r"^Choice\.options mixes strings and numbers"),
+        (lambda: s.Choice(["a", "b"], p=[1.0]), r"^Choice\.p has 1 values, options 2"),
+        (lambda: s.Choice(["a", "b"], p=[0.7, 0.7]), r"^Choice\.p = \[0\.7, 0\.7\] is out of"),
+        (lambda: s.Choice(["a", "b"], p=[[0.5, 0.5]]), r"^Choice\.p must be a 1-D array"),
+        (lambda: s.quantiles([1.0, 2.0], q=[1.5]), r"^q = \[1\.5\] is out of range"),
+        (lambda: s.quantiles([[1.0, 2.0]]), r"^values must be a 1-D array, not shape \(1, 2\)"),
+    ]
+    for call, pattern in cases:
+        with pytest.raises(ValueError, match=pattern) as e:
+            call()
+        assert "\n" not in str(e.value)
+
+
+def test_sampling_draws_what_it_drew_before_the_checks():
+    """The checks convert without changing a draw: the same seed gives the
+    same samples as NumPy's generator called directly (the reference)."""
+    s = pipedyn.sampling
+    got = s.draw(np.int64(100), {"a": s.Uniform(0, 1), "b": s.Choice(["x", "y"], p=(0.25, 0.75)),
+                                 "c": s.LogNormal(2, 0.3)}, seed=np.uint8(7))
+    rng = np.random.default_rng(7)
+    assert np.array_equal(got["a"], rng.uniform(0.0, 1.0, 100))
+    assert np.array_equal(got["b"], np.array(["x", "y"])[rng.choice(2, size=100, p=[0.25, 0.75])])
+    assert np.array_equal(got["c"], rng.lognormal(np.log(2.0), 0.3, 100))

@@ -62,6 +62,23 @@ def _is_bool(value: Any) -> bool:
     )
 
 
+def index(value: Any, name: str) -> int:
+    """An integer of any size: ``int`` or a NumPy integer (``operator.index``;
+    bool and every float refused)."""
+    if _is_bool(value):
+        raise ArgumentTypeError(f"{name} must be an integer, not a bool ({value!r})")
+    if isinstance(value, (float, np.floating)):
+        raise ArgumentTypeError(
+            f"{name} must be an integer (int or NumPy integer), not the float {float(value)!r}"
+        )
+    try:
+        return operator.index(value)
+    except TypeError:
+        raise ArgumentTypeError(
+            f"{name} must be an integer (int or NumPy integer), not {_type_name(value)}"
+        ) from None
+
+
 class Args:
     """The checked arguments of one call into the native module.
 
@@ -123,18 +140,7 @@ class Args:
         One outside [0, ``limit``] (the native type's range) goes over as
         ``limit``, which every integer option's range refuses, named as given.
         """
-        if _is_bool(value):
-            raise ArgumentTypeError(f"{name} must be an integer, not a bool ({value!r})")
-        if isinstance(value, (float, np.floating)):
-            raise ArgumentTypeError(
-                f"{name} must be an integer (int or NumPy integer), not the float {float(value)!r}"
-            )
-        try:
-            v = operator.index(value)
-        except TypeError:
-            raise ArgumentTypeError(
-                f"{name} must be an integer (int or NumPy integer), not {_type_name(value)}"
-            ) from None
+        v = index(value, name)
         if 0 <= v <= limit:
             return v
         self._stand_in(name, str(limit), shown(v))
