@@ -512,3 +512,20 @@ def test_sampling_draws_what_it_drew_before_the_checks():
     assert np.array_equal(got["a"], rng.uniform(0.0, 1.0, 100))
     assert np.array_equal(got["b"], np.array(["x", "y"])[rng.choice(2, size=100, p=[0.25, 0.75])])
     assert np.array_equal(got["c"], rng.lognormal(np.log(2.0), 0.3, 100))
+
+
+def test_case_paths_of_any_bytes_and_non_files(tmp_path):
+    """Issue 24 class 8: a bytes path (even not UTF-8) is a path, read once;
+    a FIFO or a directory is refused at once with a ValueError naming the file."""
+    p = os.path.join(os.fsencode(tmp_path), b"caf\xff.toml")
+    with open(p, "wb") as f:
+        f.write(TEXT.encode())
+    case = pipedyn.Case(p)
+    # The source is for display: the undecodable byte shows as U+FFFD.
+    assert case == CASE and case.source == str(tmp_path / "caf\ufffd.toml")
+    fifo = tmp_path / "fifo.toml"
+    os.mkfifo(fifo)
+    with pytest.raises(ValueError, match=r"^cannot read case file .*fifo\.toml.*not a regular"):
+        pipedyn.Case(fifo)
+    with pytest.raises(ValueError, match=r"^cannot read case file .*not a regular"):
+        pipedyn.Case.from_file(tmp_path)
