@@ -295,6 +295,8 @@ def test_huge_and_negative_integers_get_the_librarys_range_not_overflow_error():
         (lambda: CASE.sweep([1.0, 10**400]),
          "gamma_l[1] = 1e+400 is out of range: must be a finite number"),
         (lambda: CASE.set("fluid.eps_g", 10**400), "fluid.eps_g = 1e+400 is out of range"),
+        (lambda: CASE.response(1.0, [0.0], w0=10**400), "w0 = 1e+400: must be a finite number"),
+        (lambda: CASE.response(1.0, [0.0], at=-(10**400)), "at = -1e+400 is out of range"),
     ]
     for call, start in cases:
         with pytest.raises(ValueError) as e:

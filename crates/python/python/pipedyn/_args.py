@@ -103,12 +103,12 @@ class Args:
         except ValueError as e:
             msg = str(e)
             for said, given in self._said:
-                if msg.startswith(said):
+                if msg.startswith(said) and msg[len(said):len(said) + 1] in (" ", ":"):
                     raise ValueError(given + msg[len(said):]) from None
             raise
 
     def _stand_in(self, name: str, stand_in: str, given: str) -> None:
-        self._said.append((f"{name} = {stand_in} ", f"{name} = {given} "))
+        self._said.append((f"{name} = {stand_in}", f"{name} = {given}"))
 
     # ------------------------------------------------------------ scalars
 

@@ -463,11 +463,12 @@ def plugins() -> "_results.Plugins":
 
 
 def _axis(axis: Any, name: str) -> tuple:
-    if not (isinstance(axis, tuple) and len(axis) == 2 and isinstance(axis[0], str)):
+    if not (isinstance(axis, tuple) and len(axis) == 2):
+        what = (f"a tuple of {len(axis)} items" if isinstance(axis, tuple)
+                else type(axis).__name__)
         raise ArgumentTypeError(f"{name} must be a pair (case key, values), e.g. "
-                                f"(\"boundary.top.r\", [0, 0.5, 1]), not "
-                                f"{type(axis).__name__}")
-    return axis[0], _args.array1(axis[1], f"{name}[1]").tolist()
+                                f"(\"boundary.top.r\", [0, 0.5, 1]), not {what}")
+    return _args.key(axis[0], f"{name}[0]"), _args.array1(axis[1], f"{name}[1]").tolist()
 
 
 def _shape(a: "_args.Args", v: Any, name: str) -> Any:
