@@ -505,7 +505,7 @@ def test_sampling_refuses_hostile_input_with_value_errors_naming_it():
 
 
 def test_sampling_draws_what_it_drew_before_the_checks():
-    """The checks convert without changing a draw: the same seed gives the
+    """Issue 24 class 8: the checks convert without changing a draw: the same seed gives the
     same samples as NumPy's generator called directly (the reference)."""
     s = pipedyn.sampling
     got = s.draw(np.int64(100), {"a": s.Uniform(0, 1), "b": s.Choice(["x", "y"], p=(0.25, 0.75)),
