@@ -201,6 +201,36 @@ impl Outputs {
         written.map_err(fail)
     }
 
+    /// [`Outputs::stage`] with the bytes that `write` writes (through a
+    /// buffer), so that a large output (a field of 1e8 rows) never exists
+    /// in memory whole (issue 24, class 3).
+    pub fn stage_with(
+        &mut self,
+        target: &Path,
+        write: impl FnOnce(&mut dyn std::io::Write) -> std::io::Result<()>,
+    ) -> Result<(), CliError> {
+        let fail = |e: std::io::Error| {
+            CliError::Compute(format!(
+                "cannot write `{}`: {}",
+                target.display(),
+                io_message(&e)
+            ))
+        };
+        sweep_stale(target);
+        let mut temp = temp_for(target).map_err(fail)?;
+        register(temp.path());
+        let written = {
+            let mut w = std::io::BufWriter::with_capacity(1 << 16, temp.as_file_mut());
+            write(&mut w).and_then(|()| w.flush())
+        }
+        .and_then(|()| temp.as_file().sync_all());
+        self.staged.push(Staged {
+            temp,
+            target: target.to_path_buf(),
+        });
+        written.map_err(fail)
+    }
+
     /// Renames every staged file over its target, in the order staged.
     /// On failure the files not yet renamed are removed.
     pub fn commit(mut self) -> Result<(), CliError> {

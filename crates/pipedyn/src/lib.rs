@@ -81,6 +81,7 @@ pub mod estimate;
 pub mod events;
 pub mod frequencies;
 pub mod map;
+pub mod memory;
 pub mod modes;
 pub mod options;
 pub mod paper;

@@ -163,16 +163,20 @@ fn trace_csv(r: &ResponseReport) -> String {
     s
 }
 
-/// The CSV of `--field`: τ, t, x, w at every τ and x.
-fn field_csv(field: &pipedyn::response::Field) -> String {
-    let mut s = String::from("tau,t_s,x,w\n");
+/// The CSV of `--field`: τ, t, x, w at every τ and x, written row by row
+/// (up to 1e8 rows: never one string).
+fn write_field_csv(
+    field: &pipedyn::response::Field,
+    w: &mut dyn std::io::Write,
+) -> std::io::Result<()> {
+    w.write_all(b"tau,t_s,x,w\n")?;
     for p in &field.profiles {
         let t = csv_num(p.t_s);
         for (x, wj) in field.x.iter().zip(&p.w) {
-            let _ = writeln!(s, "{},{t},{x},{wj}", p.tau);
+            writeln!(w, "{},{t},{x},{wj}", p.tau)?;
         }
     }
-    s
+    Ok(())
 }
 
 /// The figure of `--plot`: the time trace.
@@ -211,6 +215,14 @@ pub fn run(args: &ResponseArgs) -> Result<u8, CliError> {
         .check(&[("--field", &args.field), ("--animate", &args.animate)])?;
     let field = check_out_file("--field", &args.field, None)?;
     let animate = check_out_file("--animate", &args.animate, Some("svg"))?;
+    // Before reading any file or doing any work (the facade checks it too).
+    pipedyn::response::check_memory(
+        args.tau.0.len(),
+        args.points,
+        field.is_some(),
+        animate.is_some(),
+        ["--tau", "--points"],
+    )?;
     let options = ResponseOptions {
         gamma_l: Some(args.velocity.gamma_l),
         tau: args.tau.0.clone(),
@@ -230,10 +242,8 @@ pub fn run(args: &ResponseArgs) -> Result<u8, CliError> {
     let case_label = super::sweep::case_label(&loaded.case);
     // Build every output before writing any, so a failure leaves no file.
     let csv = out.as_ref().map(|f| (f, trace_csv(r)));
-    let field_out = field
-        .as_ref()
-        .zip(r.field.as_ref())
-        .map(|(f, data)| (f, field_csv(data)));
+    // The field is written straight to its temporary file below.
+    let field_out = field.as_ref().zip(r.field.as_ref());
     let mut anim_out = None;
     if let (Some(f), Some(frames)) = (&animate, &r.frames) {
         let title = format!("w(x, τ) at Γ_l = {} ({case_label})", r.gamma_l);
@@ -263,8 +273,8 @@ pub fn run(args: &ResponseArgs) -> Result<u8, CliError> {
     if let Some((f, svg)) = &svg_out {
         files.stage(&f.0, svg.as_bytes())?;
     }
-    if let Some((f, s)) = &field_out {
-        files.stage(&f.0, s.as_bytes())?;
+    if let Some((f, data)) = field_out {
+        files.stage_with(&f.0, |w| write_field_csv(data, w))?;
     }
     if let Some((f, svg)) = &anim_out {
         files.stage(&f.0, svg.as_bytes())?;

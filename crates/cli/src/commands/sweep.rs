@@ -14,7 +14,7 @@ use pipedyn::sweep::{SweepOptions, SweepPoint, Tick, points, sweep};
 
 use crate::common::{
     CaseArgs, CliError, EXIT_OK, Table, Units, Values, case_header, check_out_file, command_json,
-    csv_field, csv_num, fmt, fmt_opt, gamma_values, order_count, pm, print_json, warn_all,
+    csv_field, csv_num, fmt, fmt_opt, gamma_values, order_count, pm, print_json_streaming, warn_all,
 };
 use crate::common::{OutputArgs, OutputFiles, discretization_label, files_json, report_written};
 use crate::outputs::Outputs;
@@ -152,6 +152,13 @@ pub fn run(args: &SweepArgs) -> Result<u8, CliError> {
     let k = args.orders.unwrap_or(case.orders());
     // The facade checks this too, naming its option; here the flag.
     orders_within_modes("--orders", k, case.n_w())?;
+    // Before the work, naming the flags (the facade checks it too).
+    pipedyn::sweep::check_memory(
+        args.gamma_l.0.len(),
+        k,
+        pipedyn::sweep::roots_per_point(case),
+        ["--gamma-l", "--orders"],
+    )?;
     let options = SweepOptions {
         gamma_l: args.gamma_l.0.clone(),
         orders: Some(k),
@@ -188,7 +195,7 @@ pub fn run(args: &SweepArgs) -> Result<u8, CliError> {
     if let Some(b) = bar.get() {
         b.finish_and_clear();
     }
-    let report = result?;
+    let mut report = result?;
     warn_all(&report.warnings);
     let units = Units::of(case);
     let events: Vec<StabilityEvent> = report.events.iter().map(|e| e.event.clone()).collect();
@@ -222,9 +229,11 @@ pub fn run(args: &SweepArgs) -> Result<u8, CliError> {
     }
     files.commit()?;
     if json {
+        // The points are written one at a time, never as one JSON value.
+        let points = std::mem::take(&mut report.points);
         let mut j = command_json("sweep", &report);
         j["files"] = files_json(&[("csv", &out), ("plot", &plot), ("argand", &argand)]);
-        print_json(j);
+        print_json_streaming(j, "points", &points);
         return Ok(EXIT_OK);
     }
     let r = &report;

@@ -27,7 +27,7 @@ pub use flags::{
     CriticalSearchArgs, GammaLArg, GammaMaxArg, OutputArgs, OutputFiles, files_json, report_written,
 };
 pub use format::{csv_field, csv_num, fmt, fmt_opt, num};
-pub use json::{command_json, print_json, to_json};
+pub use json::{command_json, print_json, print_json_streaming, to_json};
 pub use onset::{OnsetColumns, add_onset};
 pub use parse::{
     ModeList, Values, gamma_values, mode_list, non_negative_values, order_count, positive,

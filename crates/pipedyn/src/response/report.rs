@@ -31,6 +31,53 @@ pub const DEFAULT_AT: f64 = 0.5;
 /// [`ResponseOptions::tau`], as a value list ([`parse_values`]).
 pub const DEFAULT_TAU: &str = "290:300:0.01";
 
+/// Bytes held per value w(x_j, τ) of the field: the value (8 B) and its
+/// share of the growing vectors; the command line writes the field's CSV
+/// row by row, so its text is never held.
+pub const FIELD_VALUE_BYTES: f64 = 16.0;
+
+/// Bytes held per value of an animation's frames: the value, and its
+/// share of the SVG text (a path coordinate pair in each frame, ≈ 20 B,
+/// measured 14 B on 300 frames × 1000 points), with a margin.
+pub const FRAME_VALUE_BYTES: f64 = 64.0;
+
+/// Checks the memory of a response's field (`taus` × `points` values)
+/// and animation frames (at most [`MAX_FRAMES`] × `points`) against
+/// [`crate::memory::MEMORY_LIMIT_BYTES`], before the work; `names` are the
+/// options of the times and the points as the caller spells them.
+///
+/// # Errors
+///
+/// [`AnalysisError::Input`]: `response: the field of 100000 τ × 100000
+/// points needs about 160 GB, above the limit of 2 GiB; reduce …`.
+pub fn check_memory(
+    taus: usize,
+    points: usize,
+    field: bool,
+    frames: bool,
+    names: [&str; 2],
+) -> Result<f64, AnalysisError> {
+    let (mut need, mut shown) = (0.0, Vec::new());
+    if field {
+        need += taus as f64 * points as f64 * FIELD_VALUE_BYTES;
+        shown.push(format!("the field of {taus} τ × {points} points"));
+    }
+    if frames {
+        let n = taus.min(MAX_FRAMES);
+        need += n as f64 * points as f64 * FRAME_VALUE_BYTES;
+        shown.push(format!("{n} frames × {points} points"));
+    }
+    if shown.is_empty() {
+        return Ok(0.0);
+    }
+    crate::memory::check(
+        "response",
+        &shown.join(" and "),
+        need,
+        &format!("{} values or {}", names[0], names[1]),
+    )
+}
+
 /// Points x/L of a field or animation by default
 /// ([`ResponseOptions::points`]).
 pub const DEFAULT_POINTS: usize = 51;
@@ -327,7 +374,7 @@ fn check_shape(name: &str, shape: &InitialShape) -> Result<(), AnalysisError> {
 }
 
 /// The free response of `prepared` at Γ_l from the options' initial
-/// shapes: w(X, τ) at every τ, with SI values, the error estimate and
+/// shapes (after [`check_memory`]): w(X, τ) at every τ, with SI values, the error estimate and
 /// what the options ask for on top (energies, field, frames).
 ///
 /// # Errors
@@ -347,6 +394,13 @@ pub fn response(
     let taus = &options.tau;
     options::non_negative_values("tau", taus, MAX_VALUES)?;
     let points = options::point_count("points", options.points.unwrap_or(DEFAULT_POINTS))?;
+    check_memory(
+        taus.len(),
+        points,
+        options.field,
+        options.frames,
+        ["tau", "points"],
+    )?;
     let (w0, v0) = (&options.w0, &options.v0);
     check_shape("w0", w0)?;
     check_shape("v0", v0)?;

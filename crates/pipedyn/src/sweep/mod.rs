@@ -15,6 +15,7 @@ mod point;
 use std::time::{Duration, Instant};
 
 use pipedyn_stability::{OrderFrequency, StabilityAnalyzer};
+use pipedyn_transform::SystemFamily as _;
 use serde::Serialize;
 
 pub use grid::{SweepArrays, SweepData, compute};
@@ -59,6 +60,53 @@ pub const DEFAULT_GAMMA_L: &str = "0:15:0.05";
 
 /// Width in Γ_l to which the events of a sweep are bracketed.
 pub const EVENT_RESOLUTION: f64 = DEFAULT_RESOLUTION;
+
+/// Bytes a sweep holds per root of each point's spectrum while it runs
+/// (all 2·N roots of an order-N model, their orders and labels, and the
+/// estimate's two companion spectra): measured 68–89 B per root from the
+/// peak RSS of `sweep` at N_W = 10 and 60 (issue 24), taken as 128.
+pub const ROOT_BYTES: f64 = 128.0;
+
+/// Bytes a sweep holds per reported order at each point: the report's
+/// root, SI values, branch, mode root and estimate, and one rendering of
+/// them (the aligned table's cells, the CSV text, the figures' paths; the
+/// JSON is written a point at a time): measured 360–460 B from the peak
+/// RSS of `sweep` with 4, 10 and 60 orders (issue 24), taken as 640.
+pub const ORDER_BYTES: f64 = 640.0;
+
+/// The roots per point a sweep of `case` holds (2·N_W, or 2·points for
+/// collocation; for `solver.modes = "auto"`, 2·N_W of the default N_W,
+/// which [`sweep`] checks again once N_W is chosen).
+pub fn roots_per_point(case: &crate::Case) -> usize {
+    match case.method() {
+        crate::case::Method::Collocation => 2 * case.points(),
+        _ => 2 * case.n_w(),
+    }
+}
+
+/// Checks the memory of a sweep of `points` Γ_l values, `k` orders and
+/// `roots` roots per point against [`crate::memory::MEMORY_LIMIT_BYTES`],
+/// before the work; `names` are the options of the points and the orders
+/// as the caller spells them (`gamma_l`, `orders`; `--gamma-l`, `--orders`).
+///
+/// # Errors
+///
+/// [`AnalysisError::Input`]: `sweep: 100000 points × 200 orders (400 roots
+/// each) needs about 18 GB, above the limit of 2 GiB; reduce …`.
+pub fn check_memory(
+    points: usize,
+    k: usize,
+    roots: usize,
+    names: [&str; 2],
+) -> Result<f64, AnalysisError> {
+    let need = points as f64 * (roots as f64 * ROOT_BYTES + k as f64 * ORDER_BYTES);
+    crate::memory::check(
+        "sweep",
+        &format!("{points} points × {k} orders ({roots} roots each)"),
+        need,
+        &format!("{} points, {} or solver.modes", names[0], names[1]),
+    )
+}
 
 /// The options of [`sweep`].
 #[derive(Clone, Debug, PartialEq)]
@@ -126,8 +174,9 @@ impl SweepReport {
 ///
 /// # Errors
 ///
-/// [`AnalysisError::Input`] for an option out of range or a case the
-/// discretization refuses; [`AnalysisError::Compute`] if the estimates or
+/// [`AnalysisError::Input`] for an option out of range, a case the
+/// discretization refuses, or a sweep whose memory ([`check_memory`])
+/// would exceed the limit; [`AnalysisError::Compute`] if the estimates or
 /// the event search fail.
 pub fn sweep(
     prepared: &Prepared,
@@ -143,7 +192,10 @@ pub fn sweep(
         None => case.orders(),
     };
     options::orders_within_modes("orders", k, case.n_w())?;
+    check_memory(grid.len(), k, roots_per_point(case), ["gamma_l", "orders"])?;
     let model = Discretization::of(case)?;
+    // Again with the order N_W = "auto" chose.
+    check_memory(grid.len(), k, 2 * model.order(), ["gamma_l", "orders"])?;
     let units = Units::of(case);
     if let Some(p) = progress {
         // One point, timed, gives the estimate of the whole run.
