@@ -80,6 +80,7 @@ pub mod error;
 pub mod estimate;
 pub mod events;
 pub mod frequencies;
+pub mod input_file;
 pub mod map;
 pub mod memory;
 pub mod modes;

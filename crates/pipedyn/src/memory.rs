@@ -105,7 +105,10 @@ mod tests {
     fn a_refused_allocation_is_an_error_not_an_abort() {
         let e = try_filled("the field", usize::MAX / 8, 0.0_f64).unwrap_err();
         assert!(!e.is_input());
-        assert!(e.message().starts_with("out of memory: the field needs"), "{e}");
+        assert!(
+            e.message().starts_with("out of memory: the field needs"),
+            "{e}"
+        );
         assert_eq!(try_filled("x", 3, 1u8).unwrap(), vec![1, 1, 1]);
     }
 }

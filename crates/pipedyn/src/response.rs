@@ -53,8 +53,8 @@ pub mod text;
 pub use energy::Energy;
 pub use initial::{InitialShape, Projection, Samples};
 pub use report::{
-    FIELD_VALUE_BYTES, FRAME_VALUE_BYTES, Field, InitialSummary, Profile, ResponseOptions, ResponseReport, VelocityEcho, response,
-    check_memory, response_error, trace,
+    FIELD_VALUE_BYTES, FRAME_VALUE_BYTES, Field, InitialSummary, Profile, ResponseOptions,
+    ResponseReport, VelocityEcho, check_memory, response, response_error, trace,
 };
 pub use text::read_samples;
 

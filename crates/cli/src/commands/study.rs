@@ -70,10 +70,12 @@ fn analysis(s: &str) -> Result<StudyAnalysis, String> {
 /// Reads and parses `--samples`.
 fn read_samples(path: &PathBuf) -> Result<Samples, CliError> {
     let shown = path.display();
-    let text = std::fs::read(path)
-        .map_err(|e| CliError::Input(format!("cannot read --samples `{shown}`: {e}")))?;
-    let text = String::from_utf8(text)
-        .map_err(|_| CliError::Input(format!("--samples `{shown}` is not UTF-8 text")))?;
+    // A regular file of at most 16 MiB, like a case file (issue 24).
+    let text =
+        pipedyn::input_file::read_text(path, "a samples file").map_err(|e| match e.as_str() {
+            "not UTF-8 text" => CliError::Input(format!("--samples `{shown}` is not UTF-8 text")),
+            _ => CliError::Input(format!("cannot read --samples `{shown}`: {e}")),
+        })?;
     Samples::from_csv(&text).map_err(|e| CliError::Input(format!("--samples `{shown}`: {e}")))
 }
 

@@ -14,7 +14,8 @@ use pipedyn::sweep::{SweepOptions, SweepPoint, Tick, points, sweep};
 
 use crate::common::{
     CaseArgs, CliError, EXIT_OK, Table, Units, Values, case_header, check_out_file, command_json,
-    csv_field, csv_num, fmt, fmt_opt, gamma_values, order_count, pm, print_json_streaming, warn_all,
+    csv_field, csv_num, fmt, fmt_opt, gamma_values, order_count, pm, print_json_streaming,
+    warn_all,
 };
 use crate::common::{OutputArgs, OutputFiles, discretization_label, files_json, report_written};
 use crate::outputs::Outputs;

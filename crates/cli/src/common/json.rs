@@ -82,7 +82,11 @@ mod tests {
 
     #[test]
     fn streaming_prints_the_same_bytes_as_the_whole_value() {
-        let items = vec![json!({"b": [1, {"z": null, "a": 2.5}], "a": "x"}), json!([]), json!({})];
+        let items = vec![
+            json!({"b": [1, {"z": null, "a": 2.5}], "a": "x"}),
+            json!([]),
+            json!({}),
+        ];
         for items in [items.clone(), Vec::new()] {
             let head = json!({"zeta": {"q": [1, 2]}, "alpha": 1, "files": {}, "m": []});
             let mut whole = head.clone();

@@ -4,40 +4,17 @@
 use super::*;
 
 /// Largest case file read, in bytes (16 MiB; the paper's case is 1 KiB).
-pub const MAX_CASE_FILE_BYTES: u64 = 16 << 20;
+pub const MAX_CASE_FILE_BYTES: u64 = crate::input_file::MAX_INPUT_FILE_BYTES;
 
 /// Reads a case file's text: a regular file of at most
 /// [`MAX_CASE_FILE_BYTES`] (not a directory, device or pipe, which could
-/// block or never end), read with that cap even if the file grows meanwhile.
+/// block or never end), read with that cap even if the file grows meanwhile
+/// ([`crate::input_file::read_text`]).
 pub(super) fn read_case_text(path: &Path) -> Result<String, CaseError> {
-    use std::io::Read as _;
-    let io = |message: String| CaseError::Io {
+    crate::input_file::read_text(path, "a case file").map_err(|message| CaseError::Io {
         path: path.to_path_buf(),
         message,
-    };
-    let meta = std::fs::metadata(path).map_err(|e| io(e.to_string()))?;
-    if !meta.is_file() {
-        return Err(io(
-            "not a regular file (a directory, device or pipe cannot be a case file)".into(),
-        ));
-    }
-    let too_big = || {
-        io(format!(
-            "larger than the limit of {MAX_CASE_FILE_BYTES} bytes (16 MiB)"
-        ))
-    };
-    if meta.len() > MAX_CASE_FILE_BYTES {
-        return Err(too_big());
-    }
-    let file = std::fs::File::open(path).map_err(|e| io(e.to_string()))?;
-    let mut bytes = Vec::new();
-    file.take(MAX_CASE_FILE_BYTES + 1)
-        .read_to_end(&mut bytes)
-        .map_err(|e| io(e.to_string()))?;
-    if bytes.len() as u64 > MAX_CASE_FILE_BYTES {
-        return Err(too_big());
-    }
-    String::from_utf8(bytes).map_err(|_| io("not UTF-8 text".into()))
+    })
 }
 
 pub(super) fn one_line(text: &str) -> String {

@@ -65,7 +65,10 @@ impl InitialShape {
 /// Reads piecewise-linear samples of a shape from a CSV file of
 /// `x,value` rows (x = position/L from exactly 0 to exactly 1, strictly
 /// increasing; blank lines and `#` comments skipped, one header line
-/// allowed before the data). `name` names the option in errors.
+/// allowed before the data). `name` names the option in errors. The file
+/// must be a regular file of at most 16 MiB
+/// ([`crate::input_file::MAX_INPUT_FILE_BYTES`]; a FIFO, device or
+/// directory is refused without being opened for a blocking read).
 ///
 /// # Errors
 ///
@@ -73,7 +76,7 @@ impl InitialShape {
 /// that is not two numbers, or samples [`Samples::new`] refuses.
 pub fn read_samples(name: &str, path: &Path) -> Result<Samples, AnalysisError> {
     let spec = path.display();
-    let text = std::fs::read_to_string(path).map_err(|e| {
+    let text = crate::input_file::read_text(path, "an initial-condition file").map_err(|e| {
         AnalysisError::Input(format!(
             "{name} = '{spec}': cannot read the file ({e}); must be {FORMS}"
         ))
