@@ -19,6 +19,7 @@
 
 #[macro_use]
 mod stdio;
+mod alloc;
 mod animate;
 mod commands;
 mod common;
@@ -34,6 +35,12 @@ use clap::{CommandFactory, Parser, Subcommand};
 
 use crate::common::CliError;
 use crate::stdio::{StdoutStatus, bounded, stderr_line, stdout_status};
+
+/// A refused allocation is exit 3 with one line and no temporary file
+/// left, not an abort ([`alloc::Guarded`]); in the library, so that a
+/// binary with plugin crates gets it too.
+#[global_allocator]
+static ALLOCATOR: alloc::Guarded = alloc::Guarded;
 
 const ABOUT: &str = "Linear dynamics and stability of a vertical pipe conveying gas–liquid two-phase flow \
 (Fu et al., J. Mar. Sci. Eng. 2025, 13, 1524)";

@@ -315,6 +315,23 @@ pub fn remove_all_staged() -> std::sync::MutexGuard<'static, Vec<PathBuf>> {
     live
 }
 
+/// [`remove_all_staged`] for the allocation-failure exit (`crate::alloc`):
+/// without allocating and without waiting for a lock that the failing
+/// thread may itself hold (then the files stay, for the next run's sweep
+/// of stale temporary files).
+pub fn remove_staged_on_alloc_failure() {
+    if let Ok(mut live) = STAGED.try_lock() {
+        for p in live.drain(..) {
+            let _ = fs::remove_file(&p);
+        }
+    }
+    if let Ok(mut dir) = CREATED_DIR.try_lock()
+        && let Some(dir) = dir.take()
+    {
+        let _ = fs::remove_dir(dir);
+    }
+}
+
 // ------------------------------------------------------ path checks
 
 /// A validated output file path.

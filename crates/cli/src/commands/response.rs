@@ -56,7 +56,7 @@ pub struct ResponseArgs {
     at: f64,
 
     /// Initial velocity ∂w/∂τ(x, 0) (–): a number v0 (v0 sin(πx)), zero, sin:K, mode:K or a CSV
-    /// file of (x, value)
+    /// file of (x, value), a regular file of at most 16 MiB
     #[arg(
         long,
         value_name = "V0|SHAPE|FILE",
@@ -66,7 +66,7 @@ pub struct ResponseArgs {
     v0: String,
 
     /// Initial displacement w(x, 0) (–): a number A (A sin(πx)), zero, sin:K, mode:K or a CSV
-    /// file of (x, value)
+    /// file of (x, value), a regular file of at most 16 MiB
     #[arg(
         long,
         value_name = "SHAPE|FILE",
@@ -75,7 +75,9 @@ pub struct ResponseArgs {
     )]
     w0: String,
 
-    /// Write w(x, τ) on --points x values and every τ as CSV (tau,t_s,x,w) to FILE
+    /// Write w(x, τ) on --points x values and every τ as CSV (tau,t_s,x,w) to FILE; the
+    /// field (16 B per value) and the frames must fit the memory limit of 2 GiB, checked
+    /// before the work
     #[arg(long, value_name = "FILE.csv")]
     field: Option<PathBuf>,
 

@@ -35,7 +35,8 @@ the range are listed and drawn as dashed lines. Figures are SVG (no bitmap backe
     "Write the figure (a) Re ω, (b) Im ω against Γ_l, with event markers, to FILE.svg")))]
 pub struct SweepArgs {
     /// Range of Γ_l (–): START:END:STEP (END included when on the grid), a single value, or a
-    /// comma list; values in [0, 1e6], at most 100000 points
+    /// comma list; values in [0, 1e6], at most 100000 points; points × (orders × 640 B + roots
+    /// × 128 B) must fit the memory limit of 2 GiB, checked before the work
     #[arg(long = "gamma-l", value_name = "A:B:STEP", default_value = "0:15:0.05",
           value_parser = gamma_values, allow_hyphen_values = true)]
     gamma_l: Values,
