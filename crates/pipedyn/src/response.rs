@@ -45,16 +45,18 @@
 //! # Ok::<(), pipedyn::response::ResponseError>(())
 //! ```
 
+mod bounds;
 pub mod energy;
 pub mod initial;
 pub mod report;
 pub mod text;
 
+pub use bounds::{FIELD_VALUE_BYTES, FRAME_VALUE_BYTES, check_memory};
 pub use energy::Energy;
 pub use initial::{InitialShape, Projection, Samples};
 pub use report::{
-    FIELD_VALUE_BYTES, FRAME_VALUE_BYTES, Field, InitialSummary, Profile, ResponseOptions,
-    ResponseReport, VelocityEcho, check_memory, response, response_error, trace,
+    Field, InitialSummary, Profile, ResponseOptions, ResponseReport, VelocityEcho, response,
+    response_error, trace,
 };
 pub use text::read_samples;
 

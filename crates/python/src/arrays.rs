@@ -4,6 +4,7 @@
 //! events, the case and the estimate summary as Python objects.
 
 use numpy::{Complex64, PyArray1, PyArrayMethods};
+use pipedyn::memory::try_filled;
 use pipedyn::stability::RootKind;
 use pipedyn::study::{SampleValue, Samples, StudyAnalysis, StudyOptions, study as run_study};
 use pipedyn::sweep::{SweepOptions, sweep as run};
@@ -57,13 +58,18 @@ pub fn sweep_arrays<'py>(
     let n = r.points.len();
     let k = r.orders;
     let nan = f64::NAN;
-    let mut omega = vec![Complex64::new(nan, nan); n * k];
-    let mut error = vec![nan; n * k];
-    let mut re_hz = vec![nan; n * k];
-    let mut im_per_s = vec![nan; n * k];
-    let mut branch = vec![0_i64; n * k];
-    let mut mode_omega = vec![Complex64::new(nan, nan); n * k];
-    let mut u = vec![nan; n];
+    // The large buffers are fallible: a refused allocation is a
+    // RuntimeError, not an abort of the interpreter (issue 24, class 3).
+    let filled =
+        |len: usize, v: f64| try_filled("the sweep's arrays", len, v).map_err(analysis_err);
+    let cnan = Complex64::new(nan, nan);
+    let mut omega = try_filled("the sweep's arrays", n * k, cnan).map_err(analysis_err)?;
+    let mut error = filled(n * k, nan)?;
+    let mut re_hz = filled(n * k, nan)?;
+    let mut im_per_s = filled(n * k, nan)?;
+    let mut branch = try_filled("the sweep's arrays", n * k, 0_i64).map_err(analysis_err)?;
+    let mut mode_omega = try_filled("the sweep's arrays", n * k, cnan).map_err(analysis_err)?;
+    let mut u = filled(n, nan)?;
     let mut slot: Vec<Vec<String>> = Vec::with_capacity(n);
     let mut pattern: Vec<Option<String>> = Vec::with_capacity(n);
     let mut mode_kind: Vec<Vec<Option<RootKind>>> = Vec::with_capacity(n);

@@ -158,11 +158,15 @@ pub fn response<'py>(
     if let Some(f) = &r.field {
         let n = f.profiles.len();
         let m = f.x.len();
-        let w: Vec<f64> = f
-            .profiles
-            .iter()
-            .flat_map(|pr| pr.w.iter().copied())
-            .collect();
+        // Fallible: a refused allocation is a RuntimeError, not an abort.
+        let mut w: Vec<f64> = Vec::new();
+        w.try_reserve_exact(n.saturating_mul(m)).map_err(|_| {
+            analysis_err(pipedyn::memory::out_of_memory(
+                "the field",
+                n.saturating_mul(m).saturating_mul(8),
+            ))
+        })?;
+        w.extend(f.profiles.iter().flat_map(|pr| pr.w.iter().copied()));
         out.set_item("field_x", PyArray1::from_vec(py, f.x.clone()))?;
         out.set_item("field_w", PyArray1::from_vec(py, w).reshape([n, m])?)?;
     }

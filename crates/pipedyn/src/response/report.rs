@@ -10,6 +10,7 @@
 use pipedyn_numeric::display_number_below;
 use serde::Serialize;
 
+use super::bounds::{check_memory, field_profile};
 use super::{Energy, InitialShape, ResponseError, free_response, free_response_from};
 use crate::case::Case;
 use crate::error::AnalysisError;
@@ -30,53 +31,6 @@ pub const DEFAULT_AT: f64 = 0.5;
 /// The times of the paper's Figure 3, the default of
 /// [`ResponseOptions::tau`], as a value list ([`parse_values`]).
 pub const DEFAULT_TAU: &str = "290:300:0.01";
-
-/// Bytes held per value w(x_j, τ) of the field: the value (8 B) and its
-/// share of the growing vectors; the command line writes the field's CSV
-/// row by row, so its text is never held.
-pub const FIELD_VALUE_BYTES: f64 = 16.0;
-
-/// Bytes held per value of an animation's frames: the value, and its
-/// share of the SVG text (a path coordinate pair in each frame, ≈ 20 B,
-/// measured 14 B on 300 frames × 1000 points), with a margin.
-pub const FRAME_VALUE_BYTES: f64 = 64.0;
-
-/// Checks the memory of a response's field (`taus` × `points` values)
-/// and animation frames (at most [`MAX_FRAMES`] × `points`) against
-/// [`crate::memory::MEMORY_LIMIT_BYTES`], before the work; `names` are the
-/// options of the times and the points as the caller spells them.
-///
-/// # Errors
-///
-/// [`AnalysisError::Input`]: `response: the field of 100000 τ × 100000
-/// points needs about 160 GB, above the limit of 2 GiB; reduce …`.
-pub fn check_memory(
-    taus: usize,
-    points: usize,
-    field: bool,
-    frames: bool,
-    names: [&str; 2],
-) -> Result<f64, AnalysisError> {
-    let (mut need, mut shown) = (0.0, Vec::new());
-    if field {
-        need += taus as f64 * points as f64 * FIELD_VALUE_BYTES;
-        shown.push(format!("the field of {taus} τ × {points} points"));
-    }
-    if frames {
-        let n = taus.min(MAX_FRAMES);
-        need += n as f64 * points as f64 * FRAME_VALUE_BYTES;
-        shown.push(format!("{n} frames × {points} points"));
-    }
-    if shown.is_empty() {
-        return Ok(0.0);
-    }
-    crate::memory::check(
-        "response",
-        &shown.join(" and "),
-        need,
-        &format!("{} values or {}", names[0], names[1]),
-    )
-}
 
 /// Points x/L of a field or animation by default
 /// ([`ResponseOptions::points`]).
@@ -454,7 +408,7 @@ pub fn response(
             Ok(Profile {
                 tau,
                 t_s: units.seconds(tau),
-                w: response.profile(&xs, tau).map_err(response_error)?,
+                w: field_profile(&response, &xs, tau)?,
             })
         })
         .collect::<Result<_, AnalysisError>>()?;
