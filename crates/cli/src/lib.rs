@@ -64,9 +64,12 @@ Exit codes:
   0  success
   1  reproduce: some entry is outside its tolerance
   2  bad input: missing or malformed file, unknown key or model, value out of range,
-     malformed range, unusable output path (one line on stderr; no file is written)
-  3  a computation failed (e.g. the eigensolver did not converge) or an output file
-     or standard output could not be written (no output file is left behind)
+     malformed range, unusable output path, an input file that is not a regular file
+     of at most 16 MiB, an output whose estimated memory is above the limit of 2 GiB
+     (one line on stderr; no file is written)
+  3  a computation failed (e.g. the eigensolver did not converge), the system refused
+     memory, or an output file or standard output could not be written (no output
+     file is left behind)
   130  interrupted by SIGINT or SIGTERM (temporary files removed, no output written)
 
 Examples:

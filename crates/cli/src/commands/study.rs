@@ -68,7 +68,7 @@ fn analysis(s: &str) -> Result<StudyAnalysis, String> {
 }
 
 /// Reads and parses `--samples`.
-fn read_samples(path: &PathBuf) -> Result<Samples, CliError> {
+fn read_samples(path: &std::path::Path) -> Result<Samples, CliError> {
     let shown = path.display();
     // A regular file of at most 16 MiB, like a case file (issue 24).
     let text =
