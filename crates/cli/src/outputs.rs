@@ -201,6 +201,36 @@ impl Outputs {
         written.map_err(fail)
     }
 
+    /// [`Outputs::stage`] with the bytes that `write` writes (through a
+    /// buffer), so that a large output (a field of 1e8 rows) never exists
+    /// in memory whole (issue 24, class 3).
+    pub fn stage_with(
+        &mut self,
+        target: &Path,
+        write: impl FnOnce(&mut dyn std::io::Write) -> std::io::Result<()>,
+    ) -> Result<(), CliError> {
+        let fail = |e: std::io::Error| {
+            CliError::Compute(format!(
+                "cannot write `{}`: {}",
+                target.display(),
+                io_message(&e)
+            ))
+        };
+        sweep_stale(target);
+        let mut temp = temp_for(target).map_err(fail)?;
+        register(temp.path());
+        let written = {
+            let mut w = std::io::BufWriter::with_capacity(1 << 16, temp.as_file_mut());
+            write(&mut w).and_then(|()| w.flush())
+        }
+        .and_then(|()| temp.as_file().sync_all());
+        self.staged.push(Staged {
+            temp,
+            target: target.to_path_buf(),
+        });
+        written.map_err(fail)
+    }
+
     /// Renames every staged file over its target, in the order staged.
     /// On failure the files not yet renamed are removed.
     pub fn commit(mut self) -> Result<(), CliError> {
@@ -283,6 +313,23 @@ pub fn remove_all_staged() -> std::sync::MutexGuard<'static, Vec<PathBuf>> {
         let _ = fs::remove_dir(dir);
     }
     live
+}
+
+/// [`remove_all_staged`] for the allocation-failure exit (`crate::alloc`):
+/// without allocating and without waiting for a lock that the failing
+/// thread may itself hold (then the files stay, for the next run's sweep
+/// of stale temporary files).
+pub fn remove_staged_on_alloc_failure() {
+    if let Ok(mut live) = STAGED.try_lock() {
+        for p in live.drain(..) {
+            let _ = fs::remove_file(&p);
+        }
+    }
+    if let Ok(mut dir) = CREATED_DIR.try_lock()
+        && let Some(dir) = dir.take()
+    {
+        let _ = fs::remove_dir(dir);
+    }
 }
 
 // ------------------------------------------------------ path checks

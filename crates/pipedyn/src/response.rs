@@ -45,11 +45,13 @@
 //! # Ok::<(), pipedyn::response::ResponseError>(())
 //! ```
 
+mod bounds;
 pub mod energy;
 pub mod initial;
 pub mod report;
 pub mod text;
 
+pub use bounds::{FIELD_VALUE_BYTES, FRAME_VALUE_BYTES, check_memory};
 pub use energy::Energy;
 pub use initial::{InitialShape, Projection, Samples};
 pub use report::{

@@ -14,7 +14,8 @@ use pipedyn::sweep::{SweepOptions, SweepPoint, Tick, points, sweep};
 
 use crate::common::{
     CaseArgs, CliError, EXIT_OK, Table, Units, Values, case_header, check_out_file, command_json,
-    csv_field, csv_num, fmt, fmt_opt, gamma_values, order_count, pm, print_json, warn_all,
+    csv_field, csv_num, fmt, fmt_opt, gamma_values, order_count, pm, print_json_streaming,
+    warn_all,
 };
 use crate::common::{OutputArgs, OutputFiles, discretization_label, files_json, report_written};
 use crate::outputs::Outputs;
@@ -34,7 +35,8 @@ the range are listed and drawn as dashed lines. Figures are SVG (no bitmap backe
     "Write the figure (a) Re ω, (b) Im ω against Γ_l, with event markers, to FILE.svg")))]
 pub struct SweepArgs {
     /// Range of Γ_l (–): START:END:STEP (END included when on the grid), a single value, or a
-    /// comma list; values in [0, 1e6], at most 100000 points
+    /// comma list; values in [0, 1e6], at most 100000 points; points × (orders × 640 B + roots
+    /// × 128 B) must fit the memory limit of 2 GiB, checked before the work
     #[arg(long = "gamma-l", value_name = "A:B:STEP", default_value = "0:15:0.05",
           value_parser = gamma_values, allow_hyphen_values = true)]
     gamma_l: Values,
@@ -152,6 +154,13 @@ pub fn run(args: &SweepArgs) -> Result<u8, CliError> {
     let k = args.orders.unwrap_or(case.orders());
     // The facade checks this too, naming its option; here the flag.
     orders_within_modes("--orders", k, case.n_w())?;
+    // Before the work, naming the flags (the facade checks it too).
+    pipedyn::sweep::check_memory(
+        args.gamma_l.0.len(),
+        k,
+        pipedyn::sweep::roots_per_point(case),
+        ["--gamma-l", "--orders"],
+    )?;
     let options = SweepOptions {
         gamma_l: args.gamma_l.0.clone(),
         orders: Some(k),
@@ -188,7 +197,7 @@ pub fn run(args: &SweepArgs) -> Result<u8, CliError> {
     if let Some(b) = bar.get() {
         b.finish_and_clear();
     }
-    let report = result?;
+    let mut report = result?;
     warn_all(&report.warnings);
     let units = Units::of(case);
     let events: Vec<StabilityEvent> = report.events.iter().map(|e| e.event.clone()).collect();
@@ -222,9 +231,11 @@ pub fn run(args: &SweepArgs) -> Result<u8, CliError> {
     }
     files.commit()?;
     if json {
+        // The points are written one at a time, never as one JSON value.
+        let points = std::mem::take(&mut report.points);
         let mut j = command_json("sweep", &report);
         j["files"] = files_json(&[("csv", &out), ("plot", &plot), ("argand", &argand)]);
-        print_json(j);
+        print_json_streaming(j, "points", &points);
         return Ok(EXIT_OK);
     }
     let r = &report;

@@ -10,6 +10,7 @@
 use pipedyn_numeric::display_number_below;
 use serde::Serialize;
 
+use super::bounds::{check_memory, field_profile};
 use super::{Energy, InitialShape, ResponseError, free_response, free_response_from};
 use crate::case::Case;
 use crate::error::AnalysisError;
@@ -327,7 +328,7 @@ fn check_shape(name: &str, shape: &InitialShape) -> Result<(), AnalysisError> {
 }
 
 /// The free response of `prepared` at Γ_l from the options' initial
-/// shapes: w(X, τ) at every τ, with SI values, the error estimate and
+/// shapes (after [`check_memory`]): w(X, τ) at every τ, with SI values, the error estimate and
 /// what the options ask for on top (energies, field, frames).
 ///
 /// # Errors
@@ -347,6 +348,13 @@ pub fn response(
     let taus = &options.tau;
     options::non_negative_values("tau", taus, MAX_VALUES)?;
     let points = options::point_count("points", options.points.unwrap_or(DEFAULT_POINTS))?;
+    check_memory(
+        taus.len(),
+        points,
+        options.field,
+        options.frames,
+        ["tau", "points"],
+    )?;
     let (w0, v0) = (&options.w0, &options.v0);
     check_shape("w0", w0)?;
     check_shape("v0", v0)?;
@@ -400,7 +408,7 @@ pub fn response(
             Ok(Profile {
                 tau,
                 t_s: units.seconds(tau),
-                w: response.profile(&xs, tau).map_err(response_error)?,
+                w: field_profile(&response, &xs, tau)?,
             })
         })
         .collect::<Result<_, AnalysisError>>()?;
