@@ -229,24 +229,29 @@ fn dispatch(cli: &Cli) -> Result<u8, CliError> {
 
 /// The exit code of a finished command, after flushing stdout: a command
 /// error is one line; a closed stdout is quiet; another stdout error is
-/// one line and exit 3.
+/// one line and exit 3. The output files are renamed into place only when
+/// the command and stdout both succeeded, and the warnings held back
+/// during the run are printed only then: a failed run prints its error
+/// line alone and leaves no file (issue 24 classes 5 and 11).
 fn finish(result: Result<u8, CliError>) -> u8 {
     let status = stdout_status();
+    let result = result.and_then(|code| match status {
+        StdoutStatus::Ok | StdoutStatus::Closed => outputs::commit_pending().map(|()| code),
+        StdoutStatus::Failed(why) => Err(CliError::Compute(format!(
+            "cannot write to standard output: {why}"
+        ))),
+    });
     match result {
+        Ok(code) => {
+            stdio::print_held_warnings();
+            code
+        }
         Err(e) => {
+            outputs::discard_pending();
+            stdio::drop_held_warnings();
             stderr_line(&format!("error: {}", bounded(e.message())));
             e.code()
         }
-        Ok(code) => match status {
-            StdoutStatus::Ok | StdoutStatus::Closed => code,
-            StdoutStatus::Failed(why) => {
-                stderr_line(&format!(
-                    "error: cannot write to standard output: {}",
-                    bounded(&why)
-                ));
-                common::EXIT_COMPUTE
-            }
-        },
     }
 }
 

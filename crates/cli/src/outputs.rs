@@ -8,6 +8,13 @@
 //! no output behind. A SIGINT or SIGTERM removes them too
 //! ([`remove_all_staged`], called by the signal watcher in `runtime`).
 //!
+//! [`Outputs::commit`] does not rename yet: it hands the staged files to
+//! the run's pending list, and `main` renames them ([`commit_pending`])
+//! only after the command succeeded and standard output was written in
+//! full, or drops them ([`discard_pending`]) when anything failed
+//! (`sweep --out s.csv > /dev/full` leaves no `s.csv`, issue 24 class 5).
+//! A closed stdout (`| head -1`) is not a failure and keeps the files.
+//!
 //! The renames are the only step that is not all-or-nothing across several
 //! files: each rename is atomic, but a rename failing after another one
 //! succeeded (a directory made read-only in that instant) leaves the files
@@ -201,30 +208,70 @@ impl Outputs {
         written.map_err(fail)
     }
 
-    /// Renames every staged file over its target, in the order staged.
-    /// On failure the files not yet renamed are removed.
+    /// Hands every staged file to the run's pending list: they are renamed
+    /// over their targets, in the order staged, only when the whole run
+    /// succeeded ([`commit_pending`], called by `main`), and removed
+    /// otherwise ([`discard_pending`]).
     pub fn commit(mut self) -> Result<(), CliError> {
-        test_pause();
         let staged = std::mem::take(&mut self.staged);
-        let mut live = STAGED.lock().unwrap_or_else(|p| p.into_inner());
-        let mut result = Ok(());
-        for s in staged {
-            let temp_path = s.temp.path().to_path_buf();
-            live.retain(|p| p != &temp_path);
-            if result.is_err() {
-                // Dropping the temporary file removes it.
-                continue;
-            }
-            if let Err(e) = s.temp.persist(&s.target) {
-                // `e.file` is dropped here, which removes it.
-                result = Err(CliError::Compute(format!(
-                    "cannot write `{}`: {}",
-                    s.target.display(),
-                    io_message(&e.error)
-                )));
-            }
+        PENDING
+            .lock()
+            .unwrap_or_else(|p| p.into_inner())
+            .extend(staged);
+        Ok(())
+    }
+}
+
+/// Staged files whose command finished, waiting for the run's outcome
+/// (see the module docs).
+static PENDING: Mutex<Vec<Staged>> = Mutex::new(Vec::new());
+
+/// Renames every pending file over its target, in the order staged. On
+/// failure the files not yet renamed are removed.
+pub fn commit_pending() -> Result<(), CliError> {
+    let mut live = STAGED.lock().unwrap_or_else(|p| p.into_inner());
+    let staged = std::mem::take(&mut *PENDING.lock().unwrap_or_else(|p| p.into_inner()));
+    if staged.is_empty() {
+        return Ok(());
+    }
+    test_pause();
+    let mut result = Ok(());
+    for s in staged {
+        let temp_path = s.temp.path().to_path_buf();
+        live.retain(|p| p != &temp_path);
+        if result.is_err() {
+            // Dropping the temporary file removes it.
+            continue;
         }
-        result
+        if let Err(e) = s.temp.persist(&s.target) {
+            // `e.file` is dropped here, which removes it.
+            result = Err(CliError::Compute(format!(
+                "cannot write `{}`: {}",
+                s.target.display(),
+                io_message(&e.error)
+            )));
+        }
+    }
+    if result.is_ok() {
+        // The directory holds the outputs now: nothing to remove later.
+        *CREATED_DIR.lock().unwrap_or_else(|p| p.into_inner()) = None;
+    }
+    result
+}
+
+/// Removes every pending temporary file (the run failed after its
+/// command staged them), and an output directory this run created, if
+/// it is empty now.
+pub fn discard_pending() {
+    let mut live = STAGED.lock().unwrap_or_else(|p| p.into_inner());
+    let staged = std::mem::take(&mut *PENDING.lock().unwrap_or_else(|p| p.into_inner()));
+    for s in staged {
+        let p = s.temp.path();
+        live.retain(|q| q != p);
+        // `s.temp` is dropped here, which removes the file.
+    }
+    if let Some(dir) = CREATED_DIR.lock().unwrap_or_else(|p| p.into_inner()).take() {
+        let _ = fs::remove_dir(dir);
     }
 }
 
@@ -336,6 +383,15 @@ pub fn check_out_file(
             "{flag} `{shown}` is not a file path"
         )));
     }
+    // `Path` drops a trailing `/` or `/.` (`file_name` of `d/s.csv/` is
+    // `s.csv`), but the system does not: writing there fails after the
+    // work with ENOTDIR.
+    let raw = path.as_os_str().as_encoded_bytes();
+    if raw.ends_with(b"/") || raw.ends_with(b"/.") {
+        return Err(CliError::Input(format!(
+            "{flag} `{shown}` ends in `/`, which names a directory; give a file path"
+        )));
+    }
     if path.is_dir() {
         return Err(CliError::Input(format!(
             "{flag} `{shown}` is a directory; give a file path"
@@ -367,8 +423,60 @@ pub fn check_out_file(
             )));
         }
     }
+    refuse_inputs(flag, path)?;
     probe_writable(flag, path)?;
     Ok(Some(OutFile(path.clone())))
+}
+
+/// The files this run reads (`--case`, `--w0`, `--v0`, `--samples`), by
+/// flag, which no output may replace.
+static INPUTS: Mutex<Vec<(String, PathBuf)>> = Mutex::new(Vec::new());
+
+/// Records that this run reads `path` for `flag`, so that
+/// [`check_out_file`] refuses an output naming the same file.
+pub fn input_file(flag: &str, path: &Path) {
+    INPUTS
+        .lock()
+        .unwrap_or_else(|p| p.into_inner())
+        .push((flag.to_string(), path.to_path_buf()));
+}
+
+/// Refuses an output `path` that is one of the run's input files: the
+/// same device and inode, so also through another spelling of the path,
+/// a symbolic link or a hard link (issue 24 class 5).
+fn refuse_inputs(flag: &str, path: &Path) -> Result<(), CliError> {
+    if !path.exists() {
+        // Nothing there yet: it is no input.
+        return Ok(());
+    }
+    let inputs = INPUTS.lock().unwrap_or_else(|p| p.into_inner());
+    for (input_flag, input) in inputs.iter() {
+        if same_file(input, path) {
+            return Err(CliError::Input(format!(
+                "{flag} `{}` is the file {input_flag} `{}` reads; writing it would replace the \
+                 input; give another path",
+                path.display(),
+                input.display()
+            )));
+        }
+    }
+    Ok(())
+}
+
+/// Whether `a` and `b` are one file (symbolic links followed).
+#[cfg(unix)]
+fn same_file(a: &Path, b: &Path) -> bool {
+    use std::os::unix::fs::MetadataExt as _;
+    match (fs::metadata(a), fs::metadata(b)) {
+        (Ok(a), Ok(b)) => a.dev() == b.dev() && a.ino() == b.ino(),
+        _ => false,
+    }
+}
+
+/// Whether `a` and `b` are one file (their canonical paths agree).
+#[cfg(not(unix))]
+fn same_file(a: &Path, b: &Path) -> bool {
+    matches!((fs::canonicalize(a), fs::canonicalize(b)), (Ok(a), Ok(b)) if a == b)
 }
 
 /// Checks an output directory before any work: it is a directory that

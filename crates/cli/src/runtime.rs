@@ -91,19 +91,34 @@ fn build_pool(threads: usize) -> Result<ThreadPool, (ThreadPool, String)> {
     }
 }
 
+/// Catches SIGXFSZ, so that a write beyond `ulimit -f` fails with EFBIG
+/// (one error line, exit 3, temporary files removed) instead of the signal
+/// killing the process and leaving its temporary files behind (issue 24
+/// class 5). The flag itself is never read: the write's error is what
+/// counts.
+fn ignore_file_size_signal() {
+    use std::sync::Arc;
+    use std::sync::atomic::AtomicBool;
+    let _ = signal_hook::flag::register(
+        signal_hook::consts::SIGXFSZ,
+        Arc::new(AtomicBool::new(false)),
+    );
+}
+
 /// Runs `work` on the pool and returns its exit code; see the module docs.
 pub fn run(work: fn() -> u8) -> u8 {
     let cores = std::thread::available_parallelism().map_or(1, NonZeroUsize::get);
     let env = std::env::var("RAYON_NUM_THREADS").ok();
     let (threads, notice) = thread_count(env.as_deref(), cores);
+    ignore_file_size_signal();
     if let Some(n) = notice {
-        stderr_line(&format!("warning: {n}"));
+        crate::stdio::warn(&n);
     }
     let pool = match build_pool(threads) {
         Ok(pool) => pool,
         Err((pool, why)) => {
-            stderr_line(&format!(
-                "warning: cannot start worker threads ({why}); running on one thread, \
+            crate::stdio::warn(&format!(
+                "cannot start worker threads ({why}); running on one thread, \
                  and SIGINT will not remove temporary files (the next run does)"
             ));
             // The main thread is the pool's only thread; its stack is the
@@ -115,7 +130,11 @@ pub fn run(work: fn() -> u8) -> u8 {
     let mut signals = Signals::new([SIGINT, SIGTERM]).ok();
     let (tx, rx) = mpsc::channel::<u8>();
     pool.spawn(move || {
-        let code = std::panic::catch_unwind(work).unwrap_or(101);
+        let code = std::panic::catch_unwind(work).unwrap_or_else(|_| {
+            // A panic skipped `main`'s end: no file of this run is committed.
+            outputs::discard_pending();
+            101
+        });
         let _ = tx.send(code);
     });
     loop {

@@ -107,9 +107,36 @@ pub fn join_lines(s: &str) -> String {
         .join("; ")
 }
 
-/// Prints a warning line on stderr.
+/// Warnings of this run not yet printed (see [`warn`]).
+static HELD_WARNINGS: Mutex<Vec<String>> = Mutex::new(Vec::new());
+
+/// Holds a warning line for stderr until the run ends: `main` prints the
+/// warnings after a run that succeeded ([`print_held_warnings`]) and drops
+/// them when it fails, so that a failed run's stderr is its one error line
+/// (issue 24 class 11: a tolerance warning followed by a write error made
+/// two lines). Cost notes and progress are not warnings and appear at once.
 pub fn warn(msg: &str) {
-    stderr_line(&format!("warning: {}", bounded(msg)));
+    if let Ok(mut held) = HELD_WARNINGS.lock() {
+        held.push(format!("warning: {}", bounded(msg)));
+    }
+}
+
+/// Prints the warnings [`warn`] held, in order, and forgets them.
+pub fn print_held_warnings() {
+    let held = HELD_WARNINGS
+        .lock()
+        .map(|mut h| std::mem::take(&mut *h))
+        .unwrap_or_default();
+    for line in held {
+        stderr_line(&line);
+    }
+}
+
+/// Forgets the warnings [`warn`] held (the run failed; its error says why).
+pub fn drop_held_warnings() {
+    if let Ok(mut held) = HELD_WARNINGS.lock() {
+        held.clear();
+    }
 }
 
 /// A whole message longer than this many characters is cut.

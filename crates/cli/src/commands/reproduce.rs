@@ -323,8 +323,9 @@ pub fn run(args: &ReproduceArgs) -> Result<u8, CliError> {
     if let Some(dir) = &args.out {
         let created = prepare_out_dir("--out", dir)?;
         crate::outputs::created_dir(created.then_some(dir.as_path()));
+        // Still recorded while the files wait for the run's end, so that a
+        // failure or a signal before the renames removes the directory too.
         let written = write_all(&report, dir);
-        crate::outputs::created_dir(None);
         match written {
             Ok(list) => files = list,
             Err(e) => {

@@ -206,6 +206,14 @@ fn trace_figure(r: &ResponseReport, case_label: &str) -> Result<String, CliError
 /// Runs the subcommand: `pipedyn::response::response`, rendered.
 pub fn run(args: &ResponseArgs) -> Result<u8, CliError> {
     let loaded = args.case.load()?;
+    // An initial condition read from a file is an input no output may replace.
+    let w0 = InitialShape::parse("--w0", &args.w0)?;
+    let v0 = InitialShape::parse("--v0", &args.v0)?;
+    for (flag, shape, text) in [("--w0", &w0, &args.w0), ("--v0", &v0, &args.v0)] {
+        if matches!(shape, InitialShape::Samples(_)) {
+            crate::outputs::input_file(flag, std::path::Path::new(text));
+        }
+    }
     let OutputFiles { csv: out, plot } = args
         .output
         .check(&[("--field", &args.field), ("--animate", &args.animate)])?;
@@ -215,8 +223,8 @@ pub fn run(args: &ResponseArgs) -> Result<u8, CliError> {
         gamma_l: Some(args.velocity.gamma_l),
         tau: args.tau.0.clone(),
         at: Some(args.at),
-        w0: InitialShape::parse("--w0", &args.w0)?,
-        v0: InitialShape::parse("--v0", &args.v0)?,
+        w0,
+        v0,
         w0_text: Some(args.w0.clone()),
         v0_text: Some(args.v0.clone()),
         points: Some(args.points),

@@ -80,6 +80,7 @@ fn read_samples(path: &PathBuf) -> Result<Samples, CliError> {
 /// Runs the subcommand.
 pub fn run(args: &StudyArgs) -> Result<u8, CliError> {
     let loaded = args.case.load()?;
+    crate::outputs::input_file("--samples", &args.samples);
     let out = check_out_file("--out", &args.out, None)?;
     let samples = read_samples(&args.samples)?;
     let options = StudyOptions {

@@ -53,7 +53,10 @@ impl CaseArgs {
             .collect::<Result<Vec<_>, _>>()?;
         let (case, source) = match &self.case {
             Some(path) => (
-                Case::from_file_with_overrides(path, &overrides)?,
+                {
+                    crate::outputs::input_file("--case", path);
+                    Case::from_file_with_overrides(path, &overrides)?
+                },
                 path.display().to_string(),
             ),
             None => (
