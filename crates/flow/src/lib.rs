@@ -100,7 +100,7 @@ pub use inventory;
 pub use correlations::{ARMAND_COEFFICIENT, Armand, Chisholm, Smith, Zivi};
 pub use drift::{DriftClosure, DriftFlux, P_ATM, WoldesemayatGhajar};
 pub use error::FlowError;
-pub use operating::{OperatingPoint, SAMPLES as OPERATING_POINT_SAMPLES};
+pub use operating::{GAMMA_LIMIT, OperatingPoint, SAMPLES as OPERATING_POINT_SAMPLES};
 pub use pipe::{Fluid, Pipe};
 pub use pipedyn_params::{Alternatives, ParamError, Params, Value as ParamValue};
 pub use rates::{FlowSpec, eps_g_from_quality, mass_flows, quality_from_eps_g};

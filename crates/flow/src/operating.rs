@@ -62,6 +62,54 @@ fn is_non_negative(value: f64) -> bool {
     value.is_finite() && value >= 0.0
 }
 
+/// Largest |γ| a state may have. The system matrices hold γ (B + G) with
+/// entries up to about γ μ_N² (μ_N² ≈ 4e5 at N_W = 200), and the
+/// eigensolver scales and multiplies them further: at γ ≈ 1e306 they
+/// overflow (`pipe.ei = 2.2e-308` failed with "the system matrices are not
+/// finite", issue 24 class 11). 1e300 leaves that margin; no physical pipe
+/// comes near it (the paper's γ is 53).
+pub const GAMMA_LIMIT: f64 = 1e300;
+
+/// Whether γ is finite with |γ| <= [`GAMMA_LIMIT`].
+pub(crate) fn within_gamma_limit(gamma: f64) -> bool {
+    gamma.is_finite() && gamma.abs() <= GAMMA_LIMIT
+}
+
+/// The error for a γ = g L³ (M_l + M_g + m) / EI beyond [`GAMMA_LIMIT`],
+/// naming the input furthest from 1 in orders of magnitude (L counts
+/// thrice): the key the user most likely set to an extreme value.
+fn gamma_input_error(pipe: &Pipe) -> FlowError {
+    let decades = |v: f64| v.abs().log10().abs();
+    let candidates = [
+        (
+            "pipe.ei",
+            pipe.ei,
+            decades(pipe.ei),
+            "must be large enough that the gravity parameter gamma = g L^3 (M_l + M_g + m) / EI \
+             stays within +-1e300 (with pipe.gravity, pipe.length and the masses)",
+        ),
+        (
+            "pipe.length",
+            pipe.length,
+            3.0 * decades(pipe.length),
+            "must be small enough that the gravity parameter gamma = g L^3 (M_l + M_g + m) / EI \
+             stays within +-1e300 (with pipe.gravity, pipe.ei and the masses)",
+        ),
+        (
+            "pipe.gravity",
+            pipe.gravity,
+            decades(pipe.gravity),
+            "must be small enough that the gravity parameter gamma = g L^3 (M_l + M_g + m) / EI \
+             stays within +-1e300 (with pipe.length, pipe.ei and the masses)",
+        ),
+    ];
+    let (field, value, _, expected) = candidates
+        .into_iter()
+        .max_by(|a, b| a.2.total_cmp(&b.2))
+        .unwrap_or(("pipe.ei", pipe.ei, 0.0, "gamma must stay within +-1e300"));
+    FlowError::out_of_range(field, value, expected)
+}
+
 /// The flow area A = π D² / 4, checked.
 pub(crate) fn area(pipe: &Pipe) -> Result<f64, FlowError> {
     derived(
@@ -114,14 +162,11 @@ pub(crate) fn groups(
          and pipe.inner_diameter",
     )?;
 
-    let gamma = derived(
-        "gravity parameter gamma",
-        pipe.gravity * pipe.length.powi(3) * total_mass / pipe.ei,
-        // Either sign: γ < 0 is a standing pipe (pipe.gravity < 0).
-        f64::is_finite,
-        "must be finite; gamma = g L^3 (M_l + M_g + m) / EI from pipe.gravity, \
-         pipe.length, pipe.ei and the masses",
-    )?;
+    let gamma = pipe.gravity * pipe.length.powi(3) * total_mass / pipe.ei;
+    // Either sign: γ < 0 is a standing pipe (pipe.gravity < 0).
+    if !within_gamma_limit(gamma) {
+        return Err(gamma_input_error(pipe));
+    }
     let time_scale = derived(
         "time scale t/tau",
         pipe.length * pipe.length * (total_mass / pipe.ei).sqrt(),

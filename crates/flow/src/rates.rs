@@ -60,13 +60,34 @@ impl FlowSpec {
                         "must be in [0, 1) (x = 1 is all gas; the model needs liquid)",
                     ));
                 }
-                Ok(eps_g_from_quality(x, rho_gas, rho_liquid))
+                liquid_left(
+                    "fluid.quality",
+                    x,
+                    eps_g_from_quality(x, rho_gas, rho_liquid),
+                    "must be small enough that the gas volume fraction it gives, \
+                     eps_g = (x/rho_g) / (x/rho_g + (1 - x)/rho_l), is below 1 in double \
+                     precision (the model needs liquid)",
+                )
             }
             FlowSpec::MassFlows { gas, liquid } => {
                 crate::error::non_negative("fluid.mass_flow_gas", gas)?;
                 crate::error::positive("fluid.mass_flow_liquid", liquid)?;
-                let x = gas / (gas + liquid);
-                Ok(eps_g_from_quality(x, rho_gas, rho_liquid))
+                // x = ṁ_g / (ṁ_g + ṁ_l) without the sum, which overflows
+                // for two huge rates (and would then give x = 0).
+                let x = if gas == 0.0 {
+                    0.0
+                } else {
+                    1.0 / (1.0 + liquid / gas)
+                };
+                // The key the user set, not `fluid.eps_g` (issue 24 class 11).
+                liquid_left(
+                    "fluid.mass_flow_gas",
+                    gas,
+                    eps_g_from_quality(x, rho_gas, rho_liquid),
+                    "must be small enough against fluid.mass_flow_liquid that the gas \
+                     volume fraction they give is below 1 in double precision (the model \
+                     needs liquid)",
+                )
             }
         }
     }
@@ -81,6 +102,21 @@ impl FlowSpec {
             }
             _ => None,
         }
+    }
+}
+
+/// `Ok(eps_g)` if it leaves liquid (ε_g < 1), else an error naming the
+/// key the flow was given by (`field` = `value`).
+fn liquid_left(
+    field: &str,
+    value: f64,
+    eps_g: f64,
+    expected: &'static str,
+) -> Result<f64, FlowError> {
+    if eps_g.is_finite() && (0.0..1.0).contains(&eps_g) {
+        Ok(eps_g)
+    } else {
+        Err(FlowError::out_of_range(field, value, expected))
     }
 }
 
@@ -128,6 +164,34 @@ mod tests {
             let j_back = spec.mixture_velocity(rho_g, rho_l, area).unwrap();
             assert!((j_back - j).abs() < 1e-14 * j, "{j} {j_back}");
         }
+    }
+
+    /// Issue 24 class 11: ṁ_g = 1e300 with ṁ_l = 1 gives ε_g = 1 in double
+    /// precision; the error named `fluid.eps_g`, a key the user never set.
+    #[test]
+    fn a_flow_without_liquid_names_the_key_given() {
+        let e = FlowSpec::MassFlows {
+            gas: 1e300,
+            liquid: 1.0,
+        }
+        .eps_g(1.2, 1000.0)
+        .unwrap_err()
+        .to_string();
+        assert!(e.starts_with("fluid.mass_flow_gas = 1e300 "), "{e}");
+        assert!(e.contains("fluid.mass_flow_liquid"), "{e}");
+        // x = 1 − 1e-17 rounds ε_g to 1 with these densities as well.
+        let e = FlowSpec::Quality(1.0 - 1e-16)
+            .eps_g(1e-3, 1e3)
+            .unwrap_err()
+            .to_string();
+        assert!(e.starts_with("fluid.quality = "), "{e}");
+        // Two huge rates of equal size are half gas by mass: x = 1/2, not 0.
+        let big = FlowSpec::MassFlows {
+            gas: f64::MAX,
+            liquid: f64::MAX,
+        };
+        let eps = big.eps_g(1.0, 1.0).unwrap();
+        assert!((eps - 0.5).abs() < 1e-15, "{eps}");
     }
 
     #[test]

@@ -25,16 +25,24 @@ pub struct CaseSummary {
     pub source: String,
     /// ε_g (–), `None` for a case given by its dimensionless groups.
     pub eps_g: Option<f64>,
-    /// Slip ratio K (–) (at the case's flow; NaN where velocity-dependent).
-    pub slip_ratio: f64,
-    /// Void fraction α (–), NaN where the groups do not determine it.
-    pub void_fraction: f64,
+    /// Slip ratio K (–) at the case's flow. Under velocity-dependent slip
+    /// this and the four groups below are those of the rated operating
+    /// point (mass flow rates), or `None` without one; `groups_note` says
+    /// which (issue 24 class 10: they were NaN, i.e. JSON `null`, unexplained).
+    pub slip_ratio: Option<f64>,
+    /// Void fraction α (–); `None` also where the groups do not determine
+    /// it (a `[dimensionless]` case with gas).
+    pub void_fraction: Option<f64>,
     /// β_l (–).
-    pub beta_l: f64,
+    pub beta_l: Option<f64>,
     /// β_g (–).
-    pub beta_g: f64,
+    pub beta_g: Option<f64>,
     /// γ (–), negative for a standing pipe.
-    pub gamma: f64,
+    pub gamma: Option<f64>,
+    /// Why the groups above are those of one operating point, or why one of
+    /// them is `None`; absent where they are the case's fixed groups.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub groups_note: Option<String>,
     /// Seconds per unit τ, `None` for a dimensionless or velocity-dependent case.
     pub time_scale_s: Option<f64>,
     /// Pipe length L (m), `None` for a dimensionless case.
@@ -167,14 +175,16 @@ impl CaseSummary {
     pub fn of(prepared: &Prepared) -> CaseSummary {
         let c = &prepared.case;
         let s = c.state();
+        let g = CaseGroups::of(c);
         CaseSummary {
             source: prepared.source.clone(),
             eps_g: s.eps_g(),
-            slip_ratio: s.slip_ratio(),
-            void_fraction: s.void_fraction(),
-            beta_l: s.beta_l(),
-            beta_g: s.beta_g(),
-            gamma: s.gamma(),
+            slip_ratio: g.slip_ratio,
+            void_fraction: g.void_fraction,
+            beta_l: g.beta_l,
+            beta_g: g.beta_g,
+            gamma: g.gamma,
+            groups_note: g.note,
             time_scale_s: s.time_scale().ok(),
             length_m: c.pipe().map(|p| p.length),
             flow: FlowSummary::of(c),
@@ -192,6 +202,92 @@ impl CaseSummary {
             orders: c.orders(),
             gamma_max: c.gamma_max(),
             auto_modes: prepared.auto.as_ref().map(AutoSummary::of),
+        }
+    }
+}
+
+/// A case's slip ratio, void fraction, β_l, β_g and γ as reports show
+/// them: the fixed groups; under velocity-dependent slip those of the rated
+/// operating point, or none; each with the reason when it is not the
+/// case's own fixed value. Never NaN.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CaseGroups {
+    /// K (–).
+    pub slip_ratio: Option<f64>,
+    /// α (–).
+    pub void_fraction: Option<f64>,
+    /// β_l (–).
+    pub beta_l: Option<f64>,
+    /// β_g (–).
+    pub beta_g: Option<f64>,
+    /// γ (–).
+    pub gamma: Option<f64>,
+    /// The Γ_l of the operating point the values are taken at, when they are.
+    pub at_gamma_l: Option<f64>,
+    /// Why the values are those of one operating point, or why one is missing.
+    pub note: Option<String>,
+}
+
+impl CaseGroups {
+    /// The groups of `c`.
+    pub fn of(c: &Case) -> CaseGroups {
+        let s = c.state();
+        let finite = |v: f64| v.is_finite().then_some(v);
+        if s.is_constant() {
+            let void_fraction = finite(s.void_fraction());
+            return CaseGroups {
+                slip_ratio: finite(s.slip_ratio()),
+                void_fraction,
+                beta_l: finite(s.beta_l()),
+                beta_g: finite(s.beta_g()),
+                gamma: finite(s.gamma()),
+                at_gamma_l: None,
+                note: void_fraction.is_none().then(|| {
+                    "a [dimensionless] case's groups do not determine the void fraction \
+                     (it needs the density ratio)"
+                        .to_string()
+                }),
+            };
+        }
+        let model = s.fluid().map_or("", |f| f.slip.name());
+        match c.rated_operating_point() {
+            Ok(Some(p)) => CaseGroups {
+                slip_ratio: finite(p.slip_ratio),
+                void_fraction: finite(p.void_fraction),
+                beta_l: finite(p.beta_l),
+                beta_g: finite(p.beta_g),
+                gamma: finite(p.gamma),
+                at_gamma_l: Some(p.gamma_l),
+                note: Some(format!(
+                    "velocity-dependent slip ({model}): slip_ratio, void_fraction, beta_l, beta_g \
+                     and gamma are those of the rated operating point Gamma_l = {} that \
+                     fluid.mass_flow_gas and fluid.mass_flow_liquid fix; each result uses those of \
+                     its own Gamma_l",
+                    pipedyn_numeric::display_number(p.gamma_l)
+                )),
+            },
+            Ok(None) => CaseGroups::none(format!(
+                "velocity-dependent slip ({model}): slip_ratio, void_fraction, beta_l, beta_g and \
+                 gamma change with Gamma_l, and the case fixes no operating point (give \
+                 fluid.mass_flow_gas and fluid.mass_flow_liquid for one); each result uses those \
+                 of its own Gamma_l"
+            )),
+            Err(e) => CaseGroups::none(format!(
+                "velocity-dependent slip ({model}): slip_ratio, void_fraction, beta_l, beta_g and \
+                 gamma change with Gamma_l, and the rated operating point has none: {e}"
+            )),
+        }
+    }
+
+    fn none(note: String) -> CaseGroups {
+        CaseGroups {
+            slip_ratio: None,
+            void_fraction: None,
+            beta_l: None,
+            beta_g: None,
+            gamma: None,
+            at_gamma_l: None,
+            note: Some(note),
         }
     }
 }

@@ -12,7 +12,9 @@ use pipedyn::prepared::BUILT_IN_SOURCE;
 use pipedyn::{Case, FU2025_CASE, Prepared};
 
 use super::error::CliError;
+use super::format::{fmt, fmt_opt, num};
 use crate::stdio::warn;
+use pipedyn::report::CaseGroups;
 
 /// The options every subcommand takes.
 #[derive(Args, Debug, Clone)]
@@ -111,28 +113,33 @@ pub fn case_header(loaded: &Prepared) -> String {
     let s = c.state();
     let mut out = String::new();
     let _ = writeln!(out, "case: {}", loaded.source);
-    let eps = s.eps_g().map_or("–".to_string(), |e| format!("{e}"));
+    let eps = s.eps_g().map_or("–".to_string(), num);
+    // Every number through `fmt`/`num`: γ = 1.6e291 (pipe.ei = 1e-290) is
+    // printed in scientific notation, not with 290 digits; a group the
+    // case does not determine is "–", never NaN (issue 24 classes 10, 11).
+    let g = CaseGroups::of(c);
+    let groups = format!(
+        "slip ratio K = {}, void fraction α = {}), β_l = {}, β_g = {}, γ = {}",
+        fmt_opt(g.slip_ratio, 4),
+        fmt_opt(g.void_fraction, 4),
+        fmt_opt(g.beta_l, 4),
+        g.beta_g.map_or("–".into(), |b| format!("{b:.3e}")),
+        fmt_opt(g.gamma, 4)
+    );
     if s.is_constant() {
-        let _ = writeln!(
-            out,
-            "  ε_g = {eps} (slip ratio K = {:.4}, void fraction α = {}), β_l = {:.4}, β_g = {:.3e}, γ = {:.4}",
-            s.slip_ratio(),
-            // NaN where the groups do not determine α (a dimensionless
-            // case with gas): never printed as a number.
-            if s.void_fraction().is_finite() {
-                format!("{:.4}", s.void_fraction())
-            } else {
-                "–".to_string()
-            },
-            s.beta_l(),
-            s.beta_g(),
-            s.gamma()
-        );
+        let _ = writeln!(out, "  ε_g = {eps} ({groups}");
     } else {
         let _ = writeln!(
             out,
             "  ε_g = {eps}; velocity-dependent slip: K, α, β_k, γ and the time scale are evaluated at each Γ_l"
         );
+        if let Some(at) = g.at_gamma_l {
+            let _ = writeln!(
+                out,
+                "  at the rated operating point Γ_l = {} ({groups}",
+                fmt(at, 5)
+            );
+        }
     }
     out.push_str(&flow_line(c));
     let _ = writeln!(
@@ -164,7 +171,12 @@ fn flow_line(c: &Case) -> String {
         c.quality().map_or("–".into(), |x| format!("{x:.6e}"))
     );
     if let Some(FlowSpec::MassFlows { gas, liquid }) = c.flow_spec() {
-        let _ = write!(line, ", ṁ_g = {gas} kg/s, ṁ_l = {liquid} kg/s");
+        let _ = write!(
+            line,
+            ", ṁ_g = {} kg/s, ṁ_l = {} kg/s",
+            num(gas),
+            num(liquid)
+        );
         if let Ok(Some(p)) = c.rated_operating_point() {
             let _ = write!(
                 line,

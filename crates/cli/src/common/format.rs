@@ -3,7 +3,7 @@
 /// Magnitudes from this on are shown in scientific notation in tables.
 pub const SCIENTIFIC_FROM: f64 = 1e12;
 
-/// `v` with `d` decimals, or `–`. A value that `d` decimals would show as
+/// `v` with `d` decimals, or `–` (also for a non-finite `v`). A value that `d` decimals would show as
 /// zero (1.8e-10 with 6 decimals), or that is at least [`SCIENTIFIC_FROM`],
 /// is shown in scientific notation with `d` decimals instead.
 pub fn fmt_opt(v: Option<f64>, d: usize) -> String {
@@ -17,8 +17,9 @@ pub fn fmt_opt(v: Option<f64>, d: usize) -> String {
                 format!("{x:.d$}")
             }
         }
-        Some(_) => "nan".into(),
-        None => "–".into(),
+        // A value without a number is shown as missing, never as NaN or
+        // inf (issue 24 class 10); the facade gives none.
+        Some(_) | None => "–".into(),
     }
 }
 

@@ -95,8 +95,8 @@ impl BoundaryCondition for RotationalSpring {
     fn describe(&self) -> String {
         format!(
             "rotational-spring (r = {}, lambda = {})",
-            self.r,
-            self.lambda()
+            super::describe_number(self.r, "rigid"),
+            super::describe_number(self.lambda(), "clamped")
         )
     }
 }
@@ -155,5 +155,30 @@ inventory::submit! {
         ],
         alternatives: &[SPRING_FORMS],
         build: build_spring,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Issue 24 class 10: λ = 1e300 rounds r = λ/(λ + 3) to 1, and the
+    /// description printed `lambda = inf`; λ = 1e-300 printed 300 digits.
+    #[test]
+    fn descriptions_print_no_inf_and_no_300_digit_numbers() {
+        let rigid = RotationalSpring::from_lambda(1e300).unwrap();
+        assert_eq!(rigid.factor(), 1.0);
+        assert_eq!(
+            rigid.describe(),
+            "rotational-spring (r = 1, lambda = ∞ (clamped))"
+        );
+        let soft = RotationalSpring::from_lambda(1e-300).unwrap().describe();
+        assert!(soft.len() < 70, "{soft}");
+        assert!(soft.contains("lambda = 1e-300"), "{soft}");
+        // An ordinary spring keeps its shortest form (the JSON golden's).
+        assert_eq!(
+            RotationalSpring::from_factor(0.5).unwrap().describe(),
+            "rotational-spring (r = 0.5, lambda = 3)"
+        );
     }
 }

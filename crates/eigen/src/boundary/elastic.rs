@@ -139,10 +139,10 @@ impl BoundaryCondition for Elastic {
     fn describe(&self) -> String {
         format!(
             "elastic (t = {}, kappa = {}, r = {}, lambda = {})",
-            self.t,
-            self.kappa(),
-            self.r,
-            self.lambda()
+            super::describe_number(self.t, "rigid"),
+            super::describe_number(self.kappa(), "pinned"),
+            super::describe_number(self.r, "rigid"),
+            super::describe_number(self.lambda(), "clamped")
         )
     }
 }

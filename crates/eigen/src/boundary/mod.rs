@@ -57,6 +57,19 @@ pub trait BoundaryCondition: Send + Sync + Debug {
     }
 }
 
+/// A number in a model's [`describe`](BoundaryCondition::describe): the
+/// shortest form between 1e-4 and 1e7, scientific notation outside (no
+/// 300-digit λ for λ = 1e-300), and for an infinite stiffness (factor 1)
+/// `∞ (rigid)` with the word saying what the end is, never `inf`
+/// (issue 24 class 10).
+pub fn describe_number(value: f64, rigid: &str) -> String {
+    if value.is_infinite() {
+        format!("∞ ({rigid})")
+    } else {
+        pipedyn_numeric::display_number(value)
+    }
+}
+
 /// What a model's builder may need besides its own parameters: the pipe's
 /// bending stiffness and length, to convert a dimensional spring stiffness.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]

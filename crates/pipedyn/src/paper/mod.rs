@@ -47,7 +47,7 @@ pub use figures::{
 };
 pub use fixtures::{TABLE1_CSV, TABLE2_CSV, TABLE3_CSV, TABLE5_CSV, TABLE5_ERRATA_CSV};
 pub use labels::{EventLabel, StabilityEvent, find_label, label_events};
-pub use model::{BoundaryRow, paper_case, paper_model, paper_state};
+pub use model::{BoundaryRow, CLAMPED, paper_case, paper_model, paper_state};
 pub use render::align_markdown;
 pub use report::{
     ReproduceOptions, ReproduceProgress, ReproduceReport, ReproduceStage, Tolerances, parse_tables,

@@ -111,7 +111,9 @@ pub fn paper_case(eps_g: f64, r1: f64, r2: f64) -> Result<Case, CaseError> {
 pub struct BoundaryRow {
     /// The paper's name (SS, R-SS, SR, RR, CR, R-CC, CC).
     pub bc: String,
-    /// λ1 as in the fixture ("0", "1e-7", …, "inf").
+    /// λ1 as in the fixture ("0", "1e-7", …), and [`CLAMPED`] for the
+    /// fixture's "inf": an infinite λ is a clamped end, and no table
+    /// prints `inf` (issue 24 class 10).
     pub lambda1: String,
     /// λ2 likewise.
     pub lambda2: String,
@@ -119,6 +121,25 @@ pub struct BoundaryRow {
     pub(crate) top: Arc<dyn BoundaryCondition>,
     #[serde(skip)]
     pub(crate) bottom: Arc<dyn BoundaryCondition>,
+}
+
+/// The token of Tables 1 and 2 (CSV, JSON) for λ = ∞, a clamped end;
+/// Markdown shows it as `∞ (clamped)`.
+pub const CLAMPED: &str = "clamped";
+
+/// A λ entry of the fixture as the tables show it: [`CLAMPED`] for "inf".
+fn lambda_text(s: &str) -> String {
+    if s == "inf" { CLAMPED } else { s }.to_string()
+}
+
+/// A λ key of Tables 1 and 2 as Markdown shows it: `∞ (clamped)` for
+/// [`CLAMPED`].
+pub(crate) fn lambda_markdown(s: &str) -> String {
+    if s == CLAMPED {
+        "∞ (clamped)".to_string()
+    } else {
+        s.to_string()
+    }
 }
 
 /// An end condition from a Table 1 λ entry: "0" is exactly simply
@@ -145,8 +166,8 @@ pub(crate) fn boundary_rows() -> Result<(Fixture, Vec<BoundaryRow>), PaperError>
         .map(|r| {
             Ok(BoundaryRow {
                 bc: csv.text(r, bc).to_string(),
-                lambda1: csv.text(r, l1).to_string(),
-                lambda2: csv.text(r, l2).to_string(),
+                lambda1: lambda_text(csv.text(r, l1)),
+                lambda2: lambda_text(csv.text(r, l2)),
                 top: end_from_lambda(&csv, csv.text(r, l1))?,
                 bottom: end_from_lambda(&csv, csv.text(r, l2))?,
             })

@@ -2,7 +2,7 @@
 //! N_W = 10 for seven end-condition rows and three ε_g.
 
 use super::cell::{Cell, failures, worst};
-use super::model::{BoundaryRow, boundary_rows, paper_model};
+use super::model::{BoundaryRow, boundary_rows, lambda_markdown, paper_model};
 use super::render::{Layout, groups};
 use super::{PAPER_MODES, PaperError, TABLE1_GAMMA_MAX, tolerance};
 use pipedyn_stability::critical_gamma;
@@ -70,7 +70,7 @@ impl Table1 {
     }
 
     fn layout(&self) -> Layout<'_> {
-        Layout {
+        let mut layout = Layout {
             title: "Table 1: first-order critical velocity Γ_l,cr (N_W = 10), tolerance ±0.005",
             markdown_keys: &["BC", "λ1", "λ2"],
             csv_keys: &["bc", "lambda1", "lambda2"],
@@ -81,7 +81,13 @@ impl Table1 {
                 let keys = vec![b.bc.clone(), b.lambda1.clone(), b.lambda2.clone()];
                 (keys, &r.cells)
             })
+        };
+        for row in &mut layout.rows {
+            for k in &mut row.markdown_keys {
+                *k = lambda_markdown(k);
+            }
         }
+        layout
     }
 
     /// Markdown, one column group (computed, paper, Δ) per ε_g.
