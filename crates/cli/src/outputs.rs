@@ -213,6 +213,7 @@ impl Outputs {
     /// succeeded ([`commit_pending`], called by `main`), and removed
     /// otherwise ([`discard_pending`]).
     pub fn commit(mut self) -> Result<(), CliError> {
+        test_pause();
         let staged = std::mem::take(&mut self.staged);
         PENDING
             .lock()
@@ -231,10 +232,6 @@ static PENDING: Mutex<Vec<Staged>> = Mutex::new(Vec::new());
 pub fn commit_pending() -> Result<(), CliError> {
     let mut live = STAGED.lock().unwrap_or_else(|p| p.into_inner());
     let staged = std::mem::take(&mut *PENDING.lock().unwrap_or_else(|p| p.into_inner()));
-    if staged.is_empty() {
-        return Ok(());
-    }
-    test_pause();
     let mut result = Ok(());
     for s in staged {
         let temp_path = s.temp.path().to_path_buf();
@@ -289,8 +286,8 @@ impl Drop for Outputs {
     }
 }
 
-/// `PIPEDYN_TEST_COMMIT_DELAY_MS`: waits that long with every file staged
-/// and none renamed, so that tests can interrupt a run mid-write (the
+/// `PIPEDYN_TEST_COMMIT_DELAY_MS`: waits that long in [`Outputs::commit`],
+/// with every file staged and none renamed (and nothing on stdout yet), so that tests can interrupt a run mid-write (the
 /// hostile-environment tests do). Unset, as in normal use: no wait.
 fn test_pause() {
     if let Some(ms) = std::env::var("PIPEDYN_TEST_COMMIT_DELAY_MS")
