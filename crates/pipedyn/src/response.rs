@@ -366,7 +366,10 @@ pub fn free_response_from_of(
         }
     };
     let ops = model.operators();
-    let gamma = model.state().gamma();
+    // γ at this Γ_l: under velocity-dependent slip the state's own γ is
+    // NaN (it changes with Γ_l), which made every energy NaN and the
+    // response "overflow at tau = 0" (issue 24 class 10).
+    let gamma = model.state().loading(gamma_l).gravity;
     let (b, g) = (ops.b(), ops.g());
     let gravity = Mat::from_fn(n_w, n_w, |i, j| {
         0.5 * gamma * (b[(i, j)] + g[(i, j)] + b[(j, i)] + g[(j, i)])

@@ -333,8 +333,8 @@ fn velocity_dependent_groups_are_given_or_explained() {
 }
 
 /// Class 10: the whole output surface of a velocity-dependent case (text,
-/// JSON, CSV, SVG) of sweep, frequencies and shapes prints no non-finite
-/// number.
+/// JSON, CSV, SVG) of sweep, frequencies, shapes and response (with the
+/// energies) prints no non-finite number, and every run succeeds.
 #[test]
 fn no_output_prints_nan_or_inf() {
     let dir = tempfile::tempdir().unwrap();
@@ -370,6 +370,12 @@ fn no_output_prints_nan_or_inf() {
             "sh.csv",
             "--plot",
             "sh.svg",
+        ],
+        // The energies used the state's γ, NaN under velocity-dependent
+        // slip: "the response overflows at tau = 0", exit 3.
+        vec![
+            "response", "--tau", "0:2:0.5", "--energy", "--out", "r.csv", "--field", "f.csv",
+            "--plot", "r.svg",
         ],
     ];
     for args in runs {
