@@ -57,9 +57,12 @@ Exit codes:
   0  success
   1  reproduce: some entry is outside its tolerance
   2  bad input: missing or malformed file, unknown key or model, value out of range,
-     malformed range, unusable output path (one line on stderr; no file is written)
+     malformed range, unusable output path or one naming an input file (one line on
+     stderr; no file is written)
   3  a computation failed (e.g. the eigensolver did not converge) or an output file
-     or standard output could not be written (no output file is left behind)
+     or standard output could not be written (no output file is left behind: files
+     are renamed into place only after stdout is written; warnings are printed only
+     after a run that succeeded, so an error is one line)
   130  interrupted by SIGINT or SIGTERM (temporary files removed, no output written)
 
 Examples:
