@@ -119,7 +119,7 @@ fn a_trailing_slash_is_refused_before_the_work() {
 }
 
 /// Class 5: `--out` naming the case file, or the `--w0` / `--v0` file,
-/// replaced the input. Refused with exit 2 whatever the spelling: `./`,
+/// replaced the input (and `study --samples` likewise). Refused with exit 2 whatever the spelling: `./`,
 /// `d/../`, a symbolic link, a hard link; the inputs stay byte for byte.
 #[test]
 fn an_output_never_replaces_an_input() {
@@ -171,6 +171,10 @@ fn an_output_never_replaces_an_input() {
             ]
             .concat(),
             "--v0",
+        ),
+        (
+            vec!["study", "--samples", "w.csv", "--out", "./w.csv"],
+            "--samples",
         ),
     ];
     for (args, needle) in &runs {
