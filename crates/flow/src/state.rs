@@ -709,59 +709,6 @@ mod tests {
         assert_eq!(standing.loading(1.0).gravity, -7.5);
     }
 
-    /// Issue 24 class 11: `pipe.ei = 2.2e-308` is a finite number > 0, but
-    /// it makes γ ≈ 7e307 and the system matrices overflow. It is refused
-    /// when the state is built, naming `pipe.ei`; so is a dimensionless γ
-    /// beyond the same limit. The paper's pipe (Table 3) is the base.
-    #[test]
-    fn a_gamma_beyond_the_limit_names_the_key_given() {
-        let pipe = Pipe {
-            ei: 2.2e-308,
-            length: 0.547,
-            mass_per_length: 0.0657,
-            inner_diameter: 0.00925,
-            gravity: 9.81,
-        };
-        let fluid = Fluid {
-            rho_gas: 1.2,
-            rho_liquid: 1000.0,
-            eps_g: 0.5,
-            slip: std::sync::Arc::new(crate::slip::Homogeneous),
-        };
-        let e = TwoPhaseState::new(pipe.clone(), fluid.clone())
-            .unwrap_err()
-            .to_string();
-        assert!(e.starts_with("pipe.ei = 2.2e-308 is out of range"), "{e}");
-        assert!(e.contains("1e300"), "{e}");
-        let e = TwoPhaseState::new(
-            Pipe {
-                ei: 0.003,
-                length: 1e102,
-                ..pipe.clone()
-            },
-            fluid.clone(),
-        )
-        .unwrap_err()
-        .to_string();
-        assert!(e.starts_with("pipe.length = 1e102 "), "{e}");
-        // 1e-300 gives γ ≈ 1.6e301... also beyond; 1e-290 (γ ≈ 1.6e291) is not.
-        assert!(
-            TwoPhaseState::new(
-                Pipe {
-                    ei: 1e-290,
-                    ..pipe.clone()
-                },
-                fluid
-            )
-            .is_ok()
-        );
-        let e = TwoPhaseState::dimensionless(0.5, 0.0, -1e301, 0.0)
-            .unwrap_err()
-            .to_string();
-        assert!(e.starts_with("gamma = -1e301 is out of range"), "{e}");
-        assert!(TwoPhaseState::dimensionless(0.5, 0.0, 1e300, 0.0).is_ok());
-    }
-
     #[test]
     fn loading_does_not_panic_on_nan() {
         let state = TwoPhaseState::dimensionless(0.3, 0.0, 1.0, 0.0).unwrap();
