@@ -62,6 +62,54 @@ fn is_non_negative(value: f64) -> bool {
     value.is_finite() && value >= 0.0
 }
 
+/// Largest |γ| a state may have. The system matrices hold γ (B + G) with
+/// entries up to about γ μ_N² (μ_N² ≈ 4e5 at N_W = 200), and the
+/// eigensolver scales and multiplies them further: at γ ≈ 1e306 they
+/// overflow (`pipe.ei = 2.2e-308` failed with "the system matrices are not
+/// finite", issue 24 class 11). 1e300 leaves that margin; no physical pipe
+/// comes near it (the paper's γ is 53).
+pub const GAMMA_LIMIT: f64 = 1e300;
+
+/// Whether γ is finite with |γ| <= [`GAMMA_LIMIT`].
+pub(crate) fn within_gamma_limit(gamma: f64) -> bool {
+    gamma.is_finite() && gamma.abs() <= GAMMA_LIMIT
+}
+
+/// The error for a γ = g L³ (M_l + M_g + m) / EI beyond [`GAMMA_LIMIT`],
+/// naming the input furthest from 1 in orders of magnitude (L counts
+/// thrice): the key the user most likely set to an extreme value.
+fn gamma_input_error(pipe: &Pipe) -> FlowError {
+    let decades = |v: f64| v.abs().log10().abs();
+    let candidates = [
+        (
+            "pipe.ei",
+            pipe.ei,
+            decades(pipe.ei),
+            "must be large enough that the gravity parameter gamma = g L^3 (M_l + M_g + m) / EI \
+             stays within +-1e300 (with pipe.gravity, pipe.length and the masses)",
+        ),
+        (
+            "pipe.length",
+            pipe.length,
+            3.0 * decades(pipe.length),
+            "must be small enough that the gravity parameter gamma = g L^3 (M_l + M_g + m) / EI \
+             stays within +-1e300 (with pipe.gravity, pipe.ei and the masses)",
+        ),
+        (
+            "pipe.gravity",
+            pipe.gravity,
+            decades(pipe.gravity),
+            "must be small enough that the gravity parameter gamma = g L^3 (M_l + M_g + m) / EI \
+             stays within +-1e300 (with pipe.length, pipe.ei and the masses)",
+        ),
+    ];
+    let (field, value, _, expected) = candidates
+        .into_iter()
+        .max_by(|a, b| a.2.total_cmp(&b.2))
+        .unwrap_or(("pipe.ei", pipe.ei, 0.0, "gamma must stay within +-1e300"));
+    FlowError::out_of_range(field, value, expected)
+}
+
 /// The flow area A = π D² / 4, checked.
 pub(crate) fn area(pipe: &Pipe) -> Result<f64, FlowError> {
     derived(
@@ -114,14 +162,11 @@ pub(crate) fn groups(
          and pipe.inner_diameter",
     )?;
 
-    let gamma = derived(
-        "gravity parameter gamma",
-        pipe.gravity * pipe.length.powi(3) * total_mass / pipe.ei,
-        // Either sign: γ < 0 is a standing pipe (pipe.gravity < 0).
-        f64::is_finite,
-        "must be finite; gamma = g L^3 (M_l + M_g + m) / EI from pipe.gravity, \
-         pipe.length, pipe.ei and the masses",
-    )?;
+    let gamma = pipe.gravity * pipe.length.powi(3) * total_mass / pipe.ei;
+    // Either sign: γ < 0 is a standing pipe (pipe.gravity < 0).
+    if !within_gamma_limit(gamma) {
+        return Err(gamma_input_error(pipe));
+    }
     let time_scale = derived(
         "time scale t/tau",
         pipe.length * pipe.length * (total_mass / pipe.ei).sqrt(),
@@ -293,4 +338,62 @@ pub(crate) fn solve_mixture_velocity(
         }
     }
     Ok(hi)
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::{Fluid, Pipe, TwoPhaseState};
+
+    /// Issue 24 class 11: `pipe.ei = 2.2e-308` is a finite number > 0, but
+    /// it makes γ ≈ 7e307 and the system matrices overflow. It is refused
+    /// when the state is built, naming `pipe.ei`; so is a dimensionless γ
+    /// beyond the same limit. The paper's pipe (Table 3) is the base.
+    #[test]
+    fn a_gamma_beyond_the_limit_names_the_key_given() {
+        let pipe = Pipe {
+            ei: 2.2e-308,
+            length: 0.547,
+            mass_per_length: 0.0657,
+            inner_diameter: 0.00925,
+            gravity: 9.81,
+        };
+        let fluid = Fluid {
+            rho_gas: 1.2,
+            rho_liquid: 1000.0,
+            eps_g: 0.5,
+            slip: std::sync::Arc::new(crate::slip::Homogeneous),
+        };
+        let e = TwoPhaseState::new(pipe.clone(), fluid.clone())
+            .unwrap_err()
+            .to_string();
+        assert!(e.starts_with("pipe.ei = 2.2e-308 is out of range"), "{e}");
+        assert!(e.contains("1e300"), "{e}");
+        let e = TwoPhaseState::new(
+            Pipe {
+                ei: 0.003,
+                length: 1e102,
+                ..pipe.clone()
+            },
+            fluid.clone(),
+        )
+        .unwrap_err()
+        .to_string();
+        assert!(e.starts_with("pipe.length = 1e102 "), "{e}");
+        // 1e-300 gives γ ≈ 1.6e301... also beyond; 1e-290 (γ ≈ 1.6e291) is not.
+        assert!(
+            TwoPhaseState::new(
+                Pipe {
+                    ei: 1e-290,
+                    ..pipe.clone()
+                },
+                fluid
+            )
+            .is_ok()
+        );
+        let e = TwoPhaseState::dimensionless(0.5, 0.0, -1e301, 0.0)
+            .unwrap_err()
+            .to_string();
+        assert!(e.starts_with("gamma = -1e301 is out of range"), "{e}");
+        assert!(TwoPhaseState::dimensionless(0.5, 0.0, 1e300, 0.0).is_ok());
+    }
 }

@@ -218,7 +218,13 @@ impl TwoPhaseState {
             |sum| sum <= 1.0,
             "must be <= 1 (the pipe's share m / (M_l + M_g + m) cannot be negative)",
         )?;
-        finite("gamma", gamma)?;
+        derived(
+            "gamma",
+            gamma,
+            crate::operating::within_gamma_limit,
+            "must be a finite number with |gamma| <= 1e300 (beyond it the system matrices \
+             overflow)",
+        )?;
         non_negative("gas_velocity_ratio", gas_velocity_ratio)?;
 
         let (slip_ratio, void_fraction) = if beta_g == 0.0 {

@@ -82,6 +82,7 @@ fn read_samples(path: &std::path::Path) -> Result<Samples, CliError> {
 /// Runs the subcommand.
 pub fn run(args: &StudyArgs) -> Result<u8, CliError> {
     let loaded = args.case.load()?;
+    crate::outputs::input_file("--samples", &args.samples);
     let out = check_out_file("--out", &args.out, None)?;
     let samples = read_samples(&args.samples)?;
     let options = StudyOptions {

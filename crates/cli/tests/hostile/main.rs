@@ -18,6 +18,7 @@ mod common;
 use common::{Run, assert_one_error, listing};
 
 mod memory;
+mod outputs_values;
 mod signals;
 
 const BIN: &str = env!("CARGO_BIN_EXE_pipedyn");
