@@ -42,6 +42,20 @@ pub enum StabilityError {
         /// What was being decided.
         what: &'static str,
     },
+    /// The first instability lies in the highest mode the discretization
+    /// resolves: its Γ_l follows the truncation, not the equation
+    /// (docs/model.md §12, "Unresolved onsets").
+    #[error(
+        "the first loss of stability (Gamma_l = {}) is in mode {mode}, the highest of the {modes} modes this discretization resolves, so it follows the truncation, not the equation; raise solver.modes or solver.points and compare", pipedyn_numeric::display_number(*gamma_l)
+    )]
+    Unresolved {
+        /// Where the unresolved onset was found.
+        gamma_l: f64,
+        /// Its 1-based mode (named at Γ_l = 0).
+        mode: usize,
+        /// The number of modes at Γ_l = 0.
+        modes: usize,
+    },
     /// A numeric argument is out of range.
     #[error("{field} = {} is out of range: must be {expected}", pipedyn_numeric::display_number(*value))]
     OutOfRange {

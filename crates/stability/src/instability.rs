@@ -333,6 +333,7 @@ fn describe(
         Naming::Lowest if kind == InstabilityKind::Divergence => (1, None),
         _ => name_branch(an, probe_at, o.omega)?,
     };
+    check_resolved(an, onset, mode)?;
     Ok(Instability {
         gamma_l: onset,
         kind,
@@ -341,6 +342,36 @@ fn describe(
         mode,
         coupled_with,
     })
+}
+
+/// Refuses an onset in the highest mode at Γ_l = 0 of a discretization
+/// with at least two modes (docs/model.md §12, "Unresolved onsets"): the
+/// top of a truncated spectrum carries the largest discretization error
+/// (GITT's N_W-th mode, collocation's last root below its frequency
+/// limit), so an instability that starts there follows the truncation.
+/// Measured: the elastic-top case of issue 24 flutters in mode N_W at
+/// every N_W = 10 … 120, its Γ_l,cr decreasing to the continuum limit.
+fn check_resolved(
+    an: &mut StabilityAnalyzer<'_>,
+    onset: f64,
+    mode: usize,
+) -> Result<(), StabilityError> {
+    if mode < 2 {
+        return Ok(());
+    }
+    let (roots, tol) = an.frequencies_with_tolerance(0.0)?;
+    let modes = crate::number_modes(roots, &tol)
+        .into_iter()
+        .max()
+        .unwrap_or(0);
+    if mode >= modes {
+        return Err(StabilityError::Unresolved {
+            gamma_l: onset,
+            mode,
+            modes,
+        });
+    }
+    Ok(())
 }
 
 /// The mode of the root `w` at `gamma_l`, followed from Γ_l = 0 in steps of
