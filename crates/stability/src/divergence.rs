@@ -117,6 +117,13 @@ pub fn critical_gamma(
     model: &dyn SystemFamily,
     gamma_max: f64,
 ) -> Result<Option<f64>, StabilityError> {
+    // A root that stays at ω = 0 for every Γ_l (a neutral rigid-body mode)
+    // makes det K ≡ 0; the divergence is where the rest of K is singular.
+    let deflated = crate::RigidDeflated::of(model, gamma_max);
+    let model: &dyn SystemFamily = match &deflated {
+        Some(d) => d,
+        None => model,
+    };
     critical_gamma_on_path(model, gamma_max).map(|(g, _)| g)
 }
 

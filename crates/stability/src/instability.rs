@@ -9,6 +9,7 @@ use crate::divergence::{
 use crate::error::StabilityError;
 use crate::gyroscopic::gyroscopic_family;
 use crate::qep::ComplexFrequency;
+use crate::rigid::RigidDeflated;
 use pipedyn_transform::SystemFamily;
 use serde::Serialize;
 
@@ -119,6 +120,12 @@ pub fn first_instability(
     model: &dyn SystemFamily,
     gamma_max: f64,
 ) -> Result<Option<Instability>, StabilityError> {
+    // Neutral rigid-body modes (ω = 0 at every Γ_l) are not instabilities.
+    let deflated = RigidDeflated::of(model, gamma_max);
+    let model: &dyn SystemFamily = match &deflated {
+        Some(d) => d,
+        None => model,
+    };
     let (divergence, path) = critical_gamma_on_path(model, gamma_max)?;
     let positive_definite = path == DivergencePath::Symmetric && divergence != Some(0.0);
     if positive_definite && gyroscopic_family(model, gamma_max) {
@@ -146,6 +153,11 @@ pub fn first_instability_by_scan(
     model: &dyn SystemFamily,
     gamma_max: f64,
 ) -> Result<Option<Instability>, StabilityError> {
+    let deflated = RigidDeflated::of(model, gamma_max);
+    let model: &dyn SystemFamily = match &deflated {
+        Some(d) => d,
+        None => model,
+    };
     let divergence = critical_gamma(model, gamma_max)?;
     scan(model, gamma_max, divergence)
 }
