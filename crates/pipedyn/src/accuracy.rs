@@ -114,7 +114,9 @@ impl Discretization {
             // With a neutral rigid-body mode (ω = 0 at every Γ_l, det K ≡ 0)
             // the general det K search of `stability` on the deflated
             // family, as for GITT (docs/model.md §12).
-            Self::Collocation(m) if pipedyn_stability::RigidDeflated::of(m, gamma_max).is_some() => {
+            Self::Collocation(m)
+                if pipedyn_stability::RigidDeflated::of(m, gamma_max).is_some() =>
+            {
                 pipedyn_stability::critical_gamma(m, gamma_max)?
             }
             Self::Collocation(m) => pipedyn_collocation::critical_gamma(m, gamma_max)?,

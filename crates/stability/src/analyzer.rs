@@ -300,10 +300,23 @@ impl<'a> StabilityAnalyzer<'a> {
             a = b;
             pa = pb;
         }
-        Ok((
-            merge_narrow(changes, options.resolution),
-            mode == PatternMode::Hamiltonian,
-        ))
+        let mut changes = merge_narrow(changes, options.resolution);
+        // A change in the number of divergent slots is a root through
+        // ω = 0: it lies at the zero of det K, which the pattern bisection
+        // only approaches to the classification's bias, (tol / slope)² on a
+        // square-root branch (measured 1e-10 at N_W = 10, 8e-9 at 30,
+        // 1.2e-7 at 60 on the paper's case; docs/model.md §12 Events), so
+        // a fine `resolution` is delivered there.
+        for c in &mut changes {
+            let divergent = |p: &SlotPattern| p.0.iter().filter(|&&s| s == Slot::Divergent).count();
+            if divergent(&c.from) != divergent(&c.to)
+                && let Some(z) = crate::divergence::det_zero_near(self.model, c.gamma_l)?
+                && (z - c.gamma_l).abs() <= options.coarse_step
+            {
+                c.gamma_l = z;
+            }
+        }
+        Ok((changes, mode == PatternMode::Hamiltonian))
     }
 
     /// True if the system is gyroscopic ([`Structure`], checked on the

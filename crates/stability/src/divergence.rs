@@ -369,3 +369,43 @@ pub fn log_determinant(k: &Mat<f64>, lu: &mut Vec<f64>) -> Result<(f64, f64), St
     }
     Ok((sign, log))
 }
+
+/// The zero of det K(Γ_l) nearest `at` within 1e-3 · max(1, Γ_l), if det K
+/// changes sign there (windows 1e-9 … 1e-3 · max(1, Γ_l), Brent to
+/// 1e-12): where a divergent root passes through ω = 0. A search on the
+/// classified roots stops where the growth exceeds the classification
+/// tolerance, which for a gyroscopic system (growth ∝ √(Γ_l − Γ*)) lies up
+/// to (tol / slope)² from the crossing (docs/model.md §12).
+pub(crate) fn det_zero_near(
+    model: &dyn SystemFamily,
+    at: f64,
+) -> Result<Option<f64>, StabilityError> {
+    let n = model.order();
+    let mut k = Mat::zeros(n, n);
+    let mut lu = Vec::new();
+    let mut det = |g: f64| -> Result<(f64, f64), StabilityError> {
+        model.stiffness_into(g, &mut k);
+        log_determinant(&k, &mut lu)
+    };
+    let scale = at.max(1.0);
+    for d in [1e-9, 1e-7, 1e-5, 1e-3] {
+        let (a, b) = ((at - d * scale).max(0.0), at + d * scale);
+        let ((sa, la), (sb, lb)) = (det(a)?, det(b)?);
+        if sa == 0.0 {
+            return Ok(Some(a));
+        }
+        if sb == 0.0 {
+            return Ok(Some(b));
+        }
+        if sa != sb {
+            // det K / |det K(a)|: of order 1 in the bracket.
+            let mut f = |g: f64| -> Result<f64, StabilityError> {
+                let (sg, lg) = det(g)?;
+                Ok(sg * (lg - la).clamp(-700.0, 700.0).exp())
+            };
+            let fb = sb * (lb - la).clamp(-700.0, 700.0).exp();
+            return root_in(&mut f, a, b, sa, fb).map(Some);
+        }
+    }
+    Ok(None)
+}

@@ -28,7 +28,6 @@ use faer::Mat;
 use pipedyn_numeric::faer_call;
 use pipedyn_transform::{Structure, SystemFamily, TruncatedSystem};
 
-
 /// A singular value of the stacked K(Γ_l) samples below this fraction of
 /// the largest is a common null direction: rounding of max |K| (a
 /// translation's K(0) column measured at 1e-26 of it, the stacked samples
@@ -105,8 +104,7 @@ impl<'a> RigidDeflated<'a> {
         let complement = Mat::from_fn(n, n - rigid, |i, j| v[(i, j)]);
         let z = Mat::from_fn(n, rigid, |i, j| v[(i, n - rigid + j)]);
         for sys in &systems {
-            if !invariant(&complement, &z, &sys.mass) || !invariant(&complement, &z, &sys.damping)
-            {
+            if !invariant(&complement, &z, &sys.mass) || !invariant(&complement, &z, &sys.damping) {
                 return None;
             }
             // The rigid block's other roots λ = −ZᵀCZ/ZᵀMZ must not grow:

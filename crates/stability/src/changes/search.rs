@@ -6,11 +6,10 @@ use super::{StabilityChange, StabilityState, transition_and_kind};
 use super::{StabilityChanges, point::PROBES};
 use crate::analyzer::{MAX_GAMMA_L, StabilityAnalyzer};
 use crate::branches::BranchTracker;
-use crate::divergence::{log_determinant, root_in, scan_steps};
+use crate::divergence::{root_in, scan_steps};
 use crate::error::StabilityError;
 use crate::instability::InstabilityKind;
 use crate::qep::ComplexFrequency;
-use faer::Mat;
 use pipedyn_transform::SystemFamily;
 
 /// Every Γ_l in [0, `gamma_max`] at which the stability of the system
@@ -242,35 +241,7 @@ impl Search<'_, '_> {
     /// classification tolerance, which for a gyroscopic system (growth
     /// ∝ √(Γ_l − Γ*)) lies up to (tol / slope)² past the crossing.
     fn divergence_zero(&mut self, at: f64) -> Result<Option<f64>, StabilityError> {
-        let model = self.an.model();
-        let n = model.order();
-        let mut k = Mat::zeros(n, n);
-        let mut lu = Vec::new();
-        let mut det = |g: f64| -> Result<(f64, f64), StabilityError> {
-            model.stiffness_into(g, &mut k);
-            log_determinant(&k, &mut lu)
-        };
-        let scale = at.max(1.0);
-        for d in [1e-9, 1e-7, 1e-5, 1e-3] {
-            let (a, b) = ((at - d * scale).max(0.0), at + d * scale);
-            let ((sa, la), (sb, lb)) = (det(a)?, det(b)?);
-            if sa == 0.0 {
-                return Ok(Some(a));
-            }
-            if sb == 0.0 {
-                return Ok(Some(b));
-            }
-            if sa != sb {
-                // det K / |det K(a)|: of order 1 in the bracket.
-                let mut f = |g: f64| -> Result<f64, StabilityError> {
-                    let (sg, lg) = det(g)?;
-                    Ok(sg * (lg - la).clamp(-700.0, 700.0).exp())
-                };
-                let fb = sb * (lb - la).clamp(-700.0, 700.0).exp();
-                return root_in(&mut f, a, b, sa, fb).map(Some);
-            }
-        }
-        Ok(None)
+        crate::divergence::det_zero_near(self.an.model(), at)
     }
 
     /// Finds every change in [a, b] whose end states differ (`pa` may be
