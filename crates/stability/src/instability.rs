@@ -405,3 +405,62 @@ fn name_branch(
     };
     Ok((mode, coupled))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use pipedyn_transform::TruncatedSystem;
+
+    /// n decoupled modes, K = diag(j²), C = diag(σ) except the `weak`-th
+    /// (1-based), whose damping σ − 2Γ_l turns negative at Γ_l = σ/2.
+    #[derive(Debug)]
+    struct Modes {
+        n: usize,
+        weak: usize,
+    }
+
+    impl SystemFamily for Modes {
+        fn order(&self) -> usize {
+            self.n
+        }
+        fn system_into(&self, g: f64, out: &mut TruncatedSystem) {
+            *out = TruncatedSystem::zeros(self.n);
+            for j in 0..self.n {
+                out.stiffness[(j, j)] = ((j + 1) * (j + 1)) as f64;
+                out.damping[(j, j)] = if j + 1 == self.weak {
+                    0.5 - 2.0 * g
+                } else {
+                    0.5
+                };
+            }
+        }
+    }
+
+    #[test]
+    fn an_onset_in_the_highest_mode_is_refused_and_a_lower_one_is_not() {
+        // Issue 24 (unresolved modes). Closed form: the weak mode's root
+        // λ² + (σ − 2Γ)λ + j² = 0 grows from Γ_l = σ/2 = 0.25.
+        let lower = first_instability(&Modes { n: 3, weak: 2 }, 1.0)
+            .unwrap()
+            .unwrap();
+        assert!((lower.gamma_l - 0.25).abs() < 1e-9, "{lower:?}");
+        assert_eq!(lower.mode, 2);
+        let top = first_instability(&Modes { n: 3, weak: 3 }, 1.0);
+        assert!(
+            matches!(
+                top,
+                Err(StabilityError::Unresolved {
+                    mode: 3,
+                    modes: 3,
+                    ..
+                })
+            ),
+            "{top:?}"
+        );
+        // One mode is both the lowest and the highest: not refused.
+        let single = first_instability(&Modes { n: 1, weak: 1 }, 1.0)
+            .unwrap()
+            .unwrap();
+        assert_eq!(single.mode, 1);
+    }
+}

@@ -188,3 +188,54 @@ impl SystemFamily for RigidDeflated<'_> {
         self.inner.rounding_rtol()
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{critical_gamma, first_instability};
+
+    /// M = I; K(Γ) = [[0, Γ, 1], [0, 1 − Γ², 0], [0, 0, 4]] (first column
+    /// zero: a translation); C = diag(d, 0, 0) + Γ (e₂e₃ᵀ − e₃e₂ᵀ).
+    #[derive(Debug)]
+    struct Toy {
+        drag: f64,
+    }
+
+    impl SystemFamily for Toy {
+        fn order(&self) -> usize {
+            3
+        }
+        fn system_into(&self, g: f64, out: &mut TruncatedSystem) {
+            *out = TruncatedSystem::zeros(3);
+            out.stiffness[(0, 1)] = g;
+            out.stiffness[(0, 2)] = 1.0;
+            out.stiffness[(1, 1)] = 1.0 - g * g;
+            out.stiffness[(2, 2)] = 4.0;
+            out.damping[(0, 0)] = self.drag;
+            out.damping[(1, 2)] = g;
+            out.damping[(2, 1)] = -g;
+        }
+    }
+
+    #[test]
+    fn a_translation_is_deflated_and_the_divergence_is_the_closed_form() {
+        // Issue 24 (rigid-body end pairs). Closed form: the deflated K is
+        // diag(1 − Γ², 4), singular first at Γ_l = 1; the undeflated det K
+        // is 0 at every Γ_l.
+        let toy = Toy { drag: 0.0 };
+        let d = RigidDeflated::of(&toy, 3.0).expect("a rigid direction");
+        assert_eq!((d.rigid(), d.order()), (1, 2));
+        let cr = critical_gamma(&toy, 3.0).unwrap().unwrap();
+        assert!((cr - 1.0).abs() < 1e-10, "{cr}");
+        let first = first_instability(&toy, 3.0).unwrap().unwrap();
+        assert!((first.gamma_l - 1.0).abs() < 1e-6, "{first:?}");
+    }
+
+    #[test]
+    fn a_drag_on_the_translation_keeps_it_neutral_but_an_anti_drag_does_not() {
+        // ZᵀCZ = d: λ = −d decays for d > 0 (deflated); d < 0 grows, and
+        // nothing is removed, so the growth stays visible.
+        assert!(RigidDeflated::of(&Toy { drag: 0.5 }, 3.0).is_some());
+        assert!(RigidDeflated::of(&Toy { drag: -0.5 }, 3.0).is_none());
+    }
+}
