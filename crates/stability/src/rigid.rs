@@ -91,7 +91,7 @@ impl<'a> RigidDeflated<'a> {
         let svd = faer_call(|| stacked.thin_svd()).ok()?;
         let s = svd.S().column_vector();
         let largest = (0..n).map(|i| s[i]).fold(0.0_f64, f64::max);
-        if !(largest > 0.0) {
+        if largest.is_nan() || largest <= 0.0 {
             return None;
         }
         let rigid = (0..n).filter(|&i| s[i] <= RIGID_RTOL * largest).count();
@@ -136,7 +136,7 @@ fn rigid_count(k: &Mat<f64>) -> Option<usize> {
     let s = svd.S().column_vector();
     let n = k.ncols().min(k.nrows());
     let largest = (0..n).map(|i| s[i]).fold(0.0_f64, f64::max);
-    if !(largest > 0.0) {
+    if largest.is_nan() || largest <= 0.0 {
         return None;
     }
     Some((0..n).filter(|&i| s[i] <= RIGID_RTOL * largest).count())
