@@ -386,7 +386,8 @@ fn probe(case: &Case, gamma_probe: f64) -> Result<Probe, SolveError> {
     let model = Discretization::of(case)?;
     let first = match pipedyn_stability::first_instability(&model, case.gamma_max()) {
         Ok(f) => f,
-        Err(StabilityError::Undecided { .. }) => None,
+        // Undecided, or an onset in the highest mode: no value to compare.
+        Err(StabilityError::Undecided { .. } | StabilityError::Unresolved { .. }) => None,
         Err(e) => return Err(e.into()),
     };
     let k = case.orders();
@@ -412,7 +413,8 @@ pub fn auto_probe_gamma(case: &Case) -> Result<f64, SolveError> {
     let model = Discretization::of(&fixed)?;
     let onset = match pipedyn_stability::first_instability(&model, case.gamma_max()) {
         Ok(f) => f.map(|i| i.gamma_l),
-        Err(StabilityError::Undecided { .. }) => None,
+        // Undecided, or an onset in the highest mode: no value to compare.
+        Err(StabilityError::Undecided { .. } | StabilityError::Unresolved { .. }) => None,
         Err(e) => return Err(e.into()),
     };
     Ok(0.5 * onset.unwrap_or(case.gamma_max()))

@@ -448,7 +448,9 @@ pub fn critical_errors(
     let (ra, rb) = ladder.on_companions(case, |m| {
         let first = match first_instability(m, gamma_max) {
             Ok(f) => f,
-            Err(StabilityError::Undecided { .. }) => None,
+            // A rung that cannot decide, or whose onset is in its highest
+            // mode, has no value to compare (docs/model.md §12).
+            Err(StabilityError::Undecided { .. } | StabilityError::Unresolved { .. }) => None,
             Err(e) => return Err(SolveError::from(e)),
         };
         Ok((first, m.critical_gamma(gamma_max)?))

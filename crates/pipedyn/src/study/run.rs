@@ -94,7 +94,9 @@ fn critical_error(
     let (fa, fb) = ladder.on_companions(case, |m| {
         let first = match first_instability(m, gamma_max) {
             Ok(f) => f,
-            Err(StabilityError::Undecided { .. }) => None,
+            // A rung that cannot decide, or whose onset is in its highest
+            // mode, has no value to compare (docs/model.md §12).
+            Err(StabilityError::Undecided { .. } | StabilityError::Unresolved { .. }) => None,
             Err(e) => return Err(SolveError::from(e)),
         };
         if case.method() == Method::Collocation {
