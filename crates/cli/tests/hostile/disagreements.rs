@@ -109,8 +109,9 @@ fn a_rigid_body_mode_that_stays_at_zero_is_neutral_in_both_methods() {
     // translation w = 1 has K w = 0 and C w = 0 at every Γ_l (a double
     // root ω = 0, neutral, docs/model.md §12 "Neutral rigid-body modes"),
     // so neither Γ_l,cr nor the first divergence is 0. Independent value:
-    // a third resolution, collocation at 64 points (10.446531, flutter of
-    // mode 3; first divergence 11.287840).
+    // a third resolution, collocation at 24 points (10.446531, flutter of
+    // mode 3; first divergence 11.287840; the same to 1e-6 at 48 … 96
+    // points, and GITT N_W = 30 gives 10.446536).
     let ends = [
         "--set",
         "boundary.top.model=\"guided\"",
@@ -122,15 +123,15 @@ fn a_rigid_body_mode_that_stays_at_zero_is_neutral_in_both_methods() {
         a.extend_from_slice(extra);
         critical_json(&a)
     };
-    let gitt = with(&["--set", "solver.modes=30"]);
+    let gitt = with(&["--set", "solver.modes=20"]);
     let colloc = with(&["--set", "solver.method=\"collocation\""]);
     let fine = with(&[
         "--set",
         "solver.method=\"collocation\"",
         "--set",
-        "solver.points=64",
+        "solver.points=24",
     ]);
-    for (name, v) in [("gitt 30", &gitt), ("collocation 32", &colloc)] {
+    for (name, v) in [("gitt 20", &gitt), ("collocation 32", &colloc)] {
         let cr = v["gamma_l_cr"].as_f64().unwrap();
         let div = v["gamma_l_divergence"].as_f64().unwrap();
         assert!((cr - 10.446531).abs() < 1e-4, "{name}: {v}");
