@@ -111,6 +111,14 @@ impl Discretization {
     pub fn critical_gamma(&self, gamma_max: f64) -> Result<Option<f64>, SolveError> {
         Ok(match self {
             Self::Gitt(m) => pipedyn_stability::critical_gamma(m, gamma_max)?,
+            // With a neutral rigid-body mode (ω = 0 at every Γ_l, det K ≡ 0)
+            // the general det K search of `stability` on the deflated
+            // family, as for GITT (docs/model.md §12).
+            Self::Collocation(m)
+                if pipedyn_stability::RigidDeflated::of(m, gamma_max).is_some() =>
+            {
+                pipedyn_stability::critical_gamma(m, gamma_max)?
+            }
             Self::Collocation(m) => pipedyn_collocation::critical_gamma(m, gamma_max)?,
         })
     }
@@ -378,7 +386,8 @@ fn probe(case: &Case, gamma_probe: f64) -> Result<Probe, SolveError> {
     let model = Discretization::of(case)?;
     let first = match pipedyn_stability::first_instability(&model, case.gamma_max()) {
         Ok(f) => f,
-        Err(StabilityError::Undecided { .. }) => None,
+        // Undecided, or an onset in the highest mode: no value to compare.
+        Err(StabilityError::Undecided { .. } | StabilityError::Unresolved { .. }) => None,
         Err(e) => return Err(e.into()),
     };
     let k = case.orders();
@@ -404,7 +413,8 @@ pub fn auto_probe_gamma(case: &Case) -> Result<f64, SolveError> {
     let model = Discretization::of(&fixed)?;
     let onset = match pipedyn_stability::first_instability(&model, case.gamma_max()) {
         Ok(f) => f.map(|i| i.gamma_l),
-        Err(StabilityError::Undecided { .. }) => None,
+        // Undecided, or an onset in the highest mode: no value to compare.
+        Err(StabilityError::Undecided { .. } | StabilityError::Unresolved { .. }) => None,
         Err(e) => return Err(e.into()),
     };
     Ok(0.5 * onset.unwrap_or(case.gamma_max()))

@@ -9,6 +9,7 @@ use crate::divergence::{
 use crate::error::StabilityError;
 use crate::gyroscopic::gyroscopic_family;
 use crate::qep::ComplexFrequency;
+use crate::rigid::RigidDeflated;
 use pipedyn_transform::SystemFamily;
 use serde::Serialize;
 
@@ -119,6 +120,12 @@ pub fn first_instability(
     model: &dyn SystemFamily,
     gamma_max: f64,
 ) -> Result<Option<Instability>, StabilityError> {
+    // Neutral rigid-body modes (ω = 0 at every Γ_l) are not instabilities.
+    let deflated = RigidDeflated::of(model, gamma_max);
+    let model: &dyn SystemFamily = match &deflated {
+        Some(d) => d,
+        None => model,
+    };
     let (divergence, path) = critical_gamma_on_path(model, gamma_max)?;
     let positive_definite = path == DivergencePath::Symmetric && divergence != Some(0.0);
     if positive_definite && gyroscopic_family(model, gamma_max) {
@@ -146,6 +153,11 @@ pub fn first_instability_by_scan(
     model: &dyn SystemFamily,
     gamma_max: f64,
 ) -> Result<Option<Instability>, StabilityError> {
+    let deflated = RigidDeflated::of(model, gamma_max);
+    let model: &dyn SystemFamily = match &deflated {
+        Some(d) => d,
+        None => model,
+    };
     let divergence = critical_gamma(model, gamma_max)?;
     scan(model, gamma_max, divergence)
 }
@@ -333,6 +345,7 @@ fn describe(
         Naming::Lowest if kind == InstabilityKind::Divergence => (1, None),
         _ => name_branch(an, probe_at, o.omega)?,
     };
+    check_resolved(an, onset, mode)?;
     Ok(Instability {
         gamma_l: onset,
         kind,
@@ -341,6 +354,36 @@ fn describe(
         mode,
         coupled_with,
     })
+}
+
+/// Refuses an onset in the highest mode at Γ_l = 0 of a discretization
+/// with at least two modes (docs/model.md §12, "Unresolved onsets"): the
+/// top of a truncated spectrum carries the largest discretization error
+/// (GITT's N_W-th mode, collocation's last root below its frequency
+/// limit), so an instability that starts there follows the truncation.
+/// Measured: the elastic-top case of issue 24 flutters in mode N_W at
+/// every N_W = 10 … 120, its Γ_l,cr decreasing to the continuum limit.
+fn check_resolved(
+    an: &mut StabilityAnalyzer<'_>,
+    onset: f64,
+    mode: usize,
+) -> Result<(), StabilityError> {
+    if mode < 2 {
+        return Ok(());
+    }
+    let (roots, tol) = an.frequencies_with_tolerance(0.0)?;
+    let modes = crate::number_modes(roots, &tol)
+        .into_iter()
+        .max()
+        .unwrap_or(0);
+    if mode >= modes {
+        return Err(StabilityError::Unresolved {
+            gamma_l: onset,
+            mode,
+            modes,
+        });
+    }
+    Ok(())
 }
 
 /// The mode of the root `w` at `gamma_l`, followed from Γ_l = 0 in steps of
@@ -361,4 +404,63 @@ fn name_branch(
         None
     };
     Ok((mode, coupled))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use pipedyn_transform::TruncatedSystem;
+
+    /// n decoupled modes, K = diag(j²), C = diag(σ) except the `weak`-th
+    /// (1-based), whose damping σ − 2Γ_l turns negative at Γ_l = σ/2.
+    #[derive(Debug)]
+    struct Modes {
+        n: usize,
+        weak: usize,
+    }
+
+    impl SystemFamily for Modes {
+        fn order(&self) -> usize {
+            self.n
+        }
+        fn system_into(&self, g: f64, out: &mut TruncatedSystem) {
+            *out = TruncatedSystem::zeros(self.n);
+            for j in 0..self.n {
+                out.stiffness[(j, j)] = ((j + 1) * (j + 1)) as f64;
+                out.damping[(j, j)] = if j + 1 == self.weak {
+                    0.5 - 2.0 * g
+                } else {
+                    0.5
+                };
+            }
+        }
+    }
+
+    #[test]
+    fn an_onset_in_the_highest_mode_is_refused_and_a_lower_one_is_not() {
+        // Issue 24 (unresolved modes). Closed form: the weak mode's root
+        // λ² + (σ − 2Γ)λ + j² = 0 grows from Γ_l = σ/2 = 0.25.
+        let lower = first_instability(&Modes { n: 3, weak: 2 }, 1.0)
+            .unwrap()
+            .unwrap();
+        assert!((lower.gamma_l - 0.25).abs() < 1e-9, "{lower:?}");
+        assert_eq!(lower.mode, 2);
+        let top = first_instability(&Modes { n: 3, weak: 3 }, 1.0);
+        assert!(
+            matches!(
+                top,
+                Err(StabilityError::Unresolved {
+                    mode: 3,
+                    modes: 3,
+                    ..
+                })
+            ),
+            "{top:?}"
+        );
+        // One mode is both the lowest and the highest: not refused.
+        let single = first_instability(&Modes { n: 1, weak: 1 }, 1.0)
+            .unwrap()
+            .unwrap();
+        assert_eq!(single.mode, 1);
+    }
 }

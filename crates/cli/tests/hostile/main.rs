@@ -19,6 +19,7 @@ use common::{Run, assert_one_error, listing};
 
 mod memory;
 mod outputs_values;
+mod disagreements;
 mod signals;
 
 const BIN: &str = env!("CARGO_BIN_EXE_pipedyn");
