@@ -66,6 +66,9 @@ pub fn divergences(model: &CollocationModel, gamma_max: f64) -> Result<Vec<f64>,
     };
     let (mut a, (mut sign_a, mut log_a)) = (0.0, det(0.0)?);
     for s in 1..=steps {
+        if pipedyn_numeric::cancel::requested() {
+            return Err(CollocationError::Cancelled);
+        }
         let b = (gamma_max * s as f64 / steps as f64).min(gamma_max);
         let (sign_b, log_b) = det(b)?;
         if sign_b == 0.0 {

@@ -77,4 +77,7 @@ pub enum CollocationError {
     /// An eigenvalue iteration did not converge.
     #[error("the eigenvalue solver did not converge")]
     NoConvergence,
+    /// The computation was asked to stop (`pipedyn_numeric::cancel`).
+    #[error("the computation was cancelled")]
+    Cancelled,
 }

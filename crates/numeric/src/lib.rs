@@ -30,7 +30,10 @@
 //!   and `docs/notes/avx-upper-state.md`). *Limitation:* it cannot see a
 //!   faer call made outside it; the workspace keeps every faer call inside
 //!   one, and `.ci/run` checks that the clearing instruction lives only here.
+//! - [`cancel`]: the cancellation flag of a running computation, polled by
+//!   the loops of the component crates (one thread-local read per poll).
 
+pub mod cancel;
 pub mod faer_scope;
 pub mod format;
 pub mod quadrature;

@@ -18,6 +18,10 @@ pub enum AnalysisError {
     /// The computation failed on valid input.
     #[error("{0}")]
     Compute(String),
+    /// The computation was asked to stop ([`crate::run::Monitor`]) and
+    /// did; there is no result.
+    #[error("the computation was cancelled")]
+    Cancelled,
 }
 
 impl AnalysisError {
@@ -30,6 +34,7 @@ impl AnalysisError {
     pub fn message(&self) -> &str {
         match self {
             Self::Input(m) | Self::Compute(m) => m,
+            Self::Cancelled => "the computation was cancelled",
         }
     }
 
@@ -50,6 +55,7 @@ impl From<StabilityError> for AnalysisError {
         match e {
             // An argument out of range is bad input, not a failed computation.
             StabilityError::OutOfRange { .. } => Self::Input(e.to_string()),
+            StabilityError::Cancelled => Self::Cancelled,
             _ => Self::Compute(e.to_string()),
         }
     }
@@ -57,12 +63,21 @@ impl From<StabilityError> for AnalysisError {
 
 impl From<SolveError> for AnalysisError {
     fn from(e: SolveError) -> Self {
+        if matches!(
+            e,
+            SolveError::Stability(StabilityError::Cancelled)
+                | SolveError::Collocation(CollocationError::Cancelled)
+        ) {
+            return Self::Cancelled;
+        }
         let input = match &e {
             SolveError::Case(_) => true,
             SolveError::Stability(s) => matches!(s, StabilityError::OutOfRange { .. }),
             SolveError::Collocation(c) => !matches!(
                 c,
-                CollocationError::NotFinite | CollocationError::NoConvergence
+                CollocationError::NotFinite
+                    | CollocationError::NoConvergence
+                    | CollocationError::Cancelled
             ),
             _ => false,
         };

@@ -34,6 +34,9 @@
 //!   [`paper::reproduce_report`]. Options are plain structs with `Default`;
 //!   each option is range-checked by name ([`options`]).
 //!
+//! Long analyses take a [`run::Monitor`] (progress and cancellation);
+//! [`run::on_pool`] runs one on threads of its own with sized stacks.
+//!
 //! The case-file schema and the override rules are documented in [`case`].
 //!
 //! ## Example
@@ -89,6 +92,7 @@ pub mod prepared;
 pub mod registry;
 pub mod report;
 pub mod response;
+pub mod run;
 pub mod shapes;
 pub mod study;
 pub mod sweep;

@@ -18,8 +18,7 @@ pub fn critical<'py>(
     estimate: bool,
 ) -> PyResult<Bound<'py, PyAny>> {
     let p = case.prepared(py, estimate)?;
-    let r = py
-        .detach(|| critical_report(&p, &CriticalOptions { gamma_max }))
+    let r = crate::run::run(py, || critical_report(&p, &CriticalOptions { gamma_max }))?
         .map_err(analysis_err)?;
     report(py, &r, &r.warnings)
 }
@@ -42,7 +41,7 @@ pub fn convergence<'py>(
         n_w,
         orders,
     };
-    let r = py.detach(|| run(&p, &options)).map_err(analysis_err)?;
+    let r = crate::run::run(py, || run(&p, &options))?.map_err(analysis_err)?;
     report(py, &r, &r.warnings)
 }
 
@@ -64,8 +63,7 @@ pub fn compare_slip<'py>(
         divergence_only,
         gamma_max,
     };
-    let r = py
-        .detach(|| run(&p, &options, None))
+    let r = crate::run::run(py, || run(&p, &options, None))?
         .map_err(analysis_err)?;
     report(py, &r, &r.warnings)
 }
@@ -87,8 +85,7 @@ pub fn modes<'py>(
 ) -> PyResult<Bound<'py, PyAny>> {
     use pipedyn::modes::{ModesOptions, modes as run};
     let p = case.prepared(py, estimate)?;
-    let r = py
-        .detach(|| run(&p, &ModesOptions {}))
+    let r = crate::run::run(py, || run(&p, &ModesOptions {}))?
         .map_err(analysis_err)?;
     report(py, &r, &[])
 }
@@ -104,8 +101,7 @@ pub fn frequencies<'py>(
 ) -> PyResult<Bound<'py, PyAny>> {
     use pipedyn::frequencies::{FrequenciesOptions, frequencies as run};
     let p = case.prepared(py, estimate)?;
-    let r = py
-        .detach(|| run(&p, &FrequenciesOptions { gamma_l }))
+    let r = crate::run::run(py, || run(&p, &FrequenciesOptions { gamma_l }))?
         .map_err(analysis_err)?;
     report(py, &r, &r.warnings)
 }
@@ -130,8 +126,7 @@ pub fn events<'py>(
         step,
         resolution,
     };
-    let r = py
-        .detach(|| run(&p, &options, None))
+    let r = crate::run::run(py, || run(&p, &options, None))?
         .map_err(analysis_err)?;
     report(py, &r, &r.warnings)
 }
@@ -156,8 +151,7 @@ pub fn reproduce(py: Python<'_>, tables: Option<Vec<u32>>) -> PyResult<Bound<'_,
             })
             .collect::<PyResult<Vec<_>>>()?;
     }
-    let r = py
-        .detach(|| reproduce_report(&options, None))
+    let r = crate::run::run(py, || reproduce_report(&options, None))?
         .map_err(analysis_err)?;
     crate::convert::to_py(py, &r)
 }

@@ -51,8 +51,7 @@ pub fn sweep_arrays<'py>(
         orders,
         events,
     };
-    let r = py
-        .detach(|| run(&p, &options, None))
+    let r = crate::run::run(py, || run(&p, &options, None))?
         .map_err(analysis_err)?;
     let n = r.points.len();
     let k = r.orders;
@@ -174,8 +173,7 @@ pub fn study<'py>(
         gamma_max,
         estimate: Some(estimate),
     };
-    let r = py
-        .detach(|| run_study(&p, &samples, &options, None))
+    let r = crate::run::run(py, || run_study(&p, &samples, &options, None))?
         .map_err(analysis_err)?;
     let d = PyDict::new(py);
     let omega: Vec<Complex64> = r

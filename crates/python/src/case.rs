@@ -36,7 +36,7 @@ impl NativeCase {
 
     /// The prepared case with error estimates on or off.
     pub fn prepared(&self, py: Python<'_>, estimate: bool) -> PyResult<Prepared> {
-        let p = py.detach(|| {
+        let p = crate::run::prepare(py, || {
             self.prepared
                 .get_or_init(|| Prepared::new(self.case.clone(), self.source.clone(), true))
                 .clone()

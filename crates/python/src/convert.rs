@@ -12,6 +12,11 @@ pub fn analysis_err(e: AnalysisError) -> PyErr {
     match e {
         AnalysisError::Input(m) => PyValueError::new_err(m),
         AnalysisError::Compute(m) => PyRuntimeError::new_err(m),
+        // Only a run whose caller set the flag stops so; `run::run` raises
+        // the caller's own exception first.
+        AnalysisError::Cancelled => {
+            pyo3::exceptions::PyKeyboardInterrupt::new_err("the computation was cancelled")
+        }
     }
 }
 

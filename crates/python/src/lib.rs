@@ -3,8 +3,8 @@
 //! Binds the facade's typed analyses (`pipedyn::critical`, `sweep`, `map`,
 //! `study`, …) directly: each function takes a `NativeCase` (`case.rs`: a
 //! validated `pipedyn::Case`, prepared once) and typed arguments named as
-//! the facade's options, runs the analysis with the GIL released (parallel
-//! inside Rust), and returns the report's serde form as Python objects
+//! the facade's options, runs the analysis on a pool of its own with sized stacks while the
+//! caller waits with the GIL released and Ctrl-C stays live (`run.rs`), and returns the report's serde form as Python objects
 //! (`convert.rs`, through `pythonize`: no command line, no JSON text), or,
 //! for the array-shaped results (`arrays.rs`: sweeps, studies), NumPy
 //! arrays. The Python package (`python/pipedyn/`) wraps them in typed
@@ -21,6 +21,7 @@ mod analyses;
 mod arrays;
 mod case;
 mod convert;
+mod run;
 mod studies;
 
 // Plugin crates linked in by a cargo feature (docs/plugins.md): naming the

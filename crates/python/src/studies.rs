@@ -41,8 +41,7 @@ pub fn map<'py>(
             Search::FirstInstability
         },
     };
-    let r = py
-        .detach(|| run_map(&p, &options, None))
+    let r = crate::run::run(py, || run_map(&p, &options, None))?
         .map_err(analysis_err)?;
     report(py, &r, &r.warnings)
 }
@@ -68,8 +67,7 @@ pub fn curve<'py>(
         gamma_l,
         resolution,
     };
-    let r = py
-        .detach(|| run_curve(&p, &options, None))
+    let r = crate::run::run(py, || run_curve(&p, &options, None))?
         .map_err(analysis_err)?;
     report(py, &r, &r.warnings)
 }
@@ -151,8 +149,7 @@ pub fn response<'py>(
         options.v0 = shape;
         options.v0_text = text;
     }
-    let r = py
-        .detach(|| run_response(&p, &options))
+    let r = crate::run::run(py, || run_response(&p, &options))?
         .map_err(analysis_err)?;
     let out = report(py, &r, &r.warnings)?;
     if let Some(f) = &r.field {
@@ -186,8 +183,7 @@ pub fn shapes<'py>(
         orders,
         points,
     };
-    let r = py
-        .detach(|| run_shapes(&p, &options))
+    let r = crate::run::run(py, || run_shapes(&p, &options))?
         .map_err(analysis_err)?;
     report(py, &r, &r.warnings)
 }

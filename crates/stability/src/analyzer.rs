@@ -74,6 +74,7 @@ impl<'a> StabilityAnalyzer<'a> {
     /// dropped.
     pub fn frequencies(&mut self, gamma_l: f64) -> Result<&[ComplexFrequency], StabilityError> {
         check_gamma("gamma_l", gamma_l)?;
+        check_cancelled()?;
         self.model.system_into(gamma_l, &mut self.system);
         self.solver
             .frequencies_into(&self.system, &mut self.freqs)?;
@@ -94,6 +95,7 @@ impl<'a> StabilityAnalyzer<'a> {
         gamma_l: f64,
     ) -> Result<Vec<crate::qep::Eigenpair>, StabilityError> {
         check_gamma("gamma_l", gamma_l)?;
+        check_cancelled()?;
         self.model.system_into(gamma_l, &mut self.system);
         let mut pairs = self.solver.eigenpairs(&self.system)?;
         let limit = self.model.frequency_limit();
@@ -391,6 +393,16 @@ pub const MAX_GAMMA_L: f64 = 1e6;
 
 /// Most pattern samples one event search takes (coarse grid).
 pub const MAX_EVENT_SAMPLES: usize = 1_000_000;
+
+/// [`StabilityError::Cancelled`] once the computation was asked to stop:
+/// polled before every eigen solve, the unit of work of every scan.
+pub(crate) fn check_cancelled() -> Result<(), StabilityError> {
+    if pipedyn_numeric::cancel::requested() {
+        Err(StabilityError::Cancelled)
+    } else {
+        Ok(())
+    }
+}
 
 fn check_gamma(field: &str, g: f64) -> Result<(), StabilityError> {
     if g.is_finite() && (0.0..=MAX_GAMMA_L).contains(&g) {

@@ -229,6 +229,7 @@ fn determinant_critical_gamma(
     }
     let (mut a, mut log_a) = (0.0, log0);
     for s in 1..=steps {
+        crate::analyzer::check_cancelled()?;
         let b = (gamma_max * s as f64 / steps as f64).min(gamma_max);
         let (sign_b, log_b) = det(b, work)?;
         if sign_b <= 0.0 {

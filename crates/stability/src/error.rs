@@ -42,6 +42,9 @@ pub enum StabilityError {
         /// What was being decided.
         what: &'static str,
     },
+    /// The computation was asked to stop ([`pipedyn_numeric::cancel`]).
+    #[error("the computation was cancelled")]
+    Cancelled,
     /// A numeric argument is out of range.
     #[error("{field} = {} is out of range: must be {expected}", pipedyn_numeric::display_number(*value))]
     OutOfRange {

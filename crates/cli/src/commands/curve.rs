@@ -114,6 +114,7 @@ pub fn run(args: &CurveArgs) -> Result<u8, CliError> {
     let report = report.map_err(|e| match e {
         AnalysisError::Input(m) => CliError::Input(format!("--x: {m}")),
         AnalysisError::Compute(m) => CliError::Compute(m),
+        e @ AnalysisError::Cancelled => CliError::from(e),
     })?;
     warn_all(&report.warnings);
     let computed = &report.scan;

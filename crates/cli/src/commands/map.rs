@@ -214,6 +214,7 @@ pub fn compute(loaded: &Prepared, options: &MapOptions, json: bool) -> Result<Ma
     report.map_err(|e| match e {
         AnalysisError::Input(m) => CliError::Input(format!("--x/--y: {m}")),
         AnalysisError::Compute(m) => CliError::Compute(m),
+        e @ AnalysisError::Cancelled => CliError::from(e),
     })
 }
 

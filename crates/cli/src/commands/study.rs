@@ -113,6 +113,7 @@ pub fn run(args: &StudyArgs) -> Result<u8, CliError> {
             CliError::Input(format!("--samples `{}`: {m}", args.samples.display()))
         }
         pipedyn::AnalysisError::Compute(m) => CliError::Compute(m),
+        e @ pipedyn::AnalysisError::Cancelled => CliError::from(e),
     })?;
     warn_all(&report.warnings);
     let code = if report.summary.counts.failed > 0 {

@@ -59,6 +59,8 @@ impl From<pipedyn::AnalysisError> for CliError {
         match e {
             pipedyn::AnalysisError::Input(m) => CliError::Input(m),
             pipedyn::AnalysisError::Compute(m) => CliError::Compute(m),
+            // The CLI never sets a flag (SIGINT ends the process, runtime.rs).
+            e @ pipedyn::AnalysisError::Cancelled => CliError::Compute(e.to_string()),
         }
     }
 }
