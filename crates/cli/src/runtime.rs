@@ -21,7 +21,7 @@ use crate::stdio::stderr_line;
 /// Stack of every thread that does the work (bytes). Ample for the deepest
 /// recursion (event bisection, faer's blocked kernels); only touched pages
 /// are ever committed.
-pub const STACK_BYTES: usize = 16 << 20;
+pub const STACK_BYTES: usize = pipedyn::run::STACK_BYTES;
 
 /// Exit code after SIGINT or SIGTERM (128 + 2, the shell's convention for
 /// an interrupted command).
@@ -122,7 +122,7 @@ pub fn run(work: fn() -> u8) -> u8 {
         match rx.recv_timeout(Duration::from_millis(20)) {
             Ok(code) => return code,
             Err(mpsc::RecvTimeoutError::Disconnected) => return 101,
-            Err(mpsc::RecvTimeoutError::Timeout) => {}
+            Err(mpsc::RecvTimeoutError::Timeout) => crate::progress::heartbeat(),
         }
         if let Some(s) = signals.as_mut()
             && s.pending().next().is_some()

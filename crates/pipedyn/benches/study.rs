@@ -108,7 +108,7 @@ fn main() {
         ..StudyOptions::default()
     };
     let (t0, c0) = (Instant::now(), cpu_time());
-    let report = study(&base, &s, &options, None).expect("study");
+    let report = study(&base, &s, &options, &pipedyn::run::Monitor::NONE).expect("study");
     let (wall, cpu) = (t0.elapsed(), cpu_time() - c0);
     let load = std::fs::read_to_string("/proc/loadavg").unwrap_or_default();
     println!(

@@ -32,7 +32,8 @@ fn main() {
     let mut times = Vec::new();
     for i in 0..=repeats {
         let t0 = Instant::now();
-        let r = sweep(&prepared, &options, None).expect("the paper's sweep");
+        let r =
+            sweep(&prepared, &options, &pipedyn::run::Monitor::NONE).expect("the paper's sweep");
         assert_eq!(r.points.len(), points);
         // The first call warms up (thread pool, caches).
         if i > 0 {

@@ -261,30 +261,48 @@ impl TruncationError {
 /// GITT at each N_W of `n_ws` (the case's other settings): the lowest `k`
 /// orders at `gamma_l` and Γ_l,cr, in parallel. Errors are NaN / `None`
 /// until measured with [`TruncationError::against`]. Rows fail
-/// individually.
+/// individually. `on_row` is called after each row, from any thread; a
+/// row not begun when the thread's cancellation flag is set fails with
+/// `Cancelled`.
 pub fn truncation_errors(
     case: &Case,
     n_ws: &[usize],
     gamma_l: f64,
     k: usize,
+    on_row: &(dyn Fn() + Sync),
 ) -> Vec<Result<TruncationError, SolveError>> {
     use rayon::prelude::*;
     n_ws.par_iter()
         .map(|&n_w| {
-            let c = case.with_overrides(&[
-                ("solver.modes".into(), n_w.to_string()),
-                ("solver.method".into(), "gitt".into()),
-            ])?;
-            let model = Discretization::Gitt(c.model()?);
-            Ok(TruncationError {
-                n_w,
-                orders: model.orders(gamma_l, k)?,
-                gamma_l_cr: model.critical_gamma(case.gamma_max())?,
-                error: f64::NAN,
-                gamma_l_cr_error: None,
-            })
+            let row = truncation_row(case, n_w, gamma_l, k);
+            on_row();
+            row
         })
         .collect()
+}
+
+/// One row of [`truncation_errors`].
+fn truncation_row(
+    case: &Case,
+    n_w: usize,
+    gamma_l: f64,
+    k: usize,
+) -> Result<TruncationError, SolveError> {
+    if pipedyn_numeric::cancel::requested() {
+        return Err(StabilityError::Cancelled.into());
+    }
+    let c = case.with_overrides(&[
+        ("solver.modes".into(), n_w.to_string()),
+        ("solver.method".into(), "gitt".into()),
+    ])?;
+    let model = Discretization::Gitt(c.model()?);
+    Ok(TruncationError {
+        n_w,
+        orders: model.orders(gamma_l, k)?,
+        gamma_l_cr: model.critical_gamma(case.gamma_max())?,
+        error: f64::NAN,
+        gamma_l_cr_error: None,
+    })
 }
 
 /// What `solver.modes = "auto"` chose.

@@ -27,6 +27,7 @@ use crate::map::{Onset, Search, onset_error, parse_values};
 use crate::options;
 use crate::prepared::Prepared;
 use crate::report::{CaseSummary, EstimateSummary, estimate_value};
+use crate::run::Monitor;
 
 /// The default ε_g values, as the command line's `--eps-g` writes them:
 /// 0.05, 0.10, …, 0.95.
@@ -136,9 +137,10 @@ impl SlipCell {
 
 /// Γ_l,cr against ε_g for every registered slip model, on the pipe, fluid
 /// and end conditions of `prepared` (its `[[terms]]`, `solver.method` and
-/// `solver.modes` too, except with `divergence_only`). `progress` is
-/// called with (cells done, cells in all) as cells finish, from any
-/// thread.
+/// `solver.modes` too, except with `divergence_only`). `monitor` is told
+/// (cells done, cells in all) as cells finish, from any thread; cancelled,
+/// the cells stop at their next eigen solve and the comparison returns
+/// [`AnalysisError::Cancelled`].
 ///
 /// # Errors
 ///
@@ -150,7 +152,7 @@ impl SlipCell {
 pub fn compare_slip(
     prepared: &Prepared,
     options: &CompareSlipOptions,
-    progress: Option<&(dyn Fn(usize, usize) + Sync)>,
+    monitor: &Monitor<'_>,
 ) -> Result<CompareSlipReport, AnalysisError> {
     let case = &prepared.case;
     let gamma_max = match options.gamma_max {
@@ -178,12 +180,10 @@ pub fn compare_slip(
     let operators = GittOperators::assemble(&case.beam_modes()?);
     let entries: Vec<_> = slip_models().collect();
     let total = entries.len() * eps.len();
+    monitor.start("cells", total, None, true);
     let done = AtomicUsize::new(0);
     let tick = |n: usize| {
-        let now = done.fetch_add(n, Ordering::Relaxed) + n;
-        if let Some(p) = progress {
-            p(now, total);
-        }
+        monitor.tick(done.fetch_add(n, Ordering::Relaxed) + n, total);
     };
     let models: Vec<SlipModelRow> = entries
         .into_par_iter()
@@ -233,6 +233,7 @@ pub fn compare_slip(
             }
         })
         .collect();
+    monitor.check()?;
     let mut warnings = Vec::new();
     let items: Vec<(String, Option<ErrorEstimate>)> = models
         .iter()
@@ -392,7 +393,8 @@ mod tests {
     #[test]
     fn options_are_checked_by_name() {
         let p = Prepared::paper();
-        let bad = |o: CompareSlipOptions| compare_slip(&p, &o, None).unwrap_err();
+        let bad =
+            |o: CompareSlipOptions| compare_slip(&p, &o, &crate::run::Monitor::NONE).unwrap_err();
         let e = bad(CompareSlipOptions {
             eps_g: Some(vec![0.5, 1.0]),
             ..Default::default()

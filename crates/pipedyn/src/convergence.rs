@@ -11,6 +11,8 @@
 //! Everything is dimensionless (ω = Re + i·Im, Im ω < 0 is growth), with
 //! SI values where the case has units ([`Units`]).
 
+use std::sync::atomic::{AtomicUsize, Ordering};
+
 use pipedyn_stability::OrderFrequency;
 use serde::Serialize;
 
@@ -20,6 +22,7 @@ use crate::estimate::{ErrorEstimate, TruncationEstimate, truncation_estimate};
 use crate::options;
 use crate::prepared::Prepared;
 use crate::report::{CaseSummary, OrderOmega, estimate_value};
+use crate::run::Monitor;
 use crate::units::Units;
 
 /// Γ_l of the study when [`ConvergenceOptions::gamma_l`] is `None` (the
@@ -170,7 +173,9 @@ pub struct RowEstimates {
 /// collocation reference of `prepared` (its `solver.points`).
 ///
 /// A row that fails is reported with its `failure` (and a warning), not
-/// as an error.
+/// as an error. `monitor` is told the rows done (and their estimates);
+/// cancelled, the rows not begun fail and the study returns
+/// [`AnalysisError::Cancelled`].
 ///
 /// # Errors
 ///
@@ -181,6 +186,7 @@ pub struct RowEstimates {
 pub fn convergence(
     prepared: &Prepared,
     options: &ConvergenceOptions,
+    monitor: &Monitor<'_>,
 ) -> Result<ConvergenceReport, AnalysisError> {
     let case = &prepared.case;
     let gamma_l = options::gamma_l("gamma_l", options.gamma_l.unwrap_or(DEFAULT_GAMMA_L))?;
@@ -206,10 +212,16 @@ pub fn convergence(
         case.with_override("solver.modes", &n.to_string())?;
     }
     let units = Units::of(case);
+    // One unit per row, and one per row's own estimate.
+    let total = list.len() * if prepared.estimate { 2 } else { 1 };
+    monitor.start("truncation orders", total, None, true);
+    let done = AtomicUsize::new(0);
+    let tick = || monitor.tick(done.fetch_add(1, Ordering::Relaxed) + 1, total);
     let (reference, rows) = rayon::join(
         || reference(case, gamma_l, k),
-        || truncation_errors(case, &list, gamma_l, k),
+        || truncation_errors(case, &list, gamma_l, k, &tick),
     );
+    monitor.check()?;
     let reference = reference?;
     // Errors are measured against the reference, computed concurrently.
     let rows: Vec<Result<TruncationError, String>> = rows
@@ -223,13 +235,18 @@ pub fn convergence(
         list.par_iter()
             .zip(&rows)
             .map(|(n, r)| {
-                let t = r.as_ref().ok()?;
-                truncation_estimate(case, *n, gamma_l, &t.orders, t.gamma_l_cr).ok()
+                let t = r.as_ref().ok();
+                let e = t.and_then(|t| {
+                    truncation_estimate(case, *n, gamma_l, &t.orders, t.gamma_l_cr).ok()
+                });
+                tick();
+                e
             })
             .collect()
     } else {
         vec![None; list.len()]
     };
+    monitor.check()?;
     let mut warnings = Vec::new();
     let failed = rows.iter().filter(|r| r.is_err()).count();
     if failed > 0 {

@@ -4,8 +4,9 @@
 //! (det K = 0) and the error estimate of each (docs/model.md §17).
 
 use pipedyn_stability::{
-    ComplexFrequency, Instability, InstabilityKind, StabilityError, first_instability,
+    ComplexFrequency, Instability, InstabilityKind, SCAN_STEP, StabilityError, first_instability,
 };
+use pipedyn_transform::SystemFamily;
 use serde::Serialize;
 
 use crate::accuracy::Discretization;
@@ -14,6 +15,7 @@ use crate::estimate::{self, ErrorEstimate};
 use crate::options;
 use crate::prepared::Prepared;
 use crate::report::{AutoSummary, CaseSummary, EstimateSummary, estimate_value};
+use crate::run::{Monitor, Watched};
 use crate::units::Units;
 
 /// The options of [`critical`].
@@ -82,7 +84,7 @@ pub struct CriticalEstimates {
 /// Im ω cannot be decided refused as a failed computation — never
 /// reported as "stable" (a script must not read them so).
 pub(crate) fn decided_first_instability(
-    model: &Discretization,
+    model: &dyn SystemFamily,
     gamma_max: f64,
 ) -> Result<Option<Instability>, AnalysisError> {
     match first_instability(model, gamma_max) {
@@ -96,6 +98,9 @@ pub(crate) fn decided_first_instability(
 }
 
 /// The first loss of stability of `prepared` on [0, `gamma_max`].
+/// `monitor` is told how far in Γ_l the scan has got (in scan steps of
+/// [`pipedyn_stability::SCAN_STEP`]), and stops it at the next eigen
+/// solve.
 ///
 /// # Errors
 ///
@@ -105,6 +110,7 @@ pub(crate) fn decided_first_instability(
 pub fn critical(
     prepared: &Prepared,
     options: &CriticalOptions,
+    monitor: &Monitor<'_>,
 ) -> Result<CriticalReport, AnalysisError> {
     let gamma_max = match options.gamma_max {
         Some(g) => options::gamma_max("gamma_max", g)?,
@@ -112,7 +118,12 @@ pub fn critical(
     };
     let model = Discretization::of(&prepared.case)?;
     let units = Units::of(&prepared.case);
-    let first = decided_first_instability(&model, gamma_max)?;
+    let steps = (gamma_max / SCAN_STEP).ceil().max(1.0) as usize;
+    monitor.start("scan steps of Γ_l", steps, None, false);
+    let first =
+        decided_first_instability(&Watched::new(&model, monitor, SCAN_STEP, steps), gamma_max);
+    monitor.check()?;
+    let first = first?;
     let divergence = model.critical_gamma(gamma_max)?;
     let errors = if prepared.estimate {
         Some(estimate::critical_errors(

@@ -21,7 +21,7 @@ use crate::options;
 use crate::paper::{EventLabel, StabilityEvent, label_events};
 use crate::prepared::Prepared;
 use crate::report::{CaseSummary, EstimateSummary, estimate_value};
-use crate::sweep::{ProgressFn, Tick};
+use crate::run::{Monitor, Watched};
 use crate::units::Units;
 
 /// The default of [`EventsOptions::step`]: the coarse sampling step in Γ_l.
@@ -141,9 +141,11 @@ pub struct InstabilityReport {
 
 /// Every slot-pattern change of `prepared`'s lowest orders on
 /// [0, `gamma_max`], with the onsets of each order, their estimates and
-/// a warning for the worst estimate. `progress`, if given, is told the
-/// number of coarse samples and the measured time of one before the search
-/// ([`Tick::Start`]).
+/// a warning for the worst estimate. `monitor` is told the number of
+/// coarse samples and the measured time of one before the search
+/// ([`crate::run::Tick::Start`]), then how far in Γ_l the search has got
+/// (in coarse samples); the search stops at the next eigen solve when it is
+/// cancelled.
 ///
 /// # Errors
 ///
@@ -152,7 +154,7 @@ pub struct InstabilityReport {
 pub fn events(
     prepared: &Prepared,
     options: &EventsOptions,
-    progress: Option<ProgressFn<'_>>,
+    monitor: &Monitor<'_>,
 ) -> Result<EventsReport, AnalysisError> {
     let case = &prepared.case;
     let gamma_max = match options.gamma_max {
@@ -172,17 +174,17 @@ pub fn events(
     options::event_samples(("gamma_max", "step"), gamma_max, step)?;
     let model = Discretization::of(case)?;
     let units = Units::of(case);
-    if let Some(p) = progress {
-        // Each coarse sample is one eigensolve: time one for the estimate.
-        let samples = (gamma_max / step).ceil() as usize + 1;
+    // Each coarse sample is one eigensolve: time one for the estimate.
+    let samples = (gamma_max / step).ceil() as usize + 1;
+    let per_unit = monitor.wants_progress().then(|| {
         let t0 = Instant::now();
         let _ = StabilityAnalyzer::new(&model).orders(gamma_max);
-        p(Tick::Start {
-            total: samples,
-            per_unit: t0.elapsed(),
-        });
-    }
-    let (events, paper) = find_events(&model, gamma_max, orders, step, resolution)?;
+        t0.elapsed()
+    });
+    monitor.start("samples of Γ_l", samples, per_unit, false);
+    let watched = Watched::new(&model, monitor, step, samples);
+    let (events, paper) = find_events(&watched, gamma_max, orders, step, resolution)?;
+    monitor.check()?;
     // Onsets and restabilizations of each order, for any system (the paper's
     // labels above need its gyroscopic F f pairs; these do not).
     let changes: Vec<_> = events.iter().map(|e| e.change.clone()).collect();

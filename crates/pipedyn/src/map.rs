@@ -65,7 +65,7 @@ mod report;
 mod values;
 pub use fields::OnsetFields;
 pub use onset::{MapPointError, Onset, Search, onset_error};
-pub use report::{MapCell, MapOptions, MapReport, ProgressFn, RunCost, map, map_cost};
+pub use report::{MapCell, MapOptions, MapReport, RunCost, map, map_cost};
 pub use values::{MAX_VALUES, RangeError, parse_values};
 
 /// Largest number of points of one [`critical_map`] grid.

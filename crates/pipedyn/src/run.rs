@@ -18,7 +18,11 @@
 //! Neither changes a result: a run that is not cancelled computes exactly
 //! what it computes without a monitor.
 
+use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Duration;
+
+use faer::Mat;
+use pipedyn_transform::{SystemFamily, TruncatedSystem};
 
 pub use pipedyn_numeric::cancel::Flag;
 
@@ -38,6 +42,8 @@ pub enum Tick {
         total: usize,
         /// The measured time of one unit on one thread.
         per_unit: Option<Duration>,
+        /// Whether the units run in parallel (else one after another).
+        parallel: bool,
     },
     /// `done` of the current stage's `total` units are finished.
     Done {
@@ -97,13 +103,20 @@ impl<'a> Monitor<'a> {
         self.progress.is_some()
     }
 
-    /// A stage of `total` units of `what` begins.
-    pub fn start(&self, what: &'static str, total: usize, per_unit: Option<Duration>) {
+    /// A stage of `total` units of `what`, run in parallel or not, begins.
+    pub fn start(
+        &self,
+        what: &'static str,
+        total: usize,
+        per_unit: Option<Duration>,
+        parallel: bool,
+    ) {
         if let Some(p) = self.progress {
             p(Tick::Start {
                 what,
                 total,
                 per_unit,
+                parallel,
             });
         }
     }
@@ -131,6 +144,67 @@ impl<'a> Monitor<'a> {
         } else {
             Ok(())
         }
+    }
+}
+
+/// A model that tells a [`Monitor`] how far in Γ_l a scan on it has got:
+/// the component crates' scans (first instability, events, divergence)
+/// step upward in Γ_l and bisect below the step they reached, so the
+/// largest Γ_l asked for so far measures their progress, in units of
+/// `step` up to `gamma_max`. Every method forwards to the model
+/// unchanged (the results are those of the model itself).
+#[derive(Debug)]
+pub struct Watched<'m, 'p> {
+    inner: &'m dyn SystemFamily,
+    monitor: &'m Monitor<'p>,
+    step: f64,
+    total: usize,
+    done: AtomicUsize,
+}
+
+impl<'m, 'p> Watched<'m, 'p> {
+    /// `inner`, scanned in `total` steps of `step` (the caller has told
+    /// `monitor` that the stage begins, [`Monitor::start`]).
+    pub fn new(
+        inner: &'m dyn SystemFamily,
+        monitor: &'m Monitor<'p>,
+        step: f64,
+        total: usize,
+    ) -> Self {
+        Self {
+            inner,
+            monitor,
+            step,
+            total,
+            done: AtomicUsize::new(0),
+        }
+    }
+
+    fn seen(&self, gamma_l: f64) {
+        let d = ((gamma_l / self.step) as usize).min(self.total);
+        if d > self.done.fetch_max(d, Ordering::Relaxed) {
+            self.monitor.tick(d, self.total);
+        }
+    }
+}
+
+impl SystemFamily for Watched<'_, '_> {
+    fn order(&self) -> usize {
+        self.inner.order()
+    }
+    fn system_into(&self, gamma_l: f64, out: &mut TruncatedSystem) {
+        self.seen(gamma_l);
+        self.inner.system_into(gamma_l, out);
+    }
+    fn stiffness_into(&self, gamma_l: f64, out: &mut Mat<f64>) {
+        self.seen(gamma_l);
+        self.inner.stiffness_into(gamma_l, out);
+    }
+    fn frequency_limit(&self) -> f64 {
+        self.inner.frequency_limit()
+    }
+    fn rounding_rtol(&self) -> f64 {
+        self.inner.rounding_rtol()
     }
 }
 
@@ -198,7 +272,11 @@ mod tests {
         // issue 24 class 6: 1 MiB of frames on a 64 KiB thread.
         fn deep(n: usize) -> usize {
             let pad = std::hint::black_box([n as u8; 1024]);
-            if n == 0 { 0 } else { deep(n - 1) + usize::from(pad[0] > 0) }
+            if n == 0 {
+                0
+            } else {
+                deep(n - 1) + usize::from(pad[0] > 0)
+            }
         }
         let r = std::thread::Builder::new()
             .stack_size(64 << 10)

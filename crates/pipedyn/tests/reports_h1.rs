@@ -118,7 +118,7 @@ fn events_of_the_paper_case_start_at_table_1s_critical_velocity() {
             gamma_max: Some(9.0),
             ..EventsOptions::default()
         },
-        Some(&on_tick),
+        &pipedyn::run::Monitor::new(&on_tick),
     )
     .expect("events");
     assert!(r.paper_rules);
@@ -131,18 +131,38 @@ fn events_of_the_paper_case_start_at_table_1s_critical_velocity() {
     );
     assert!(first.u_l_m_per_s.is_some() && first.error_estimate.is_some());
     assert!(r.instabilities.iter().any(|g| g.event.order == 1));
-    // The cost estimate is announced once, with the coarse samples.
-    match ticks.lock().unwrap().as_slice() {
-        [Tick::Start { total, .. }] => assert_eq!(*total, 181),
+    // The cost estimate is announced once, with the coarse samples, then
+    // how far the search has got (issue 24 class 2), in samples, rising.
+    let ticks = ticks.lock().unwrap();
+    match ticks.as_slice() {
+        [
+            Tick::Start {
+                total, per_unit, ..
+            },
+            rest @ ..,
+        ] => {
+            assert_eq!(*total, 181);
+            assert!(per_unit.is_some());
+            assert!(!rest.is_empty());
+            let mut last = 0;
+            for t in rest {
+                let Tick::Done { done, total: 181 } = *t else {
+                    panic!("{t:?}")
+                };
+                assert!(done > last && done <= 181, "{t:?}");
+                last = done;
+            }
+        }
         t => panic!("{t:?}"),
     }
+    drop(ticks);
     let e = events(
         &Prepared::paper(),
         &EventsOptions {
             orders: Some(11),
             ..EventsOptions::default()
         },
-        None,
+        &pipedyn::run::Monitor::NONE,
     )
     .expect_err("more orders than N_W");
     assert_eq!(
@@ -156,7 +176,7 @@ fn events_of_the_paper_case_start_at_table_1s_critical_velocity() {
             step: Some(0.5),
             ..EventsOptions::default()
         },
-        None,
+        &pipedyn::run::Monitor::NONE,
     )
     .expect_err("too many samples");
     assert!(e.is_input() && e.message().starts_with("gamma_max / step = 1000000 / 0.5"));
@@ -170,7 +190,7 @@ fn events_of_the_pinned_pipe_are_pi_and_two_pi() {
             gamma_max: Some(7.0),
             ..EventsOptions::default()
         },
-        None,
+        &pipedyn::run::Monitor::NONE,
     )
     .expect("events");
     let g: Vec<f64> = r.events.iter().map(|e| e.event.change.gamma_l).collect();
@@ -190,7 +210,7 @@ fn sweep_reports_points_arrays_and_events() {
             orders: Some(3),
             events: true,
         },
-        Some(&on_tick),
+        &pipedyn::run::Monitor::new(&on_tick),
     )
     .expect("sweep");
     assert_eq!((r.orders, r.failed), (3, 0));
@@ -230,7 +250,7 @@ fn sweep_reports_points_arrays_and_events() {
             gamma_l: Vec::new(),
             ..SweepOptions::default()
         },
-        None,
+        &pipedyn::run::Monitor::NONE,
     )
     .expect_err("no points");
     assert!(e.message().starts_with("gamma_l has 0 values"), "{e}");
@@ -240,7 +260,7 @@ fn sweep_reports_points_arrays_and_events() {
             gamma_l: vec![0.0, -1.0],
             ..SweepOptions::default()
         },
-        None,
+        &pipedyn::run::Monitor::NONE,
     )
     .expect_err("Γ_l < 0");
     assert!(e.message().starts_with("gamma_l[1] = -1"), "{e}");
@@ -257,7 +277,7 @@ fn sweep_of_the_paper_case_finds_table_1s_critical_velocity() {
             orders: None,
             events: true,
         },
-        None,
+        &pipedyn::run::Monitor::NONE,
     )
     .expect("sweep");
     assert_eq!(r.orders, 4);

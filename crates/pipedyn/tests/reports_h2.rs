@@ -6,6 +6,7 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use pipedyn::Prepared;
 use pipedyn::compare_slip::{CompareSlipOptions, compare_slip};
 use pipedyn::map::Search;
+use pipedyn::run::{Monitor, Tick};
 use pipedyn::stability::InstabilityKind;
 
 /// Fu et al. 2025, Table 1 (r1 = r2 = 0.5, ε_g = 0.5, N_W = 10): Γ_l,cr =
@@ -18,17 +19,19 @@ fn compare_slip_reproduces_table_1_at_eps_g_one_half() {
     prepared.estimate = false;
     let calls = AtomicUsize::new(0);
     let last = AtomicUsize::new(0);
-    let progress = |done: usize, total: usize| {
-        calls.fetch_add(1, Ordering::Relaxed);
-        last.fetch_max(done, Ordering::Relaxed);
-        assert!(done <= total);
+    let progress = |t: Tick| {
+        if let Tick::Done { done, total } = t {
+            calls.fetch_add(1, Ordering::Relaxed);
+            last.fetch_max(done, Ordering::Relaxed);
+            assert!(done <= total);
+        }
     };
     let options = CompareSlipOptions {
         eps_g: Some(vec![0.5]),
         gamma_max: Some(7.0),
         ..Default::default()
     };
-    let report = compare_slip(&prepared, &options, Some(&progress)).unwrap();
+    let report = compare_slip(&prepared, &options, &Monitor::new(&progress)).unwrap();
     assert_eq!(report.search, Search::FirstInstability);
     assert_eq!(report.eps_g, [0.5]);
     assert_eq!(report.failed, 0);
@@ -61,7 +64,7 @@ fn compare_slip_reproduces_table_1_at_eps_g_one_half() {
             divergence_only: true,
             ..options
         },
-        None,
+        &Monitor::NONE,
     )
     .unwrap();
     assert_eq!(only.search, Search::FirstDivergence);

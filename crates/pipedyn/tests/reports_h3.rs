@@ -31,9 +31,11 @@ fn map_corners_are_table_1s_ss_and_cc_and_its_centre_table_5s_v_cr1() {
     let report = map(
         &prepared,
         &options,
-        Some(&|done, total| {
-            assert!(done <= total && total == 9);
-            calls.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        &pipedyn::run::Monitor::new(&|t| {
+            if let pipedyn::run::Tick::Done { done, total } = t {
+                assert!(done <= total && total == 9);
+                calls.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+            }
         }),
     )
     .unwrap();
@@ -77,7 +79,7 @@ fn a_first_divergence_map_keeps_the_old_json_and_estimates_its_cells() {
         search: Search::FirstDivergence,
         ..MapOptions::default()
     };
-    let report = map(&paper(true), &options, None).unwrap();
+    let report = map(&paper(true), &options, &pipedyn::run::Monitor::NONE).unwrap();
     let cell = &report.points[0];
     // Table 1, SS at ε_g = 0.5.
     assert!((cell.gamma_l_cr.unwrap() - 5.654).abs() < 0.005);
@@ -96,7 +98,7 @@ fn bad_map_options_name_the_option() {
         x: Axis::new("boundary.top.r", vec![0.5, 1.5]),
         ..MapOptions::default()
     };
-    let e = map(&prepared, &bad_x, None).unwrap_err();
+    let e = map(&prepared, &bad_x, &pipedyn::run::Monitor::NONE).unwrap_err();
     assert!(
         e.is_input() && e.message().starts_with("x: boundary.top.r = 1.5"),
         "{e}"
@@ -105,7 +107,7 @@ fn bad_map_options_name_the_option() {
         gamma_max: Some(-1.0),
         ..MapOptions::default()
     };
-    let e = map(&prepared, &bad_g, None).unwrap_err();
+    let e = map(&prepared, &bad_g, &pipedyn::run::Monitor::NONE).unwrap_err();
     assert!(
         e.message().starts_with("gamma_max = -1 is out of range"),
         "{e}"
@@ -115,7 +117,7 @@ fn bad_map_options_name_the_option() {
         ..MapOptions::default()
     };
     assert!(matches!(
-        map(&prepared, &same, None),
+        map(&prepared, &same, &pipedyn::run::Monitor::NONE),
         Err(AnalysisError::Input(_))
     ));
 }
@@ -135,7 +137,7 @@ fn curve_over_eps_g_finds_table_1s_simply_supported_onsets() {
         gamma_max: Some(7.0),
         ..CurveOptions::default()
     };
-    let report = curve(&prepared, &options, None).unwrap();
+    let report = curve(&prepared, &options, &pipedyn::run::Monitor::NONE).unwrap();
     let CurveScan::Curve(c) = &report.scan else {
         panic!("not a curve over Γ_l");
     };
@@ -181,7 +183,7 @@ fn key_scan_at_table_1s_ss_velocity_finds_eps_g_one_half() {
         resolution: Some(1e-6),
         ..CurveOptions::default()
     };
-    let report = curve(&prepared, &options, None).unwrap();
+    let report = curve(&prepared, &options, &pipedyn::run::Monitor::NONE).unwrap();
     let CurveScan::Fixed(s) = &report.scan else {
         panic!("not a key scan");
     };
@@ -197,7 +199,7 @@ fn key_scan_at_table_1s_ss_velocity_finds_eps_g_one_half() {
 fn bad_curve_options_name_the_option() {
     let prepared = paper(false);
     let x = Axis::new("fluid.eps_g", vec![0.5]);
-    let with = |o: CurveOptions| curve(&prepared, &o, None).unwrap_err();
+    let with = |o: CurveOptions| curve(&prepared, &o, &pipedyn::run::Monitor::NONE).unwrap_err();
     let e = with(CurveOptions {
         x: x.clone(),
         gamma_l: Some(-1.0),

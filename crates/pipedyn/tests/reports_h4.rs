@@ -85,7 +85,7 @@ fn the_paper_response_matches_an_integrator() {
         tau: vec![0.0, 2.5, 5.0],
         ..Default::default()
     };
-    let r = response(&p, &options).unwrap();
+    let r = response(&p, &options, &pipedyn::run::Monitor::NONE).unwrap();
     assert_eq!((r.gamma_l, r.at), (4.0, 0.5));
     assert_eq!(r.v0, VelocityEcho::Amplitude(1.0));
     assert!(r.initial.is_none() && r.energy.is_none() && r.field.is_none());
@@ -137,7 +137,7 @@ fn the_lowest_paper_shape_stops_at_the_table_1_onset() {
         orders: Some(2),
         points: Some(11),
     };
-    let r = shapes(&p, &options).unwrap();
+    let r = shapes(&p, &options, &pipedyn::run::Monitor::NONE).unwrap();
     let first = &r.shapes[0];
     assert!(first.omega.re.abs() < 0.01, "ω_1 = {:?}", first.omega);
     assert_eq!(first.slot, Slot::Stable);
@@ -181,7 +181,7 @@ fn the_pinned_response_is_the_closed_form() {
         points: Some(5),
         ..Default::default()
     };
-    let r = response(&p, &options).unwrap();
+    let r = response(&p, &options, &pipedyn::run::Monitor::NONE).unwrap();
     for (tau, w) in r.tau.iter().zip(&r.w) {
         let exact = (PI * PI * tau).sin() / (PI * PI);
         assert!((w - exact).abs() < 1e-10, "w(1/2, {tau}) = {w} vs {exact}");
@@ -203,7 +203,7 @@ fn the_pinned_response_is_the_closed_form() {
         v0: InitialShape::Zero,
         ..Default::default()
     };
-    let r = response(&p, &options).unwrap();
+    let r = response(&p, &options, &pipedyn::run::Monitor::NONE).unwrap();
     let initial = r.initial.as_ref().unwrap();
     assert_eq!(
         (initial.w0.as_str(), initial.v0.as_str()),
@@ -225,6 +225,7 @@ fn the_pinned_shapes_are_sines() {
             orders: Some(2),
             points: Some(21),
         },
+        &pipedyn::run::Monitor::NONE,
     )
     .unwrap();
     for (k, s) in r.shapes.iter().enumerate() {

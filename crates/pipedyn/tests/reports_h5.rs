@@ -36,7 +36,7 @@ fn paper_case_rows_meet_table_1() {
         n_w: Some(vec![6, 10]),
         ..Default::default()
     };
-    let r = convergence(&prepared, &options).unwrap();
+    let r = convergence(&prepared, &options, &pipedyn::run::Monitor::NONE).unwrap();
     assert_eq!(r.gamma_l, 4.0);
     assert_eq!(r.orders, 4);
     assert_eq!(r.reference_modes, Some(10));
@@ -70,7 +70,7 @@ fn pinned_beam_meets_its_closed_forms() {
         n_w: Some(vec![4, 6]),
         orders: Some(2),
     };
-    let r = convergence(&prepared, &options).unwrap();
+    let r = convergence(&prepared, &options, &pipedyn::run::Monitor::NONE).unwrap();
     assert!(r.u_l_m_per_s.is_none());
     let cr = r.reference.main.gamma_l_cr.unwrap();
     assert!((cr - PI).abs() < 1e-8, "{cr}");
@@ -87,7 +87,8 @@ fn pinned_beam_meets_its_closed_forms() {
 #[test]
 fn options_are_checked_by_their_field_names() {
     let prepared = pinned(false);
-    let bad = |o: ConvergenceOptions| match convergence(&prepared, &o) {
+    let bad = |o: ConvergenceOptions| match convergence(&prepared, &o, &pipedyn::run::Monitor::NONE)
+    {
         Err(AnalysisError::Input(m)) => m,
         other => panic!("{other:?}"),
     };

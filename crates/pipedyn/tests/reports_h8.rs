@@ -3,9 +3,8 @@
 
 use std::sync::atomic::{AtomicUsize, Ordering};
 
-use pipedyn::paper::{
-    EventLabel, FIGURE_COUNT, ReproduceOptions, ReproduceStage, TableId, reproduce_report,
-};
+use pipedyn::paper::{EventLabel, FIGURE_COUNT, ReproduceOptions, TableId, reproduce_report};
+use pipedyn::run::{Monitor, Tick};
 
 /// Γ_l,cr at r1 = r2 = 0.5, ε_g = 0.5, N_W = 10: 6.488936, the first
 /// divergence of the paper's pipe (Fu et al. 2025; the paper's Table 5
@@ -18,18 +17,22 @@ const GAMMA_L_CR: f64 = 6.488936;
 #[test]
 fn reproduce_report_gives_the_first_divergence_at_r_one_half() {
     let calls = AtomicUsize::new(0);
-    let progress = |stage: ReproduceStage, done: usize, total: usize| {
+    let progress = |t: Tick| {
         calls.fetch_add(1, Ordering::Relaxed);
-        assert!(done <= total);
-        if stage == ReproduceStage::Figures {
-            assert_eq!(total, FIGURE_COUNT);
+        match t {
+            Tick::Start { what, total, .. } => {
+                if what == "figures" {
+                    assert_eq!(total, FIGURE_COUNT);
+                }
+            }
+            Tick::Done { done, total } => assert!(done <= total),
         }
     };
     let options = ReproduceOptions {
         tables: vec![TableId::Five, TableId::Five],
         figures: true,
     };
-    let report = reproduce_report(&options, Some(&progress)).expect("reproduction");
+    let report = reproduce_report(&options, &Monitor::new(&progress)).expect("reproduction");
     // Tables: one start + one table; figures: one start + FIGURE_COUNT.
     assert_eq!(calls.load(Ordering::Relaxed), 2 + 1 + FIGURE_COUNT);
     assert_eq!(report.requested, vec![TableId::Five]);

@@ -73,14 +73,25 @@ fn json(r: &StudyReport) -> String {
 fn the_parallel_study_equals_serial_critical_exactly() {
     let base = Prepared::paper();
     let s = samples();
-    let report = study(&base, &s, &StudyOptions::default(), None).unwrap();
+    let report = study(
+        &base,
+        &s,
+        &StudyOptions::default(),
+        &pipedyn::run::Monitor::NONE,
+    )
+    .unwrap();
     assert_eq!(report.kind, vec![SampleKind::Divergence; s.len()]);
     // The paper's Table 1 at r1 = r2 = 0.5, ε_g = 0.5.
     assert!((report.gamma_l_cr[0] - 6.488936).abs() < 5e-7);
     for r in 0..s.len() {
         let variant = s.variant(&base.case, r).unwrap();
         let p = Prepared::new(variant, "row", true).unwrap();
-        let c = critical(&p, &CriticalOptions::default()).unwrap();
+        let c = critical(
+            &p,
+            &CriticalOptions::default(),
+            &pipedyn::run::Monitor::NONE,
+        )
+        .unwrap();
         let what = format!("row {}: {:?}", r + 1, s.overrides(r));
         assert_eq!(
             bits(report.gamma_l_cr[r]),
@@ -108,7 +119,15 @@ fn the_parallel_study_equals_serial_critical_exactly() {
             .num_threads(threads)
             .build()
             .unwrap();
-        let again = pool.install(|| study(&base, &s, &StudyOptions::default(), None).unwrap());
+        let again = pool.install(|| {
+            study(
+                &base,
+                &s,
+                &StudyOptions::default(),
+                &pipedyn::run::Monitor::NONE,
+            )
+            .unwrap()
+        });
         assert_eq!(json(&again), json(&report), "{threads} threads");
         assert!(same_bits(&again.gamma_l_cr, &report.gamma_l_cr));
         assert!(same_bits(&again.error_estimate, &report.error_estimate));
@@ -124,7 +143,7 @@ fn the_divergence_analysis_is_critical_s_first_divergence() {
         gamma_max: Some(20.0),
         estimate: None,
     };
-    let report = study(&base, &s, &options, None).unwrap();
+    let report = study(&base, &s, &options, &pipedyn::run::Monitor::NONE).unwrap();
     assert_eq!(report.gamma_max, 20.0);
     for r in [0, 3, 6] {
         let p = Prepared::new(s.variant(&base.case, r).unwrap(), "row", true).unwrap();
@@ -133,6 +152,7 @@ fn the_divergence_analysis_is_critical_s_first_divergence() {
             &CriticalOptions {
                 gamma_max: Some(20.0),
             },
+            &pipedyn::run::Monitor::NONE,
         )
         .unwrap();
         assert_eq!(
@@ -227,7 +247,7 @@ fn quantiles_are_numpy_s_linear_quantiles() {
             estimate: Some(false),
             ..Default::default()
         },
-        None,
+        &pipedyn::run::Monitor::NONE,
     )
     .unwrap();
     let mut g = r.gamma_l_cr.clone();
@@ -253,7 +273,14 @@ fn bad_samples_are_input_errors_naming_row_and_column() {
     let run = |csv: &str| {
         Samples::from_csv(csv)
             .map_err(pipedyn::AnalysisError::from)
-            .and_then(|s| study(&base, &s, &StudyOptions::default(), None))
+            .and_then(|s| {
+                study(
+                    &base,
+                    &s,
+                    &StudyOptions::default(),
+                    &pipedyn::run::Monitor::NONE,
+                )
+            })
     };
     let err = |csv: &str| {
         let e = run(csv).unwrap_err();
@@ -291,7 +318,7 @@ fn bad_samples_are_input_errors_naming_row_and_column() {
             gamma_max: Some(-1.0),
             ..Default::default()
         },
-        None,
+        &pipedyn::run::Monitor::NONE,
     )
     .unwrap_err();
     assert!(
@@ -318,11 +345,19 @@ fn a_sample_rejected_only_in_combination_fails_alone() {
         Samples::from_csv("dimensionless.beta,dimensionless.beta_g\n0.3,0.1\n0.6,0.6\n0.2,0.2\n")
             .unwrap();
     let calls = std::sync::atomic::AtomicUsize::new(0);
-    let progress = |_: usize, total: usize| {
-        assert_eq!(total, 3);
-        calls.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    let progress = |t: pipedyn::run::Tick| {
+        if let pipedyn::run::Tick::Done { total, .. } = t {
+            assert_eq!(total, 3);
+            calls.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        }
     };
-    let r = study(&base, &s, &StudyOptions::default(), Some(&progress)).unwrap();
+    let r = study(
+        &base,
+        &s,
+        &StudyOptions::default(),
+        &pipedyn::run::Monitor::new(&progress),
+    )
+    .unwrap();
     assert_eq!(calls.into_inner(), 3);
     assert_eq!(r.kind[1], SampleKind::Failed);
     assert!(

@@ -3,6 +3,7 @@
 //! (parallel inside Rust where the analysis is).
 
 use pipedyn::critical::{CriticalOptions, critical as critical_report};
+use pipedyn::run::Monitor;
 use pyo3::prelude::*;
 
 use crate::case::NativeCase;
@@ -18,8 +19,10 @@ pub fn critical<'py>(
     estimate: bool,
 ) -> PyResult<Bound<'py, PyAny>> {
     let p = case.prepared(py, estimate)?;
-    let r = crate::run::run(py, || critical_report(&p, &CriticalOptions { gamma_max }))?
-        .map_err(analysis_err)?;
+    let r = crate::run::run(py, || {
+        critical_report(&p, &CriticalOptions { gamma_max }, &Monitor::NONE)
+    })?
+    .map_err(analysis_err)?;
     report(py, &r, &r.warnings)
 }
 
@@ -41,7 +44,7 @@ pub fn convergence<'py>(
         n_w,
         orders,
     };
-    let r = crate::run::run(py, || run(&p, &options))?.map_err(analysis_err)?;
+    let r = crate::run::run(py, || run(&p, &options, &Monitor::NONE))?.map_err(analysis_err)?;
     report(py, &r, &r.warnings)
 }
 
@@ -63,8 +66,7 @@ pub fn compare_slip<'py>(
         divergence_only,
         gamma_max,
     };
-    let r = crate::run::run(py, || run(&p, &options, None))?
-        .map_err(analysis_err)?;
+    let r = crate::run::run(py, || run(&p, &options, &Monitor::NONE))?.map_err(analysis_err)?;
     report(py, &r, &r.warnings)
 }
 
@@ -85,8 +87,7 @@ pub fn modes<'py>(
 ) -> PyResult<Bound<'py, PyAny>> {
     use pipedyn::modes::{ModesOptions, modes as run};
     let p = case.prepared(py, estimate)?;
-    let r = crate::run::run(py, || run(&p, &ModesOptions {}))?
-        .map_err(analysis_err)?;
+    let r = crate::run::run(py, || run(&p, &ModesOptions {}))?.map_err(analysis_err)?;
     report(py, &r, &[])
 }
 
@@ -101,8 +102,8 @@ pub fn frequencies<'py>(
 ) -> PyResult<Bound<'py, PyAny>> {
     use pipedyn::frequencies::{FrequenciesOptions, frequencies as run};
     let p = case.prepared(py, estimate)?;
-    let r = crate::run::run(py, || run(&p, &FrequenciesOptions { gamma_l }))?
-        .map_err(analysis_err)?;
+    let r =
+        crate::run::run(py, || run(&p, &FrequenciesOptions { gamma_l }))?.map_err(analysis_err)?;
     report(py, &r, &r.warnings)
 }
 
@@ -126,8 +127,7 @@ pub fn events<'py>(
         step,
         resolution,
     };
-    let r = crate::run::run(py, || run(&p, &options, None))?
-        .map_err(analysis_err)?;
+    let r = crate::run::run(py, || run(&p, &options, &Monitor::NONE))?.map_err(analysis_err)?;
     report(py, &r, &r.warnings)
 }
 
@@ -151,7 +151,7 @@ pub fn reproduce(py: Python<'_>, tables: Option<Vec<u32>>) -> PyResult<Bound<'_,
             })
             .collect::<PyResult<Vec<_>>>()?;
     }
-    let r = crate::run::run(py, || reproduce_report(&options, None))?
+    let r = crate::run::run(py, || reproduce_report(&options, &Monitor::NONE))?
         .map_err(analysis_err)?;
     crate::convert::to_py(py, &r)
 }

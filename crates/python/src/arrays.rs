@@ -4,6 +4,7 @@
 //! events, the case and the estimate summary as Python objects.
 
 use numpy::{Complex64, PyArray1, PyArrayMethods};
+use pipedyn::run::Monitor;
 use pipedyn::stability::RootKind;
 use pipedyn::study::{SampleValue, Samples, StudyAnalysis, StudyOptions, study as run_study};
 use pipedyn::sweep::{SweepOptions, sweep as run};
@@ -51,8 +52,7 @@ pub fn sweep_arrays<'py>(
         orders,
         events,
     };
-    let r = crate::run::run(py, || run(&p, &options, None))?
-        .map_err(analysis_err)?;
+    let r = crate::run::run(py, || run(&p, &options, &Monitor::NONE))?.map_err(analysis_err)?;
     let n = r.points.len();
     let k = r.orders;
     let nan = f64::NAN;
@@ -173,7 +173,7 @@ pub fn study<'py>(
         gamma_max,
         estimate: Some(estimate),
     };
-    let r = crate::run::run(py, || run_study(&p, &samples, &options, None))?
+    let r = crate::run::run(py, || run_study(&p, &samples, &options, &Monitor::NONE))?
         .map_err(analysis_err)?;
     let d = PyDict::new(py);
     let omega: Vec<Complex64> = r

@@ -34,6 +34,8 @@ const STARTER_STACK: usize = 256 << 10;
 pub fn run<T: Send>(py: Python<'_>, work: impl FnOnce() -> T + Send) -> PyResult<T> {
     let flag = Flag::new();
     let (tx, rx) = mpsc::channel::<Option<T>>();
+    // Shared with the detached wait (a receiver is not `Sync` alone).
+    let rx = Mutex::new(rx);
     // The work stays here until a thread takes it, so that it can still
     // run on this thread if none can be started.
     let slot = Mutex::new(Some(work));
@@ -54,7 +56,11 @@ pub fn run<T: Send>(py: Python<'_>, work: impl FnOnce() -> T + Send) -> PyResult
             return Outcome::NoThread;
         }
         loop {
-            match py.detach(|| rx.recv_timeout(POLL)) {
+            let got = py.detach(|| match rx.lock() {
+                Ok(rx) => rx.recv_timeout(POLL),
+                Err(_) => Err(mpsc::RecvTimeoutError::Disconnected),
+            });
+            match got {
                 Ok(Some(value)) => return Outcome::Done(value),
                 Ok(None) | Err(mpsc::RecvTimeoutError::Disconnected) => return Outcome::Panicked,
                 Err(mpsc::RecvTimeoutError::Timeout) => {}

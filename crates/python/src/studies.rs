@@ -7,6 +7,7 @@ use numpy::{PyArray1, PyArrayMethods};
 use pipedyn::curve::{CurveOptions, curve as run_curve};
 use pipedyn::map::{Axis, MapOptions, Search, map as run_map};
 use pipedyn::response::{InitialShape, ResponseOptions, Samples, response as run_response};
+use pipedyn::run::Monitor;
 use pipedyn::shapes::{ShapesOptions, shapes as run_shapes};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
@@ -41,8 +42,7 @@ pub fn map<'py>(
             Search::FirstInstability
         },
     };
-    let r = crate::run::run(py, || run_map(&p, &options, None))?
-        .map_err(analysis_err)?;
+    let r = crate::run::run(py, || run_map(&p, &options, &Monitor::NONE))?.map_err(analysis_err)?;
     report(py, &r, &r.warnings)
 }
 
@@ -67,8 +67,8 @@ pub fn curve<'py>(
         gamma_l,
         resolution,
     };
-    let r = crate::run::run(py, || run_curve(&p, &options, None))?
-        .map_err(analysis_err)?;
+    let r =
+        crate::run::run(py, || run_curve(&p, &options, &Monitor::NONE))?.map_err(analysis_err)?;
     report(py, &r, &r.warnings)
 }
 
@@ -149,7 +149,7 @@ pub fn response<'py>(
         options.v0 = shape;
         options.v0_text = text;
     }
-    let r = crate::run::run(py, || run_response(&p, &options))?
+    let r = crate::run::run(py, || run_response(&p, &options, &Monitor::NONE))?
         .map_err(analysis_err)?;
     let out = report(py, &r, &r.warnings)?;
     if let Some(f) = &r.field {
@@ -183,7 +183,7 @@ pub fn shapes<'py>(
         orders,
         points,
     };
-    let r = crate::run::run(py, || run_shapes(&p, &options))?
-        .map_err(analysis_err)?;
+    let r =
+        crate::run::run(py, || run_shapes(&p, &options, &Monitor::NONE))?.map_err(analysis_err)?;
     report(py, &r, &r.warnings)
 }

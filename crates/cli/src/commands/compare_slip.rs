@@ -11,6 +11,7 @@ use pipedyn::compare_slip::{
     compare_slip,
 };
 use pipedyn::map::{Search, parse_values};
+use pipedyn::run::Monitor;
 
 use crate::common::onset::short;
 use crate::common::{
@@ -19,6 +20,7 @@ use crate::common::{
 };
 use crate::common::{CriticalSearchArgs, OutFile, OutputFiles, files_json, report_written};
 use crate::plot::{Panel, Series, Style, figure, order_color};
+use crate::progress::Watch;
 
 /// The long help of the subcommand.
 pub const LONG_ABOUT: &str = "The first loss of stability Γ_l,cr (–) against the gas volume fraction ε_g for\n\
@@ -160,7 +162,10 @@ pub fn run(args: &CompareSlipArgs) -> Result<u8, CliError> {
         divergence_only: args.divergence_only,
         gamma_max: Some(gamma_max),
     };
-    let report = compare_slip(&loaded, &options, None)?;
+    let watch = Watch::new("compare-slip", args.common.case.json);
+    let report = compare_slip(&loaded, &options, &Monitor::new(&|t| watch.on(t)));
+    watch.finish();
+    let report = report?;
     warn_all(&report.warnings);
     let svg = plot.as_ref().map(|_| to_svg(&report)).transpose()?;
     // All or nothing: both files are staged, then renamed together.

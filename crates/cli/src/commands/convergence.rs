@@ -7,6 +7,7 @@ use std::path::PathBuf;
 use clap::Args;
 use pipedyn::convergence::{ConvergenceOptions, ConvergenceReport, convergence};
 use pipedyn::estimate::ErrorEstimate;
+use pipedyn::run::Monitor;
 use serde_json::json;
 
 use crate::common::GammaLArg;
@@ -15,6 +16,7 @@ use crate::common::{
     command_json, fmt, fmt_opt, mode_list, order_count, print_json, warn_all,
 };
 use crate::plot::{Panel, Series, Style, figure, order_color};
+use crate::progress::Watch;
 
 /// The long help of the subcommand.
 pub const LONG_ABOUT: &str = "Convergence in the truncation order: the lowest orders' complex frequencies\n\
@@ -67,7 +69,10 @@ pub fn run(args: &ConvergenceArgs) -> Result<u8, CliError> {
         n_w: Some(list.clone()),
         orders: args.orders,
     };
-    let report = convergence(&loaded, &options)?;
+    let watch = Watch::new("convergence", args.case.json);
+    let report = convergence(&loaded, &options, &Monitor::new(&|t| watch.on(t)));
+    watch.finish();
+    let report = report?;
     warn_all(&report.warnings);
     if let Some(f) = &plot {
         let svg = error_figure(&report)?;

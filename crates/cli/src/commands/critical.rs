@@ -3,6 +3,7 @@
 
 use clap::Args;
 use pipedyn::critical::{CriticalOptions, critical};
+use pipedyn::run::Monitor;
 use pipedyn::stability::InstabilityKind;
 
 use crate::common::GammaMaxArg;
@@ -10,6 +11,7 @@ use crate::common::{
     CaseArgs, CliError, EXIT_OK, Table, case_header, command_json, fmt_opt, pm, print_json,
     warn_all,
 };
+use crate::progress::Watch;
 
 /// The long help of the subcommand.
 pub const LONG_ABOUT: &str = "First loss of stability Γ_l,cr (–): the smallest Γ_l at which any root ω of\n\
@@ -39,7 +41,10 @@ pub fn run(args: &CriticalArgs) -> Result<u8, CliError> {
     let options = CriticalOptions {
         gamma_max: args.search.gamma_max,
     };
-    let report = critical(&loaded, &options)?;
+    let watch = Watch::new("critical", args.case.json);
+    let report = critical(&loaded, &options, &Monitor::new(&|t| watch.on(t)));
+    watch.finish();
+    let report = report?;
     warn_all(&report.warnings);
     if args.case.json {
         print_json(command_json("critical", &report));

@@ -6,6 +6,7 @@ use std::fmt::Write as _;
 use clap::Args;
 use pipedyn::curve::{CurveChange, CurveOptions, CurveScan, curve, curve_cost};
 use pipedyn::map::Axis;
+use pipedyn::run::Monitor;
 use pipedyn::stability::{StabilityState, StabilityTransition};
 use pipedyn::{AnalysisError, Case, Prepared};
 
@@ -18,7 +19,7 @@ use crate::common::{
 };
 use crate::outputs::Outputs;
 use crate::plot::chart::{Fill, Mark, Region, StabilityChart, stability_chart};
-use crate::progress::{announce, estimate, progress, threads};
+use crate::progress::{announce, estimate, inc_on_done, progress, threads};
 
 /// The long help of the subcommand.
 pub const LONG_ABOUT: &str = "Where the stability of the case changes over one case parameter: for each\n\
@@ -109,7 +110,7 @@ pub fn run(args: &CurveArgs) -> Result<u8, CliError> {
     };
     announce_cost(&loaded, &options, json);
     let bar = progress(count, json, "curve values");
-    let report = curve(&loaded, &options, Some(&|_, _| bar.inc(1)));
+    let report = curve(&loaded, &options, &Monitor::new(&|t| inc_on_done(&bar, t)));
     bar.finish_and_clear();
     let report = report.map_err(|e| match e {
         AnalysisError::Input(m) => CliError::Input(format!("--x: {m}")),

@@ -3,14 +3,14 @@
 use clap::Args;
 use pipedyn::events::{EventsOptions, events};
 use pipedyn::options::{event_samples, orders_within_modes};
-use pipedyn::sweep::Tick;
+use pipedyn::run::Monitor;
 
 use crate::common::GammaMaxArg;
 use crate::common::{
     CaseArgs, CliError, EXIT_OK, Table, case_header, command_json, fmt, fmt_opt, order_count, pm,
     positive, print_json, warn_all,
 };
-use crate::progress::{announce, estimate};
+use crate::progress::Watch;
 
 /// The long help of the subcommand.
 pub const LONG_ABOUT: &str = "Every change of the slot pattern of the lowest orders on [0, --gamma-max]\n\
@@ -63,19 +63,10 @@ pub fn run(args: &EventsArgs) -> Result<u8, CliError> {
     };
     let json = args.case.json;
     // Each coarse sample is one eigensolve: the facade times one.
-    let on_tick = |t: Tick| {
-        if let Tick::Start { total, per_unit } = t {
-            announce(
-                estimate(total as f64, per_unit, 1),
-                &format!(
-                    "{total} samples of Γ_l × {:.3} s each",
-                    per_unit.as_secs_f64()
-                ),
-                json,
-            );
-        }
-    };
-    let report = events(&loaded, &options, Some(&on_tick))?;
+    let watch = Watch::new("events", json);
+    let report = events(&loaded, &options, &Monitor::new(&|t| watch.on(t)));
+    watch.finish();
+    let report = report?;
     warn_all(&report.warnings);
     if json {
         print_json(command_json("events", &report));

@@ -6,6 +6,7 @@ use std::fmt::Write as _;
 use clap::Args;
 use pipedyn::case::Method;
 use pipedyn::map::{Axis, MAX_MAP_POINTS, MapOptions, MapReport, Search, map, map_cost};
+use pipedyn::run::Monitor;
 use pipedyn::stability::InstabilityKind;
 use pipedyn::{AnalysisError, Case, Prepared};
 
@@ -19,7 +20,7 @@ use crate::common::{
 };
 use crate::outputs::Outputs;
 use crate::plot::{Cell, HeatMap, heat_map};
-use crate::progress::{announce, estimate, progress, threads};
+use crate::progress::{announce, estimate, inc_on_done, progress, threads};
 
 /// The long help of the subcommand.
 pub const LONG_ABOUT: &str = "The first loss of stability Γ_l,cr (–) over a grid of two case parameters, in\n\
@@ -209,7 +210,7 @@ pub fn compute(loaded: &Prepared, options: &MapOptions, json: bool) -> Result<Ma
     }
     let count = options.x.len().saturating_mul(options.y.len());
     let bar = progress(count.min(MAX_MAP_POINTS), json, "map grid points");
-    let report = map(loaded, options, Some(&|_, _| bar.inc(1)));
+    let report = map(loaded, options, &Monitor::new(&|t| inc_on_done(&bar, t)));
     bar.finish_and_clear();
     report.map_err(|e| match e {
         AnalysisError::Input(m) => CliError::Input(format!("--x/--y: {m}")),

@@ -2,13 +2,13 @@
 //! its Figures 3 and 5–14.
 
 use std::path::{Path, PathBuf};
-use std::sync::Mutex;
 
 use clap::Args;
 use pipedyn::paper::{
     Figure3Data, Figure10Data, FigureData, FrequencyFigure, MapFigure, ReproduceOptions,
-    ReproduceReport, ReproduceStage, TableId, parse_tables, reproduce_report,
+    ReproduceReport, TableId, parse_tables, reproduce_report,
 };
+use pipedyn::run::Monitor;
 use pipedyn::units::Units;
 use serde_json::json;
 
@@ -18,7 +18,7 @@ use crate::common::{
 };
 use crate::outputs::Outputs;
 use crate::plot::{Panel, Series, Style, figure, order_color};
-use crate::progress::{Progress, progress};
+use crate::progress::Watch;
 
 /// The long help of the subcommand.
 pub const LONG_ABOUT: &str =
@@ -290,34 +290,10 @@ pub fn run(args: &ReproduceArgs) -> Result<u8, CliError> {
             .collect(),
         figures: args.out.is_some() && !args.no_figures,
     };
-    // One bar per stage: "tables", then "figures".
-    let bar: Mutex<Option<(ReproduceStage, Progress)>> = Mutex::new(None);
-    let tick = |stage: ReproduceStage, done: usize, total: usize| {
-        let Ok(mut bar) = bar.lock() else {
-            return;
-        };
-        if bar.as_ref().map(|b| b.0) != Some(stage) {
-            if let Some((_, old)) = bar.take() {
-                old.finish_and_clear();
-            }
-            let what = match stage {
-                ReproduceStage::Tables => "tables",
-                ReproduceStage::Figures => "figures",
-            };
-            *bar = Some((stage, progress(total, args.json, what)));
-        }
-        if done > 0
-            && let Some((_, b)) = bar.as_ref()
-        {
-            b.inc(1);
-        }
-    };
-    let report = reproduce_report(&options, Some(&tick));
-    if let Ok(mut bar) = bar.lock()
-        && let Some((_, b)) = bar.take()
-    {
-        b.finish_and_clear();
-    }
+    // One indicator per stage: "tables", then "figures".
+    let watch = Watch::new("", args.json);
+    let report = reproduce_report(&options, &Monitor::new(&|t| watch.on(t)));
+    watch.finish();
     let report = report?;
     let mut files = Vec::new();
     if let Some(dir) = &args.out {

@@ -5,6 +5,7 @@ use std::path::PathBuf;
 
 use clap::Args;
 use pipedyn::response::{InitialShape, ResponseOptions, ResponseReport, response};
+use pipedyn::run::Monitor;
 use serde_json::json;
 
 use crate::animate::{Animation, animated_svg};
@@ -16,6 +17,7 @@ use crate::common::{
 use crate::common::{GammaLArg, OutputArgs, OutputFiles, files_json, report_written};
 use crate::outputs::Outputs;
 use crate::plot::{Panel, Secondary, Series, Style, figure, order_color};
+use crate::progress::Watch;
 
 /// The long help of the subcommand.
 pub const LONG_ABOUT: &str = "Free vibration of the truncated system from w(x, 0) = 0, ∂w/∂τ(x, 0) =\n\
@@ -224,7 +226,10 @@ pub fn run(args: &ResponseArgs) -> Result<u8, CliError> {
         frames: animate.is_some(),
         energy: args.energy,
     };
-    let report = response(&loaded, &options)?;
+    let watch = Watch::new("response", args.case.json);
+    let report = response(&loaded, &options, &Monitor::new(&|t| watch.on(t)));
+    watch.finish();
+    let report = report?;
     warn_all(&report.warnings);
     let r = &report;
     let case_label = super::sweep::case_label(&loaded.case);

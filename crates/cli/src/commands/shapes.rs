@@ -3,6 +3,7 @@
 use std::fmt::Write as _;
 
 use clap::Args;
+use pipedyn::run::Monitor;
 use pipedyn::shapes::{ShapesOptions, ShapesReport, shapes};
 use plotters::style::RGBColor;
 
@@ -14,6 +15,7 @@ use crate::common::{
 };
 use crate::common::{GammaLArg, OutputArgs, OutputFiles, files_json, report_written};
 use crate::plot::{Panel, Series, Style, figure};
+use crate::progress::Watch;
 
 /// The long help of the subcommand.
 pub const LONG_ABOUT: &str = "Complex mode shapes w_k(x) = Σ_i a_i X̃_i(x) of the lowest orders at one liquid\n\
@@ -155,7 +157,10 @@ pub fn run(args: &ShapesArgs) -> Result<u8, CliError> {
         orders: args.orders,
         points: Some(args.points),
     };
-    let report = shapes(&loaded, &options)?;
+    let watch = Watch::new("shapes", args.case.json);
+    let report = shapes(&loaded, &options, &Monitor::new(&|t| watch.on(t)));
+    watch.finish();
+    let report = report?;
     warn_all(&report.warnings);
     let r = &report;
     // Build every output before writing any, so a failure leaves no file.

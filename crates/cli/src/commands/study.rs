@@ -6,6 +6,7 @@ use std::fmt::Write as _;
 use std::path::PathBuf;
 
 use clap::Args;
+use pipedyn::run::Monitor;
 use pipedyn::study::{Samples, StudyAnalysis, StudyOptions, StudyReport, study};
 
 use crate::common::{
@@ -13,7 +14,7 @@ use crate::common::{
     command_json, csv_field, csv_num, files_json, num, print_json, report_written, warn_all,
 };
 use crate::outputs::Outputs;
-use crate::progress::{announce, estimate, progress, threads, timed};
+use crate::progress::{announce, estimate, inc_on_done, progress, threads, timed};
 
 /// The long help of the subcommand.
 pub const LONG_ABOUT: &str = "A parameter study: one scalar analysis on every sample of a CSV file, in parallel.\n\
@@ -93,7 +94,7 @@ pub fn run(args: &StudyArgs) -> Result<u8, CliError> {
     if count > 1
         && let Ok(one) = Samples::new(samples.keys().to_vec(), vec![samples.rows()[0].clone()])
     {
-        let (_, per_sample) = timed(|| study(&loaded, &one, &options, None));
+        let (_, per_sample) = timed(|| study(&loaded, &one, &options, &Monitor::NONE));
         let threads = threads();
         announce(
             estimate(count as f64, per_sample, threads),
@@ -105,8 +106,12 @@ pub fn run(args: &StudyArgs) -> Result<u8, CliError> {
         );
     }
     let bar = progress(count, json, "samples");
-    let on_sample = |_: usize, _: usize| bar.inc(1);
-    let report = study(&loaded, &samples, &options, Some(&on_sample));
+    let report = study(
+        &loaded,
+        &samples,
+        &options,
+        &Monitor::new(&|t| inc_on_done(&bar, t)),
+    );
     bar.finish_and_clear();
     let report = report.map_err(|e| match e {
         pipedyn::AnalysisError::Input(m) => {

@@ -3,14 +3,13 @@
 
 use std::fmt::Write as _;
 use std::path::PathBuf;
-use std::sync::OnceLock;
-use std::sync::atomic::{AtomicUsize, Ordering};
 
 use clap::Args;
 use pipedyn::Case;
 use pipedyn::options::orders_within_modes;
 use pipedyn::paper::StabilityEvent;
-use pipedyn::sweep::{SweepOptions, SweepPoint, Tick, points, sweep};
+use pipedyn::run::Monitor;
+use pipedyn::sweep::{SweepOptions, SweepPoint, points, sweep};
 
 use crate::common::{
     CaseArgs, CliError, EXIT_OK, Table, Units, Values, case_header, check_out_file, command_json,
@@ -18,7 +17,7 @@ use crate::common::{
 };
 use crate::common::{OutputArgs, OutputFiles, discretization_label, files_json, report_written};
 use crate::outputs::Outputs;
-use crate::progress::{Progress, announce, estimate, progress, threads};
+use crate::progress::Watch;
 
 /// The long help of the subcommand.
 pub const LONG_ABOUT: &str = "Re ω and Im ω (–) of the lowest orders (docs/model.md §8) at each Γ_l of a range,\n\
@@ -158,36 +157,9 @@ pub fn run(args: &SweepArgs) -> Result<u8, CliError> {
         events: !args.no_events,
     };
     let json = args.case.json;
-    let bar: OnceLock<Progress> = OnceLock::new();
-    let seen = AtomicUsize::new(0);
-    let on_tick = |t: Tick| match t {
-        Tick::Start { total, per_unit } => {
-            let threads = threads();
-            announce(
-                estimate(total as f64, per_unit, threads),
-                &format!(
-                    "{total} points × {:.2} s on {threads} threads",
-                    per_unit.as_secs_f64()
-                ),
-                json,
-            );
-            let _ = bar.set(progress(total, json, "sweep points"));
-        }
-        Tick::Done { done, total } => {
-            if let Some(b) = bar.get() {
-                let before = seen.swap(done, Ordering::Relaxed);
-                b.inc(done.saturating_sub(before) as u64);
-                // The estimates and events follow: no bar at 100 % meanwhile.
-                if done == total {
-                    b.finish_and_clear();
-                }
-            }
-        }
-    };
-    let result = sweep(&loaded, &options, Some(&on_tick));
-    if let Some(b) = bar.get() {
-        b.finish_and_clear();
-    }
+    let watch = Watch::new("sweep", json);
+    let result = sweep(&loaded, &options, &Monitor::new(&|t| watch.on(t)));
+    watch.finish();
     let report = result?;
     warn_all(&report.warnings);
     let units = Units::of(case);

@@ -12,7 +12,8 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use super::{CurveChange, CurveError, check_input, variant};
 use crate::accuracy::SolveError;
 use crate::case::Case;
-use crate::map::ProgressFn;
+/// (done, total) after each unit of a key scan.
+type ProgressFn<'a> = dyn Fn(usize, usize) + Sync + 'a;
 use crate::stability::{
     ComplexFrequency, InstabilityKind, MAX_GAMMA_L, StabilityAnalyzer, StabilityState, StatePoint,
     change_between, log_determinant, state_at,

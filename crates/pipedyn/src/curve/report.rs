@@ -16,11 +16,12 @@ use super::{CurveChange, KeyScan, StabilityCurve, stability_curve_with};
 use crate::accuracy::Discretization;
 use crate::error::AnalysisError;
 use crate::estimate::{self, ErrorEstimate, estimate_curve, estimate_key_scan};
-use crate::map::{Axis, ProgressFn, RunCost};
+use crate::map::{Axis, RunCost};
 use crate::numeric::display_number_below;
 use crate::options;
 use crate::prepared::Prepared;
 use crate::report::CaseSummary;
+use crate::run::Monitor;
 use crate::stability::{StabilityAnalyzer, stability_changes};
 
 /// Echoed key values from this magnitude on are in scientific notation
@@ -138,9 +139,10 @@ fn check_options(o: &CurveOptions) -> Result<(), AnalysisError> {
 /// With `prepared.estimate`, every change's error estimate (of Γ_l on a
 /// curve, of the key value on a scan;
 /// [`crate::estimate::estimate_curve`], [`crate::estimate::estimate_key_scan`]).
-/// `progress` is called with (done, total) after each value (and, for a
-/// scan, each located change; `total` grows once the changes to locate
-/// are known).
+/// `monitor` is told (done, total) after each value (and, for a scan,
+/// each located change; `total` grows once the changes to locate are
+/// known); cancelled, the values not yet solved stop at their next eigen
+/// solve and the curve returns [`AnalysisError::Cancelled`].
 ///
 /// ```
 /// use pipedyn::Prepared;
@@ -155,7 +157,7 @@ fn check_options(o: &CurveOptions) -> Result<(), AnalysisError> {
 ///     gamma_max: Some(10.0),
 ///     ..CurveOptions::default()
 /// };
-/// let report = curve(&prepared, &options, None).unwrap();
+/// let report = curve(&prepared, &options, &pipedyn::run::Monitor::NONE).unwrap();
 /// let CurveScan::Curve(c) = &report.scan else { unreachable!() };
 /// let first = c.changes()[0];
 /// assert!((first.gamma_l - 6.49).abs() < 0.02);
@@ -173,7 +175,7 @@ fn check_options(o: &CurveOptions) -> Result<(), AnalysisError> {
 pub fn curve(
     prepared: &Prepared,
     options: &CurveOptions,
-    progress: Option<&ProgressFn<'_>>,
+    monitor: &Monitor<'_>,
 ) -> Result<CurveReport, AnalysisError> {
     check_options(options)?;
     let case = &prepared.case;
@@ -183,13 +185,10 @@ pub fn curve(
     let bad = |e: super::CurveError| AnalysisError::Input(e.to_string());
     let scan = match options.gamma_l {
         Some(g) => {
-            let tick = |done: usize, total: usize| {
-                if let Some(p) = progress {
-                    p(done, total);
-                }
-            };
-            let mut r = key_changes_counted(case, &x.key, &x.values, g, options.resolution, &tick)
-                .map_err(bad)?;
+            let tick = |done: usize, total: usize| monitor.tick(done, total);
+            let r = key_changes_counted(case, &x.key, &x.values, g, options.resolution, &tick);
+            monitor.check()?;
+            let mut r = r.map_err(bad)?;
             if prepared.estimate {
                 estimate_key_scan(case, &mut r, &x.values);
             }
@@ -199,12 +198,11 @@ pub fn curve(
             let gamma_max = options.gamma_max.unwrap_or(case.gamma_max());
             let done = AtomicUsize::new(0);
             let total = x.len();
-            let mut r = stability_curve_with(case, &x.key, &x.values, gamma_max, || {
-                if let Some(p) = progress {
-                    p(done.fetch_add(1, Ordering::Relaxed) + 1, total);
-                }
-            })
-            .map_err(bad)?;
+            let r = stability_curve_with(case, &x.key, &x.values, gamma_max, || {
+                monitor.tick(done.fetch_add(1, Ordering::Relaxed) + 1, total);
+            });
+            monitor.check()?;
+            let mut r = r.map_err(bad)?;
             if prepared.estimate {
                 estimate_curve(case, &mut r);
             }

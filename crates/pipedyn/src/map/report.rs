@@ -19,11 +19,8 @@ use crate::estimate::{self, ErrorEstimate, Ladder};
 use crate::options;
 use crate::prepared::Prepared;
 use crate::report::{CaseSummary, EstimateSummary};
+use crate::run::Monitor;
 use crate::stability::{ComplexFrequency, Instability, InstabilityKind, first_instability};
-
-/// A progress callback: `(done, total)` units of work, called from the
-/// worker threads after each unit.
-pub type ProgressFn<'a> = dyn Fn(usize, usize) + Sync + 'a;
 
 /// The options of [`map`].
 #[derive(Clone, Debug, PartialEq)]
@@ -267,8 +264,9 @@ impl MapReport {
 /// `x` × `y`, in parallel (rayon), each point the case of `prepared` with
 /// both axis values applied as overrides; with `prepared.estimate`, each
 /// onset's error estimate from the ladder's two coarser companions (about
-/// 0.7× more work at N_W = 10). `progress` is called after each point with
-/// (points done, points in all).
+/// 0.7× more work at N_W = 10). `monitor` is told (points done, points in
+/// all) after each point; cancelled, the points not yet solved stop at
+/// their next eigen solve and the map returns [`AnalysisError::Cancelled`].
 ///
 /// ```
 /// use pipedyn::Prepared;
@@ -282,7 +280,7 @@ impl MapReport {
 ///     y: Axis::new("boundary.bottom.r", vec![0.5]),
 ///     ..MapOptions::default()
 /// };
-/// let report = map(&prepared, &options, None).unwrap();
+/// let report = map(&prepared, &options, &pipedyn::run::Monitor::NONE).unwrap();
 /// let g = report.gamma_l_cr[0][1].unwrap();
 /// assert!((g - 6.49).abs() < 0.02);
 /// assert_eq!(report.failed, 0);
@@ -300,7 +298,7 @@ impl MapReport {
 pub fn map(
     prepared: &Prepared,
     options: &MapOptions,
-    progress: Option<&ProgressFn<'_>>,
+    monitor: &Monitor<'_>,
 ) -> Result<MapReport, AnalysisError> {
     let case = &prepared.case;
     let gamma_max = match options.gamma_max {
@@ -320,13 +318,10 @@ pub fn map(
         gamma_max,
         options.search,
         prepared.estimate,
-        || {
-            if let Some(p) = progress {
-                p(done.fetch_add(1, Ordering::Relaxed) + 1, total);
-            }
-        },
-    )
-    .map_err(|e| AnalysisError::Input(e.to_string()))?;
+        || monitor.tick(done.fetch_add(1, Ordering::Relaxed) + 1, total),
+    );
+    monitor.check()?;
+    let grid = grid.map_err(|e| AnalysisError::Input(e.to_string()))?;
     Ok(MapReport::of(prepared, grid))
 }
 

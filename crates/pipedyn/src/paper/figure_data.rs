@@ -149,7 +149,7 @@ impl FrequencyFigure {
         let model = case.model()?;
         let (a, b, n) = FIGURE_GAMMA;
         let grid = linspace(a, b, n);
-        let sweep = crate::sweep::compute(&model, &grid, FIGURE_ORDERS, None);
+        let sweep = crate::sweep::compute(&model, &grid, FIGURE_ORDERS, &crate::run::Monitor::NONE);
         let (events, _) = find_events(&model, b, FIGURE_ORDERS, 0.05, 2e-5)?;
         Ok(Self {
             spec: *spec,
@@ -240,7 +240,7 @@ impl MapFigure {
             gamma_max: Some(30.0),
             search: Search::FirstDivergence,
         };
-        let map = map(&prepared, &options, None)?;
+        let map = map(&prepared, &options, &crate::run::Monitor::NONE)?;
         Ok(Self { case, map })
     }
 }

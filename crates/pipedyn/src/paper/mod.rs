@@ -49,10 +49,7 @@ pub use fixtures::{TABLE1_CSV, TABLE2_CSV, TABLE3_CSV, TABLE5_CSV, TABLE5_ERRATA
 pub use labels::{EventLabel, StabilityEvent, find_label, label_events};
 pub use model::{BoundaryRow, paper_case, paper_model, paper_state};
 pub use render::align_markdown;
-pub use report::{
-    ReproduceOptions, ReproduceProgress, ReproduceReport, ReproduceStage, Tolerances, parse_tables,
-    reproduce_report,
-};
+pub use report::{ReproduceOptions, ReproduceReport, Tolerances, parse_tables, reproduce_report};
 pub use table1::{Table1, Table1Row};
 pub use table2::{Table2, Table2Row};
 pub use table5::{Table5, Table5Row, table5_events, table5_mapping};

@@ -11,6 +11,7 @@ use serde::Serialize;
 use super::figure_data::{FIGURE_COUNT, FigureData};
 use super::{Reproduction, TableId, reproduce, tolerance};
 use crate::error::AnalysisError;
+use crate::run::Monitor;
 
 /// The options of [`reproduce_report`].
 #[derive(Clone, Debug, PartialEq)]
@@ -32,19 +33,6 @@ impl Default for ReproduceOptions {
         }
     }
 }
-
-/// What a [`reproduce_report`] progress call counts.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum ReproduceStage {
-    /// The tables, one unit per table.
-    Tables,
-    /// The figures, one unit per figure ([`FIGURE_COUNT`]).
-    Figures,
-}
-
-/// A progress callback: `(stage, done, total)`, called with `done = 0`
-/// when a stage starts and after each unit of it.
-pub type ReproduceProgress<'a> = dyn Fn(ReproduceStage, usize, usize) + Sync + 'a;
 
 /// The tolerances of the comparison with the paper.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
@@ -99,8 +87,10 @@ pub fn parse_tables(s: &str) -> Option<Vec<TableId>> {
     }
 }
 
-/// Reproduces the requested tables one at a time (calling `progress`
-/// after each), and with `options.figures` computes the figures.
+/// Reproduces the requested tables one at a time (telling `monitor`
+/// after each: a stage of `"tables"`, then one of `"figures"`), and with
+/// `options.figures` computes the figures; `monitor` stops it between
+/// tables and at the next eigen solve.
 ///
 /// # Errors
 ///
@@ -108,7 +98,7 @@ pub fn parse_tables(s: &str) -> Option<Vec<TableId>> {
 /// [`AnalysisError::Compute`] if a table or a figure cannot be computed.
 pub fn reproduce_report(
     options: &ReproduceOptions,
-    progress: Option<&ReproduceProgress<'_>>,
+    monitor: &Monitor<'_>,
 ) -> Result<ReproduceReport, AnalysisError> {
     if options.tables.is_empty() {
         return Err(AnalysisError::Input(
@@ -119,29 +109,27 @@ pub fn reproduce_report(
         .into_iter()
         .filter(|id| options.tables.contains(id))
         .collect();
-    let tick = |stage, done, total| {
-        if let Some(p) = progress {
-            p(stage, done, total);
-        }
-    };
-    tick(ReproduceStage::Tables, 0, requested.len());
+    monitor.start("tables", requested.len(), None, false);
     let mut tables = Reproduction::default();
     for (i, id) in requested.iter().enumerate() {
-        let one =
-            reproduce(&[*id]).map_err(|e| AnalysisError::Compute(one_line(&e.to_string())))?;
+        monitor.check()?;
+        let one = reproduce(&[*id]);
+        monitor.check()?;
+        let one = one.map_err(|e| AnalysisError::Compute(one_line(&e.to_string())))?;
         tables.table1 = tables.table1.or(one.table1);
         tables.table2 = tables.table2.or(one.table2);
         tables.table5 = tables.table5.or(one.table5);
-        tick(ReproduceStage::Tables, i + 1, requested.len());
+        monitor.tick(i + 1, requested.len());
     }
     let figures = if options.figures {
-        tick(ReproduceStage::Figures, 0, FIGURE_COUNT);
+        monitor.start("figures", FIGURE_COUNT, None, true);
         let done = std::sync::atomic::AtomicUsize::new(0);
         let data = FigureData::compute(&|| {
             let d = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
-            tick(ReproduceStage::Figures, d, FIGURE_COUNT);
-        })?;
-        Some(data)
+            monitor.tick(d, FIGURE_COUNT);
+        });
+        monitor.check()?;
+        Some(data?)
     } else {
         None
     };
@@ -183,6 +171,10 @@ mod tests {
             tables: Vec::new(),
             figures: false,
         };
-        assert!(reproduce_report(&options, None).unwrap_err().is_input());
+        assert!(
+            reproduce_report(&options, &crate::run::Monitor::NONE)
+                .unwrap_err()
+                .is_input()
+        );
     }
 }

@@ -18,6 +18,7 @@ use crate::map::{MAX_VALUES, parse_values};
 use crate::options;
 use crate::prepared::Prepared;
 use crate::report::{CaseSummary, EstimateSummary, estimate_value};
+use crate::run::Monitor;
 use crate::stability::{Slot, StabilityAnalyzer};
 use crate::units::Units;
 
@@ -328,7 +329,10 @@ fn check_shape(name: &str, shape: &InitialShape) -> Result<(), AnalysisError> {
 
 /// The free response of `prepared` at Γ_l from the options' initial
 /// shapes: w(X, τ) at every τ, with SI values, the error estimate and
-/// what the options ask for on top (energies, field, frames).
+/// what the options ask for on top (energies, field, frames). `monitor`
+/// is told the stages done (the modal initial state, the trace, its
+/// estimate, the profiles) and stops the run between them and at the next
+/// eigen solve.
 ///
 /// # Errors
 ///
@@ -341,6 +345,7 @@ fn check_shape(name: &str, shape: &InitialShape) -> Result<(), AnalysisError> {
 pub fn response(
     prepared: &Prepared,
     options: &ResponseOptions,
+    monitor: &Monitor<'_>,
 ) -> Result<ResponseReport, AnalysisError> {
     let gamma_l = options::gamma_l("gamma_l", options.gamma_l.unwrap_or(DEFAULT_GAMMA_L))?;
     let at = options::unit_interval("at", options.at.unwrap_or(DEFAULT_AT))?;
@@ -355,7 +360,12 @@ pub fn response(
     // L in m; None for a [dimensionless] case.
     let length = case.pipe().map(|p| p.length);
     check_precision(case, gamma_l, taus)?;
-    let response = free_response_from(case, gamma_l, w0, v0).map_err(response_error)?;
+    const STAGES: usize = 4;
+    monitor.start("stages", STAGES, None, false);
+    let response = free_response_from(case, gamma_l, w0, v0);
+    monitor.check()?;
+    let response = response.map_err(response_error)?;
+    monitor.tick(1, STAGES);
     let w = response.trace(at, taus).map_err(|e| match e {
         // Overflow at a stable Γ_l is lost precision, not growth.
         ResponseError::Overflow { tau } if is_stable(case, gamma_l) => {
@@ -367,10 +377,14 @@ pub fn response(
         }
         e => response_error(e),
     })?;
+    monitor.tick(2, STAGES);
+    monitor.check()?;
     let error = prepared
         .estimate
         .then(|| estimate::trace_error(case, gamma_l, (w0, v0), at, taus, &w))
         .flatten();
+    monitor.check()?;
+    monitor.tick(3, STAGES);
     let mut warnings = Vec::new();
     estimate::check(
         &mut warnings,
@@ -404,6 +418,7 @@ pub fn response(
             })
         })
         .collect::<Result<_, AnalysisError>>()?;
+    monitor.tick(STAGES, STAGES);
     let frames = options.frames.then(|| Field {
         x: xs.clone(),
         profiles: if options.field {
@@ -475,7 +490,11 @@ mod tests {
     #[test]
     fn options_are_range_checked_by_name() {
         let p = Prepared::paper();
-        let bad = |o: ResponseOptions| response(&p, &o).unwrap_err().to_string();
+        let bad = |o: ResponseOptions| {
+            response(&p, &o, &crate::run::Monitor::NONE)
+                .unwrap_err()
+                .to_string()
+        };
         let base = ResponseOptions {
             tau: vec![0.0, 1.0],
             ..Default::default()

@@ -12,6 +12,7 @@ use crate::options;
 use crate::prepared::Prepared;
 use crate::report::{CaseSummary, EstimateSummary, estimate_value};
 use crate::response::response_error;
+use crate::run::Monitor;
 use crate::stability::{ComplexFrequency, Slot};
 use crate::units::Units;
 
@@ -122,14 +123,19 @@ fn slot_code<S: Serializer>(slot: &Slot, s: S) -> Result<S::Ok, S::Error> {
 }
 
 /// The mode shapes of the lowest orders of `prepared` at Γ_l, with their
-/// error estimates.
+/// error estimates. `monitor` is told the stages done (shapes, estimates)
+/// and stops the run between them and at the next eigen solve.
 ///
 /// # Errors
 ///
 /// [`AnalysisError::Input`] for an option out of range (named: `gamma_l`,
 /// `orders`, `points`) or a case the shapes cannot take (collocation);
 /// [`AnalysisError::Compute`] if the eigensolver fails.
-pub fn shapes(prepared: &Prepared, options: &ShapesOptions) -> Result<ShapesReport, AnalysisError> {
+pub fn shapes(
+    prepared: &Prepared,
+    options: &ShapesOptions,
+    monitor: &Monitor<'_>,
+) -> Result<ShapesReport, AnalysisError> {
     let gamma_l = options::gamma_l("gamma_l", options.gamma_l.unwrap_or(DEFAULT_GAMMA_L))?;
     let points = options::point_count("points", options.points.unwrap_or(DEFAULT_POINTS))?;
     let case = &prepared.case;
@@ -144,9 +150,18 @@ pub fn shapes(prepared: &Prepared, options: &ShapesOptions) -> Result<ShapesRepo
         )));
     }
     let units = Units::of(case);
-    let shapes = mode_shapes(case, gamma_l, count, points).map_err(response_error)?;
+    // Two stages: the shapes, then their estimates.
+    let stages = if prepared.estimate { 2 } else { 1 };
+    monitor.start("stages", stages, None, false);
+    let shapes = mode_shapes(case, gamma_l, count, points);
+    monitor.check()?;
+    let shapes = shapes.map_err(response_error)?;
+    monitor.tick(1, stages);
     let (ladder, errors) = if prepared.estimate {
-        let (l, e) = estimate::shape_errors(case, gamma_l, &shapes, points)?;
+        let le = estimate::shape_errors(case, gamma_l, &shapes, points);
+        monitor.check()?;
+        let (l, e) = le?;
+        monitor.tick(2, stages);
         (Some(l), e)
     } else {
         (None, Vec::new())
@@ -207,7 +222,11 @@ mod tests {
     #[test]
     fn options_are_range_checked_by_name() {
         let p = Prepared::paper();
-        let bad = |o: ShapesOptions| shapes(&p, &o).unwrap_err().to_string();
+        let bad = |o: ShapesOptions| {
+            shapes(&p, &o, &crate::run::Monitor::NONE)
+                .unwrap_err()
+                .to_string()
+        };
         assert_eq!(
             bad(ShapesOptions {
                 orders: Some(11),

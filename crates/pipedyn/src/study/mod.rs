@@ -36,7 +36,7 @@
 //!     ("boundary.top.r".into(), vec![0.5.into(), 0.3.into()]),
 //!     ("fluid.slip".into(), vec!["homogeneous".into(), "zivi".into()]),
 //! ])?;
-//! let report = study(&Prepared::paper(), &samples, &StudyOptions::default(), None)?;
+//! let report = study(&Prepared::paper(), &samples, &StudyOptions::default(), &pipedyn::run::Monitor::NONE)?;
 //! assert_eq!(report.kind, vec![SampleKind::Divergence; 2]);
 //! assert!(report.gamma_l_cr.iter().all(|g| g.is_finite()));
 //! # Ok::<(), Box<dyn std::error::Error>>(())
@@ -62,6 +62,7 @@ use crate::estimate::{self, ErrorEstimate, Ladder};
 use crate::options;
 use crate::prepared::Prepared;
 use crate::report::{CaseSummary, EstimateSummary};
+use crate::run::Monitor;
 
 /// The scalar analysis a study runs on each sample.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize)]
@@ -97,10 +98,6 @@ pub struct StudyOptions {
     pub estimate: Option<bool>,
 }
 
-/// Progress callback: (samples done, samples in all), called from the
-/// worker threads after each sample.
-pub type Progress<'a> = &'a (dyn Fn(usize, usize) + Sync);
-
 /// `options.analysis` on every sample of `samples` (rows applied to
 /// `base.case`), in parallel, in sample order (see the module's docs).
 ///
@@ -114,7 +111,7 @@ pub fn study(
     base: &Prepared,
     samples: &Samples,
     options: &StudyOptions,
-    progress: Option<Progress<'_>>,
+    monitor: &Monitor<'_>,
 ) -> Result<StudyReport, AnalysisError> {
     let gamma_max = options
         .gamma_max
@@ -133,14 +130,15 @@ pub fn study(
     let outcomes: Vec<_> = variants
         .into_par_iter()
         .map(|v| {
-            let out = v.and_then(|v| run::evaluate(v, options.analysis, gamma_max, estimate));
-            let n = done.fetch_add(1, Ordering::Relaxed) + 1;
-            if let Some(p) = progress {
-                p(n, total);
+            if monitor.is_cancelled() {
+                return Err(AnalysisError::Cancelled.to_string());
             }
+            let out = v.and_then(|v| run::evaluate(v, options.analysis, gamma_max, estimate));
+            monitor.tick(done.fetch_add(1, Ordering::Relaxed) + 1, total);
             out
         })
         .collect();
+    monitor.check()?;
     let mut columns = report::Columns::default();
     for o in &outcomes {
         columns.push(options.analysis, o);

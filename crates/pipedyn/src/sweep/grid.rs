@@ -5,8 +5,8 @@
 use pipedyn_stability::{ComplexFrequency, OrderFrequency, RootKind, label_spectra, spectra};
 use pipedyn_transform::SystemFamily;
 
-use super::{ProgressFn, Tick};
 use crate::estimate::{ErrorEstimate, PointEstimates};
+use crate::run::Monitor;
 
 /// Points per call of [`spectra`]: progress is reported between calls,
 /// and each call still has enough points to keep every worker busy.
@@ -101,7 +101,8 @@ pub struct SweepArrays {
 }
 
 /// Evaluates every root on `grid` with the library's parallel [`spectra`]
-/// (telling `progress` after each chunk of points, [`Tick::Done`]), the
+/// (telling `monitor` after each chunk of points, and stopping there when
+/// it is cancelled: the data then covers the points done only), the
 /// lowest `k` orders from them, then follows the branches through the
 /// points in grid order ([`label_spectra`]). A point whose solve fails
 /// keeps its message and does not stop the others. No estimates
@@ -110,17 +111,15 @@ pub fn compute(
     model: &dyn SystemFamily,
     grid: &[f64],
     k: usize,
-    progress: Option<ProgressFn<'_>>,
+    monitor: &Monitor<'_>,
 ) -> SweepData {
     let mut all = Vec::with_capacity(grid.len());
     for part in grid.chunks(CHUNK) {
-        all.extend(spectra(model, part));
-        if let Some(p) = progress {
-            p(Tick::Done {
-                done: all.len(),
-                total: grid.len(),
-            });
+        if monitor.is_cancelled() {
+            break;
         }
+        all.extend(spectra(model, part));
+        monitor.tick(all.len(), grid.len());
     }
     let points: Vec<Result<Vec<OrderFrequency>, String>> = all
         .iter()

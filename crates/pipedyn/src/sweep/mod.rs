@@ -6,13 +6,12 @@
 //! [`compute`] ([`SweepData`]); [`SweepReport::arrays`] gives the flat
 //! arrays a binding hands over without JSON.
 //!
-//! Long computations report their progress through a [`ProgressFn`]
-//! (also used by [`crate::events::events`]).
+//! Progress and cancellation go through a [`crate::run::Monitor`].
 
 mod grid;
 mod point;
 
-use std::time::{Duration, Instant};
+use std::time::Instant;
 
 use pipedyn_stability::{OrderFrequency, StabilityAnalyzer};
 use serde::Serialize;
@@ -28,30 +27,10 @@ use crate::map::{MAX_VALUES, parse_values};
 use crate::options;
 use crate::prepared::Prepared;
 use crate::report::{CaseSummary, EstimateSummary};
+use crate::run::Monitor;
 use crate::units::Units;
 
-/// What a long computation tells its caller while it runs.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Tick {
-    /// Before the work: `total` units, one of which took `per_unit` alone
-    /// (measured on the case's own discretization), for a cost estimate.
-    Start {
-        /// Units of work (sweep points, coarse samples).
-        total: usize,
-        /// The measured time of one unit on one thread.
-        per_unit: Duration,
-    },
-    /// `done` of `total` units are finished.
-    Done {
-        /// Units finished so far.
-        done: usize,
-        /// Units in all.
-        total: usize,
-    },
-}
-
-/// A progress callback: called with each [`Tick`] on the calling thread.
-pub type ProgressFn<'a> = &'a (dyn Fn(Tick) + Sync);
+pub use crate::run::{ProgressFn, Tick};
 
 /// The range of [`SweepOptions::gamma_l`]'s default (the paper's Figures
 /// 5–14), as `A:B:STEP`.
@@ -120,9 +99,10 @@ impl SweepReport {
 /// the ladder's companions), and the events in the range (searched on
 /// [0, max Γ_l], every 0.05 in Γ_l or coarser for ranges beyond 1e4, and
 /// kept from min Γ_l on). A point whose solve fails is reported, and
-/// warned of, and does not stop the others. `progress`, if given, is told
-/// the number of points and the measured time of one ([`Tick::Start`]),
-/// then the points done ([`Tick::Done`]).
+/// warned of, and does not stop the others. `monitor` is told the number
+/// of points and the measured time of one ([`Tick::Start`]), then the
+/// points done ([`Tick::Done`]); it stops the sweep between chunks of
+/// points.
 ///
 /// # Errors
 ///
@@ -132,7 +112,7 @@ impl SweepReport {
 pub fn sweep(
     prepared: &Prepared,
     options: &SweepOptions,
-    progress: Option<ProgressFn<'_>>,
+    monitor: &Monitor<'_>,
 ) -> Result<SweepReport, AnalysisError> {
     let case = &prepared.case;
     let grid = &options.gamma_l;
@@ -145,16 +125,14 @@ pub fn sweep(
     options::orders_within_modes("orders", k, case.n_w())?;
     let model = Discretization::of(case)?;
     let units = Units::of(case);
-    if let Some(p) = progress {
+    if monitor.wants_progress() {
         // One point, timed, gives the estimate of the whole run.
         let t0 = Instant::now();
         let _ = StabilityAnalyzer::new(&model).orders(grid[0]);
-        p(Tick::Start {
-            total: grid.len(),
-            per_unit: t0.elapsed(),
-        });
+        monitor.start("points", grid.len(), Some(t0.elapsed()), true);
     }
-    let mut data = compute(&model, grid, k, progress);
+    let mut data = compute(&model, grid, k, monitor);
+    monitor.check()?;
     let ladder = if prepared.estimate {
         let primary: Vec<Option<&[OrderFrequency]>> =
             data.points.iter().map(|p| p.as_deref().ok()).collect();
