@@ -142,7 +142,7 @@ enum Command {
 /// closed stdout ends quietly, a full disk is exit 3, a refused thread pool
 /// falls back to one thread.
 pub fn main() -> ExitCode {
-    ExitCode::from(runtime::run(command))
+    ExitCode::from(runtime::run_off_main(command))
 }
 
 /// The subcommand the arguments name, for the `--help` hint of an error.

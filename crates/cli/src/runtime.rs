@@ -2,10 +2,19 @@
 //! bounded thread count, a one-thread fallback, and SIGINT / SIGTERM
 //! handling that removes the run's temporary files and exits 130.
 //!
-//! The command itself runs as a job on the pool, never on the main thread:
+//! The command itself runs as a job on the pool, never on the main thread
+//! ([`run_off_main`]: not even the waiting does):
 //! the main thread's stack is whatever `ulimit -s` says (64 KiB is enough
-//! to abort a deep eigensolve), a pool thread's is [`STACK_BYTES`]. The main
-//! thread meanwhile waits for the job and watches for signals.
+//! to abort a deep eigensolve), a pool thread's is [`STACK_BYTES`]. A
+//! waiting thread meanwhile waits for the job, watches for signals and prints the
+//! progress lines that are due (`progress::heartbeat`). Where no thread
+//! can be started, the job runs on the main thread on a stack of
+//! [`STACK_BYTES`] allocated for it (`pipedyn::run::grow_stack`).
+//!
+//! Below about 12 KiB (`ulimit -s 8`) no program starts at all: the kernel
+//! and the dynamic loader need that much before `main` (`/bin/true`
+//! itself dies of SIGSEGV there), so that limit is outside the program's
+//! reach.
 
 use std::num::NonZeroUsize;
 use std::sync::mpsc;
@@ -63,15 +72,23 @@ pub fn thread_count(env: Option<&str>, cores: usize) -> (usize, Option<String>) 
 /// Builds the pool: `threads` workers with [`STACK_BYTES`] stacks, or, if
 /// the system refuses threads (`ulimit -u`), the current thread alone.
 fn build_pool(threads: usize) -> Result<ThreadPool, (ThreadPool, String)> {
-    match ThreadPoolBuilder::new()
-        .num_threads(threads)
-        .stack_size(STACK_BYTES)
-        .thread_name(|i| format!("pipedyn-{i}"))
-        .build()
-    {
+    // `PIPEDYN_TEST_NO_THREADS`: behave as if the system refused threads,
+    // so that tests reach the fallback where `ulimit -u` cannot (root is
+    // exempt from it). Unset, as in normal use: threads are asked for.
+    let built = if std::env::var_os("PIPEDYN_TEST_NO_THREADS").is_some() {
+        Err("PIPEDYN_TEST_NO_THREADS is set".to_string())
+    } else {
+        ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .stack_size(STACK_BYTES)
+            .thread_name(|i| format!("pipedyn-{i}"))
+            .build()
+            .map_err(|e| e.to_string())
+    };
+    match built {
         Ok(pool) => Ok(pool),
         Err(e) => {
-            let why = crate::stdio::join_lines(&e.to_string());
+            let why = crate::stdio::join_lines(&e);
             match ThreadPoolBuilder::new()
                 .num_threads(1)
                 .use_current_thread()
@@ -91,6 +108,25 @@ fn build_pool(threads: usize) -> Result<ThreadPool, (ThreadPool, String)> {
     }
 }
 
+/// Stack of the thread that waits for the work and watches for signals
+/// (bytes): it formats a progress line at most.
+const WAITER_STACK: usize = 1 << 20;
+
+/// [`run`], but from a thread of its own with a [`WAITER_STACK`] stack:
+/// the main thread, whose stack is `ulimit -s` (16 KiB works only
+/// sometimes), only starts it and joins it. Where no thread can be
+/// started, [`run`] runs here on a stack allocated for it.
+pub fn run_off_main(work: fn() -> u8) -> u8 {
+    match std::thread::Builder::new()
+        .name("pipedyn-main".into())
+        .stack_size(WAITER_STACK)
+        .spawn(move || run(work))
+    {
+        Ok(waiter) => waiter.join().unwrap_or(101),
+        Err(_) => pipedyn::run::grow_stack(|| run(work)),
+    }
+}
+
 /// Runs `work` on the pool and returns its exit code; see the module docs.
 pub fn run(work: fn() -> u8) -> u8 {
     let cores = std::thread::available_parallelism().map_or(1, NonZeroUsize::get);
@@ -106,9 +142,10 @@ pub fn run(work: fn() -> u8) -> u8 {
                 "warning: cannot start worker threads ({why}); running on one thread, \
                  and SIGINT will not remove temporary files (the next run does)"
             ));
-            // The main thread is the pool's only thread; its stack is the
-            // system's, which is all there is.
-            return pool.install(work);
+            // The main thread is the pool's only thread; its own stack is
+            // `ulimit -s` (64 KiB overflows in a deep solve), so the work
+            // runs on a stack of STACK_BYTES allocated for it.
+            return pipedyn::run::grow_stack(|| pool.install(work));
         }
     };
     // Signals are taken over only now that a thread exists to do the work.

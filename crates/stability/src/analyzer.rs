@@ -115,6 +115,7 @@ impl<'a> StabilityAnalyzer<'a> {
     /// [`crate::STRUCTURE_RTOL`]; no eigenvalues are computed).
     pub fn structure(&mut self, gamma_l: f64) -> Result<Structure, StabilityError> {
         check_gamma("gamma_l", gamma_l)?;
+        check_cancelled()?;
         self.model.system_into(gamma_l, &mut self.system);
         Ok(Structure::of(&self.system))
     }

@@ -112,6 +112,15 @@ pub(super) fn point(
     search: Search,
     estimate: bool,
 ) -> Found {
+    // A cancelled map skips the points not begun (building a variant's
+    // model alone can take longer than the 0.5 s a stop may take).
+    if pipedyn_numeric::cancel::requested() {
+        return Found {
+            onset: Err(StabilityError::Cancelled.into()),
+            error_estimate: None,
+            u_l_cr_m_per_s: None,
+        };
+    }
     let variant = match case.with_overrides(&[
         (x.key.clone(), override_text(xv)),
         (y.key.clone(), override_text(yv)),
