@@ -151,8 +151,9 @@ impl<'a> Monitor<'a> {
 /// the component crates' scans (first instability, events, divergence)
 /// step upward in Γ_l and bisect below the step they reached, so the
 /// largest Γ_l asked for so far measures their progress, in units of
-/// `step` up to `gamma_max`. Every method forwards to the model
-/// unchanged (the results are those of the model itself).
+/// `step` up to `gamma_max`. A probe more than 2 % of the range ahead of
+/// the scan (a check at Γ_max) is not counted. Every method forwards to
+/// the model unchanged (the results are those of the model itself).
 #[derive(Debug)]
 pub struct Watched<'m, 'p> {
     inner: &'m dyn SystemFamily,
@@ -182,7 +183,12 @@ impl<'m, 'p> Watched<'m, 'p> {
 
     fn seen(&self, gamma_l: f64) {
         let d = ((gamma_l / self.step) as usize).min(self.total);
-        if d > self.done.fetch_max(d, Ordering::Relaxed) {
+        let done = self.done.load(Ordering::Relaxed);
+        // A probe far ahead of the scan (a structure check at Γ_max, the
+        // bracket points of a shortcut) is not progress: only steps within
+        // 2 % of the range beyond the last are.
+        if d > done && d - done <= self.total / 50 + 2 {
+            self.done.fetch_max(d, Ordering::Relaxed);
             self.monitor.tick(d, self.total);
         }
     }

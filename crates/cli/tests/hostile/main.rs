@@ -17,6 +17,7 @@ use std::time::{Duration, Instant};
 mod common;
 use common::{Run, assert_one_error, listing};
 
+mod long_runs;
 mod signals;
 
 const BIN: &str = env!("CARGO_BIN_EXE_pipedyn");
