@@ -64,7 +64,7 @@ mod tests {
         let flag = Flag::new();
         install(flag.clone());
         assert!(!requested());
-        let other = std::thread::spawn(|| requested());
+        let other = std::thread::spawn(requested);
         flag.cancel();
         assert!(requested());
         assert!(!other.join().unwrap());
