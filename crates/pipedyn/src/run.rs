@@ -277,11 +277,12 @@ mod tests {
     fn a_grown_stack_holds_a_deep_recursion() {
         // issue 24 class 6: 1 MiB of frames on a 64 KiB thread.
         fn deep(n: usize) -> usize {
-            let pad = std::hint::black_box([n as u8; 1024]);
+            // 1 KiB of frame per level, kept by black_box.
+            let pad = std::hint::black_box([1_u8; 1024]);
             if n == 0 {
                 0
             } else {
-                deep(n - 1) + usize::from(pad[0] > 0)
+                deep(n - 1) + usize::from(pad[n % 1024])
             }
         }
         let r = std::thread::Builder::new()

@@ -336,7 +336,8 @@ pub struct RunCost {
 }
 
 /// The cost of [`map`] with `options`: one search timed on the base case
-/// (without its estimate). `None` for a grid larger than
+/// (without its estimate), scaled where an axis is the discretization's
+/// size (issue 24: `--x solver.modes=1:200:1` was not announced). `None` for a grid larger than
 /// [`MAX_MAP_POINTS`] (which [`map`] refuses) or a case the
 /// discretization refuses.
 pub fn map_cost(prepared: &Prepared, options: &MapOptions) -> Option<RunCost> {
@@ -355,10 +356,45 @@ pub fn map_cost(prepared: &Prepared, options: &MapOptions) -> Option<RunCost> {
             let _ = first_instability(&model, gamma_max);
         }
     }
-    Some(RunCost {
-        units,
-        per_unit: t0.elapsed(),
-    })
+    let per_unit = t0
+        .elapsed()
+        .mul_f64(size_factor(prepared, options).unwrap_or(1.0));
+    Some(RunCost { units, per_unit })
+}
+
+/// Where an axis is the discretization's size (`solver.modes`,
+/// `solver.points`), the grid's mean cost of one point over the base
+/// case's: one eigen solve timed at the largest size and at the base,
+/// times the mean of (size / largest)³ over the axis (a dense solve is
+/// cubic in the size). `None` for other axes.
+fn size_factor(prepared: &Prepared, options: &MapOptions) -> Option<f64> {
+    let axis = [&options.x, &options.y]
+        .into_iter()
+        .find(|a| a.key == "solver.modes" || a.key == "solver.points")?;
+    let largest = axis.values.iter().copied().fold(0.0_f64, f64::max);
+    if !(largest >= 1.0) {
+        return None;
+    }
+    let solve = |case: &crate::case::Case| -> Option<Duration> {
+        let model = Discretization::of(case).ok()?;
+        let t0 = Instant::now();
+        let _ = crate::stability::StabilityAnalyzer::new(&model).frequencies(0.0);
+        Some(t0.elapsed())
+    };
+    let at_base = solve(&prepared.case)?;
+    let big = prepared
+        .case
+        .with_override(&axis.key, &format!("{}", largest.round()))
+        .ok()?;
+    let at_largest = solve(&big)?;
+    let mean_cube = axis
+        .values
+        .iter()
+        .map(|v| (v / largest).powi(3))
+        .sum::<f64>()
+        / axis.values.len().max(1) as f64;
+    let factor = at_largest.as_secs_f64() / at_base.as_secs_f64().max(1e-9) * mean_cube;
+    (factor.is_finite() && factor > 0.0).then_some(factor)
 }
 
 #[cfg(test)]
