@@ -372,7 +372,7 @@ fn size_factor(prepared: &Prepared, options: &MapOptions) -> Option<f64> {
         .into_iter()
         .find(|a| a.key == "solver.modes" || a.key == "solver.points")?;
     let largest = axis.values.iter().copied().fold(0.0_f64, f64::max);
-    if !(largest >= 1.0) {
+    if largest.is_nan() || largest < 1.0 {
         return None;
     }
     let solve = |case: &crate::case::Case| -> Option<Duration> {
