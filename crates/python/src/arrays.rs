@@ -5,6 +5,7 @@
 
 use numpy::{Complex64, PyArray1, PyArrayMethods};
 use pipedyn::memory::try_filled;
+use pipedyn::run::Monitor;
 use pipedyn::stability::RootKind;
 use pipedyn::study::{SampleValue, Samples, StudyAnalysis, StudyOptions, study as run_study};
 use pipedyn::sweep::{SweepOptions, sweep as run};
@@ -52,9 +53,7 @@ pub fn sweep_arrays<'py>(
         orders,
         events,
     };
-    let r = py
-        .detach(|| run(&p, &options, None))
-        .map_err(analysis_err)?;
+    let r = crate::run::run(py, || run(&p, &options, &Monitor::NONE))?.map_err(analysis_err)?;
     let n = r.points.len();
     let k = r.orders;
     let nan = f64::NAN;
@@ -180,8 +179,7 @@ pub fn study<'py>(
         gamma_max,
         estimate: Some(estimate),
     };
-    let r = py
-        .detach(|| run_study(&p, &samples, &options, None))
+    let r = crate::run::run(py, || run_study(&p, &samples, &options, &Monitor::NONE))?
         .map_err(analysis_err)?;
     let d = PyDict::new(py);
     let omega: Vec<Complex64> = r

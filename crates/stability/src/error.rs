@@ -56,6 +56,9 @@ pub enum StabilityError {
         /// The number of modes at Γ_l = 0.
         modes: usize,
     },
+    /// The computation was asked to stop ([`pipedyn_numeric::cancel`]).
+    #[error("the computation was cancelled")]
+    Cancelled,
     /// A numeric argument is out of range.
     #[error("{field} = {} is out of range: must be {expected}", pipedyn_numeric::display_number(*value))]
     OutOfRange {

@@ -19,11 +19,8 @@ use crate::estimate::{self, ErrorEstimate, Ladder};
 use crate::options;
 use crate::prepared::Prepared;
 use crate::report::{CaseSummary, EstimateSummary};
+use crate::run::Monitor;
 use crate::stability::{ComplexFrequency, Instability, InstabilityKind, first_instability};
-
-/// A progress callback: `(done, total)` units of work, called from the
-/// worker threads after each unit.
-pub type ProgressFn<'a> = dyn Fn(usize, usize) + Sync + 'a;
 
 /// The options of [`map`].
 #[derive(Clone, Debug, PartialEq)]
@@ -267,8 +264,9 @@ impl MapReport {
 /// `x` × `y`, in parallel (rayon), each point the case of `prepared` with
 /// both axis values applied as overrides; with `prepared.estimate`, each
 /// onset's error estimate from the ladder's two coarser companions (about
-/// 0.7× more work at N_W = 10). `progress` is called after each point with
-/// (points done, points in all).
+/// 0.7× more work at N_W = 10). `monitor` is told (points done, points in
+/// all) after each point; cancelled, the points not yet solved stop at
+/// their next eigen solve and the map returns [`AnalysisError::Cancelled`].
 ///
 /// ```
 /// use pipedyn::Prepared;
@@ -282,7 +280,7 @@ impl MapReport {
 ///     y: Axis::new("boundary.bottom.r", vec![0.5]),
 ///     ..MapOptions::default()
 /// };
-/// let report = map(&prepared, &options, None).unwrap();
+/// let report = map(&prepared, &options, &pipedyn::run::Monitor::NONE).unwrap();
 /// let g = report.gamma_l_cr[0][1].unwrap();
 /// assert!((g - 6.49).abs() < 0.02);
 /// assert_eq!(report.failed, 0);
@@ -300,7 +298,7 @@ impl MapReport {
 pub fn map(
     prepared: &Prepared,
     options: &MapOptions,
-    progress: Option<&ProgressFn<'_>>,
+    monitor: &Monitor<'_>,
 ) -> Result<MapReport, AnalysisError> {
     let case = &prepared.case;
     let gamma_max = match options.gamma_max {
@@ -320,13 +318,10 @@ pub fn map(
         gamma_max,
         options.search,
         prepared.estimate,
-        || {
-            if let Some(p) = progress {
-                p(done.fetch_add(1, Ordering::Relaxed) + 1, total);
-            }
-        },
-    )
-    .map_err(|e| AnalysisError::Input(e.to_string()))?;
+        || monitor.tick(done.fetch_add(1, Ordering::Relaxed) + 1, total),
+    );
+    monitor.check()?;
+    let grid = grid.map_err(|e| AnalysisError::Input(e.to_string()))?;
     Ok(MapReport::of(prepared, grid))
 }
 
@@ -341,7 +336,8 @@ pub struct RunCost {
 }
 
 /// The cost of [`map`] with `options`: one search timed on the base case
-/// (without its estimate). `None` for a grid larger than
+/// (without its estimate), scaled where an axis is the discretization's
+/// size (issue 24: `--x solver.modes=1:200:1` was not announced). `None` for a grid larger than
 /// [`MAX_MAP_POINTS`] (which [`map`] refuses) or a case the
 /// discretization refuses.
 pub fn map_cost(prepared: &Prepared, options: &MapOptions) -> Option<RunCost> {
@@ -360,10 +356,45 @@ pub fn map_cost(prepared: &Prepared, options: &MapOptions) -> Option<RunCost> {
             let _ = first_instability(&model, gamma_max);
         }
     }
-    Some(RunCost {
-        units,
-        per_unit: t0.elapsed(),
-    })
+    let per_unit = t0
+        .elapsed()
+        .mul_f64(size_factor(prepared, options).unwrap_or(1.0));
+    Some(RunCost { units, per_unit })
+}
+
+/// Where an axis is the discretization's size (`solver.modes`,
+/// `solver.points`), the grid's mean cost of one point over the base
+/// case's: one eigen solve timed at the largest size and at the base,
+/// times the mean of (size / largest)³ over the axis (a dense solve is
+/// cubic in the size). `None` for other axes.
+fn size_factor(prepared: &Prepared, options: &MapOptions) -> Option<f64> {
+    let axis = [&options.x, &options.y]
+        .into_iter()
+        .find(|a| a.key == "solver.modes" || a.key == "solver.points")?;
+    let largest = axis.values.iter().copied().fold(0.0_f64, f64::max);
+    if largest.is_nan() || largest < 1.0 {
+        return None;
+    }
+    let solve = |case: &crate::case::Case| -> Option<Duration> {
+        let model = Discretization::of(case).ok()?;
+        let t0 = Instant::now();
+        let _ = crate::stability::StabilityAnalyzer::new(&model).frequencies(0.0);
+        Some(t0.elapsed())
+    };
+    let at_base = solve(&prepared.case)?;
+    let big = prepared
+        .case
+        .with_override(&axis.key, &format!("{}", largest.round()))
+        .ok()?;
+    let at_largest = solve(&big)?;
+    let mean_cube = axis
+        .values
+        .iter()
+        .map(|v| (v / largest).powi(3))
+        .sum::<f64>()
+        / axis.values.len().max(1) as f64;
+    let factor = at_largest.as_secs_f64() / at_base.as_secs_f64().max(1e-9) * mean_cube;
+    (factor.is_finite() && factor > 0.0).then_some(factor)
 }
 
 #[cfg(test)]
