@@ -310,9 +310,18 @@ impl<'a> StabilityAnalyzer<'a> {
         // square-root branch (measured 1e-10 at N_W = 10, 8e-9 at 30,
         // 1.2e-7 at 60 on the paper's case; docs/model.md §12 Events), so
         // a fine `resolution` is delivered there.
+        // Only a stable slot turning divergent (or back) is such a root: a
+        // flutter pair landing on the imaginary axis as two divergent
+        // roots (FfSS -> DDSS) does not pass through ω = 0, and the nearest
+        // zero of det K is then another event's.
         for c in &mut changes {
-            let divergent = |p: &SlotPattern| p.0.iter().filter(|&&s| s == Slot::Divergent).count();
-            if divergent(&c.from) != divergent(&c.to)
+            let count = |p: &SlotPattern, slot: Slot| p.0.iter().filter(|&&s| s == slot).count();
+            let through_zero = |a: &SlotPattern, b: &SlotPattern| {
+                count(a, Slot::Divergent) != count(b, Slot::Divergent)
+                    && count(a, Slot::Divergent) + count(a, Slot::Stable)
+                        == count(b, Slot::Divergent) + count(b, Slot::Stable)
+            };
+            if through_zero(&c.from, &c.to)
                 && let Some(z) = crate::divergence::det_zero_near(self.model, c.gamma_l)?
                 && (z - c.gamma_l).abs() <= options.coarse_step
             {

@@ -76,13 +76,24 @@ pub fn is_tolerance_warning(line: &str) -> bool {
         || line.starts_with("warning: solver.modes = \"auto\" reached")
 }
 
+/// True for the lines a long run prints off a terminal whatever its
+/// outcome (crates/cli/src/progress.rs): the cost note when the estimate
+/// passes 20 s and a progress line every 5 s. Whether they appear depends
+/// on the machine's speed and load, not on the command's correctness.
+pub fn is_progress_line(line: &str) -> bool {
+    line.starts_with("note: this run will take about ")
+        || (line.contains(" %), ") && line.contains(" elapsed"))
+}
+
 /// Runs the binary with `args`; checks exit 0 and a quiet stderr (nothing
-/// but [`is_tolerance_warning`] lines).
+/// but [`is_tolerance_warning`] and [`is_progress_line`] lines).
 pub fn ok(args: &[&str]) -> Run {
     let r = run(args);
     assert_eq!(r.code, 0, "{args:?}: stderr {}", r.stderr);
     assert!(
-        r.stderr.lines().all(is_tolerance_warning),
+        r.stderr
+            .lines()
+            .all(|l| is_tolerance_warning(l) || is_progress_line(l)),
         "{args:?}: stderr {}",
         r.stderr
     );
@@ -127,11 +138,12 @@ pub fn assert_one_error(r: &Run, code: i32, needle: &str, what: &str) {
     );
     assert!(r.stdout.is_empty(), "{what}: stdout {:?}", r.stdout);
     // Bad input (exit 2) is refused before any work: one line. A failure
-    // after the computation may follow its results' tolerance warnings.
+    // after a long computation may follow its progress lines; warnings are
+    // held and dropped when a run fails (issue 24, class 11).
     let lines: Vec<&str> = r
         .stderr
         .lines()
-        .filter(|l| code == 2 || !is_tolerance_warning(l))
+        .filter(|l| code == 2 || !is_progress_line(l))
         .collect();
     assert_eq!(lines.len(), 1, "{what}: stderr {:?}", r.stderr);
     assert!(lines[0].starts_with("error: "), "{what}: {}", lines[0]);

@@ -17,10 +17,10 @@ use std::time::{Duration, Instant};
 mod common;
 use common::{Run, assert_one_error, listing};
 
-mod memory;
-mod outputs_values;
 mod disagreements;
 mod long_runs;
+mod memory;
+mod outputs_values;
 mod signals;
 
 const BIN: &str = env!("CARGO_BIN_EXE_pipedyn");
