@@ -219,7 +219,8 @@ impl SystemFamily for Watched<'_, '_> {
 /// are committed. The CLI's pool uses the same.
 pub const STACK_BYTES: usize = 16 << 20;
 
-/// Runs `work` on a pool of its own with `threads` workers of
+/// Runs `work` on a pool of its own with `threads` workers (0: rayon's
+/// default, `RAYON_NUM_THREADS` else one per core) of
 /// [`STACK_BYTES`] stacks, `flag` installed as every worker's cancellation
 /// flag, and returns its result; the calling thread only waits (its stack
 /// may be as small as the system allows).
@@ -230,7 +231,9 @@ pub const STACK_BYTES: usize = 16 << 20;
 pub fn on_pool<T: Send>(threads: usize, flag: &Flag, work: impl FnOnce() -> T + Send) -> T {
     let handler_flag = flag.clone();
     let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(threads.max(1))
+        // 0 is rayon's own default; clamping it to 1 made every Python
+        // call serial (a 10,000-sample study took 8.7 s instead of 4).
+        .num_threads(threads)
         .stack_size(STACK_BYTES)
         .thread_name(|i| format!("pipedyn-{i}"))
         .start_handler(move |_| pipedyn_numeric::cancel::install(handler_flag.clone()))
@@ -271,6 +274,19 @@ mod tests {
         });
         assert_eq!(seen, vec![true, true]);
         assert!(!Monitor::NONE.is_cancelled());
+    }
+
+    #[test]
+    fn a_pool_of_zero_threads_has_rayons_default_count() {
+        // Python runs every analysis through `on_pool(0, …)`: it must be as
+        // parallel as rayon's default pool, not one thread.
+        let default = rayon::ThreadPoolBuilder::new()
+            .build()
+            .unwrap()
+            .current_num_threads();
+        let got = on_pool(0, &Flag::new(), rayon::current_num_threads);
+        assert_eq!(got, default);
+        assert_eq!(on_pool(3, &Flag::new(), rayon::current_num_threads), 3);
     }
 
     #[test]
