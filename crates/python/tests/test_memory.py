@@ -34,7 +34,10 @@ def test_a_refused_allocation_is_a_runtime_error_not_an_abort():
         case = pipedyn.Case.paper().set("solver.modes", 4)
         with open("/proc/self/status") as f:
             vm = next(int(l.split()[1]) for l in f if l.startswith("VmSize:"))
-        cap = (vm + 25_000) * 1024
+        # Headroom (kB) for the run's own threads: a waiting thread and one
+        # pool worker per core, each with a 16 MiB stack of address space.
+        import os
+        cap = (vm + 25_000 + 17_000 * (os.cpu_count() or 1)) * 1024
         resource.setrlimit(resource.RLIMIT_AS, (cap, cap))
         try:
             case.response(tau=np.linspace(0, 1, 1000), points=100000, field=True, estimate=False)
