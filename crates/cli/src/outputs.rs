@@ -186,26 +186,7 @@ impl Outputs {
     /// Writes `bytes` in full to a temporary file beside `target` (synced
     /// to disk). Nothing replaces `target` before [`Outputs::commit`].
     pub fn stage(&mut self, target: &Path, bytes: &[u8]) -> Result<(), CliError> {
-        let fail = |e: std::io::Error| {
-            CliError::Compute(format!(
-                "cannot write `{}`: {}",
-                target.display(),
-                io_message(&e)
-            ))
-        };
-        sweep_stale(target);
-        let mut temp = temp_for(target).map_err(fail)?;
-        register(temp.path());
-        let written = temp
-            .as_file_mut()
-            .write_all(bytes)
-            .and_then(|()| temp.as_file().sync_all());
-        // Kept even on failure, so that its removal goes through `Drop`.
-        self.staged.push(Staged {
-            temp,
-            target: target.to_path_buf(),
-        });
-        written.map_err(fail)
+        self.stage_with(target, |w| w.write_all(bytes))
     }
 
     /// [`Outputs::stage`] with the bytes that `write` writes (through a
@@ -231,6 +212,7 @@ impl Outputs {
             write(&mut w).and_then(|()| w.flush())
         }
         .and_then(|()| temp.as_file().sync_all());
+        // Kept even on failure, so that its removal goes through `Drop`.
         self.staged.push(Staged {
             temp,
             target: target.to_path_buf(),
